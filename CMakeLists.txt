@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(jamscope VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(JAM_BUILD_VIZ "Build the offscreen renderer (OSMesa, libav, ImGui)" ON)
+option(JAM_BUILD_IO "Build HDF5 storage and importers" ON)
+option(JAM_BUILD_TUI "Build the console and the jamscope executable" ON)
+option(JAM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(JAM_WERROR "Treat warnings as errors" OFF)
+option(JAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(JAM_MPI "Build MPI ensemble support (OpenMPI)" ON)
+
+# Bit-for-bit reproducibility across builds: no fused multiply-add contraction.
+add_library(jam_warnings INTERFACE)
+target_compile_options(jam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                       -ffp-contract=off $<$<BOOL:${JAM_WERROR}>:-Werror>)
+if(JAM_SANITIZE)
+  target_compile_options(jam_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(jam_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+set(JAM_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+add_subdirectory(engine)
+if(JAM_BUILD_VIZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viz/CMakeLists.txt)
+  add_subdirectory(viz)
+endif()
+if(JAM_BUILD_TUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tui/CMakeLists.txt)
+  add_subdirectory(tui)
+endif()
+add_subdirectory(bench)
+if(JAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

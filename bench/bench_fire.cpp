@@ -1,0 +1,81 @@
+// Benchmark of the engine core (issue 2): FIRE from random starts at phi = 0.85 and 0.90 to mean
+// |f| < 1e-14, N = 1156, one core. Prints per-iteration cost, iterations (median over seeds), and
+// the cost per particle at larger N.
+//   bench_fire [--seeds K] [--dt DT] [--large]      (--large adds N = 1e4 and 1e5)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "engine/configuration.hpp"
+#include "engine/energy_model.hpp"
+#include "engine/fire.hpp"
+
+using namespace jam;
+
+struct Run {
+    long iterations;
+    double us_per_iter;
+    double mean_force;
+    std::string reason;
+    long builds;
+};
+
+static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
+    RandomPackingParams p;
+    p.n = n;
+    p.phi = phi;
+    p.seed = seed;
+    Configuration c = random_packing(p);
+    EnergyModel model;
+    const auto t0 = std::chrono::steady_clock::now();
+    const FireResult r = minimize_fire(c, model, fp);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return {r.iterations, 1e6 * s / std::max(1L, r.iterations), r.mean_force, to_string(r.reason),
+            r.list_builds};
+}
+
+static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+int main(int argc, char** argv) {
+    int seeds = 5;
+    bool large = false;
+    FireParams fp;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--dt") && i + 1 < argc) fp.dt = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--bitzek")) fp.variant = FireVariant::Bitzek;
+        else if (!std::strcmp(argv[i], "--large")) large = true;
+        else { std::fprintf(stderr, "usage: bench_fire [--seeds K] [--dt DT] [--bitzek] [--large]\n"); return 2; }
+    }
+    std::printf("FIRE %s, dt = %g, dt_max = %g, ftol = %g\n",
+                fp.variant == FireVariant::Fire2 ? "2.0" : "Bitzek", fp.dt, fp.dt * fp.dt_max_factor, fp.ftol);
+    double us_n1156 = 0;
+    for (double phi : {0.90, 0.85}) {
+        std::vector<double> its, us;
+        for (int s = 1; s <= seeds; ++s) {
+            const Run r = run(1156, phi, s, fp);
+            its.push_back(r.iterations);
+            us.push_back(r.us_per_iter);
+            std::printf("  N=1156 phi=%.2f seed=%d: %ld iterations, %.2f us/iter, mean|f| = %.2e, %s, %ld list builds\n",
+                        phi, s, r.iterations, r.us_per_iter, r.mean_force, r.reason.c_str(), r.builds);
+        }
+        std::printf("N=1156 phi=%.2f: median %.0f iterations, median %.2f us/iteration\n", phi,
+                    median(its), median(us));
+        if (phi == 0.90) us_n1156 = median(us);
+    }
+    if (large) {
+        for (int n : {10000, 100000}) {
+            const Run r = run(n, 0.90, 1, fp);
+            const double per = r.us_per_iter / n * 1156.0;
+            std::printf("N=%d phi=0.90: %ld iterations, %.1f us/iter, per-particle cost %.2fx of N=1156, %s\n",
+                        n, r.iterations, r.us_per_iter, per / us_n1156, r.reason.c_str());
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,50 @@
+// EnergyModel: configuration -> energy, forces, virial stress, contacts, in one pass over the
+// Verlet pairs. It owns the neighbour list and its rebuild policy; the potential is a value.
+#pragma once
+
+#include "engine/configuration.hpp"
+#include "engine/contact.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/potentials.hpp"
+
+namespace jam {
+
+struct ForceResult {
+    double energy = 0;         // total potential energy U_tot
+    Mat2 virial = Mat2::Zero();  // sum over contacts r^a r^b U'(r)/r  (= A sigma_ab)
+    int n_contacts = 0;
+};
+
+class EnergyModel {
+public:
+    explicit EnergyModel(Potential pot = Harmonic{}, double skin = 0.2)
+        : pot_(pot), list_(skin) {}
+
+    const Potential& potential() const { return pot_; }
+    NeighborList& neighbor_list() { return list_; }
+    const NeighborList& neighbor_list() const { return list_; }
+
+    // Energy, virial and forces (2 x N, written to `forces`; may be a Map into a larger vector).
+    // Updates the neighbour list first, which may wrap c's positions.
+    ForceResult compute(Configuration& c, Eigen::Ref<Positions> forces);
+    // Energy and virial only.
+    ForceResult energy(Configuration& c);
+    // The contact list (i < j, ordered) with forces and overlaps.
+    ContactList contacts(Configuration& c);
+
+private:
+    template <class Pot, bool kForces>
+    ForceResult pair_loop(const Pot& pot, const Configuration& c, double* f, ContactList* out);
+
+    Potential pot_;
+    NeighborList list_;
+};
+
+// Stress tensor sigma = virial / A and the derived scalars.
+inline Mat2 stress_from_virial(const Mat2& virial, double area) { return virial / area; }
+inline double pressure_from_stress(const Mat2& s) { return -0.5 * (s(0, 0) + s(1, 1)); }
+
+// Per-particle force magnitudes' mean (the paper's convergence measure).
+double mean_force(const Eigen::Ref<const Positions>& forces);
+
+}  // namespace jam

@@ -1,0 +1,217 @@
+#include "engine/fire.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/errors.hpp"
+
+namespace jam {
+
+const char* to_string(StopReason r) {
+    switch (r) {
+        case StopReason::Converged: return "converged";
+        case StopReason::MaxIterations: return "max_iterations";
+        case StopReason::Stalled: return "stalled";
+        case StopReason::NonFinite: return "non_finite";
+        case StopReason::Stopped: return "stopped";
+    }
+    return "unknown";
+}
+
+std::vector<std::string> FireParams::problems() const {
+    std::vector<std::string> out;
+    if (!(ftol > 0)) out.push_back("ftol must be positive");
+    if (!(box_tol > 0)) out.push_back("box_tol must be positive");
+    if (!(dt > 0)) out.push_back("dt must be positive");
+    if (!(dt_max_factor >= 1)) out.push_back("dt_max_factor must be >= 1");
+    if (!(dt_min_factor > 0 && dt_min_factor <= 1)) out.push_back("dt_min_factor must be in (0, 1]");
+    if (!(f_inc >= 1)) out.push_back("f_inc must be >= 1");
+    if (!(f_dec > 0 && f_dec < 1)) out.push_back("f_dec must be in (0, 1)");
+    if (!(alpha0 > 0 && alpha0 < 1)) out.push_back("alpha0 must be in (0, 1)");
+    if (!(f_alpha > 0 && f_alpha <= 1)) out.push_back("f_alpha must be in (0, 1]");
+    if (n_delay < 0) out.push_back("n_delay must be >= 0");
+    if (n_neg_max < 1) out.push_back("n_neg_max must be >= 1");
+    if (!(max_step > 0)) out.push_back("max_step must be positive");
+    if (max_iterations < 0) out.push_back("max_iterations must be >= 0");
+    return out;
+}
+
+namespace {
+
+// The minimised system: particle coordinates plus optional box coordinates, as one flat vector
+// of 2N + k degrees of freedom.
+class System {
+public:
+    System(Configuration& c, EnergyModel& model, const BoxDofs& box)
+        : c_(c), model_(model), box_(box), n2_(2 * c.size()) {
+        k_ = (box.shear ? 1 : 0) + (box.pressure ? 1 : 0);
+    }
+    Eigen::Index dof() const { return n2_ + k_; }
+    Eigen::Index particle_dof() const { return n2_; }
+
+    // Forces into F; returns U_tot (or the enthalpy's U part) and fills stress.
+    double forces(VecX& f) {
+        Eigen::Map<Positions> fp(f.data(), 2, c_.size());
+        const ForceResult r = model_.compute(c_, fp);
+        stress_ = r.virial / c_.box.area();
+        Eigen::Index k = n2_;
+        if (box_.shear) f[k++] = -c_.box.lx() * stress_(0, 1);
+        if (box_.pressure) {
+            const double p = pressure_from_stress(stress_);
+            f[k++] = 2.0 * c_.box.area() / c_.box.lx() * (p - *box_.pressure);
+        }
+        return r.energy;
+    }
+
+    void displace(const VecX& dx) {
+        c_.positions += Eigen::Map<const Positions>(dx.data(), 2, c_.size());
+        Eigen::Index k = n2_;
+        if (box_.shear) c_.box.shear_affine(c_.positions, dx[k++] / c_.box.ly());
+        if (box_.pressure) {
+            const double lx = c_.box.lx();
+            const double factor = std::max(0.5, (lx + dx[k++]) / lx);
+            c_.box.scale_affine(c_.positions, factor);
+        }
+    }
+
+    // Box-dof residuals satisfied?
+    bool box_converged(double tol) const {
+        if (box_.shear && !(std::abs(stress_(0, 1)) < tol)) return false;
+        if (box_.pressure && !(std::abs(pressure_from_stress(stress_) - *box_.pressure) < tol))
+            return false;
+        return true;
+    }
+    const Mat2& stress() const { return stress_; }
+    const Configuration& config() const { return c_; }
+
+private:
+    Configuration& c_;
+    EnergyModel& model_;
+    BoxDofs box_;
+    Eigen::Index n2_, k_ = 0;
+    Mat2 stress_ = Mat2::Zero();
+};
+
+}  // namespace
+
+FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& prm,
+                         const BoxDofs& box, const RunControl* control,
+                         const FireObserver& observer, long observe_every) {
+    throw_if_problems(prm.problems(), "minimize");
+    if (box.pressure && !(*box.pressure > 0))
+        throw InputError("minimize: target pressure must be positive");
+    c.validate();
+    const bool fire2 = prm.variant == FireVariant::Fire2;
+    System sys(c, model, box);
+    const Eigen::Index ndof = sys.dof(), n2 = sys.particle_dof();
+    const int n = c.size();
+    VecX v = VecX::Zero(ndof), f(ndof), dx(ndof);
+    const double dt_max = prm.dt * prm.dt_max_factor;
+    const double dt_min = fire2 ? prm.dt * prm.dt_min_factor : 0.0;
+    double dt = prm.dt, alpha = prm.alpha0;
+    long n_pos = 0, n_neg = 0;
+    const long builds0 = model.neighbor_list().builds();
+
+    FireResult res;
+    double energy = sys.forces(f);
+    double best_f2 = INFINITY;
+    long best_at = 0;
+    const double ftol2n = prm.ftol * prm.ftol * n;  // rms-based bounds, see below
+    long it = 0;
+    auto exact_mean = [&] { return mean_force(Eigen::Map<const Positions>(f.data(), 2, n)); };
+
+    for (;; ++it) {
+        // Convergence. Cauchy-Schwarz: mean|f_j| <= rms|f_j| and mean >= rms/sqrt(N), so the
+        // exact mean is only needed when the rms lies within that window.
+        const double fp2 = f.head(n2).squaredNorm();
+        if (!std::isfinite(fp2) || !std::isfinite(energy)) {
+            res.reason = StopReason::NonFinite;
+            break;
+        }
+        if (fp2 < ftol2n * n && sys.box_converged(prm.box_tol)) {
+            if (fp2 <= ftol2n || exact_mean() < prm.ftol) {
+                res.reason = StopReason::Converged;
+                break;
+            }
+        }
+        if (it >= prm.max_iterations) {
+            res.reason = StopReason::MaxIterations;
+            break;
+        }
+        const double f2 = fp2 + f.tail(ndof - n2).squaredNorm();
+        if (f2 < 0.99 * best_f2) {
+            best_f2 = f2;
+            best_at = it;
+        } else if (it - best_at > prm.stall_window) {
+            res.reason = StopReason::Stalled;
+            break;
+        }
+        if ((it & 255) == 0 && control && control->checkpoint()) {
+            res.reason = StopReason::Stopped;
+            break;
+        }
+        if (observer && it % observe_every == 0 && !observer(it, std::sqrt(fp2 / n), energy)) {
+            res.reason = StopReason::Stopped;
+            break;
+        }
+
+        const double power = f.dot(v);
+        if (power > 0) {
+            ++n_pos;
+            n_neg = 0;
+            if (n_pos > prm.n_delay) {
+                dt = std::min(dt * prm.f_inc, dt_max);
+                alpha *= prm.f_alpha;
+            }
+        } else {
+            n_pos = 0;
+            if (++n_neg > prm.n_neg_max) {
+                res.reason = StopReason::Stalled;
+                break;
+            }
+            if (!(fire2 && prm.initial_delay && it < prm.n_delay)) {
+                dt = std::max(dt * prm.f_dec, dt_min);
+                alpha = prm.alpha0;
+            }
+            if (fire2) {  // half step back
+                dx = -0.5 * dt * v;
+                sys.displace(dx);
+            }
+            v.setZero();
+        }
+        // Mixing: v <- (1 - alpha) v + alpha |v| F/|F|. Guarded by |F|^2 > tiny, never by adding
+        // a constant to |F| (that would stall FIRE far above 1e-14).
+        auto mix = [&] {
+            const double v2 = v.squaredNorm(), ff2 = f.squaredNorm();
+            if (ff2 > 1e-300 && v2 > 0) {
+                const double scale = alpha * std::sqrt(v2 / ff2);
+                v = (1.0 - alpha) * v + scale * f;
+            }
+        };
+        if (fire2) {
+            v += dt * f;  // semi-implicit Euler: velocity first
+            mix();
+        } else {
+            mix();
+            v += dt * f;
+        }
+        dx = dt * v;
+        // Displacement cap: the largest particle (or box) step is at most max_step.
+        double max2 = 0;
+        for (Eigen::Index j = 0; j < n2; j += 2) max2 = std::max(max2, dx[j] * dx[j] + dx[j + 1] * dx[j + 1]);
+        for (Eigen::Index j = n2; j < ndof; ++j) max2 = std::max(max2, dx[j] * dx[j]);
+        if (max2 > prm.max_step * prm.max_step) dx *= prm.max_step / std::sqrt(max2);
+        sys.displace(dx);
+        energy = sys.forces(f);
+    }
+    res.iterations = it;
+    res.energy = energy;
+    res.mean_force = exact_mean();
+    res.stress = sys.stress();
+    res.list_builds = model.neighbor_list().builds() - builds0;
+    c.wrap();
+    model.neighbor_list().invalidate();
+    return res;
+}
+
+}  // namespace jam

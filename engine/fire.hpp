@@ -1,0 +1,76 @@
+// FIRE energy minimisation.
+// - FIRE 2.0 (default): Guenole et al., Comput. Mater. Sci. 175, 109584 (2020): semi-implicit
+//   Euler, velocity mixing after the velocity update, N_delay steps before dt grows, dt_min, a
+//   half step back when the power P = F.v turns non-positive, and a per-step displacement cap.
+// - Bitzek FIRE: Bitzek et al., PRL 97, 170201 (2006): mixing before the step, no half step
+//   back, no dt_min.
+// Optional box degrees of freedom take part like particles (unit mass, their velocity mixed,
+// their power added, zeroed on a reset):
+// - shear stabilisation (Dagois-Bohy et al., PRL 109, 095703 (2012)): coordinate u = gamma L_y
+//   (the displacement of the top edge, a length), force -dU/du = -L_x sigma_xy; a change of u
+//   moves particles affinely. Removes residual shear stress.
+// - constant pressure P0: coordinate L_x (isotropic scaling), minimising H = U + P0 A; force
+//   -dH/dL_x = (2A/L_x)(P - P0).
+// Convergence: mean |f_j| < ftol (paper: 1e-14) and, per box dof, |sigma_xy| < box_tol and
+// |P - P0| < box_tol.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/configuration.hpp"
+#include "engine/energy_model.hpp"
+#include "engine/run_control.hpp"
+
+namespace jam {
+
+enum class StopReason { Converged, MaxIterations, Stalled, NonFinite, Stopped };
+const char* to_string(StopReason r);
+
+enum class FireVariant { Fire2, Bitzek };
+
+struct FireParams {
+    FireVariant variant = FireVariant::Fire2;
+    double ftol = 1e-14;             // mean per-particle |f| (eps/sigma_S) to stop at
+    double box_tol = 1e-14;          // |sigma_xy| and |P - P0| (eps/sigma_S^2) with box dofs
+    long max_iterations = 20'000'000;
+    double dt = 0.05;                // initial time step (tuned, see bench/bench_fire)
+    double dt_max_factor = 10.0;     // dt_max = factor * dt
+    double dt_min_factor = 0.02;     // dt_min = factor * dt (FIRE 2.0 only)
+    int n_delay = 20;                // steps with P > 0 before dt may grow
+    double f_inc = 1.1;
+    double f_dec = 0.5;
+    double alpha0 = 0.25;
+    double f_alpha = 0.99;
+    int n_neg_max = 2000;            // consecutive P <= 0 steps before giving up (Stalled)
+    bool initial_delay = true;       // FIRE 2.0: no dt shrink during the first n_delay steps
+    double max_step = 0.1;           // displacement cap per particle and step (sigma_S)
+    long stall_window = 500'000;     // iterations without a 1% improvement of |F| -> Stalled
+    std::vector<std::string> problems() const;
+};
+
+struct BoxDofs {
+    bool shear = false;              // shear-stabilised (residual sigma_xy relaxed)
+    std::optional<double> pressure;  // constant pressure P0
+};
+
+struct FireResult {
+    StopReason reason = StopReason::MaxIterations;
+    long iterations = 0;
+    double mean_force = 0;   // mean |f_j| at the end
+    double energy = 0;       // U_tot at the end
+    Mat2 stress = Mat2::Zero();
+    long list_builds = 0;
+    bool converged() const { return reason == StopReason::Converged; }
+};
+
+// Progress callback: (iteration, mean_force estimate, energy). Return false to stop.
+using FireObserver = std::function<bool(long, double, double)>;
+
+FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& params,
+                         const BoxDofs& box = {}, const RunControl* control = nullptr,
+                         const FireObserver& observer = {}, long observe_every = 10000);
+
+}  // namespace jam

@@ -1,0 +1,40 @@
+// Frame: an immutable snapshot the engine hands to sinks (HDF5 writer, renderer, console
+// progress). Sinks never see live state; they get a shared_ptr<const Frame>.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "engine/configuration.hpp"
+#include "engine/contact.hpp"
+#include "engine/observables.hpp"
+
+namespace jam {
+
+struct Frame {
+    long index = 0;            // frame number within the run (0, 1, ...)
+    long step = 0;             // protocol step that produced it
+    std::string protocol;      // "minimize", "train", "shear", "cyclic", "phij", "npshear", ...
+    double dgamma = 0;         // strain increment of the step that led here (shear protocols)
+    Configuration config;      // positions wrapped into the box
+    ContactList contacts;      // with forces
+    Observables obs;
+    // Shear bookkeeping (zero elsewhere):
+    int contacts_made = 0;     // contacts present now but not in the previous frame
+    int contacts_broken = 0;   // contacts present in the previous frame but not now
+    bool plastic_event = false;  // stress drop beyond the elastic expectation
+};
+
+using FramePtr = std::shared_ptr<const Frame>;
+
+// Receives frames. consume() is called from the engine thread in order; a sink that does heavy
+// work (rendering, encoding) hands it to its own thread. finish() is called once at the end of a
+// run, also when it was stopped or failed, so files are closed valid.
+class FrameSink {
+public:
+    virtual ~FrameSink() = default;
+    virtual void consume(const FramePtr& frame) = 0;
+    virtual void finish() {}
+};
+
+}  // namespace jam

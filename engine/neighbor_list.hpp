@@ -1,0 +1,65 @@
+// Verlet pair list with a skin, built with a Lees-Edwards-aware cell list (brute force for boxes
+// with fewer than 3 cells across). Each pair stores its periodic image offset (n_x, n_y) so the
+// force loop needs no rounding: r_jk = r_k - r_j + box.image_offset(n_x, n_y). Positions are not
+// re-wrapped between builds, which keeps the offsets valid while particles move continuously.
+//
+// Validity under affine deformation: with A the affine map from the box at build time to the box
+// now (isotropic scale s, shear dgamma) and d_j = r_j - A r_j(build) the non-affine part of the
+// motion, a pair's separation changed by at most 2 max|d| + ||A - 1|| r_c, so the list stays
+// complete while that is below the skin. The strain branch of the box (see Box) must also be
+// unchanged.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/configuration.hpp"
+
+namespace jam {
+
+struct NeighborPair {
+    int i, j;
+    std::int16_t nx, ny;
+    double s;  // contact distance (s_i + s_j) / 2
+};
+
+class NeighborList {
+public:
+    explicit NeighborList(double skin = 0.2) : skin_(skin) {}
+
+    double skin() const { return skin_; }
+    void set_skin(double skin) { skin_ = skin; invalidate(); }
+    void invalidate() { built_ = false; }
+
+    // Rebuilds if needed (wrapping c's positions first, which updates its images). Returns true
+    // if it rebuilt.
+    bool update(Configuration& c);
+    bool needs_rebuild(const Configuration& c) const;
+    // Unconditional rebuild from c (c is wrapped first).
+    void build(Configuration& c);
+
+    const std::vector<NeighborPair>& pairs() const { return pairs_; }
+    long builds() const { return builds_; }
+
+    // The O(N^2) reference search for the same pairs (for tests): all pairs with minimum-image
+    // distance below s + skin. Does not touch the list.
+    static std::vector<NeighborPair> brute_force(const Configuration& c, double skin);
+
+private:
+    void build_cells(const Configuration& c);
+    void add_if_close(const Configuration& c, int i, int j, double rc_extra);
+
+    double skin_;
+    bool built_ = false;
+    long builds_ = 0;
+    std::vector<NeighborPair> pairs_;
+    // Reference state at build time.
+    Positions ref_positions_;
+    Box ref_box_;
+    int ref_n_ = -1;
+    double max_s_ = 0;
+    // Cell list scratch.
+    std::vector<int> cell_head_, cell_next_;
+};
+
+}  // namespace jam
