@@ -1,0 +1,99 @@
+#include "viz/image.hpp"
+
+#include <png.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "engine/errors.hpp"
+
+namespace jam::viz {
+
+Image::Image(int w, int h, Rgba fill) : width(w), height(h), rgba(4 * std::size_t(w) * h) {
+    for (std::size_t i = 0; i < rgba.size(); i += 4) {
+        rgba[i] = fill.r;
+        rgba[i + 1] = fill.g;
+        rgba[i + 2] = fill.b;
+        rgba[i + 3] = fill.a;
+    }
+}
+
+void Image::set(int x, int y, Rgba c) {
+    std::uint8_t* p = &rgba[4 * (static_cast<std::size_t>(y) * width + x)];
+    p[0] = c.r;
+    p[1] = c.g;
+    p[2] = c.b;
+    p[3] = c.a;
+}
+
+namespace {
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+}  // namespace
+
+void write_png(const Image& img, const std::string& path) {
+    if (img.width <= 0 || img.height <= 0 || img.rgba.size() != 4u * img.width * img.height)
+        throw InputError("write_png: empty or inconsistent image for '" + path + "'");
+    File f(std::fopen(path.c_str(), "wb"));
+    if (!f) throw InputError("cannot open '" + path + "' for writing");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        throw InputError("libpng: out of memory writing '" + path + "'");
+    }
+    // libpng reports errors by longjmp; no C++ object with a destructor lives in this frame
+    // between setjmp and the calls that may jump.
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        throw InputError("libpng failed writing '" + path + "'");
+    }
+    png_init_io(png, f.get());
+    // Fast compression: frames are written at movie rates; level 3 is ~3x faster than the
+    // default and ~10% larger.
+    png_set_compression_level(png, 3);
+    png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_write_info(png, info);
+    for (int y = 0; y < img.height; ++y)
+        png_write_row(png, img.rgba.data() + 4 * std::size_t(y) * img.width);
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    if (std::fflush(f.get()) != 0) throw InputError("error writing '" + path + "'");
+}
+
+Image read_png(const std::string& path) {
+    png_image pi{};
+    pi.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&pi, path.c_str()))
+        throw InputError("cannot read PNG '" + path + "': " + pi.message);
+    pi.format = PNG_FORMAT_RGBA;
+    Image img;
+    img.width = static_cast<int>(pi.width);
+    img.height = static_cast<int>(pi.height);
+    img.rgba.resize(PNG_IMAGE_SIZE(pi));
+    if (!png_image_finish_read(&pi, nullptr, img.rgba.data(), 0, nullptr))
+        throw InputError("cannot decode PNG '" + path + "': " + pi.message);
+    return img;
+}
+
+std::string sequence_path(const std::string& pattern, long index) {
+    const bool has_conv = pattern.find('%') != std::string::npos;
+    const std::string fmt = has_conv ? pattern : pattern + "_%06ld.png";
+    char buf[4096];
+    int n = 0;
+    if (has_conv) {
+        // The caller's pattern uses an int conversion (%d, %05d).
+        n = std::snprintf(buf, sizeof buf, fmt.c_str(), static_cast<int>(index));
+    } else {
+        n = std::snprintf(buf, sizeof buf, fmt.c_str(), index);
+    }
+    if (n < 0 || n >= static_cast<int>(sizeof buf))
+        throw InputError("bad image sequence pattern '" + pattern + "'");
+    return buf;
+}
+
+}  // namespace jam::viz
