@@ -20,7 +20,7 @@ option(JAM_MPI "Build MPI ensemble support (OpenMPI)" ON)
 # Bit-for-bit reproducibility across builds: no fused multiply-add contraction.
 add_library(jam_warnings INTERFACE)
 target_compile_options(jam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                       -ffp-contract=off $<$<BOOL:${JAM_WERROR}>:-Werror>)
+                       -ffp-contract=off -fno-math-errno $<$<BOOL:${JAM_WERROR}>:-Werror>)
 if(JAM_SANITIZE)
   target_compile_options(jam_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -33,6 +34,14 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
     const auto t0 = std::chrono::steady_clock::now();
     const FireResult r = minimize_fire(c, model, fp);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (std::getenv("JAM_BENCH_FORCES")) {  // the force kernel alone on the relaxed packing
+        Positions f(2, n);
+        model.compute(c, f);
+        const auto t1 = std::chrono::steady_clock::now();
+        for (int k = 0; k < 2000; ++k) model.compute(c, f);
+        const double us = 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / 2000;
+        std::printf("    force kernel: %.2f us per call, %zu pairs in list\n", us, model.neighbor_list().pairs().size());
+    }
     return {r.iterations, 1e6 * s / std::max(1L, r.iterations), r.mean_force, to_string(r.reason),
             r.list_builds};
 }

@@ -1,7 +1,8 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(jam_engine STATIC
-  errors.cpp box.cpp configuration.cpp neighbor_list.cpp energy_model.cpp observables.cpp fire.cpp)
+  errors.cpp box.cpp configuration.cpp neighbor_list.cpp energy_model.cpp observables.cpp fire.cpp
+  measure.cpp)
 file(GLOB JAM_PROTOCOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp)
 target_sources(jam_engine PRIVATE ${JAM_PROTOCOL_SOURCES})
 target_include_directories(jam_engine PUBLIC ${PROJECT_SOURCE_DIR})

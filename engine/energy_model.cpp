@@ -5,36 +5,72 @@ namespace jam {
 template <class Pot, bool kForces>
 ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, double* f,
                                    ContactList* out) {
-    ForceResult res;
+    // Three passes, so that the expensive part vectorises: (1) gather the pairs in contact and
+    // their separations, (2) evaluate the potential on those arrays (sqrt and division, SIMD),
+    // (3) reduce energy and virial and scatter forces in pair order (deterministic sums).
     const double* x = c.positions.data();
     const double lx = c.box.lx(), ly = c.box.ly(), shift = c.box.shift();
-    double e = 0, vxx = 0, vxy = 0, vyy = 0;
-    int nc = 0;
-    for (const NeighborPair& p : list_.pairs()) {
-        const double dx = x[2 * p.j] - x[2 * p.i] + p.nx * lx + p.ny * shift;
-        const double dy = x[2 * p.j + 1] - x[2 * p.i + 1] + p.ny * ly;
-        const double r2 = dx * dx + dy * dy;
-        if (r2 >= p.s * p.s) continue;
-        const double r = std::sqrt(r2);
-        const PairTerm t = pot.evaluate(r, p.s);
-        e += t.energy;
-        const double fr = t.dudr / r;  // U'(r)/r
-        vxx += dx * dx * fr;
-        vxy += dx * dy * fr;
-        vyy += dy * dy * fr;
-        ++nc;
-        if constexpr (kForces) {
-            // Force on j is -U'(r) r_jk/r, on i the opposite.
-            f[2 * p.j] -= fr * dx;
-            f[2 * p.j + 1] -= fr * dy;
-            f[2 * p.i] += fr * dx;
-            f[2 * p.i + 1] += fr * dy;
+    const std::vector<NeighborPair>& pairs = list_.pairs();
+    const std::vector<int>& starts = list_.starts();
+    const int n = c.size();
+    Scratch& b = scratch_;
+    b.resize(pairs.size());
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+        const double xi = x[2 * i], yi = x[2 * i + 1];
+        for (int k = starts[i]; k < starts[i + 1]; ++k) {
+            const NeighborPair& p = pairs[k];
+            const double dx = x[2 * p.j] - xi + p.nx * lx + p.ny * shift;
+            const double dy = x[2 * p.j + 1] - yi + p.ny * ly;
+            const double r2 = dx * dx + dy * dy;
+            if (r2 < p.s * p.s) {
+                b.dx[m] = dx;
+                b.dy[m] = dy;
+                b.r2[m] = r2;
+                b.inv_s[m] = p.inv_s;
+                b.i[m] = i;
+                b.j[m] = p.j;
+                ++m;
+            }
         }
-        if (out) out->push_back({p.i, p.j, Vec2(dx, dy), 1.0 - r / p.s, -t.dudr});
     }
+    double* __restrict en = b.energy.data();
+    double* __restrict fr = b.fr.data();
+    const double* __restrict r2 = b.r2.data();
+    const double* __restrict inv_s = b.inv_s.data();
+    const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
+    for (int q = 0; q < m; ++q) {
+        const double r = std::sqrt(r2[q]);
+        const PairTerm t = local_pot.evaluate_inv(r, inv_s[q]);
+        en[q] = t.energy;
+        fr[q] = t.dudr / r;  // U'(r)/r
+    }
+    double e = 0, vxx = 0, vxy = 0, vyy = 0;
+    for (int q = 0; q < m; ++q) {
+        const double dx = b.dx[q], dy = b.dy[q], g = fr[q];
+        e += en[q];
+        vxx += dx * dx * g;
+        vxy += dx * dy * g;
+        vyy += dy * dy * g;
+        if constexpr (kForces) {
+            // Force on j is -U'(r) r_ij/r, on i the opposite.
+            f[2 * b.j[q]] -= g * dx;
+            f[2 * b.j[q] + 1] -= g * dy;
+            f[2 * b.i[q]] += g * dx;
+            f[2 * b.i[q] + 1] += g * dy;
+        }
+    }
+    if (out) {
+        out->reserve(out->size() + m);
+        for (int q = 0; q < m; ++q) {
+            const double r = std::sqrt(r2[q]);
+            out->push_back({b.i[q], b.j[q], Vec2(b.dx[q], b.dy[q]), 1.0 - r * inv_s[q], -fr[q] * r});
+        }
+    }
+    ForceResult res;
     res.energy = e;
     res.virial << vxx, vxy, vxy, vyy;
-    res.n_contacts = nc;
+    res.n_contacts = m;
     return res;
 }
 

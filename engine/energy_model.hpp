@@ -2,6 +2,8 @@
 // Verlet pairs. It owns the neighbour list and its rebuild policy; the potential is a value.
 #pragma once
 
+#include <vector>
+
 #include "engine/configuration.hpp"
 #include "engine/contact.hpp"
 #include "engine/neighbor_list.hpp"
@@ -36,8 +38,21 @@ private:
     template <class Pot, bool kForces>
     ForceResult pair_loop(const Pot& pot, const Configuration& c, double* f, ContactList* out);
 
+    // Per-call work arrays of the pair loop (kept to avoid reallocation; not state).
+    struct Scratch {
+        std::vector<double> dx, dy, r2, inv_s, energy, fr;
+        std::vector<int> i, j;
+        void resize(size_t k) {
+            if (dx.size() >= k) return;
+            for (auto* v : {&dx, &dy, &r2, &inv_s, &energy, &fr}) v->resize(k);
+            i.resize(k);
+            j.resize(k);
+        }
+    };
+
     Potential pot_;
     NeighborList list_;
+    Scratch scratch_;
 };
 
 // Stress tensor sigma = virial / A and the derived scalars.

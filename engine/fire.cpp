@@ -120,11 +120,26 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
     long it = 0;
     auto exact_mean = [&] { return mean_force(Eigen::Map<const Positions>(f.data(), 2, n)); };
 
+    double* const vp = v.data();
+    double* const fpp = f.data();
     for (;; ++it) {
+        // One pass for every reduction this iteration needs.
+        double fp2 = 0, power = 0, v2 = 0;
+        for (Eigen::Index j = 0; j < n2; ++j) {
+            fp2 += fpp[j] * fpp[j];
+            power += fpp[j] * vp[j];
+            v2 += vp[j] * vp[j];
+        }
+        double fb2 = 0;
+        for (Eigen::Index j = n2; j < ndof; ++j) {
+            fb2 += fpp[j] * fpp[j];
+            power += fpp[j] * vp[j];
+            v2 += vp[j] * vp[j];
+        }
+        const double f2 = fp2 + fb2;
         // Convergence. Cauchy-Schwarz: mean|f_j| <= rms|f_j| and mean >= rms/sqrt(N), so the
         // exact mean is only needed when the rms lies within that window.
-        const double fp2 = f.head(n2).squaredNorm();
-        if (!std::isfinite(fp2) || !std::isfinite(energy)) {
+        if (!std::isfinite(f2) || !std::isfinite(energy)) {
             res.reason = StopReason::NonFinite;
             break;
         }
@@ -138,7 +153,6 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
             res.reason = StopReason::MaxIterations;
             break;
         }
-        const double f2 = fp2 + f.tail(ndof - n2).squaredNorm();
         if (f2 < 0.99 * best_f2) {
             best_f2 = f2;
             best_at = it;
@@ -155,7 +169,6 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
             break;
         }
 
-        const double power = f.dot(v);
         if (power > 0) {
             ++n_pos;
             n_neg = 0;
@@ -178,28 +191,37 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
                 sys.displace(dx);
             }
             v.setZero();
+            v2 = 0;
+            power = 0;
         }
-        // Mixing: v <- (1 - alpha) v + alpha |v| F/|F|. Guarded by |F|^2 > tiny, never by adding
-        // a constant to |F| (that would stall FIRE far above 1e-14).
-        auto mix = [&] {
-            const double v2 = v.squaredNorm(), ff2 = f.squaredNorm();
-            if (ff2 > 1e-300 && v2 > 0) {
-                const double scale = alpha * std::sqrt(v2 / ff2);
-                v = (1.0 - alpha) * v + scale * f;
-            }
-        };
+        // The update is v <- a v + b F with scalars a, b:
+        // FIRE 2.0: v' = v + dt F, then mixing v'' = (1 - alpha) v' + alpha |v'| F/|F|, where
+        //           |v'|^2 = |v|^2 + 2 dt F.v + dt^2 |F|^2 is known from the reductions;
+        // Bitzek:   mixing first with |v|, then v'' = v' + dt F.
+        // Mixing is guarded by |F|^2 > tiny, never by adding a constant to |F| (that stalls FIRE
+        // far above 1e-14).
+        double a = 1, b = dt;
+        const bool can_mix = f2 > 1e-300;
         if (fire2) {
-            v += dt * f;  // semi-implicit Euler: velocity first
-            mix();
+            const double vn2 = std::max(0.0, v2 + 2 * dt * power + dt * dt * f2);
+            const double mixf = can_mix && vn2 > 0 ? alpha * std::sqrt(vn2 / f2) : 0.0;
+            a = can_mix && vn2 > 0 ? 1.0 - alpha : 1.0;
+            b = a * dt + mixf;
         } else {
-            mix();
-            v += dt * f;
+            const double mixf = can_mix && v2 > 0 ? alpha * std::sqrt(v2 / f2) : 0.0;
+            a = can_mix && v2 > 0 ? 1.0 - alpha : 1.0;
+            b = mixf + dt;
         }
-        dx = dt * v;
-        // Displacement cap: the largest particle (or box) step is at most max_step.
+        // Fused: new velocity, its displacement dt v, and the largest particle step.
         double max2 = 0;
-        for (Eigen::Index j = 0; j < n2; j += 2) max2 = std::max(max2, dx[j] * dx[j] + dx[j + 1] * dx[j + 1]);
+        for (Eigen::Index j = 0; j < ndof; ++j) {
+            vp[j] = a * vp[j] + b * fpp[j];
+            dx[j] = dt * vp[j];
+        }
+        for (Eigen::Index j = 0; j < n2; j += 2)
+            max2 = std::max(max2, dx[j] * dx[j] + dx[j + 1] * dx[j + 1]);
         for (Eigen::Index j = n2; j < ndof; ++j) max2 = std::max(max2, dx[j] * dx[j]);
+        // Displacement cap: the largest particle (or box) step is at most max_step.
         if (max2 > prm.max_step * prm.max_step) dx *= prm.max_step / std::sqrt(max2);
         sys.displace(dx);
         energy = sys.forces(f);

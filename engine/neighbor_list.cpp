@@ -42,7 +42,7 @@ void NeighborList::add_if_close(const Configuration& c, int i, int j, double ski
     const Vec2 off = d - raw;
     const long ny = std::lround(off.y() / c.box.ly());
     const long nx = std::lround((off.x() - ny * c.box.shift()) / c.box.lx());
-    pairs_.push_back({i, j, static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny), s});
+    pairs_.push_back({i, j, static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny), s, 1.0 / s});
 }
 
 std::vector<NeighborPair> NeighborList::brute_force(const Configuration& c, double skin) {
@@ -68,6 +68,9 @@ void NeighborList::build(Configuration& c) {
     } else {
         build_cells(c);
     }
+    starts_.assign(c.size() + 1, 0);
+    for (const NeighborPair& p : pairs_) ++starts_[p.i + 1];
+    for (int i = 0; i < c.size(); ++i) starts_[i + 1] += starts_[i];
     ref_positions_ = c.positions;
     ref_box_ = c.box;
     ref_n_ = c.size();
@@ -92,23 +95,38 @@ void NeighborList::build_cells(const Configuration& c) {
         cell_next_[j] = cell_head_[cell];
         cell_head_[cell] = j;
     }
+    // For each particle, the 3 rows of cells around it; a row across the top or bottom edge is
+    // an image row (n_y = +-1) whose particles appear shifted by +-shift in x; each cell column
+    // outside [0, ncx) is an image column (n_x). The separation is formed directly from the
+    // image offsets, so no minimum-image rounding is needed (rc < L/3 makes the image unique).
     const double shift = c.box.shift();
     for (int i = 0; i < n; ++i) {
         const double xi = c.positions(0, i), yi = c.positions(1, i);
+        const double si = c.diameters[i];
         const int cy = cell_y(yi);
         for (int dy = -1; dy <= 1; ++dy) {
-            int row = cy + dy;
-            double xs = 0;  // x offset of the image row: particles there appear at x + xs
-            if (row >= ncy) { row -= ncy; xs = shift; }
-            if (row < 0) { row += ncy; xs = -shift; }
-            // Cells whose particles (at x + xs) can lie within rc of xi.
+            int row = cy + dy, ny = 0;
+            if (row >= ncy) { row -= ncy; ny = 1; }
+            if (row < 0) { row += ncy; ny = -1; }
+            const double xs = ny * shift;
             const int lo = static_cast<int>(std::floor((xi - xs - rc) / csx));
             const int hi = static_cast<int>(std::floor((xi - xs + rc) / csx));
             const int count = std::min(hi - lo + 1, ncx);
             for (int k = 0; k < count; ++k) {
-                const int col = ((lo + k) % ncx + ncx) % ncx;
-                for (int j = cell_head_[row * ncx + col]; j >= 0; j = cell_next_[j])
-                    if (j > i) add_if_close(c, i, j, skin_);
+                const int colu = lo + k;
+                const int nx = colu >= 0 ? colu / ncx : -((-colu + ncx - 1) / ncx);
+                const int col = colu - nx * ncx;
+                const double ox = nx * lx + xs, oy = ny * ly;
+                for (int j = cell_head_[row * ncx + col]; j >= 0; j = cell_next_[j]) {
+                    if (j <= i) continue;
+                    const double dxx = c.positions(0, j) + ox - xi;
+                    const double dyy = c.positions(1, j) + oy - yi;
+                    const double s = 0.5 * (si + c.diameters[j]);
+                    const double rcp = s + skin_;
+                    if (dxx * dxx + dyy * dyy < rcp * rcp)
+                        pairs_.push_back({i, j, static_cast<std::int16_t>(nx),
+                                          static_cast<std::int16_t>(ny), s, 1.0 / s});
+                }
             }
         }
     }

@@ -20,7 +20,8 @@ namespace jam {
 struct NeighborPair {
     int i, j;
     std::int16_t nx, ny;
-    double s;  // contact distance (s_i + s_j) / 2
+    double s;      // contact distance (s_i + s_j) / 2
+    double inv_s;  // 1 / s
 };
 
 class NeighborList {
@@ -38,7 +39,9 @@ public:
     // Unconditional rebuild from c (c is wrapped first).
     void build(Configuration& c);
 
+    // Pairs ordered by (i, j); the pairs of particle i are pairs()[starts()[i] .. starts()[i+1]).
     const std::vector<NeighborPair>& pairs() const { return pairs_; }
+    const std::vector<int>& starts() const { return starts_; }
     long builds() const { return builds_; }
 
     // The O(N^2) reference search for the same pairs (for tests): all pairs with minimum-image
@@ -53,6 +56,7 @@ private:
     bool built_ = false;
     long builds_ = 0;
     std::vector<NeighborPair> pairs_;
+    std::vector<int> starts_;
     // Reference state at build time.
     Positions ref_positions_;
     Box ref_box_;

@@ -17,9 +17,11 @@ struct PairTerm {
 // U = eps/2 (1 - r/s)^2: the paper's harmonic contact (Durian, PRL 75, 4780 (1995)).
 struct Harmonic {
     double eps = 1.0;
-    PairTerm evaluate(double r, double s) const {
-        const double d = 1.0 - r / s;
-        return {0.5 * eps * d * d, -eps * d / s};
+    PairTerm evaluate(double r, double s) const { return evaluate_inv(r, 1.0 / s); }
+    // The same with the inverse contact distance given (no division in the force loop).
+    PairTerm evaluate_inv(double r, double inv_s) const {
+        const double d = 1.0 - r * inv_s;
+        return {0.5 * eps * d * d, -eps * d * inv_s};
     }
     double stiffness(double r, double s) const {  // d2U/dr2
         (void)r;
@@ -32,10 +34,11 @@ struct Harmonic {
 struct PowerLaw {
     double eps = 1.0;
     double alpha = 2.5;
-    PairTerm evaluate(double r, double s) const {
-        const double d = 1.0 - r / s;
+    PairTerm evaluate(double r, double s) const { return evaluate_inv(r, 1.0 / s); }
+    PairTerm evaluate_inv(double r, double inv_s) const {
+        const double d = 1.0 - r * inv_s;
         const double dam1 = std::pow(d, alpha - 1.0);
-        return {eps / alpha * dam1 * d, -eps * dam1 / s};
+        return {eps / alpha * dam1 * d, -eps * dam1 * inv_s};
     }
     double stiffness(double r, double s) const {
         const double d = 1.0 - r / s;

@@ -1,0 +1,13 @@
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+add_library(jam_io STATIC
+  hdf5_handles.cpp hdf5_rows.cpp schedule.cpp run_writer.cpp run_truncate.cpp run_reader.cpp run_layout.cpp checkpoint.cpp
+  text_io.cpp lammps.cpp xyz.cpp csv.cpp)
+target_link_libraries(jam_io PUBLIC jam_engine PRIVATE jam_warnings)
+if(TARGET hdf5::hdf5)
+  target_link_libraries(jam_io PUBLIC hdf5::hdf5)
+else()
+  target_include_directories(jam_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(jam_io PUBLIC ${HDF5_DEFINITIONS})
+  target_link_libraries(jam_io PUBLIC ${HDF5_C_LIBRARIES})
+endif()

@@ -1,0 +1,33 @@
+// Names and per-frame extractors shared by RunWriter, RunReader and the CSV export. Internal.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/frame.hpp"
+
+namespace jam::io::layout {
+
+inline constexpr const char* kParticles = "particles/disks";
+inline constexpr const char* kObservables = "observables";
+inline constexpr const char* kContacts = "connectivity/contacts";
+inline constexpr const char* kParameters = "parameters";
+inline constexpr const char* kCommitted = "committed_frames";
+inline constexpr size_t kStringWidth = 32;  // fixed width of stop_reason / protocol rows
+
+// A scalar observable: stored as integer (I32 / I64) or double; read back through doubles
+// (exact for the integers involved, |n| < 2^53).
+struct Scalar {
+    const char* name;
+    enum Kind { F64, I32, I64 } kind;
+    double (*get)(const Frame&);
+    void (*set)(Frame&, double);
+};
+
+const std::vector<Scalar>& scalars();
+// The two text observables.
+inline constexpr const char* kStopReason = "stop_reason";
+inline constexpr const char* kProtocol = "protocol";
+inline constexpr const char* kStress = "stress";
+
+}  // namespace jam::io::layout

@@ -1,0 +1,39 @@
+#include "engine/measure.hpp"
+
+namespace jam {
+
+Observables measure(Configuration& c, EnergyModel& model, ContactList* contacts_out) {
+    Observables o;
+    Positions f(2, c.size());
+    const ForceResult r = model.compute(c, f);
+    ContactList contacts = model.contacts(c);
+    o.n = c.size();
+    o.phi = c.packing_fraction();
+    o.gamma = c.box.strain();
+    o.energy = r.energy / c.size();
+    o.stress = stress_from_virial(r.virial, c.box.area());
+    o.pressure = pressure_from_stress(o.stress);
+    o.sigma_xy = o.stress(0, 1);
+    o.mean_force = mean_force(f);
+    fill_contact_observables(c.size(), contacts, o);
+    if (contacts_out) *contacts_out = std::move(contacts);
+    return o;
+}
+
+FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& protocol, long index,
+                    long step, const FireResult* fire) {
+    auto fr = std::make_shared<Frame>();
+    fr->index = index;
+    fr->step = step;
+    fr->protocol = protocol;
+    fr->obs = measure(c, model, &fr->contacts);
+    if (fire) {
+        fr->obs.iterations = fire->iterations;
+        fr->obs.stop_reason = to_string(fire->reason);
+    }
+    c.wrap();
+    fr->config = c;
+    return fr;
+}
+
+}  // namespace jam

@@ -1,0 +1,19 @@
+// Measuring a configuration and packaging it as a Frame.
+#pragma once
+
+#include "engine/energy_model.hpp"
+#include "engine/fire.hpp"
+#include "engine/frame.hpp"
+#include "engine/observables.hpp"
+
+namespace jam {
+
+// All observables of c (contacts computed once; `contacts_out` receives them if given).
+Observables measure(Configuration& c, EnergyModel& model, ContactList* contacts_out = nullptr);
+
+// A frame of c with its contacts and observables; `fire` (if given) fills iterations and stop
+// reason.
+FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& protocol, long index,
+                    long step, const FireResult* fire = nullptr);
+
+}  // namespace jam
