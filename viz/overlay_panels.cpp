@@ -1,0 +1,208 @@
+#include "viz/overlay_panels.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "viz/axes.hpp"
+
+namespace jam::viz {
+
+namespace {
+const ImU32 kInk = IM_COL32(20, 20, 20, 255);
+const ImU32 kGrid = IM_COL32(215, 215, 215, 255);
+const ImU32 kBacking = IM_COL32(255, 255, 255, 215);
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+}  // namespace
+
+ImU32 im_color(Rgba c) { return IM_COL32(c.r, c.g, c.b, c.a); }
+
+ImVec2 PanelPainter::text_size(const std::string& s, float scale) const {
+    return font->CalcTextSizeA(fpx * scale, FLT_MAX, 0.f, s.c_str());
+}
+
+void PanelPainter::text(float x, float y, const std::string& s, ImU32 col, float align,
+                        float scale) const {
+    const ImVec2 sz = text_size(s, scale);
+    dl->AddText(font, fpx * scale, ImVec2(std::round(x - align * sz.x), std::round(y)), col,
+                s.c_str());
+}
+
+void PanelPainter::text_vertical(float cx, float cy, const std::string& s, ImU32 col) const {
+    const ImVec2 sz = text_size(s);
+    const int v0 = dl->VtxBuffer.Size;
+    dl->AddText(font, fpx, ImVec2(cx - 0.5f * sz.x, cy - 0.5f * sz.y), col, s.c_str());
+    // Rotate the glyph quads just emitted by +90 degrees on screen (reads bottom to top).
+    for (int i = v0; i < dl->VtxBuffer.Size; ++i) {
+        ImVec2& p = dl->VtxBuffer[i].pos;
+        const float dx = p.x - cx, dy = p.y - cy;
+        p = ImVec2(cx + dy, cy - dx);
+    }
+}
+
+float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
+                        bool backing) const {
+    const Observables& o = f.obs;
+    struct Row {
+        std::string name, value;
+    };
+    std::vector<Row> rows = {
+        {"step", std::to_string(f.step) + (f.protocol.empty() ? "" : "  (" + f.protocol + ")")},
+        {"γ", fmt("%.6g", o.gamma)},
+        {"φ", fmt("%.5f", o.phi)},
+        {"P", fmt("%.4e", o.pressure)},
+        {"σ_xy", fmt("%.4e", o.sigma_xy)},
+        {"U/N", fmt("%.4e", o.energy)},
+        {"Z", fmt("%.3f", o.z)},
+        {"rattlers", std::to_string(o.n_rattlers) + " / " + std::to_string(o.n)},
+    };
+    const float line = 1.3f * fpx;
+    float name_w = 0;
+    for (const Row& r : rows) name_w = std::max(name_w, text_size(r.name).x);
+    const float h = line * (rows.size() + (title.empty() ? 0 : 1) + (f.plastic_event ? 1 : 0));
+    if (backing)
+        dl->AddRectFilled({col.x0 - 0.4f * fpx, col.y0 - 0.3f * fpx},
+                          {col.x1, col.y0 + h + 0.2f * fpx}, kBacking, 0.3f * fpx);
+    float y = col.y0;
+    if (!title.empty()) {
+        text(col.x0, y, title, kInk);
+        y += line;
+    }
+    for (const Row& r : rows) {
+        text(col.x0, y, r.name, IM_COL32(90, 90, 90, 255));
+        text(col.x0 + name_w + 0.8f * fpx, y, r.value, kInk);
+        y += line;
+    }
+    if (f.plastic_event) {
+        text(col.x0, y, "plastic event", IM_COL32(200, 30, 30, 255));
+        y += line;
+    }
+    return y;
+}
+
+float PanelPainter::color_bar(PixelRect at, ColorMap map, const ColorRange& range,
+                              const std::string& label, bool backing) const {
+    const float x0 = at.x0, x1 = at.x1;
+    const float bar_h = 0.9f * fpx;
+    const float total = 1.3f * fpx + bar_h + 0.4f * fpx + 1.2f * fpx;
+    if (backing)
+        dl->AddRectFilled({x0 - 0.4f * fpx, at.y0 - 0.3f * fpx},
+                          {x1 + 0.6f * fpx, at.y0 + total + 0.1f * fpx}, kBacking, 0.3f * fpx);
+    float y = at.y0;
+    text(x0, y, label, kInk);
+    y += 1.3f * fpx;
+    constexpr int kSteps = 64;
+    for (int k = 0; k < kSteps; ++k) {
+        const float a = x0 + (x1 - x0) * k / kSteps, b = x0 + (x1 - x0) * (k + 1) / kSteps;
+        const ImU32 ca = im_color(sample(map, double(k) / kSteps));
+        const ImU32 cb = im_color(sample(map, double(k + 1) / kSteps));
+        dl->AddRectFilledMultiColor({a, y}, {b + 0.5f, y + bar_h}, ca, cb, cb, ca);
+    }
+    dl->AddRect({x0, y}, {x1, y + bar_h}, kInk);
+    AxisMap ax{range.lo, range.hi, range.log, x0, x1};
+    for (const Tick& t : make_ticks(range.lo, range.hi, range.log, 4)) {
+        const float x = float(ax(t.value));
+        dl->AddLine({x, y + bar_h}, {x, y + bar_h + (t.major ? 0.4f : 0.2f) * fpx}, kInk);
+        if (!t.label.empty()) text(x, y + bar_h + 0.4f * fpx, t.label, kInk, 0.5f, 0.85f);
+    }
+    return at.y0 + total;
+}
+
+void PanelPainter::scale_bar(const View& view, PixelRect scene) const {
+    // A 1-2-5 length near a fifth of the view width, in units of the small diameter.
+    const double target = 0.2 * (view.x1 - view.x0);
+    const double mag = std::pow(10.0, std::floor(std::log10(target)));
+    const double r = target / mag;
+    const double len = (r < 2 ? 1 : r < 5 ? 2 : 5) * mag;
+    const float px = float(len / view.pixel_size());
+    const float x0 = scene.x0 + fpx, y = scene.y1 - 1.2f * fpx;
+    const std::string label = format_number(len, 3) + " σ_S";
+    const float w = std::max(px, text_size(label).x);
+    dl->AddRectFilled({x0 - 0.4f * fpx, y - 1.6f * fpx}, {x0 + w + 0.4f * fpx, y + 0.6f * fpx},
+                      kBacking, 0.3f * fpx);
+    dl->AddRectFilled({x0, y - 0.15f * fpx}, {x0 + px, y + 0.25f * fpx}, kInk);
+    text(x0 + 0.5f * px, y - 1.45f * fpx, label, kInk, 0.5f);
+}
+
+void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, double gamma,
+                                 double sigma, bool log_g, bool log_s, bool backing) const {
+    if (backing) dl->AddRectFilled({r.x0, r.y0}, {r.x1, r.y1}, kBacking, 0.3f * fpx);
+    auto yv = [&](double s) { return log_s ? std::fabs(s) : s; };
+    double g0 = DBL_MAX, g1 = -DBL_MAX, s0 = DBL_MAX, s1 = -DBL_MAX;
+    auto grow = [&](double g, double s) {
+        if ((log_g && !(g > 0)) || (log_s && !(yv(s) > 0)) || !std::isfinite(g + s)) return;
+        g0 = std::min(g0, g);
+        g1 = std::max(g1, g);
+        s0 = std::min(s0, yv(s));
+        s1 = std::max(s1, yv(s));
+    };
+    for (const StressStrainPoint& p : h) grow(p.gamma, p.sigma_xy);
+    grow(gamma, sigma);
+    if (g0 > g1) {  // nothing plottable yet
+        g0 = log_g ? 1e-7 : 0;
+        g1 = log_g ? 1 : 1;
+        s0 = log_s ? 1e-6 : -1;
+        s1 = log_s ? 1e-2 : 1;
+    }
+    if (!log_s) {
+        s0 = std::min(s0, 0.0);
+        s1 = std::max(s1, 0.0);
+    }
+    pad_range(g0, g1, log_g, 0.02);
+    pad_range(s0, s1, log_s, 0.06);
+    const float left = r.x0 + 4.6f * fpx, right = r.x1 - 0.8f * fpx;
+    const float top = r.y0 + 1.6f * fpx, bottom = r.y1 - 2.6f * fpx;
+    AxisMap ax{g0, g1, log_g, left, right}, ay{s0, s1, log_s, bottom, top};
+    text(r.x0 + 0.5f * fpx, r.y0 + 0.3f * fpx, log_s ? "|σ_xy|" : "σ_xy", kInk);
+    text(0.5f * (left + right), bottom + 1.3f * fpx, "γ", kInk, 0.5f);
+    for (const Tick& t : make_ticks(g0, g1, log_g, 4)) {
+        const float x = float(ax(t.value));
+        if (t.major) dl->AddLine({x, top}, {x, bottom}, kGrid);
+        dl->AddLine({x, bottom}, {x, bottom + (t.major ? 0.35f : 0.2f) * fpx}, kInk);
+        if (!t.label.empty()) text(x, bottom + 0.35f * fpx, t.label, kInk, 0.5f, 0.8f);
+    }
+    for (const Tick& t : make_ticks(s0, s1, log_s, 4)) {
+        const float y = float(ay(t.value));
+        if (t.major) dl->AddLine({left, y}, {right, y}, kGrid);
+        dl->AddLine({left - (t.major ? 0.35f : 0.2f) * fpx, y}, {left, y}, kInk);
+        if (!t.label.empty())
+            text(left - 0.45f * fpx, y - 0.45f * fpx, t.label, kInk, 1.f, 0.8f);
+    }
+    dl->PushClipRect({left, top}, {right + 1, bottom + 1}, true);
+    // Decimated polyline (points closer than a pixel are merged) and plastic-event marks.
+    std::vector<ImVec2> pts;
+    std::vector<ImVec2> marks;
+    for (const StressStrainPoint& p : h) {
+        if (!ax.valid(p.gamma) || !ay.valid(yv(p.sigma_xy))) continue;
+        const ImVec2 q(float(ax(p.gamma)), float(ay(yv(p.sigma_xy))));
+        if (pts.empty() || std::fabs(q.x - pts.back().x) + std::fabs(q.y - pts.back().y) >= 1.f)
+            pts.push_back(q);
+        if (p.plastic &&
+            (marks.empty() || std::fabs(q.x - marks.back().x) + std::fabs(q.y - marks.back().y) >=
+                                  0.3f * fpx))
+            marks.push_back(q);
+    }
+    if (pts.size() >= 2)
+        dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(0, 90, 170, 255), 0,
+                        std::max(1.5f, 0.12f * fpx));
+    for (const ImVec2& m : marks)
+        dl->AddCircleFilled(m, 0.22f * fpx, IM_COL32(215, 40, 30, 255), 10);
+    if (ax.valid(gamma)) {
+        const float x = float(ax(gamma));
+        dl->AddLine({x, top}, {x, bottom}, IM_COL32(230, 120, 0, 255), 1.5f);
+        if (ay.valid(yv(sigma)))
+            dl->AddCircleFilled({x, float(ay(yv(sigma)))}, 0.3f * fpx, IM_COL32(230, 120, 0, 255),
+                                12);
+    }
+    dl->PopClipRect();
+    dl->AddRect({left, top}, {right, bottom}, kInk);
+}
+
+}  // namespace jam::viz

@@ -1,0 +1,297 @@
+#include "viz/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "engine/errors.hpp"
+#include "engine/observables.hpp"
+
+namespace jam::viz {
+
+namespace {
+
+struct Rect {
+    double x0, y0, x1, y1;
+};
+
+// Offsets of the periodic image cells whose copy of the primary cell, grown by `reach`, meets
+// `r`. Offsets come from Box::image_offset, so the Lees-Edwards shift is the engine's.
+std::vector<Vec2> image_offsets(const Box& box, const Rect& r, double reach) {
+    std::vector<Vec2> out;
+    const double lx = box.lx(), ly = box.ly();
+    const int ny0 = static_cast<int>(std::floor((r.y0 - reach) / ly)) - 1;
+    const int ny1 = static_cast<int>(std::ceil((r.y1 + reach) / ly));
+    for (int ny = ny0; ny <= ny1; ++ny) {
+        const double s = box.image_offset(0, ny).x();
+        const int nx0 = static_cast<int>(std::floor((r.x0 - reach - s) / lx)) - 1;
+        const int nx1 = static_cast<int>(std::ceil((r.x1 + reach - s) / lx));
+        for (int nx = nx0; nx <= nx1; ++nx) {
+            const Vec2 o = box.image_offset(nx, ny);
+            if (o.x() - reach <= r.x1 && o.x() + lx + reach >= r.x0 && o.y() - reach <= r.y1 &&
+                o.y() + ly + reach >= r.y0)
+                out.push_back(o);
+        }
+    }
+    return out;
+}
+
+// Is p inside the drawn cell (parallelogram or lab rectangle)? Each particle has exactly one
+// image inside either shape.
+bool inside_cell(const Box& box, BoxFrame frame, const Vec2& p) {
+    if (p.y() < 0 || p.y() >= box.ly()) return false;
+    const double x = frame == BoxFrame::Sheared ? p.x() - p.y() / box.ly() * box.shift() : p.x();
+    return x >= 0 && x < box.lx();
+}
+
+bool meets(const Rect& r, double x0, double y0, double x1, double y1, double pad) {
+    return std::max(x0, x1) + pad >= r.x0 && std::min(x0, x1) - pad <= r.x1 &&
+           std::max(y0, y1) + pad >= r.y0 && std::min(y0, y1) - pad <= r.y1;
+}
+
+Rgba with_alpha(Rgba c, double f) {
+    c.a = static_cast<std::uint8_t>(std::lround(std::clamp(c.a * f, 0.0, 255.0)));
+    return c;
+}
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0;
+    const auto k = static_cast<std::size_t>(q * double(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    return v[k];
+}
+
+}  // namespace
+
+View scene_view(const Frame& frame, const RenderStyle& style, int px, int py, int pw, int ph) {
+    const Box& box = frame.config.box;
+    Rect r;
+    const auto& z = style.zoom_region;
+    if (style.zoom_particle >= 0) {
+        if (style.zoom_particle >= frame.config.size())
+            throw InputError("zoom particle " + std::to_string(style.zoom_particle) +
+                             " out of range (N = " + std::to_string(frame.config.size()) + ")");
+        const Vec2 c = frame.config.positions.col(style.zoom_particle);
+        const double h = style.zoom_half_width;
+        r = {c.x() - h, c.y() - h, c.x() + h, c.y() + h};
+    } else if (z[2] > z[0] && z[3] > z[1]) {
+        r = {z[0], z[1], z[2], z[3]};
+    } else {
+        const double s = style.box_frame == BoxFrame::Sheared ? box.shift() : 0.0;
+        const double m = style.margin * std::max(box.lx(), box.ly());
+        r = {std::min(0.0, s) - m, -m, box.lx() + std::max(0.0, s) + m, box.ly() + m};
+    }
+    // Grow the short side so world and pixel aspect ratios agree (round disks).
+    const double want = double(pw) / ph, have = (r.x1 - r.x0) / (r.y1 - r.y0);
+    if (have < want) {
+        const double grow = 0.5 * ((r.y1 - r.y0) * want - (r.x1 - r.x0));
+        r.x0 -= grow;
+        r.x1 += grow;
+    } else {
+        const double grow = 0.5 * ((r.x1 - r.x0) / want - (r.y1 - r.y0));
+        r.y0 -= grow;
+        r.y1 += grow;
+    }
+    return View{r.x0, r.y0, r.x1, r.y1, px, py, pw, ph};
+}
+
+Positions non_affine_displacement(const Frame& frame, const Frame& reference) {
+    const Configuration& c = frame.config;
+    const Configuration& r = reference.config;
+    if (c.size() != r.size())
+        throw InputError("non-affine displacement: frames have " + std::to_string(c.size()) +
+                         " and " + std::to_string(r.size()) + " particles");
+    const double dgamma = c.box.strain() - r.box.strain();
+    Positions d(2, c.size());
+    for (int i = 0; i < c.size(); ++i) {
+        Vec2 affine = r.positions.col(i);
+        affine.x() += dgamma * affine.y();
+        d.col(i) = c.box.minimum_image(Vec2(c.positions.col(i)) - affine);
+    }
+    return d;
+}
+
+SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference,
+                                const RenderStyle& st, int px, int py, int pw, int ph) {
+    const Configuration& cfg = frame.config;
+    const Box& box = cfg.box;
+    const int n = cfg.size();
+    SceneLegend legend;
+    legend.view = scene_view(frame, st, px, py, pw, ph);
+    const View& view = legend.view;
+    const Rect vr{view.x0, view.y0, view.x1, view.y1};
+    const double dmax = n > 0 ? cfg.diameters.maxCoeff() : 1.0;
+    const double reach = 1.5 * dmax + st.chain_max_width;
+    const std::vector<Vec2> offsets =
+        image_offsets(box, vr, reach);
+
+    const std::vector<bool> rattler = find_rattlers(n, frame.contacts);
+    Positions na;
+    if (reference && (st.color_by == ColorBy::NonAffine || st.arrows))
+        na = non_affine_displacement(frame, *reference);
+
+    // Per-particle scalar for colour maps.
+    std::vector<double> value;
+    if (st.color_by == ColorBy::Pressure) {
+        value = particle_pressure(cfg, frame.contacts);
+        legend.label = "particle pressure p_i";
+    } else if (st.color_by == ColorBy::Coordination) {
+        const std::vector<int> z = contact_numbers(n, frame.contacts);
+        value.assign(z.begin(), z.end());
+        legend.label = "contact number z_i";
+    } else if (st.color_by == ColorBy::NonAffine) {
+        if (!reference) throw InputError("colour by non-affine displacement needs a reference frame");
+        value.resize(n);
+        for (int i = 0; i < n; ++i) value[i] = na.col(i).norm();
+        legend.label = "|non-affine displacement| / sigma_S";
+    }
+    if (!value.empty()) {
+        legend.has_color_bar = true;
+        legend.map = st.color_map;
+        legend.range = st.color_range;
+        if (!(st.color_range.hi > st.color_range.lo)) {
+            legend.range.log = false;
+            if (st.color_by == ColorBy::Coordination) {
+                legend.range.lo = 0;
+                legend.range.hi = 8;
+            } else {
+                legend.range.lo = 0;
+                legend.range.hi = std::max(quantile(value, 0.98), 1e-300);
+            }
+        }
+    }
+
+    // Disks.
+    disks_.clear();
+    for (int i = 0; i < n; ++i) {
+        const bool rat = rattler[i];
+        if (rat && st.rattlers == RattlerStyle::Hide) continue;
+        DiskInstance d;
+        d.radius = float(0.5 * cfg.diameters[i]);
+        d.line_width = float(st.outline_width);
+        d.line = st.outline_color;
+        if (!value.empty())
+            d.fill = sample(legend.map, legend.range.normalize(value[i]));
+        else if (st.color_by == ColorBy::Species)
+            d.fill = st.species_colors[cfg.species[i] > 0 ? 1 : 0];
+        else
+            d.fill = st.fixed_color;
+        if (rat && st.rattlers == RattlerStyle::Grey) d.fill = st.rattler_color;
+        if (rat && st.rattlers == RattlerStyle::Hollow) {
+            d.fill.a = 0;
+            d.line_width = float(std::max(st.outline_width, 0.1));
+        }
+        d.fill = with_alpha(d.fill, st.disk_alpha);
+        const Vec2 r = cfg.positions.col(i);
+        for (const Vec2& o : offsets) {
+            const Vec2 p = r + o;
+            if (!meets(vr, p.x(), p.y(), p.x(), p.y(), d.radius)) continue;
+            const bool in = inside_cell(box, st.box_frame, p);
+            if (!st.periodic_images && !in) continue;
+            DiskInstance di = d;
+            di.x = float(p.x());
+            di.y = float(p.y());
+            if (!in) {
+                di.fill = with_alpha(di.fill, st.outside_alpha);
+                di.line = with_alpha(di.line, st.outside_alpha);
+            }
+            disks_.push_back(di);
+        }
+    }
+    painter_.draw_disks(disks_, view);
+
+    // Bonds, weakest first so strong chains lie on top.
+    segs_.clear();
+    if (st.contacts != ContactMode::None && !frame.contacts.empty()) {
+        const ContactList& cl = frame.contacts;
+        double fmean = 0;
+        for (const Contact& c : cl) fmean += c.force;
+        fmean /= double(cl.size());
+        const double fref = st.chain_reference_force > 0 ? st.chain_reference_force : fmean;
+        ColorRange fr = st.force_range;
+        if (!(fr.hi > fr.lo)) fr = {0, 3 * fmean, false};
+        std::vector<int> order(cl.size());
+        std::iota(order.begin(), order.end(), 0);
+        const bool chains = st.contacts == ContactMode::ForceChains;
+        if (chains) {
+            std::stable_sort(order.begin(), order.end(),
+                             [&](int a, int b) { return cl[a].force < cl[b].force; });
+            legend.has_force_bar = true;
+            legend.force_map = st.force_map;
+            legend.force_range = fr;
+        }
+        for (int k : order) {
+            const Contact& c = cl[k];
+            SegmentInstance s;
+            if (chains) {
+                const double rel = fref > 0 ? c.force / fref : 0.0;
+                const bool weak = rel <= st.weak_threshold;
+                if (weak && st.weak == WeakForces::Hide) continue;
+                s.half_width = float(0.5 * std::min(st.chain_width * rel, st.chain_max_width));
+                s.color = sample(st.force_map, fr.normalize(c.force));
+                if (weak && st.weak == WeakForces::Dim) s.color = with_alpha(s.color, st.weak_alpha);
+            } else {
+                s.half_width = float(0.5 * st.network_width);
+                s.color = st.network_color;
+            }
+            const Vec2 ri = cfg.positions.col(c.i);
+            for (const Vec2& o : offsets) {
+                const Vec2 p0 = ri + o, p1 = p0 + c.rij;
+                if (!meets(vr, p0.x(), p0.y(), p1.x(), p1.y(), s.half_width)) continue;
+                const bool in = inside_cell(box, st.box_frame, p0);
+                if (!st.periodic_images && !in) continue;
+                SegmentInstance si = s;
+                si.x0 = float(p0.x());
+                si.y0 = float(p0.y());
+                si.x1 = float(p1.x());
+                si.y1 = float(p1.y());
+                if (!in) si.color = with_alpha(si.color, st.outside_alpha);
+                segs_.push_back(si);
+            }
+        }
+    }
+
+    // Non-affine displacement arrows: shaft plus two barbs, all capsules.
+    if (reference && st.arrows && n > 0) {
+        double dmax_na = 0;
+        for (int i = 0; i < n; ++i) dmax_na = std::max(dmax_na, na.col(i).norm());
+        const double scale = st.arrow_scale > 0 ? st.arrow_scale
+                                                : (dmax_na > 0 ? 2.0 / dmax_na : 0.0);
+        const float hw = float(0.5 * st.arrow_width);
+        for (int i = 0; i < n && scale > 0; ++i) {
+            const Vec2 d = na.col(i) * scale;
+            const double len = d.norm();
+            if (len < 2 * st.arrow_width) continue;
+            const Vec2 u = d / len, nrm(-u.y(), u.x());
+            const double head = std::min(0.35 * len, 0.5);
+            const Vec2 r = cfg.positions.col(i);
+            for (const Vec2& o : offsets) {
+                const Vec2 p0 = r + o, p1 = p0 + d;
+                if (!meets(vr, p0.x(), p0.y(), p1.x(), p1.y(), head)) continue;
+                if (!st.periodic_images && !inside_cell(box, st.box_frame, p0)) continue;
+                const Vec2 b1 = p1 - head * (u * 0.9 + nrm * 0.5);
+                const Vec2 b2 = p1 - head * (u * 0.9 - nrm * 0.5);
+                for (const auto& [a, b] : {std::pair{p0, p1}, std::pair{p1, b1}, std::pair{p1, b2}})
+                    segs_.push_back({float(a.x()), float(a.y()), float(b.x()), float(b.y()), hw,
+                                     st.arrow_color});
+            }
+        }
+    }
+
+    // The cell outline.
+    if (st.draw_box) {
+        const double s = st.box_frame == BoxFrame::Sheared ? box.shift() : 0.0;
+        const Vec2 c[4] = {{0, 0}, {box.lx(), 0}, {box.lx() + s, box.ly()}, {s, box.ly()}};
+        const float hw = float(0.5 * st.box_line_width);
+        for (int k = 0; k < 4; ++k) {
+            const Vec2& a = c[k];
+            const Vec2& b = c[(k + 1) % 4];
+            segs_.push_back(
+                {float(a.x()), float(a.y()), float(b.x()), float(b.y()), hw, st.box_color});
+        }
+    }
+    painter_.draw_segments(segs_, view);
+    return legend;
+}
+
+}  // namespace jam::viz

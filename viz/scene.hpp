@@ -1,0 +1,47 @@
+// SceneRenderer: a Frame -> disk, bond and arrow instances -> the Painter. Periodic images use
+// the engine's Box (image_offset, minimum_image); nothing here re-implements Lees-Edwards.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/frame.hpp"
+#include "viz/painter.hpp"
+#include "viz/style.hpp"
+
+namespace jam::viz {
+
+// What the overlay needs to explain the picture.
+struct SceneLegend {
+    View view;                  // world rectangle and where it went on the image
+    bool has_color_bar = false;
+    ColorMap map = ColorMap::Viridis;
+    ColorRange range;
+    std::string label;          // e.g. "particle pressure p_i"
+    bool has_force_bar = false; // force chains colour-mapped
+    ColorMap force_map = ColorMap::Inferno;
+    ColorRange force_range;
+};
+
+// The world rectangle framed by `style` for `frame` inside a pw x ph pixel area (aspect kept).
+View scene_view(const Frame& frame, const RenderStyle& style, int px, int py, int pw, int ph);
+
+// Per-particle non-affine displacement since `reference`: the minimum image of
+// r - (r_ref + (gamma - gamma_ref) y_ref e_x), in world units. Same particle count required.
+Positions non_affine_displacement(const Frame& frame, const Frame& reference);
+
+class SceneRenderer {
+public:
+    explicit SceneRenderer(Painter& painter) : painter_(painter) {}
+    // Draws into the painter's current picture, inside the pixel rectangle (px, py, pw, ph).
+    SceneLegend draw(const Frame& frame, const Frame* reference, const RenderStyle& style, int px,
+                     int py, int pw, int ph);
+
+private:
+    Painter& painter_;
+    // Scratch buffers reused across frames (no allocation per frame once warmed up).
+    std::vector<DiskInstance> disks_;
+    std::vector<SegmentInstance> segs_;
+};
+
+}  // namespace jam::viz
