@@ -13,7 +13,8 @@ namespace jam {
 class Rng;
 
 struct Configuration {
-    Positions positions;    // 2 x N, lab frame (wrapped into the box except inside a minimisation)
+    Positions positions;    // 2 x N, lab frame; may lie outside the primary cell between
+                            // neighbour-list rebuilds (wrapped() gives the wrapped copy)
     Images images;          // 2 x N, periodic image counters (n_x, n_y) for unwrapped trajectories
     VecX diameters;         // N, in units of sigma_S
     Eigen::VectorXi species;  // N, 0 = small, 1 = large (free labels for arbitrary lists)
@@ -32,6 +33,11 @@ struct Configuration {
     void set_packing_fraction(double phi);
     // Wraps positions into the primary cell, updating images.
     void wrap();
+    Configuration wrapped() const {
+        Configuration w = *this;
+        w.wrap();
+        return w;
+    }
 
     bool operator==(const Configuration& o) const {
         return box == o.box && positions == o.positions && diameters == o.diameters &&

@@ -231,8 +231,9 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
     res.mean_force = exact_mean();
     res.stress = sys.stress();
     res.list_builds = model.neighbor_list().builds() - builds0;
-    c.wrap();
-    model.neighbor_list().invalidate();
+    // Positions are left as they are (possibly outside the primary cell): wrapping here would
+    // invalidate the neighbour list for the next relaxation. Configuration::wrapped() gives a
+    // wrapped copy for output.
     return res;
 }
 

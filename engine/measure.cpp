@@ -31,8 +31,7 @@ FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& pro
         fr->obs.iterations = fire->iterations;
         fr->obs.stop_reason = to_string(fire->reason);
     }
-    c.wrap();
-    fr->config = c;
+    fr->config = c.wrapped();
     return fr;
 }
 

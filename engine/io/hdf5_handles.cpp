@@ -147,7 +147,16 @@ Group open_group(hid_t loc, const std::string& name, const std::string& file) {
 
 namespace {
 
-herr_t collect_name(hid_t, const char* name, const H5L_info2_t*, void* out) {
+// 1.12 renamed the link-iteration API; 1.10 (Debian 12) only has the first version.
+#if H5_VERSION_GE(1, 12, 0)
+using LinkInfo = H5L_info2_t;
+#define JAM_H5LITERATE H5Literate2
+#else
+using LinkInfo = H5L_info_t;
+#define JAM_H5LITERATE H5Literate
+#endif
+
+herr_t collect_name(hid_t, const char* name, const LinkInfo*, void* out) {
     static_cast<std::vector<std::string>*>(out)->emplace_back(name);
     return 0;
 }
@@ -157,7 +166,7 @@ herr_t collect_name(hid_t, const char* name, const H5L_info2_t*, void* out) {
 std::vector<std::string> list_members(hid_t group, const std::string& file) {
     std::vector<std::string> names;
     hsize_t idx = 0;
-    if (H5Literate2(group, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names) < 0)
+    if (JAM_H5LITERATE(group, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names) < 0)
         fail(file, "cannot list group " + name_of(group));
     return names;
 }

@@ -1,0 +1,312 @@
+#include "engine/io/lammps.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <optional>
+
+#include "engine/errors.hpp"
+#include "engine/io/text_io.hpp"
+
+namespace jam::io {
+
+namespace {
+
+using text::LineReader;
+
+bool is_section(const std::vector<std::string>& tok) {
+    return !tok.empty() && std::isalpha(static_cast<unsigned char>(tok[0][0]));
+}
+
+bool ends_with(const std::vector<std::string>& tok, std::initializer_list<const char*> words) {
+    if (tok.size() < words.size()) return false;
+    size_t k = tok.size() - words.size();
+    for (const char* w : words)
+        if (tok[k++] != w) return false;
+    return true;
+}
+
+// Header keywords jamscope does not need but real data files carry ("0 bonds", ...).
+bool ignorable_header(const std::vector<std::string>& tok) {
+    static const char* counts[] = {"bonds",     "angles", "dihedrals", "impropers", "ellipsoids",
+                                   "lines",     "triangles", "bodies"};
+    if (tok.size() == 2)
+        for (const char* c : counts)
+            if (tok[1] == c) return true;
+    if (tok.size() == 3 && tok[2] == "types") return true;  // "2 bond types" ...
+    if (tok.size() >= 2 && tok[1] == "extra") return true;   // "4 extra bond per atom" ...
+    return false;
+}
+
+std::optional<double> title_strain(const std::string& title) {
+    const auto at = title.find("strain=");
+    if (at == std::string::npos) return std::nullopt;
+    const std::string rest = title.substr(at + 7);
+    char* end = nullptr;
+    const double v = std::strtod(rest.c_str(), &end);
+    if (end == rest.c_str() || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+struct Atom {
+    bool seen = false;
+    int type = 0;
+    double diameter = 0, x = 0, y = 0;
+    int ix = 0, iy = 0;
+};
+
+}  // namespace
+
+Configuration read_lammps_data(const std::string& path, const LammpsReadOptions& options) {
+    LineReader in(path);
+    std::string line;
+    if (!in.next(line)) throw InputError(path + ": empty file (not a LAMMPS data file)");
+    const std::optional<double> strain = title_strain(line);
+    long n_atoms = -1, n_types = -1;
+    std::optional<std::pair<double, double>> xb, yb;
+    double xy = 0;
+    std::vector<Atom> atoms;
+    bool have_atoms = false;
+    std::vector<std::string> tok;
+
+    // Header: until the first section keyword.
+    bool in_header = true;
+    while (in_header && in.next(line)) {
+        tok = text::split(line);
+        if (tok.empty()) continue;
+        if (is_section(tok)) {
+            in_header = false;
+            break;
+        }
+        if (tok.size() == 2 && tok[1] == "atoms") {
+            n_atoms = text::parse_long(tok[0], in, "atom count");
+        } else if (tok.size() == 3 && tok[1] == "atom" && tok[2] == "types") {
+            n_types = text::parse_long(tok[0], in, "atom type count");
+        } else if (tok.size() == 4 && ends_with(tok, {"xlo", "xhi"})) {
+            xb = {text::parse_double(tok[0], in, "xlo"), text::parse_double(tok[1], in, "xhi")};
+        } else if (tok.size() == 4 && ends_with(tok, {"ylo", "yhi"})) {
+            yb = {text::parse_double(tok[0], in, "ylo"), text::parse_double(tok[1], in, "yhi")};
+        } else if (tok.size() == 4 && ends_with(tok, {"zlo", "zhi"})) {
+            text::parse_double(tok[0], in, "zlo");  // 2D: checked for sanity, then ignored
+            text::parse_double(tok[1], in, "zhi");
+        } else if (tok.size() == 6 && ends_with(tok, {"xy", "xz", "yz"})) {
+            xy = text::parse_double(tok[0], in, "xy tilt");
+        } else if (!ignorable_header(tok)) {
+            in.fail("unrecognized header line '" + line + "'");
+        }
+    }
+    if (n_atoms < 0) throw InputError(path + ": header has no 'N atoms' line");
+    if (n_atoms < 1) throw InputError(path + ": the file declares no atoms");
+    if (n_atoms > 100'000'000) in.fail("atom count " + std::to_string(n_atoms) + " is implausible");
+    if (!xb || !yb) throw InputError(path + ": header lacks 'xlo xhi' or 'ylo yhi'");
+    atoms.resize(static_cast<size_t>(n_atoms));
+
+    // Sections. `tok` holds the current section header line.
+    while (!in_header && !tok.empty()) {
+        const std::string section = tok[0];
+        std::vector<std::string> next;
+        if (section == "Atoms") {
+            if (have_atoms) in.fail("second Atoms section");
+            have_atoms = true;
+            LammpsStyle style = options.style;
+            const auto full = text::split(line, true);
+            if (style == LammpsStyle::Auto && full.size() >= 3 && full[1] == "#") {
+                if (full[2] == "sphere") style = LammpsStyle::Sphere;
+                else if (full[2] == "atomic") style = LammpsStyle::Atomic;
+                else in.fail("unsupported atom style '" + full[2] + "' (atomic or sphere)");
+            }
+            long read = 0;
+            while (in.next(line)) {
+                tok = text::split(line);
+                if (tok.empty()) continue;
+                if (is_section(tok)) {
+                    next = tok;
+                    break;
+                }
+                LammpsStyle s = style;
+                if (s == LammpsStyle::Auto) {
+                    if (tok.size() == 5 || tok.size() == 8) s = LammpsStyle::Atomic;
+                    else if (tok.size() == 7 || tok.size() == 10) s = LammpsStyle::Sphere;
+                }
+                const size_t base = s == LammpsStyle::Sphere ? 7 : 5;
+                if (s == LammpsStyle::Auto || (tok.size() != base && tok.size() != base + 3))
+                    in.fail("Atoms line has " + std::to_string(tok.size()) + " columns (atomic: " +
+                            "id type x y z [ix iy iz]; sphere: id type diameter density x y z " +
+                            "[ix iy iz])");
+                const long id = text::parse_long(tok[0], in, "atom id");
+                if (id < 1 || id > n_atoms)
+                    in.fail("atom id " + tok[0] + " outside 1.." + std::to_string(n_atoms));
+                Atom& a = atoms[static_cast<size_t>(id - 1)];
+                if (a.seen) in.fail("duplicate atom id " + tok[0]);
+                a.seen = true;
+                const long type = text::parse_long(tok[1], in, "atom type");
+                if (type < 1 || (n_types > 0 && type > n_types))
+                    in.fail("atom type " + tok[1] + " outside 1.." + std::to_string(n_types));
+                a.type = static_cast<int>(type);
+                const size_t px = s == LammpsStyle::Sphere ? 4 : 2;
+                if (s == LammpsStyle::Sphere) a.diameter = text::parse_double(tok[2], in, "diameter");
+                a.x = text::parse_double(tok[px], in, "x") - xb->first;
+                a.y = text::parse_double(tok[px + 1], in, "y") - yb->first;
+                text::parse_double(tok[px + 2], in, "z");
+                if (tok.size() == base + 3) {
+                    a.ix = static_cast<int>(text::parse_long(tok[base], in, "image flag"));
+                    a.iy = static_cast<int>(text::parse_long(tok[base + 1], in, "image flag"));
+                }
+                if (!options.type_diameters.empty()) {
+                    const auto it = options.type_diameters.find(a.type);
+                    if (it == options.type_diameters.end())
+                        in.fail("no diameter given for atom type " + tok[1]);
+                    a.diameter = it->second;
+                } else if (s == LammpsStyle::Atomic) {
+                    in.fail("atomic style has no diameter column: give a type -> diameter map");
+                }
+                if (!(a.diameter > 0))
+                    in.fail("diameter must be positive (got " + text::fmt17(a.diameter) + ")");
+                ++read;
+            }
+            if (read != n_atoms)
+                throw InputError(path + ": Atoms section has " + std::to_string(read) +
+                                 " lines, header declares " + std::to_string(n_atoms) +
+                                 " atoms (truncated file?)");
+        } else {
+            // A section jamscope does not use (Masses, Velocities, Bonds, ...): skip its lines.
+            while (in.next(line)) {
+                tok = text::split(line);
+                if (is_section(tok)) {
+                    next = tok;
+                    break;
+                }
+            }
+        }
+        tok = next;
+    }
+    if (!have_atoms) throw InputError(path + ": no Atoms section");
+
+    Configuration c;
+    const double lx = xb->second - xb->first, ly = yb->second - yb->first;
+    double gamma = xy / ly;
+    try {
+        if (strain) {
+            // Prefer the exact accumulated strain when it reproduces the tilt.
+            const Box b(lx, ly, *strain);
+            if (std::fabs(b.shift() - xy) <= 1e-9 * lx) gamma = *strain;
+        }
+        c.box = Box(lx, ly, gamma);
+    } catch (const InputError& e) {
+        throw InputError(path + ": " + e.what());
+    }
+    const auto n = static_cast<Eigen::Index>(n_atoms);
+    c.positions.resize(2, n);
+    c.images = Images::Zero(2, n);
+    c.diameters.resize(n);
+    c.species.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const Atom& a = atoms[static_cast<size_t>(j)];
+        c.positions(0, j) = a.x;
+        c.positions(1, j) = a.y;
+        c.images(0, j) = a.ix;
+        c.images(1, j) = a.iy;
+        c.diameters[j] = a.diameter;
+        c.species[j] = a.type - 1;
+    }
+    c.wrap();
+    throw_if_problems(c.problems(), path);
+    return c;
+}
+
+namespace {
+
+void check_exportable(const Configuration& c, const std::string& path) {
+    throw_if_problems(c.problems(), path + ": cannot export");
+    if (c.species.size() > 0 && c.species.minCoeff() < 0)
+        throw InputError(path + ": cannot export negative species labels as LAMMPS types");
+}
+
+}  // namespace
+
+void write_lammps_data(const std::string& path, const Configuration& c, bool overwrite) {
+    check_exportable(c, path);
+    using text::fmt17;
+    text::TextOut out(path, overwrite);
+    const Box& b = c.box;
+    out.printf("LAMMPS data file written by jamscope %s strain=%s\n\n", JAM_VERSION,
+               fmt17(b.strain()).c_str());
+    out.printf("%d atoms\n%d atom types\n\n", c.size(), c.species.maxCoeff() + 1);
+    out.printf("0 %s xlo xhi\n0 %s ylo yhi\n-0.5 0.5 zlo zhi\n%s 0 0 xy xz yz\n\n",
+               fmt17(b.lx()).c_str(), fmt17(b.ly()).c_str(), fmt17(b.shift()).c_str());
+    out.put("Atoms # sphere\n\n");
+    for (int j = 0; j < c.size(); ++j)
+        out.printf("%d %d %s 1 %s %s 0 %d %d 0\n", j + 1, c.species[j] + 1,
+                   fmt17(c.diameters[j]).c_str(), fmt17(c.positions(0, j)).c_str(),
+                   fmt17(c.positions(1, j)).c_str(), c.images(0, j), c.images(1, j));
+    out.close();
+}
+
+struct LammpsDumpWriter::Files {
+    std::unique_ptr<text::TextOut> atoms, local;
+};
+
+LammpsDumpWriter::LammpsDumpWriter(const std::string& path, const std::string& contacts_path,
+                                   bool overwrite)
+    : files_(std::make_unique<Files>()) {
+    files_->atoms = std::make_unique<text::TextOut>(path, overwrite);
+    if (!contacts_path.empty())
+        files_->local = std::make_unique<text::TextOut>(contacts_path, overwrite);
+}
+
+LammpsDumpWriter::~LammpsDumpWriter() = default;
+
+void LammpsDumpWriter::consume(const FramePtr& frame) {
+    JAM_ASSERT(frame, "LammpsDumpWriter::consume needs a frame");
+    write(*frame);
+}
+
+namespace {
+
+void box_bounds(text::TextOut& out, const Box& b) {
+    using text::fmt17;
+    // Triclinic dump bounds enclose the tilted cell: xlo_bound = xlo + min(0, xy), ...
+    const double xy = b.shift();
+    out.put("ITEM: BOX BOUNDS xy xz yz pp pp pp\n");
+    out.printf("%s %s %s\n", fmt17(std::min(0.0, xy)).c_str(),
+               fmt17(b.lx() + std::max(0.0, xy)).c_str(), fmt17(xy).c_str());
+    out.printf("0 %s 0\n-0.5 0.5 0\n", fmt17(b.ly()).c_str());
+}
+
+}  // namespace
+
+void LammpsDumpWriter::write(const Frame& f) {
+    if (!files_->atoms) throw InputError("LAMMPS dump already closed");
+    using text::fmt17;
+    const Configuration& c = f.config;
+    check_exportable(c, files_->atoms->path());
+    text::TextOut& out = *files_->atoms;
+    out.printf("ITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ATOMS\n%d\n", f.index, c.size());
+    box_bounds(out, c.box);
+    out.put("ITEM: ATOMS id type x y z radius diameter ix iy\n");
+    for (int j = 0; j < c.size(); ++j)
+        out.printf("%d %d %s %s 0 %s %s %d %d\n", j + 1, c.species[j] + 1,
+                   fmt17(c.positions(0, j)).c_str(), fmt17(c.positions(1, j)).c_str(),
+                   fmt17(0.5 * c.diameters[j]).c_str(), fmt17(c.diameters[j]).c_str(),
+                   c.images(0, j), c.images(1, j));
+    if (files_->local) {
+        text::TextOut& lo = *files_->local;
+        lo.printf("ITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ENTRIES\n%zu\n", f.index,
+                  f.contacts.size());
+        box_bounds(lo, c.box);
+        lo.put("ITEM: ENTRIES index i j force overlap\n");
+        for (size_t k = 0; k < f.contacts.size(); ++k) {
+            const Contact& ct = f.contacts[k];
+            lo.printf("%zu %d %d %s %s\n", k + 1, ct.i + 1, ct.j + 1, fmt17(ct.force).c_str(),
+                      fmt17(ct.overlap).c_str());
+        }
+    }
+}
+
+void LammpsDumpWriter::finish() {
+    auto atoms = std::move(files_->atoms);
+    auto local = std::move(files_->local);
+    if (atoms) atoms->close();
+    if (local) local->close();
+}
+
+}  // namespace jam::io

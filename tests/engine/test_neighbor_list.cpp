@@ -1,0 +1,54 @@
+// The Verlet list built from the Lees-Edwards cell list equals the O(N^2) search.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <tuple>
+
+#include "engine/neighbor_list.hpp"
+#include "support/fixtures.hpp"
+
+using namespace jam;
+
+namespace {
+
+std::set<std::tuple<int, int, int, int>> as_set(const std::vector<NeighborPair>& v) {
+    std::set<std::tuple<int, int, int, int>> s;
+    for (const auto& p : v) s.insert({p.i, p.j, p.nx, p.ny});
+    return s;
+}
+
+TEST(NeighborList, CellListEqualsBruteForce) {
+    for (double g : {0.0, 0.3, 1.7, -2.2, 0.5, 1e-9}) {
+        for (int n : {16, 64, 500}) {
+            for (double phi : {0.5, 0.9, 1.3}) {
+                Configuration c = test::random_config(n, phi, 17 + n, g);
+                NeighborList list(0.3);
+                list.build(c);
+                const auto ref = NeighborList::brute_force(c, 0.3);
+                EXPECT_EQ(as_set(list.pairs()), as_set(ref)) << "n " << n << " phi " << phi << " gamma " << g;
+                EXPECT_GT(ref.size(), 0u);
+            }
+        }
+    }
+}
+
+TEST(NeighborList, StaysCompleteUnderShearUntilRebuild) {
+    // Between rebuilds the list must contain every pair within the contact distance.
+    Configuration c = test::random_config(300, 0.85, 23);
+    NeighborList list(0.2);
+    list.build(c);
+    for (int k = 0; k < 400; ++k) {
+        c.box.shear_affine(c.positions, 3e-3);
+        c.positions.row(1).array() += 1e-3 * std::sin(k);  // a non-affine drift
+        list.update(c);
+        std::set<std::pair<int, int>> have;
+        for (const auto& p : list.pairs()) have.insert({p.i, p.j});
+        for (const auto& p : NeighborList::brute_force(c, 0.0)) {
+            ASSERT_TRUE(have.count({p.i, p.j})) << "missing pair " << p.i << "," << p.j << " at step " << k;
+        }
+    }
+    EXPECT_GT(list.builds(), 1);      // it did rebuild
+    EXPECT_LT(list.builds(), 400);    // but not every step
+}
+
+}  // namespace
