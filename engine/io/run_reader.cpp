@@ -153,8 +153,9 @@ Frame RunReader::read_frame(long row) const {
         std::string near;
         const auto& pr = m.particle_rows;
         const auto up = std::lower_bound(pr.begin(), pr.end(), row);
-        if (up != pr.begin()) near += " " + std::to_string(*(up - 1));
-        if (up != pr.end()) near += " " + std::to_string(*up);
+        // (append, not " " + to_string: GCC 12 raises a false -Wrestrict on the latter)
+        if (up != pr.begin()) near.append(" ").append(std::to_string(*(up - 1)));
+        if (up != pr.end()) near.append(" ").append(std::to_string(*up));
         throw InputError(p + ": frame row " + std::to_string(row) + " has no particle data" +
                          (near.empty() ? std::string(" (the file has none)")
                                        : " (nearest rows with particles:" + near + ")"));

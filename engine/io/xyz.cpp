@@ -55,7 +55,7 @@ struct Column {
 std::string species_name(int s) {
     if (s == 0) return "S";
     if (s == 1) return "L";
-    return "T" + std::to_string(s);
+    return std::string("T").append(std::to_string(s));  // not "T" + ...: GCC 12 -Wrestrict
 }
 
 std::optional<int> known_species(const std::string& name) {
