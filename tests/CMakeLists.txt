@@ -18,7 +18,7 @@ file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
 jam_add_test(engine_tests LIBS jam_engine SOURCES ${ENGINE_TEST_SOURCES} support/fixtures.cpp)
 
 foreach(layer io viz tui)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  if(TARGET jam_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
 endforeach()

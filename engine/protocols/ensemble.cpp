@@ -1,0 +1,336 @@
+#include "engine/protocols/ensemble.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "engine/errors.hpp"
+#include "engine/measure.hpp"
+#include "engine/protocols/linear_response.hpp"
+#include "engine/rng.hpp"
+
+namespace jam {
+
+std::vector<std::string> SweepParams::problems() const {
+    std::vector<std::string> out = packing.problems();
+    for (auto& s : training.problems()) out.push_back(s);
+    for (auto& s : fire.problems()) out.push_back(s);
+    if (seeds < 1) out.push_back("seeds must be >= 1");
+    if (first_seed < 0) out.push_back("first seed must be >= 0");
+    if (phi_maxes.empty()) out.push_back("at least one phimax is needed");
+    if (do_shear)
+        for (auto& s : shear.problems()) out.push_back(s);
+    for (double g : phij_gammas)
+        if (!(g >= 0)) out.push_back("phi_J(gamma) strains must be >= 0");
+    if (!(alpha > 1)) out.push_back("alpha must be > 1");
+    return out;
+}
+
+std::vector<ReplicaSpec> sweep_replicas(const SweepParams& p) {
+    std::vector<ReplicaSpec> out;
+    for (size_t m = 0; m < p.phi_maxes.size(); ++m)
+        for (int s = 0; s < p.seeds; ++s) {
+            const int si = p.first_seed + s;
+            out.push_back({static_cast<int>(m * p.seeds + s), si,
+                           replica_seed(p.packing.seed, static_cast<std::uint64_t>(si)),
+                           p.phi_maxes[m]});
+        }
+    return out;
+}
+
+namespace {
+
+StatePoint measure_point(Configuration& c, ProtocolContext& ctx, double dphi, bool lr) {
+    StatePoint sp;
+    sp.dphi = dphi;
+    const Observables o = measure(c, ctx.model);
+    sp.phi = o.phi;
+    sp.energy = o.energy;
+    sp.pressure = o.pressure;
+    sp.sigma_xy = o.sigma_xy;
+    sp.z = o.z;
+    sp.n_rattlers = o.n_rattlers;
+    if (lr) {
+        const LinearResponse r = linear_response(c, ctx.model);
+        sp.g_hessian = r.g;
+        sp.bulk_hessian = r.bulk;
+    }
+    return sp;
+}
+
+}  // namespace
+
+ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const RunControl* control,
+                          const std::function<void(const Progress&)>& progress) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ReplicaResult res;
+    res.replica = spec.replica;
+    res.seed_index = spec.seed_index;
+    res.seed = spec.seed;
+    res.phi_max = spec.phi_max;
+    ProtocolContext ctx;
+    ctx.model = EnergyModel(make_potential(p.alpha));
+    ctx.fire = p.fire;
+    ctx.control = control;
+    ctx.progress = progress;
+    auto finish = [&] {
+        res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return res;
+    };
+    try {
+        RandomPackingParams rp = p.packing;
+        rp.seed = spec.seed;
+        Configuration c = random_packing(rp);
+        TrainingParams tp = p.training;
+        tp.phi_max = spec.phi_max;
+        const TrainingResult tr = train(c, tp, ctx);
+        res.training_curve = tr.curve;
+        if (tr.stopped) {
+            res.stopped = true;
+            return finish();
+        }
+        if (!tr.failure.empty()) res.failure = "training: " + tr.failure;
+        res.phi_j0 = tr.phi_j0;
+        for (double dphi : p.dphis) {
+            Configuration s = tr.at_phi_j0;
+            const FireResult fr = prepare_at_phi(s, tr.phi_j0 + dphi, true, ctx);
+            if (fr.reason == StopReason::Stopped) {
+                res.stopped = true;
+                return finish();
+            }
+            StatePoint sp = measure_point(s, ctx, dphi, p.linear_response);
+            if (p.do_shear) {
+                ShearResult sr = shear(s, p.shear, ctx);
+                if (sr.stopped) {
+                    res.stopped = true;
+                    return finish();
+                }
+                sp.g_slope = sr.g_slope();
+                sp.yield_stress = sr.yield_stress();
+                if (p.keep_shear_records) sp.shear = std::move(sr.records);
+            }
+            res.points.push_back(std::move(sp));
+        }
+        if (!p.phij_gammas.empty()) {
+            Configuration s = tr.at_phi_j0;
+            prepare_at_phi(s, p.phij_phi, true, ctx);
+            std::vector<double> targets = p.phij_gammas;
+            std::sort(targets.begin(), targets.end());
+            ShearSchedule sch = p.shear.schedule;
+            sch.amplitude = 0;
+            sch.gamma_max = std::max(targets.back(), 1e-12);
+            const std::vector<double> inc = targets.back() > 0 ? sch.increments() : std::vector<double>{};
+            double g = 0;
+            size_t next = 0, k = 0;
+            while (next < targets.size()) {
+                if (g >= targets[next] * (1 - 1e-9)) {
+                    Configuration probe = s;
+                    const PhiJResult pj = find_phi_j_fixed_strain(probe, p.phij, ctx);
+                    if (pj.stopped) {
+                        res.stopped = true;
+                        return finish();
+                    }
+                    res.phij_gamma.push_back({g, pj.found ? pj.phi_j : NAN});
+                    ++next;
+                    continue;
+                }
+                if (k >= inc.size()) break;
+                s.box.shear_affine(s.positions, inc[k]);
+                g += inc[k++];
+                const FireResult fr = minimize_fire(s, ctx.model, ctx.fire, {}, control);
+                if (fr.reason == StopReason::Stopped) {
+                    res.stopped = true;
+                    return finish();
+                }
+            }
+        }
+    } catch (const std::exception& e) {
+        res.failure = e.what();
+    }
+    return finish();
+}
+
+std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const RunControl* control,
+                                     const std::function<void(const ReplicaResult&)>& on_done,
+                                     std::vector<ReplicaSpec> which) {
+    throw_if_problems(p.problems(), "sweep");
+    if (which.empty()) which = sweep_replicas(p);
+    threads = std::max(1, std::min<int>(threads, static_cast<int>(which.size())));
+    std::vector<ReplicaResult> out(which.size());
+    std::atomic<size_t> next{0};
+    std::mutex mu;
+    auto worker = [&] {
+        for (;;) {
+            const size_t k = next.fetch_add(1);
+            if (k >= which.size()) return;
+            if (control && control->stop_requested()) {
+                out[k].replica = which[k].replica;
+                out[k].stopped = true;
+                continue;
+            }
+            out[k] = run_replica(p, which[k], control);
+            if (on_done) {
+                std::lock_guard<std::mutex> lock(mu);
+                on_done(out[k]);
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    return out;
+}
+
+namespace {
+
+struct MeanErr {
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    void add(double x) {
+        if (!std::isfinite(x)) return;
+        sum += x;
+        sum2 += x * x;
+        ++n;
+    }
+    double mean() const { return n ? sum / n : NAN; }
+    double err() const {
+        if (n < 2) return NAN;
+        const double m = mean();
+        return std::sqrt(std::max(0.0, (sum2 / n - m * m)) * n / (n - 1) / n);
+    }
+};
+
+}  // namespace
+
+std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
+    std::map<std::pair<double, double>, std::vector<const StatePoint*>> groups;
+    std::map<std::pair<double, double>, std::vector<double>> phij0;
+    for (const ReplicaResult& r : results) {
+        if (r.stopped || r.phi_j0 == 0) continue;
+        for (const StatePoint& s : r.points) {
+            groups[{r.phi_max, s.dphi}].push_back(&s);
+            phij0[{r.phi_max, s.dphi}].push_back(r.phi_j0);
+        }
+    }
+    std::vector<Aggregate> out;
+    for (const auto& [key, pts] : groups) {
+        Aggregate a;
+        a.phi_max = key.first;
+        a.dphi = key.second;
+        a.count = static_cast<int>(pts.size());
+        MeanErr pj, pr, gh, gs, en, z, sy;
+        for (double v : phij0[key]) pj.add(v);
+        for (const StatePoint* s : pts) {
+            pr.add(s->pressure);
+            gh.add(s->g_hessian);
+            gs.add(s->g_slope);
+            en.add(s->energy);
+            z.add(s->z);
+            sy.add(s->yield_stress);
+        }
+        a.phi_j0 = pj.mean(), a.phi_j0_err = pj.err();
+        a.pressure = pr.mean(), a.pressure_err = pr.err();
+        a.g_hessian = gh.mean(), a.g_hessian_err = gh.err();
+        a.g_slope = gs.mean(), a.g_slope_err = gs.err();
+        a.energy = en.mean(), a.energy_err = en.err();
+        a.z = z.mean(), a.z_err = z.err();
+        a.yield_stress = sy.mean(), a.yield_stress_err = sy.err();
+        out.push_back(a);
+    }
+    return out;
+}
+
+PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y) {
+    PowerFit f;
+    std::vector<double> lx, ly;
+    for (size_t k = 0; k < std::min(x.size(), y.size()); ++k)
+        if (x[k] > 0 && y[k] > 0 && std::isfinite(x[k]) && std::isfinite(y[k])) {
+            lx.push_back(std::log(x[k]));
+            ly.push_back(std::log(y[k]));
+        }
+    const int n = static_cast<int>(lx.size());
+    f.points = n;
+    if (n < 2) return f;
+    double mx = 0, my = 0;
+    for (int k = 0; k < n; ++k) mx += lx[k], my += ly[k];
+    mx /= n, my /= n;
+    double sxx = 0, sxy = 0;
+    for (int k = 0; k < n; ++k) sxx += (lx[k] - mx) * (lx[k] - mx), sxy += (lx[k] - mx) * (ly[k] - my);
+    if (sxx == 0) return f;
+    f.exponent = sxy / sxx;
+    const double lna = my - f.exponent * mx;
+    f.prefactor = std::exp(lna);
+    if (n > 2) {
+        double ss = 0;
+        for (int k = 0; k < n; ++k) {
+            const double e = ly[k] - (lna + f.exponent * lx[k]);
+            ss += e * e;
+        }
+        const double s2 = ss / (n - 2);
+        f.exponent_err = std::sqrt(s2 / sxx);
+        f.prefactor_rel_err = std::sqrt(s2 * (1.0 / n + mx * mx / sxx));
+    }
+    return f;
+}
+
+void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
+    os << "replica,seed_index,seed,phi_max,phi_j0,dphi,phi,energy,pressure,sigma_xy,z,n_rattlers,"
+          "g_hessian,bulk_hessian,g_slope,yield_stress,seconds,failure\n";
+    os << std::setprecision(17);
+    for (const ReplicaResult& r : results)
+        for (const StatePoint& s : r.points)
+            os << r.replica << ',' << r.seed_index << ',' << r.seed << ',' << r.phi_max << ','
+               << r.phi_j0 << ',' << s.dphi << ',' << s.phi << ',' << s.energy << ',' << s.pressure
+               << ',' << s.sigma_xy << ',' << s.z << ',' << s.n_rattlers << ',' << s.g_hessian
+               << ',' << s.bulk_hessian << ',' << s.g_slope << ',' << s.yield_stress << ','
+               << r.seconds << ",\"" << r.failure << "\"\n";
+}
+
+void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {
+    os << "phi_max,dphi,count,phi_j0,phi_j0_err,pressure,pressure_err,g_hessian,g_hessian_err,"
+          "g_slope,g_slope_err,energy,energy_err,z,z_err,yield_stress,yield_stress_err\n";
+    os << std::setprecision(12);
+    for (const Aggregate& a : agg)
+        os << a.phi_max << ',' << a.dphi << ',' << a.count << ',' << a.phi_j0 << ',' << a.phi_j0_err
+           << ',' << a.pressure << ',' << a.pressure_err << ',' << a.g_hessian << ','
+           << a.g_hessian_err << ',' << a.g_slope << ',' << a.g_slope_err << ',' << a.energy << ','
+           << a.energy_err << ',' << a.z << ',' << a.z_err << ',' << a.yield_stress << ','
+           << a.yield_stress_err << '\n';
+}
+
+void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
+    os << "replica,phi_max,phi_j0,dphi,step,gamma,dgamma,sigma_xy,pressure,energy,phi,z,"
+          "n_contacts,n_rattlers,contacts_made,contacts_broken,plastic,iterations,stop_reason\n";
+    os << std::setprecision(17);
+    for (const ReplicaResult& r : results)
+        for (const StatePoint& s : r.points)
+            for (const ShearRecord& k : s.shear)
+                os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << s.dphi << ','
+                   << k.step << ',' << k.gamma << ',' << k.dgamma << ',' << k.sigma_xy << ','
+                   << k.pressure << ',' << k.energy << ',' << k.phi << ',' << k.z << ','
+                   << k.n_contacts << ',' << k.n_rattlers << ',' << k.contacts_made << ','
+                   << k.contacts_broken << ',' << k.plastic << ',' << k.iterations << ','
+                   << k.stop_reason << '\n';
+}
+
+void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
+    os << "replica,phi_max,phi_j0,gamma,phi_j\n" << std::setprecision(17);
+    for (const ReplicaResult& r : results)
+        for (const auto& [g, pj] : r.phij_gamma)
+            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << g << ',' << pj << '\n';
+}
+
+void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
+    os << "replica,phi_max,phi,energy,pressure,sigma_xy,iterations,compressing\n" << std::setprecision(17);
+    for (const ReplicaResult& r : results)
+        for (const TrainingPoint& t : r.training_curve)
+            os << r.replica << ',' << r.phi_max << ',' << t.phi << ',' << t.energy << ','
+               << t.pressure << ',' << t.sigma_xy << ',' << t.iterations << ',' << t.compressing << '\n';
+}
+
+}  // namespace jam

@@ -1,0 +1,110 @@
+// Ensembles: the paper's pipeline (random start -> training to phi_MAX -> phi_J0 -> states at
+// phi_J0 + dphi -> static moduli -> optional AQS shear -> optional phi_J(gamma)) over
+// seeds x phi_MAX x dphi, on a pool of threads. A replica's seed derives from (base seed, seed
+// index) only, so a replica gives the same bits alone, threaded or under MPI, and every training
+// depth starts from the same random configurations.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/phi_j_gamma.hpp"
+#include "engine/protocols/training.hpp"
+
+namespace jam {
+
+struct SweepParams {
+    RandomPackingParams packing;           // n, start phi (0.8395), composition; seed = base seed
+    TrainingParams training;               // phi_max is overwritten per point
+    FireParams fire;
+    double alpha = 2.0;                    // pair potential exponent (2 = harmonic)
+    std::vector<double> phi_maxes{1.2};
+    std::vector<double> dphis{1e-3};       // states at phi_J0 + dphi (negative allowed)
+    int seeds = 1;
+    int first_seed = 0;                    // seed indices first_seed .. first_seed + seeds - 1
+    bool linear_response = true;           // G and K from the Hessian at each state
+    bool do_shear = false;                 // AQS shear of each state
+    ShearParams shear;
+    bool keep_shear_records = true;
+    std::vector<double> phij_gammas;       // phi_J(gamma): shear the phi = phij_phi state to each
+    double phij_phi = 0.843;               // gamma, then decompress (paper Fig. 5a)
+    PhiJParams phij;
+    std::vector<std::string> problems() const;
+};
+
+struct StatePoint {
+    double dphi = 0, phi = 0;
+    double energy = 0, pressure = 0, sigma_xy = 0, z = 0;
+    int n_rattlers = 0;
+    double g_hessian = 0, bulk_hessian = 0;
+    double g_slope = 0, yield_stress = 0;
+    std::vector<ShearRecord> shear;
+};
+
+struct ReplicaResult {
+    int replica = 0;          // global index: phi_max index * seeds + (seed index - first_seed)
+    int seed_index = 0;
+    std::uint64_t seed = 0;
+    double phi_max = 0;
+    double phi_j0 = 0;
+    std::vector<TrainingPoint> training_curve;
+    std::vector<StatePoint> points;
+    std::vector<std::pair<double, double>> phij_gamma;  // (gamma, phi_J(gamma))
+    double seconds = 0;
+    bool stopped = false;
+    std::string failure;
+};
+
+// The replicas of a sweep in a fixed order (what each would run).
+struct ReplicaSpec {
+    int replica, seed_index;
+    std::uint64_t seed;
+    double phi_max;
+};
+std::vector<ReplicaSpec> sweep_replicas(const SweepParams& p);
+
+// Runs one replica (single-threaded, self-contained).
+ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const RunControl* control,
+                          const std::function<void(const Progress&)>& progress = {});
+
+// Runs the given replicas (default: all) on `threads` workers; on_done is called (serialised)
+// as each finishes. Results come back in replica order.
+std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const RunControl* control,
+                                     const std::function<void(const ReplicaResult&)>& on_done = {},
+                                     std::vector<ReplicaSpec> which = {});
+
+// Averages and standard errors over seeds, per (phi_max, dphi).
+struct Aggregate {
+    double phi_max = 0, dphi = 0;
+    int count = 0;
+    double phi_j0 = 0, phi_j0_err = 0;
+    double pressure = 0, pressure_err = 0;
+    double g_hessian = 0, g_hessian_err = 0;
+    double g_slope = 0, g_slope_err = 0;
+    double energy = 0, energy_err = 0;
+    double z = 0, z_err = 0;
+    double yield_stress = 0, yield_stress_err = 0;
+};
+std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results);
+
+// Power-law fit y = A x^b by least squares in log-log (points with x, y > 0), with standard
+// errors of b and ln A.
+struct PowerFit {
+    double prefactor = 0, exponent = 0, exponent_err = 0, prefactor_rel_err = 0;
+    int points = 0;
+};
+PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y);
+
+// CSV tables (header line first) to any stream: one row per state point of each replica, and
+// one row per aggregate.
+void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
+void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg);
+void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
+void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
+void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
+
+}  // namespace jam
