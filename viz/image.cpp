@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <cctype>
 #include <cstdio>
 #include <memory>
 
@@ -81,7 +82,17 @@ Image read_png(const std::string& path) {
 }
 
 std::string sequence_path(const std::string& pattern, long index) {
-    const bool has_conv = pattern.find('%') != std::string::npos;
+    const auto pct = pattern.find('%');
+    const bool has_conv = pct != std::string::npos;
+    if (has_conv) {
+        // Exactly one integer conversion: "%d" or "%0Nd" (the pattern becomes a format string).
+        std::size_t k = pct + 1;
+        while (k < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[k]))) ++k;
+        if (k >= pattern.size() || pattern[k] != 'd' ||
+            pattern.find('%', k) != std::string::npos)
+            throw InputError("image sequence pattern '" + pattern +
+                             "' needs exactly one %d or %0Nd conversion");
+    }
     const std::string fmt = has_conv ? pattern : pattern + "_%06ld.png";
     char buf[4096];
     int n = 0;

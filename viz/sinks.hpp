@@ -1,0 +1,91 @@
+// Frame sinks that render (and encode) off the engine thread.
+// consume() copies nothing heavy: it queues the shared_ptr<const Frame> on a bounded queue and
+// returns; a worker thread owns the GL context, the Renderer and the output, renders each frame
+// with the stress-strain history gathered so far and writes it. When the queue is full consume()
+// blocks (back-pressure rather than unbounded memory). finish() drains the queue, closes the
+// output (movie trailer written) and rethrows the first worker error; the destructor finishes
+// too, so an AQS run stopped early still leaves a playable movie.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "engine/frame.hpp"
+#include "viz/gl_context.hpp"
+#include "viz/movie.hpp"
+#include "viz/overlay.hpp"
+#include "viz/style.hpp"
+
+namespace jam::viz {
+
+class Renderer;
+
+enum class ReferenceFrame { None, First, Previous };  // for non-affine arrows and colours
+
+struct RenderSinkParams {
+    RenderStyle style;
+    int queue_capacity = 4;            // frames waiting before consume() blocks
+    ReferenceFrame reference = ReferenceFrame::None;
+    GlBackend backend = GlBackend::Auto;
+};
+
+class RenderSink : public FrameSink {
+public:
+    ~RenderSink() override;
+    void consume(const FramePtr& frame) override;
+    void finish() override;
+    long frames_written() const;
+
+protected:
+    explicit RenderSink(RenderSinkParams params);
+    // Called on the worker thread for every rendered image, in order.
+    virtual void write(const Image& image, const Frame& frame) = 0;
+    // Called on the worker thread once, after the last write (also after an error).
+    virtual void close() {}
+    // Derived classes start the worker at the end of their constructor (their members exist).
+    void start();
+    void stop_noexcept();
+
+private:
+    void run();
+
+    RenderSinkParams params_;
+    mutable std::mutex mutex_;
+    std::condition_variable cv_;
+    std::deque<FramePtr> queue_;
+    bool closing_ = false;
+    bool finished_ = false;
+    std::exception_ptr error_;
+    long written_ = 0;
+    std::thread worker_;
+};
+
+class MovieSink final : public RenderSink {
+public:
+    // The movie size is params.style's width x height (even for yuv420p codecs; checked here).
+    MovieSink(MovieParams movie, RenderSinkParams params);
+    ~MovieSink() override;
+
+private:
+    void write(const Image& image, const Frame& frame) override;
+    void close() override;
+    MovieEncoder encoder_;
+};
+
+class PngSequenceSink final : public RenderSink {
+public:
+    // `pattern`: see sequence_path() ("out/frame_%05d.png" or a prefix). Frame k of the sink
+    // (0, 1, ...) goes to sequence_path(pattern, k).
+    PngSequenceSink(std::string pattern, RenderSinkParams params);
+    ~PngSequenceSink() override;
+
+private:
+    void write(const Image& image, const Frame& frame) override;
+    std::string pattern_;
+    long index_ = 0;
+};
+
+}  // namespace jam::viz
