@@ -10,6 +10,7 @@ extern "C" {
 
 #include <algorithm>
 #include <cstring>
+#include <exception>
 
 #include "engine/errors.hpp"
 
@@ -192,6 +193,9 @@ void MovieEncoder::Impl::send(AVFrame* f) {
     int err = avcodec_send_frame(enc, f);
     if (err < 0) throw InputError("encoding failed (" + encoder + "): " + av_error(err));
     while ((err = avcodec_receive_packet(enc, packet)) >= 0) {
+        // One frame per tick. Without a duration the MP4 edit list ends at the last frame's
+        // start and players drop that frame.
+        if (packet->duration <= 0) packet->duration = 1;
         av_packet_rescale_ts(packet, enc->time_base, stream->time_base);
         packet->stream_index = stream->index;
         err = av_interleaved_write_frame(fmt, packet);
@@ -213,6 +217,9 @@ void MovieEncoder::Impl::release() {
 }
 
 MovieEncoder::MovieEncoder(const MovieParams& params) : impl_(std::make_unique<Impl>()) {
+    // libx264/libvpx print per-run statistics at AV_LOG_INFO; keep the console for errors unless
+    // the process chose a level itself (AV_LOG_INFO is libav's default).
+    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
     throw_if_problems(params.problems(), "movie parameters");
     impl_->params = params;
     try {
@@ -266,16 +273,18 @@ void MovieEncoder::finish() {
     Impl& m = *impl_;
     if (m.finished) return;
     m.finished = true;
+    // Write the trailer even if draining failed, so what was encoded stays playable.
+    std::exception_ptr drain_error;
     try {
         m.send(nullptr);  // drain delayed frames
-        const int err = av_write_trailer(m.fmt);
-        if (err < 0) throw InputError("cannot write the trailer of '" + m.params.path + "': " +
-                                      av_error(err));
     } catch (...) {
-        m.release();
-        throw;
+        drain_error = std::current_exception();
     }
+    const int err = av_write_trailer(m.fmt);
     m.release();
+    if (drain_error) std::rethrow_exception(drain_error);
+    if (err < 0)
+        throw InputError("cannot write the trailer of '" + m.params.path + "': " + av_error(err));
 }
 
 long MovieEncoder::frames() const { return impl_->frames; }
