@@ -1,6 +1,7 @@
-file(GLOB JAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+file(GLOB JAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${JAM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE jam_engine jam_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_clock.hpp"
 #include "engine/configuration.hpp"
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
@@ -31,15 +32,15 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
     p.seed = seed;
     Configuration c = random_packing(p);
     EnergyModel model;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = bench::thread_cpu_seconds();
     const FireResult r = minimize_fire(c, model, fp);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = bench::thread_cpu_seconds() - t0;
     if (std::getenv("JAM_BENCH_FORCES")) {  // the force kernel alone on the relaxed packing
         Positions f(2, n);
         model.compute(c, f);
-        const auto t1 = std::chrono::steady_clock::now();
+        const double t1 = bench::thread_cpu_seconds();
         for (int k = 0; k < 2000; ++k) model.compute(c, f);
-        const double us = 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / 2000;
+        const double us = 1e6 * (bench::thread_cpu_seconds() - t1) / 2000;
         std::printf("    force kernel: %.2f us per call, %zu pairs in list\n", us, model.neighbor_list().pairs().size());
     }
     return {r.iterations, 1e6 * s / std::max(1L, r.iterations), r.mean_force, to_string(r.reason),
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
             std::printf("  N=1156 phi=%.2f seed=%d: %ld iterations, %.2f us/iter, mean|f| = %.2e, %s, %ld list builds\n",
                         phi, s, r.iterations, r.us_per_iter, r.mean_force, r.reason.c_str(), r.builds);
         }
-        std::printf("N=1156 phi=%.2f: median %.0f iterations, median %.2f us/iteration\n", phi,
+        std::printf("N=1156 phi=%.2f: median %.0f iterations, median %.2f us/iteration (CPU time)\n", phi,
                     median(its), median(us));
         if (phi == 0.90) us_n1156 = median(us);
     }

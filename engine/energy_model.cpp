@@ -1,6 +1,28 @@
 #include "engine/energy_model.hpp"
 
+#include <type_traits>
+
 namespace jam {
+
+namespace {
+
+// The harmonic contact (potentials.hpp) over arrays, compiled for AVX-512, AVX2 and baseline
+// x86-64 and picked at load time. No FMA contraction (-ffp-contract=off) and IEEE sqrt and
+// division make every variant give identical bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(JAM_NO_CLONES)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void evaluate_harmonic(const double* __restrict r2, const double* __restrict inv_s, double eps,
+                       double* __restrict en, double* __restrict fr, int m) {
+    for (int q = 0; q < m; ++q) {
+        const double r = std::sqrt(r2[q]);
+        const double d = 1.0 - r * inv_s[q];
+        en[q] = 0.5 * eps * d * d;
+        fr[q] = -eps * d * inv_s[q] / r;  // U'(r)/r
+    }
+}
+
+}  // namespace
 
 template <class Pot, bool kForces>
 ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, double* f,
@@ -38,12 +60,16 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     double* __restrict fr = b.fr.data();
     const double* __restrict r2 = b.r2.data();
     const double* __restrict inv_s = b.inv_s.data();
-    const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
-    for (int q = 0; q < m; ++q) {
-        const double r = std::sqrt(r2[q]);
-        const PairTerm t = local_pot.evaluate_inv(r, inv_s[q]);
-        en[q] = t.energy;
-        fr[q] = t.dudr / r;  // U'(r)/r
+    if constexpr (std::is_same_v<Pot, Harmonic>) {
+        evaluate_harmonic(r2, inv_s, pot.eps, en, fr, m);
+    } else {
+        const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
+        for (int q = 0; q < m; ++q) {
+            const double r = std::sqrt(r2[q]);
+            const PairTerm t = local_pot.evaluate_inv(r, inv_s[q]);
+            en[q] = t.energy;
+            fr[q] = t.dudr / r;  // U'(r)/r
+        }
     }
     double e = 0, vxx = 0, vxy = 0, vyy = 0;
     for (int q = 0; q < m; ++q) {

@@ -1,0 +1,89 @@
+// Reproduction driver for the paper's ensemble measurements (the console's `sweep` runs the same
+// engine code). Writes CSV tables into OUTDIR: replicas.csv (one row per state point),
+// aggregate.csv (means and standard errors per phi_MAX, dphi), training.csv (U(phi) curves),
+// shear.csv (AQS records, with --shear), phij.csv (phi_J(gamma), with --phij).
+//   repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax a,b,c] [--dphi a,b,c]
+//                      [--threads T] [--shear GAMMA] [--phij g1,g2,...] [--no-hessian]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/protocols/ensemble.hpp"
+
+using namespace jam;
+
+static std::vector<double> parse_list(const char* s) {
+    std::vector<double> v;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
+    return v;
+}
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] [--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian]\n");
+        return 2;
+    }
+    const std::filesystem::path out = argv[1];
+    SweepParams p;
+    p.packing.n = 1156;
+    int threads = 2;
+    for (int i = 2; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> const char* {
+            if (i + 1 >= argc) { std::fprintf(stderr, "%s needs a value\n", a.c_str()); std::exit(2); }
+            return argv[++i];
+        };
+        if (a == "--n") p.packing.n = std::atoi(next());
+        else if (a == "--seeds") p.seeds = std::atoi(next());
+        else if (a == "--first-seed") p.first_seed = std::atoi(next());
+        else if (a == "--phimax") p.phi_maxes = parse_list(next());
+        else if (a == "--dphi") p.dphis = parse_list(next());
+        else if (a == "--threads") threads = std::atoi(next());
+        else if (a == "--shear") { p.do_shear = true; p.shear.schedule.gamma_max = std::atof(next()); }
+        else if (a == "--phij") p.phij_gammas = parse_list(next());
+        else if (a == "--no-hessian") p.linear_response = false;
+        else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
+    }
+    std::filesystem::create_directories(out);
+    const auto t0 = std::chrono::steady_clock::now();
+    // Seed-major order, so a sweep cut short still covers every phi_MAX; each finished replica
+    // is appended to partial.csv at once.
+    auto specs = sweep_replicas(p);
+    std::stable_sort(specs.begin(), specs.end(),
+                     [](const ReplicaSpec& a, const ReplicaSpec& b) { return a.seed_index < b.seed_index; });
+    std::printf("%zu replicas, N = %d, %d threads\n", specs.size(), p.packing.n, threads);
+    std::fflush(stdout);
+    std::ofstream partial(out / "partial.csv");
+    bool header = true;
+    const auto results = run_sweep(p, threads, nullptr, [&](const ReplicaResult& r) {
+        std::printf("replica %d (phi_MAX %.4f, seed %d): phi_J0 = %.6f, %.1f s%s%s\n", r.replica,
+                    r.phi_max, r.seed_index, r.phi_j0, r.seconds, r.failure.empty() ? "" : "  ",
+                    r.failure.c_str());
+        std::fflush(stdout);
+        std::ostringstream os;
+        write_replica_csv(os, {r});
+        std::string text = os.str();
+        if (!header) text = text.substr(text.find('\n') + 1);
+        header = false;
+        partial << text << std::flush;
+    }, specs);
+    auto write = [&](const char* name, auto fn) {
+        std::ofstream f(out / name);
+        fn(f);
+    };
+    write("replicas.csv", [&](std::ostream& f) { write_replica_csv(f, results); });
+    write("aggregate.csv", [&](std::ostream& f) { write_aggregate_csv(f, aggregate(results)); });
+    write("training.csv", [&](std::ostream& f) { write_training_csv(f, results); });
+    if (p.do_shear) write("shear.csv", [&](std::ostream& f) { write_shear_csv(f, results); });
+    if (!p.phij_gammas.empty()) write("phij.csv", [&](std::ostream& f) { write_phij_csv(f, results); });
+    std::printf("wall time %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return 0;
+}
