@@ -105,7 +105,15 @@ File open_file(const std::string& path, bool writable) {
     if (is == 0) throw InputError(path + ": not an HDF5 file (no HDF5 signature found)");
     if (is < 0) fail(path, "cannot read the file header (truncated or corrupt?)");
     const hid_t id = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (id < 0) fail(path, "cannot open HDF5 file (truncated or corrupt?)");
+    if (id < 0) {
+        const std::string detail = error_detail();
+        if (detail.find("already open") != std::string::npos)
+            fail(path, "cannot open: the file is already open in this process in another mode "
+                       "(close its readers/writers first)");
+        if (detail.find("truncated file") != std::string::npos)
+            fail(path, "file is truncated (an incomplete copy, or written past a full disk)");
+        fail(path, "cannot open HDF5 file (corrupt?)");
+    }
     return File(id);
 }
 

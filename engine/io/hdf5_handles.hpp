@@ -118,7 +118,10 @@ Dataset create_rows(hid_t loc, const std::string& name, Type t, const std::vecto
 // Same for fixed-length strings of `width` bytes (null-padded, longer strings cut).
 Dataset create_string_rows(hid_t loc, const std::string& name, size_t width, hsize_t chunk_rows,
                            int deflate, const std::string& file);
-Dataset open_dataset(hid_t loc, const std::string& name, const std::string& file);
+// write_through: open without a raw-data chunk cache (see write_through_access()).
+Dataset open_dataset(hid_t loc, const std::string& name, const std::string& file,
+                     bool write_through = false);
+PropList write_through_access();
 std::vector<hsize_t> shape(hid_t dset, const std::string& file);
 // Appends n_rows rows (row-major, each of prod(inner) elements) at the end.
 void append_rows(hid_t dset, Type t, const void* data, hsize_t n_rows, const std::string& file);

@@ -8,6 +8,15 @@
 
 namespace jam::io::h5 {
 
+PropList write_through_access() {
+    // No raw-data chunk cache: every H5Dwrite reaches the file at once, so a write that fails
+    // (disk full) fails in H5Dwrite, before the frame's metadata is flushed, and the file on
+    // disk keeps the state of the previous flush.
+    PropList dapl(H5Pcreate(H5P_DATASET_ACCESS));
+    H5Pset_chunk_cache(dapl.get(), 0, 0, 1.0);
+    return dapl;
+}
+
 namespace {
 
 hsize_t product(const std::vector<hsize_t>& v) {
@@ -30,8 +39,9 @@ Dataset create_rows_typed(hid_t loc, const std::string& name, hid_t ftype,
         H5Pset_shuffle(dcpl.get());
         H5Pset_deflate(dcpl.get(), static_cast<unsigned>(std::min(deflate, 9)));
     }
+    PropList dapl = write_through_access();
     Dataset d(H5Dcreate2(loc, name.c_str(), ftype, space.get(), H5P_DEFAULT, dcpl.get(),
-                         H5P_DEFAULT));
+                         dapl.get()));
     if (!d.valid()) fail(file, "cannot create dataset " + name + " in " + name_of(loc));
     return d;
 }
@@ -78,11 +88,13 @@ Dataset create_string_rows(hid_t loc, const std::string& name, size_t width, hsi
     return create_rows_typed(loc, name, t.get(), {}, chunk_rows, deflate, file);
 }
 
-Dataset open_dataset(hid_t loc, const std::string& name, const std::string& file) {
+Dataset open_dataset(hid_t loc, const std::string& name, const std::string& file,
+                     bool write_through) {
     quiet();
     if (!exists(loc, name))
         throw InputError(file + ": missing dataset " + name + " in " + name_of(loc));
-    Dataset d(H5Dopen2(loc, name.c_str(), H5P_DEFAULT));
+    PropList dapl = write_through ? write_through_access() : PropList();
+    Dataset d(H5Dopen2(loc, name.c_str(), write_through ? dapl.get() : H5P_DEFAULT));
     if (!d.valid()) fail(file, "cannot open dataset " + name + " in " + name_of(loc));
     return d;
 }

@@ -1,5 +1,8 @@
 #include "engine/io/run_writer.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <optional>
 
 #include "engine/errors.hpp"
@@ -9,6 +12,13 @@
 namespace jam::io {
 
 namespace {
+
+// Crash safety: a compressed chunk that is rewritten (a partly filled chunk growing by one row)
+// changes size and moves, and HDF5 may reuse its old space before the next flush, damaging the
+// state the file had at that flush. So only the particle arrays, whose chunks hold exactly one
+// frame and are written once, are compressed; the small per-frame series and the contact
+// arrays are uncompressed and every write lands in place.
+constexpr int kInPlace = 0;
 
 std::string key_problem(const std::string& key) {
     if (key.empty()) return "a parameter name is empty";
@@ -47,6 +57,9 @@ struct RunWriter::Impl {
     bool finished = false;
 
     hid_t root() const { return file.get(); }
+    void write(const Frame& f);
+    void close_all();
+    void abandon();
 
     void create_layout(const RunMetadata& meta);
     void create_particles(long n);
@@ -83,9 +96,9 @@ void RunWriter::Impl::create_layout(const RunMetadata& meta) {
         auto make_group = [&](const char* name) {
             h5::Group g = h5::create_group(obs.get(), name, p);
             if (first) {
-                obs_step = h5::create_rows(g.get(), "step", h5::Type::I64, {}, chunk, opt.deflate,
+                obs_step = h5::create_rows(g.get(), "step", h5::Type::I64, {}, chunk, kInPlace,
                                            p);
-                obs_time = h5::create_rows(g.get(), "time", h5::Type::F64, {}, chunk, opt.deflate,
+                obs_time = h5::create_rows(g.get(), "time", h5::Type::F64, {}, chunk, kInPlace,
                                            p);
                 first = false;
             } else {
@@ -104,16 +117,16 @@ void RunWriter::Impl::create_layout(const RunMetadata& meta) {
             const h5::Type t = s.kind == layout::Scalar::F64   ? h5::Type::F64
                                : s.kind == layout::Scalar::I32 ? h5::Type::I32
                                                                : h5::Type::I64;
-            scalar.push_back(h5::create_rows(g.get(), "value", t, {}, chunk, opt.deflate, p));
+            scalar.push_back(h5::create_rows(g.get(), "value", t, {}, chunk, kInPlace, p));
         }
         h5::Group gs = make_group(layout::kStress);
-        stress = h5::create_rows(gs.get(), "value", h5::Type::F64, {2, 2}, chunk, opt.deflate, p);
+        stress = h5::create_rows(gs.get(), "value", h5::Type::F64, {2, 2}, chunk, kInPlace, p);
         h5::Group gr = make_group(layout::kStopReason);
         stop_reason = h5::create_string_rows(gr.get(), "value", layout::kStringWidth, chunk,
-                                             opt.deflate, p);
+                                             kInPlace, p);
         h5::Group gp = make_group(layout::kProtocol);
         protocol = h5::create_string_rows(gp.get(), "value", layout::kStringWidth, chunk,
-                                          opt.deflate, p);
+                                          kInPlace, p);
     }
     {
         std::vector<std::string> problems;
@@ -140,8 +153,8 @@ void RunWriter::Impl::create_particles(long n) {
     const int z = opt.deflate;
     h5::Group disks = h5::open_group(root(), layout::kParticles, p);
     h5::Group pos = h5::create_group(disks.get(), "position", p);
-    p_step = h5::create_rows(pos.get(), "step", h5::Type::I64, {}, 64, z, p);
-    p_time = h5::create_rows(pos.get(), "time", h5::Type::F64, {}, 64, z, p);
+    p_step = h5::create_rows(pos.get(), "step", h5::Type::I64, {}, 64, kInPlace, p);
+    p_time = h5::create_rows(pos.get(), "time", h5::Type::F64, {}, 64, kInPlace, p);
     position = h5::create_rows(pos.get(), "value", h5::Type::F64, {nn, 2}, 1, z, p);
     auto linked = [&](hid_t parent, const char* name) {
         h5::Group g = h5::create_group(parent, name, p);
@@ -160,17 +173,17 @@ void RunWriter::Impl::create_particles(long n) {
     diameter = h5::create_rows(dia.get(), "value", h5::Type::F64, {nn}, 1, z, p);
     h5::Group box = h5::open_group(disks.get(), "box", p);
     h5::Group edg = linked(box.get(), "edges");
-    edges = h5::create_rows(edg.get(), "value", h5::Type::F64, {2, 2}, 64, z, p);
+    edges = h5::create_rows(edg.get(), "value", h5::Type::F64, {2, 2}, 64, kInPlace, p);
     h5::Group conn = h5::open_group(root(), "connectivity", p);
     h5::Group con = linked(conn.get(), "contacts");
     h5::write_attr_string(con.get(), "particles_group", "/particles/disks", p);
     const auto cc = static_cast<hsize_t>(opt.contact_chunk);
-    c_offset = h5::create_rows(con.get(), "offset", h5::Type::I64, {}, 64, z, p);
-    c_count = h5::create_rows(con.get(), "count", h5::Type::I32, {}, 64, z, p);
-    c_pairs = h5::create_rows(con.get(), "value", h5::Type::I32, {2}, cc, z, p);
-    c_force = h5::create_rows(con.get(), "force", h5::Type::F64, {}, cc, z, p);
-    c_overlap = h5::create_rows(con.get(), "overlap", h5::Type::F64, {}, cc, z, p);
-    c_rij = h5::create_rows(con.get(), "rij", h5::Type::F64, {2}, cc, z, p);
+    c_offset = h5::create_rows(con.get(), "offset", h5::Type::I64, {}, 64, kInPlace, p);
+    c_count = h5::create_rows(con.get(), "count", h5::Type::I32, {}, 64, kInPlace, p);
+    c_pairs = h5::create_rows(con.get(), "value", h5::Type::I32, {2}, cc, kInPlace, p);
+    c_force = h5::create_rows(con.get(), "force", h5::Type::F64, {}, cc, kInPlace, p);
+    c_overlap = h5::create_rows(con.get(), "overlap", h5::Type::F64, {}, cc, kInPlace, p);
+    c_rij = h5::create_rows(con.get(), "rij", h5::Type::F64, {2}, cc, kInPlace, p);
     have_particles = true;
     n_particles = n;
 }
@@ -185,32 +198,33 @@ void RunWriter::Impl::open_existing() {
                          ")");
     h5::Group obs = h5::open_group(root(), layout::kObservables, p);
     const std::string first = layout::scalars()[0].name;
-    obs_step = h5::open_dataset(obs.get(), first + "/step", p);
-    obs_time = h5::open_dataset(obs.get(), first + "/time", p);
+    obs_step = h5::open_dataset(obs.get(), first + "/step", p, true);
+    obs_time = h5::open_dataset(obs.get(), first + "/time", p, true);
     for (const auto& s : layout::scalars())
-        scalar.push_back(h5::open_dataset(obs.get(), std::string(s.name) + "/value", p));
-    stress = h5::open_dataset(obs.get(), std::string(layout::kStress) + "/value", p);
-    stop_reason = h5::open_dataset(obs.get(), std::string(layout::kStopReason) + "/value", p);
-    protocol = h5::open_dataset(obs.get(), std::string(layout::kProtocol) + "/value", p);
+        scalar.push_back(h5::open_dataset(obs.get(), std::string(s.name) + "/value", p, true));
+    stress = h5::open_dataset(obs.get(), std::string(layout::kStress) + "/value", p, true);
+    stop_reason =
+        h5::open_dataset(obs.get(), std::string(layout::kStopReason) + "/value", p, true);
+    protocol = h5::open_dataset(obs.get(), std::string(layout::kProtocol) + "/value", p, true);
     frames = static_cast<long>(h5::shape(obs_step.get(), p)[0]);
     if (frames > 0)
         last_step = h5::read_rows<std::int64_t>(obs_step.get(), frames - 1, 1, p)[0];
     if (h5::exists(root(), std::string(layout::kParticles) + "/position")) {
         h5::Group d = h5::open_group(root(), layout::kParticles, p);
-        p_step = h5::open_dataset(d.get(), "position/step", p);
-        p_time = h5::open_dataset(d.get(), "position/time", p);
-        position = h5::open_dataset(d.get(), "position/value", p);
-        image = h5::open_dataset(d.get(), "image/value", p);
-        species = h5::open_dataset(d.get(), "species/value", p);
-        diameter = h5::open_dataset(d.get(), "diameter/value", p);
-        edges = h5::open_dataset(d.get(), "box/edges/value", p);
+        p_step = h5::open_dataset(d.get(), "position/step", p, true);
+        p_time = h5::open_dataset(d.get(), "position/time", p, true);
+        position = h5::open_dataset(d.get(), "position/value", p, true);
+        image = h5::open_dataset(d.get(), "image/value", p, true);
+        species = h5::open_dataset(d.get(), "species/value", p, true);
+        diameter = h5::open_dataset(d.get(), "diameter/value", p, true);
+        edges = h5::open_dataset(d.get(), "box/edges/value", p, true);
         h5::Group c = h5::open_group(root(), layout::kContacts, p);
-        c_offset = h5::open_dataset(c.get(), "offset", p);
-        c_count = h5::open_dataset(c.get(), "count", p);
-        c_pairs = h5::open_dataset(c.get(), "value", p);
-        c_force = h5::open_dataset(c.get(), "force", p);
-        c_overlap = h5::open_dataset(c.get(), "overlap", p);
-        c_rij = h5::open_dataset(c.get(), "rij", p);
+        c_offset = h5::open_dataset(c.get(), "offset", p, true);
+        c_count = h5::open_dataset(c.get(), "count", p, true);
+        c_pairs = h5::open_dataset(c.get(), "value", p, true);
+        c_force = h5::open_dataset(c.get(), "force", p, true);
+        c_overlap = h5::open_dataset(c.get(), "overlap", p, true);
+        c_rij = h5::open_dataset(c.get(), "rij", p, true);
         have_particles = true;
         n_particles = static_cast<long>(h5::shape(position.get(), p).at(1));
         particle_frames = static_cast<long>(h5::shape(p_step.get(), p)[0]);
@@ -304,13 +318,51 @@ void RunWriter::consume(const FramePtr& frame) {
 
 void RunWriter::write(const Frame& f) {
     Impl& m = *impl_;
-    const std::string& p = m.path;
     h5::quiet();
-    if (m.finished) throw InputError(p + ": run file already closed; cannot add frames");
-    const std::int64_t step = f.index;
-    if (m.last_step && step <= *m.last_step)
-        throw InputError(p + ": frame index " + std::to_string(step) +
+    if (m.finished) throw InputError(m.path + ": run file already closed; cannot add frames");
+    if (m.last_step && f.index <= *m.last_step)
+        throw InputError(m.path + ": frame index " + std::to_string(f.index) +
                          " is not after the last written frame " + std::to_string(*m.last_step));
+    if (m.have_particles && f.config.size() != m.n_particles &&
+        m.opt.schedule.due(f, m.last_particle_gamma))
+        throw InputError(m.path + ": frame " + std::to_string(f.index) + " has " +
+                         std::to_string(f.config.size()) + " particles; this run file holds " +
+                         std::to_string(m.n_particles));
+    try {
+        m.write(f);
+    } catch (const InputError&) {
+        m.abandon();
+        throw;
+    }
+}
+
+// After a failed write (disk full...) the library's in-memory metadata describes space that
+// never reached the disk; letting H5Fclose flush it would leave a superblock whose end-of-file
+// lies past the real end, which HDF5 then refuses to open. So the file descriptor is pointed
+// at /dev/null before closing: the file keeps the state of the last successful H5Fflush, i.e.
+// every frame written before the failure stays readable.
+void RunWriter::Impl::abandon() {
+    if (file.valid()) {
+        void* handle = nullptr;
+        if (H5Fget_vfd_handle(file.get(), H5P_DEFAULT, &handle) >= 0 && handle) {
+            const int fd = *static_cast<int*>(handle);
+            const int null_fd = ::open("/dev/null", O_WRONLY);
+            if (null_fd >= 0) {
+                ::dup2(null_fd, fd);
+                ::close(null_fd);
+            }
+        }
+    }
+    finished = true;
+    close_all();
+    file.reset();
+    H5Eclear2(H5E_DEFAULT);
+}
+
+void RunWriter::Impl::write(const Frame& f) {
+    Impl& m = *this;
+    const std::string& p = m.path;
+    const std::int64_t step = f.index;
     const double t = f.config.box.strain();
     // Particles first, observables last, then the commit counter: a reader trusts only rows
     // present in every observable dataset, so a frame cut short by a crash just disappears.
@@ -346,17 +398,22 @@ void RunWriter::finish() {
     if (m.finished) return;
     m.finished = true;
     h5::quiet();
-    // Close every dataset before the file so the close reports any pending write failure.
+    m.close_all();
+    if (m.file.valid()) {
+        const bool flushed = H5Fflush(m.file.get(), H5F_SCOPE_LOCAL) >= 0;
+        if (!m.file.reset() || !flushed) h5::fail(m.path, "cannot close run file (disk full?)");
+    }
+}
+
+void RunWriter::Impl::close_all() {
+    Impl& m = *this;
+    // Datasets before the file, so the file close is the last (and reporting) step.
     for (h5::Dataset* d : {&m.obs_step, &m.obs_time, &m.stress, &m.stop_reason, &m.protocol,
                            &m.p_step, &m.p_time, &m.edges, &m.position, &m.image, &m.species,
                            &m.diameter, &m.c_offset, &m.c_count, &m.c_pairs, &m.c_force,
                            &m.c_overlap, &m.c_rij})
         d->reset();
     m.scalar.clear();
-    if (m.file.valid()) {
-        const bool flushed = H5Fflush(m.file.get(), H5F_SCOPE_LOCAL) >= 0;
-        if (!m.file.reset() || !flushed) h5::fail(m.path, "cannot close run file (disk full?)");
-    }
 }
 
 long RunWriter::frames_written() const { return impl_->frames; }

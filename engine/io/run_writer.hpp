@@ -45,7 +45,7 @@ struct RunWriterOptions {
     bool overwrite = false;       // replace an existing file (otherwise refuse)
     int deflate = 4;              // gzip level 0-9 (0 = uncompressed)
     long chunk_rows = 256;        // observable rows per chunk
-    long contact_chunk = 4096;    // contact rows per chunk
+    long contact_chunk = 1024;    // contact rows per chunk (uncompressed, see run_writer.cpp)
     std::vector<std::string> problems() const;
 };
 
