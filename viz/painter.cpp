@@ -284,17 +284,37 @@ void Painter::draw_imgui(const ImDrawData& data) {
 }
 
 Image Painter::read() {
+    Image img;
+    read(img);
+    return img;
+}
+
+void Painter::read(Image& img) {
     const GlApi& g = gl();
     g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     g.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    Image img(width_, height_);
-    std::vector<std::uint8_t> raw(img.rgba.size());
-    g.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+    // Buffers are reused: on this VM a fresh 8 MB allocation costs ~40 ms in page faults.
+    const std::size_t bytes = 4 * std::size_t(width_) * height_;
+    img.width = width_;
+    img.height = height_;
+    if (img.rgba.size() != bytes) img.rgba.resize(bytes);
+    if (raw_.size() != bytes) raw_.resize(bytes);
+    std::vector<std::uint8_t>& raw = raw_;
+    // BGRA is llvmpipe's native layout: reading GL_RGBA takes a generic conversion path that
+    // is ~15x slower at 1080p (128 ms vs 7 ms). Swizzle while flipping the rows instead.
+    g.ReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, raw.data());
     gl().check("Painter::read");
     const std::size_t row = 4 * std::size_t(width_);
-    for (int y = 0; y < height_; ++y)
-        std::copy_n(raw.data() + (height_ - 1 - y) * row, row, img.rgba.data() + y * row);
-    return img;
+    for (int y = 0; y < height_; ++y) {
+        const std::uint8_t* in = raw.data() + (height_ - 1 - y) * row;
+        std::uint8_t* out = img.rgba.data() + y * row;
+        for (std::size_t k = 0; k < row; k += 4) {
+            out[k] = in[k + 2];
+            out[k + 1] = in[k + 1];
+            out[k + 2] = in[k];
+            out[k + 3] = in[k + 3];
+        }
+    }
 }
 
 }  // namespace jam::viz

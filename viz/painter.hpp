@@ -92,6 +92,8 @@ public:
 
     // Reads the picture back (flipping GL's bottom-up rows).
     Image read();
+    // The same into `out`, reusing its buffer when the size matches (no per-frame allocation).
+    void read(Image& out);
 
 private:
     struct Pipeline {
@@ -107,6 +109,7 @@ private:
     unsigned fbo_ = 0, color_rb_ = 0;
     int width_ = 0, height_ = 0, target_w_ = 0, target_h_ = 0;
     Texture white_;
+    std::vector<std::uint8_t> raw_;  // read-back scratch
 };
 
 }  // namespace jam::viz

@@ -22,6 +22,13 @@ Overlay& Renderer::overlay() {
 
 Image Renderer::render(const Frame& frame, const RenderStyle& style,
                        const StressStrainHistory* history, const Frame* reference) {
+    Image img;
+    render_into(img, frame, style, history, reference);
+    return img;
+}
+
+void Renderer::render_into(Image& out, const Frame& frame, const RenderStyle& style,
+                           const StressStrainHistory* history, const Frame* reference) {
     painter_->begin(style.width, style.height, style.background);
     const int w = style.width, h = style.height;
     const OverlayStyle& o = style.overlay;
@@ -34,7 +41,7 @@ Image Renderer::render(const Frame& frame, const RenderStyle& style,
         const PixelRect panel = side ? PixelRect{float(sw), 0, float(w), float(h)} : PixelRect{};
         overlay().draw(frame, legend, style, history, scene, panel);
     }
-    return painter_->read();
+    painter_->read(out);
 }
 
 }  // namespace jam::viz

@@ -24,6 +24,10 @@ public:
     // non-affine displacements (arrows, ColorBy::NonAffine; may be null).
     Image render(const Frame& frame, const RenderStyle& style,
                  const StressStrainHistory* history = nullptr, const Frame* reference = nullptr);
+    // The same into `out`, reusing its pixel buffer (use this in loops).
+    void render_into(Image& out, const Frame& frame, const RenderStyle& style,
+                     const StressStrainHistory* history = nullptr,
+                     const Frame* reference = nullptr);
 
     GlContext& context() { return *ctx_; }
     Painter& painter() { return *painter_; }

@@ -53,6 +53,7 @@ void RenderSink::run() {
         Renderer renderer(params_.backend);  // the GL context lives on this thread
         StressStrainHistory history;
         FramePtr reference;
+        Image img;
         for (;;) {
             FramePtr f;
             {
@@ -66,7 +67,7 @@ void RenderSink::run() {
             history.push_back({f->obs.gamma, f->obs.sigma_xy, f->plastic_event});
             if (!reference || params_.reference == ReferenceFrame::None) reference = f;
             const Frame* ref = params_.reference == ReferenceFrame::None ? nullptr : reference.get();
-            const Image img = renderer.render(*f, params_.style, &history, ref);
+            renderer.render_into(img, *f, params_.style, &history, ref);
             write(img, *f);
             if (params_.reference == ReferenceFrame::Previous) reference = f;
             std::lock_guard<std::mutex> lock(mutex_);
