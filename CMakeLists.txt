@@ -32,6 +32,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(mpi)
 if(JAM_BUILD_VIZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viz/CMakeLists.txt)
   add_subdirectory(viz)
 endif()

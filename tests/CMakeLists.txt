@@ -17,7 +17,7 @@ endfunction()
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
 jam_add_test(engine_tests LIBS jam_engine SOURCES ${ENGINE_TEST_SOURCES} support/fixtures.cpp)
 
-foreach(layer io viz tui)
+foreach(layer io viz tui par)
   if(TARGET jam_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

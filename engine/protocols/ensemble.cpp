@@ -96,6 +96,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         }
         if (!tr.failure.empty()) res.failure = "training: " + tr.failure;
         res.phi_j0 = tr.phi_j0;
+        if (!std::isfinite(tr.phi_j0)) return finish();
         for (double dphi : p.dphis) {
             Configuration s = tr.at_phi_j0;
             const FireResult fr = prepare_at_phi(s, tr.phi_j0 + dphi, true, ctx);
@@ -211,7 +212,7 @@ std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
     std::map<std::pair<double, double>, std::vector<const StatePoint*>> groups;
     std::map<std::pair<double, double>, std::vector<double>> phij0;
     for (const ReplicaResult& r : results) {
-        if (r.stopped || r.phi_j0 == 0) continue;
+        if (r.stopped || !(r.phi_j0 > 0)) continue;
         for (const StatePoint& s : r.points) {
             groups[{r.phi_max, s.dphi}].push_back(&s);
             phij0[{r.phi_max, s.dphi}].push_back(r.phi_j0);
@@ -279,16 +280,17 @@ PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& 
 }
 
 void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
+    // No wall times here (timing.csv has them), so tables from different runs compare exactly.
     os << "replica,seed_index,seed,phi_max,phi_j0,dphi,phi,energy,pressure,sigma_xy,z,n_rattlers,"
-          "g_hessian,bulk_hessian,g_slope,yield_stress,seconds,failure\n";
+          "g_hessian,bulk_hessian,g_slope,yield_stress,failure\n";
     os << std::setprecision(17);
     for (const ReplicaResult& r : results)
         for (const StatePoint& s : r.points)
             os << r.replica << ',' << r.seed_index << ',' << r.seed << ',' << r.phi_max << ','
                << r.phi_j0 << ',' << s.dphi << ',' << s.phi << ',' << s.energy << ',' << s.pressure
                << ',' << s.sigma_xy << ',' << s.z << ',' << s.n_rattlers << ',' << s.g_hessian
-               << ',' << s.bulk_hessian << ',' << s.g_slope << ',' << s.yield_stress << ','
-               << r.seconds << ",\"" << r.failure << "\"\n";
+               << ',' << s.bulk_hessian << ',' << s.g_slope << ',' << s.yield_stress << ",\""
+               << r.failure << "\"\n";
 }
 
 void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {

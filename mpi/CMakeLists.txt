@@ -1,0 +1,12 @@
+# jam_par: ensembles on threads and, when OpenMPI is found, across MPI ranks.
+add_library(jam_par STATIC replica_codec.cpp distributed_sweep.cpp)
+target_link_libraries(jam_par PUBLIC jam_engine PRIVATE jam_warnings)
+if(JAM_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(jam_par PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(jam_par PRIVATE JAM_HAVE_MPI=1)
+  else()
+    message(STATUS "OpenMPI not found: sweeps run on threads only")
+  endif()
+endif()

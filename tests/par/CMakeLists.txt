@@ -1,0 +1,5 @@
+add_executable(sweep_probe sweep_probe.cpp)
+target_link_libraries(sweep_probe PRIVATE jam_par jam_warnings)
+jam_add_test(par_tests LIBS jam_par SOURCES test_par.cpp)
+target_compile_definitions(par_tests PRIVATE JAM_SWEEP_PROBE="$<TARGET_FILE:sweep_probe>")
+add_dependencies(par_tests sweep_probe)

@@ -1,0 +1,69 @@
+// Ensembles across MPI ranks equal the serial run; the replica codec round-trips exactly.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/errors.hpp"
+#include "mpi/distributed_sweep.hpp"
+#include "mpi/replica_codec.hpp"
+
+using namespace jam;
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+TEST(ReplicaCodec, RoundTripsExactly) {
+    SweepParams p;
+    p.packing.n = 32;
+    p.seeds = 1;
+    p.phi_maxes = {0.88};
+    p.dphis = {1e-2};
+    p.do_shear = true;
+    p.shear.schedule.gamma_max = 0.003;
+    const ReplicaResult r = run_replica(p, sweep_replicas(p)[0], nullptr);
+    ASSERT_FALSE(r.points.empty());
+    const std::string bytes = par::encode(r);
+    const ReplicaResult back = par::decode(bytes);
+    EXPECT_EQ(par::encode(back), bytes);
+    EXPECT_EQ(back.phi_j0, r.phi_j0);
+    EXPECT_EQ(back.points[0].shear.size(), r.points[0].shear.size());
+    EXPECT_THROW(par::decode(bytes.substr(0, bytes.size() / 2)), InputError);
+    EXPECT_THROW(par::decode("garbage"), InputError);
+}
+
+TEST(MpiSweep, TwoRanksEqualSerial) {
+    if (!par::MpiSession::compiled_with_mpi()) GTEST_SKIP() << "built without MPI";
+    if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+    const auto base = std::filesystem::temp_directory_path() / ("jam_mpi_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(base);
+    const std::string probe = JAM_SWEEP_PROBE;
+    ASSERT_EQ(std::system((probe + " " + (base / "serial").string() + " > /dev/null").c_str()), 0);
+    const std::string mpirun =
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp "
+        "OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo "
+        "mpirun --oversubscribe -np 2 " + probe + " " + (base / "mpi").string() + " > " +
+        (base / "mpirun.log").string() + " 2>&1";
+    std::filesystem::create_directories(base);
+    const int rc = std::system(mpirun.c_str());
+    ASSERT_EQ(rc, 0) << slurp(base / "mpirun.log");
+    for (const char* f : {"replicas.csv", "aggregate.csv", "shear.csv", "training.csv"}) {
+        const std::string a = slurp(base / "serial" / f), b = slurp(base / "mpi" / f);
+        EXPECT_FALSE(a.empty()) << f;
+        EXPECT_EQ(a, b) << f << " differs between serial and 2 ranks";
+    }
+    // Each rank wrote its own replica file.
+    EXPECT_TRUE(std::filesystem::exists(base / "mpi" / "rank-0.csv"));
+    EXPECT_TRUE(std::filesystem::exists(base / "mpi" / "rank-1.csv"));
+    std::filesystem::remove_all(base);
+}
+
+}  // namespace
