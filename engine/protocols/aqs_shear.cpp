@@ -76,6 +76,8 @@ std::vector<std::string> ShearParams::problems() const {
     std::vector<std::string> out = schedule.problems();
     if (pressure && !(*pressure > 0)) out.push_back("pressure must be positive");
     if (frame_every < 0) out.push_back("frame_every must be >= 0");
+    if (start_step < 0) out.push_back("start_step must be >= 0");
+    if (checkpoint_every < 0) out.push_back("checkpoint_every must be >= 0");
     return out;
 }
 
@@ -123,19 +125,30 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     const std::vector<double> inc = p.schedule.increments();
     const std::string name = p.pressure ? "npshear" : (p.schedule.amplitude > 0 ? "cyclic" : "shear");
 
-    // The start state, relaxed at the current strain so record 0 is a true minimum.
-    FireResult r0 = minimize_fire(c, ctx.model, ctx.fire, dofs, ctx.control);
-    FramePtr prev = make_frame(c, ctx.model, name, ctx.frame_counter++, 0, &r0);
-    res.records.push_back(record_of(*prev, 0.0, 0));
-    ctx.emit(prev);
+    if (p.start_step > static_cast<long>(inc.size()))
+        throw InputError("shear: resume step " + std::to_string(p.start_step) + " is past the end (" +
+                         std::to_string(inc.size()) + " steps)");
+    // The start state, relaxed at the current strain so record 0 is a true minimum (a resumed
+    // run starts from a checkpointed minimum and is not touched).
+    ctx.model.neighbor_list().build(c);
+    FireResult r0;
+    if (p.start_step == 0) {
+        r0 = minimize_fire(c, ctx.model, ctx.fire, dofs, ctx.control);
+    } else {
+        r0.reason = StopReason::Converged;
+    }
+    FramePtr prev = make_frame(c, ctx.model, name, ctx.frame_counter++, p.start_step, &r0);
+    res.records.push_back(record_of(*prev, 0.0, p.start_step));
+    if (p.start_step == 0) ctx.emit(prev);
     auto prev_set = contact_set(prev->contacts);
 
-    for (size_t k = 0; k < inc.size(); ++k) {
+    for (size_t k = static_cast<size_t>(p.start_step); k < inc.size(); ++k) {
         if (ctx.stop_requested()) {
             res.stopped = true;
             break;
         }
         const long step = static_cast<long>(k) + 1;
+        ctx.model.neighbor_list().build(c);  // each step a pure function of its start state
         c.box.shear_affine(c.positions, inc[k]);
         const FireResult r = minimize_fire(c, ctx.model, ctx.fire, dofs, ctx.control);
         if (r.reason == StopReason::Stopped) {
@@ -164,6 +177,10 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         }
         prev_set = now;
         prev = fr;
+        if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0) {
+            ctx.model.neighbor_list().build(c);  // wraps c: the checkpoint holds the exact state
+            p.on_checkpoint(c, step);
+        }
         if (step % 10 == 0 || k + 1 == inc.size()) {
             char buf[200];
             std::snprintf(buf, sizeof buf, "gamma = %.4e  sigma_xy = %.3e  P = %.3e  Z = %.2f",

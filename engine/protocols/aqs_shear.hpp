@@ -8,6 +8,7 @@
 // point (gamma = dgamma_first) is the paper's slope measurement.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,14 @@ struct ShearParams {
     double plastic_drop = 1e-3;      // a step is plastic if sigma_xy drops by more than this
                                      // fraction of max(P, |sigma_xy|)
     int frame_every = 1;             // emit a frame every k steps (observables always recorded)
+    // Resume: continue with increment number start_step (0 = a fresh run). The configuration
+    // passed in must be the one checkpointed after step start_step; the start state is then not
+    // re-relaxed and record 0 is that state.
+    long start_step = 0;
+    // Called after every `checkpoint_every` steps (0 = never) with the configuration and the
+    // number of steps done; the console writes a checkpoint file from it.
+    long checkpoint_every = 0;
+    std::function<void(const Configuration&, long steps_done)> on_checkpoint;
     std::vector<std::string> problems() const;
 };
 
@@ -59,7 +68,9 @@ struct ShearResult {
     double yield_stress(double gamma_from = 0.2) const;  // mean sigma_xy over gamma - gamma0 > from
 };
 
-// Shears c in place. `start_step` and `start_record` let a resumed run continue its numbering.
+// Shears c in place. Every step starts from a freshly built neighbour list, so a step is a pure
+// function of the configuration at its start: a run resumed from a checkpoint ends bit for bit
+// where the uninterrupted run ends.
 ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx);
 
 }  // namespace jam

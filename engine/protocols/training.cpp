@@ -20,6 +20,7 @@ std::vector<std::string> TrainingParams::problems() const {
 }
 
 FireResult prepare_at_phi(Configuration& c, double phi, bool stabilize, ProtocolContext& ctx) {
+    ctx.model.neighbor_list().build(c);  // each step a pure function of its start state
     c.set_packing_fraction(phi);
     BoxDofs dofs;
     dofs.shear = stabilize;
@@ -107,6 +108,15 @@ TrainingResult train(Configuration& c, const TrainingParams& p, ProtocolContext&
             res.stopped = true;
             return res;
         }
+    }
+    if (res.curve.back().energy < p.u_jam) {
+        // Never jammed: phi_J0 lies above phi_max and the decompression rule cannot find it.
+        res.phi_j0 = NAN;
+        res.at_phi_j0 = c;
+        res.failure = "not jammed at phi_max = " + std::to_string(p.phi_max) +
+                      " (U < u_jam): phi_J0 is above the training depth; train deeper";
+        res.steps = st.step;
+        return res;
     }
     decompress(c, p, st, phi, res);
     res.steps = st.step;

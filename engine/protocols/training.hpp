@@ -31,7 +31,7 @@ struct TrainingPoint {
 };
 
 struct TrainingResult {
-    double phi_j0 = 0;
+    double phi_j0 = 0;           // NaN if the packing never jammed up to phi_max
     Configuration at_phi_j0;     // the first unjammed state (U < u_jam)
     Configuration last_jammed;   // the last state with U >= u_jam, just above phi_J0
     std::vector<TrainingPoint> curve;  // U(phi) along the cycle (Fig. 1a)

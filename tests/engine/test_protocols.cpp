@@ -1,0 +1,225 @@
+// The paper's protocols at small N: schedule exactness, training gives a sensible, (nearly)
+// isostatic jammed state, static scaling P ~ dphi and G ~ dphi^0.5, G from the slope equals G
+// from the Hessian, and ensembles are bit-identical serial and threaded.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "engine/measure.hpp"
+#include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/linear_response.hpp"
+#include "engine/protocols/training.hpp"
+#include "support/fixtures.hpp"
+
+using namespace jam;
+
+namespace {
+
+TEST(ShearSchedule, IsExactlyThePapers) {
+    ShearSchedule s;  // 1e-7 .. 1e-3 log-spaced (10 per decade), then 1e-3 to gamma = 1
+    const std::vector<double> inc = s.increments();
+    double g = 0;
+    size_t k = 0;
+    for (; k <= 40; ++k) {
+        g += inc[k];
+        EXPECT_NEAR(g, 1e-7 * std::pow(10.0, k / 10.0), 1e-12 * g) << "point " << k;
+    }
+    EXPECT_NEAR(inc[0], 1e-7, 1e-22);
+    EXPECT_NEAR(g, 1e-3, 1e-15);
+    for (; k < inc.size(); ++k) {
+        EXPECT_NEAR(inc[k], 1e-3, 1e-15) << "step " << k;
+        g += inc[k];
+    }
+    EXPECT_NEAR(g, 1.0, 1e-12);
+    EXPECT_EQ(inc.size(), 41u + 999u);
+    // Increments grow monotonically through the log part.
+    // (The first increment reaches the first point from 0, so growth starts at the second.)
+    for (size_t q = 2; q <= 40; ++q) EXPECT_GT(inc[q], inc[q - 1]);
+    ShearSchedule fine;
+    fine.dgamma_first = 1e-9;
+    EXPECT_NEAR(fine.increments()[0], 1e-9, 1e-24);
+}
+
+TEST(ShearSchedule, CyclicReturnsToZero) {
+    ShearSchedule s;
+    s.amplitude = 0.01;
+    s.fixed_dgamma = 1e-3;
+    s.cycles = 2;
+    const auto inc = s.increments();
+    EXPECT_EQ(inc.size(), 2u * 40u);
+    EXPECT_NEAR(std::accumulate(inc.begin(), inc.end(), 0.0), 0.0, 1e-15);
+    double g = 0, gmax = 0, gmin = 0;
+    for (double d : inc) g += d, gmax = std::max(gmax, g), gmin = std::min(gmin, g);
+    EXPECT_NEAR(gmax, 0.01, 1e-15);
+    EXPECT_NEAR(gmin, -0.01, 1e-15);
+}
+
+TEST(ShearSchedule, RejectsBadInput) {
+    ShearSchedule s;
+    s.gamma_max = -1;
+    EXPECT_FALSE(s.problems().empty());
+    ShearParams p;
+    p.pressure = -1.0;
+    EXPECT_FALSE(p.problems().empty());
+}
+
+TEST(Training, GivesSensiblePhiJ0AndIsostaticState) {
+    Configuration c = random_packing({.n = 128, .phi = 0.8395, .seed = 4});
+    ProtocolContext ctx;
+    TrainingParams tp;
+    tp.phi_max = 0.9;
+    const TrainingResult r = train(c, tp, ctx);
+    ASSERT_TRUE(std::isfinite(r.phi_j0));
+    EXPECT_GT(r.phi_j0, 0.82);
+    EXPECT_LT(r.phi_j0, 0.87);
+    EXPECT_TRUE(r.failure.empty()) << r.failure;
+    // The curve: compression to phi_max, then decompression to phi_J0 with U < 1e-16 only at the end.
+    EXPECT_NEAR(r.curve.front().phi, 0.8395, 1e-12);
+    double top = 0;
+    for (const auto& p : r.curve) top = std::max(top, p.phi);
+    EXPECT_NEAR(top, 0.9, 1e-9);
+    EXPECT_LT(r.curve.back().energy, 1e-16);
+    EXPECT_GE(r.curve[r.curve.size() - 2].energy, 1e-16);
+    // Just above phi_J0 the non-rattler network is (nearly) isostatic: N_c >= 2 (N - N_r) - 1.
+    Configuration j = r.last_jammed;
+    EnergyModel m;
+    const Observables o = measure(j, m);
+    EXPECT_GE(o.n_contacts_nr, 2 * (o.n - o.n_rattlers) - 1);
+    EXPECT_LE(o.n_contacts_nr, 2 * (o.n - o.n_rattlers) + 4);
+    EXPECT_NEAR(o.z, 4.0, 0.2);
+}
+
+TEST(Training, NotJammedAtDepthIsReported) {
+    Configuration c = random_packing({.n = 64, .phi = 0.70, .seed = 1});
+    ProtocolContext ctx;
+    TrainingParams tp;
+    tp.phi_max = 0.7005;
+    tp.dphi_up = 1e-4;
+    const TrainingResult r = train(c, tp, ctx);
+    EXPECT_TRUE(std::isnan(r.phi_j0));
+    EXPECT_NE(r.failure.find("not jammed"), std::string::npos);
+}
+
+TEST(LinearResponse, SlopeEqualsHessian) {
+    Configuration c = random_packing({.n = 128, .phi = 0.87, .seed = 8});
+    ProtocolContext ctx;
+    minimize_fire(c, ctx.model, ctx.fire, {.shear = true});
+    const LinearResponse lr = linear_response(c, ctx.model);
+    ShearParams sp;
+    sp.schedule.gamma_max = 1e-6;
+    const ShearResult sr = shear(c, sp, ctx);
+    ASSERT_GE(sr.records.size(), 2u);
+    EXPECT_NEAR(sr.g_slope(), lr.g, 1e-4 * lr.g);
+    EXPECT_GT(lr.g_affine, lr.g);  // non-affine relaxation softens
+    EXPECT_GT(lr.bulk, lr.g);
+}
+
+double exponent_of(const std::vector<Aggregate>& agg, double Aggregate::*field) {
+    std::vector<double> x, y;
+    for (const Aggregate& a : agg) x.push_back(a.dphi), y.push_back(a.*field);
+    return fit_power_law(x, y).exponent;
+}
+
+TEST(StaticScaling, PressureLinearAndShearModulusSquareRoot) {
+    SweepParams p;
+    p.packing.n = 128;
+    p.packing.seed = 11;
+    p.seeds = 4;
+    p.phi_maxes = {0.86};
+    // Far enough above phi_J0 that N = 128 is out of the finite-size regime (dphi N^2 >> 1).
+    p.dphis = {1e-3, 1e-2, 1e-1};
+    const auto res = run_sweep(p, 2, nullptr);
+    const auto agg = aggregate(res);
+    ASSERT_EQ(agg.size(), 3u);
+    for (const Aggregate& a : agg) EXPECT_GE(a.count, 3);  // at most one replica may not jam
+    const double bp = exponent_of(agg, &Aggregate::pressure);
+    const double bg = exponent_of(agg, &Aggregate::g_hessian);
+    EXPECT_NEAR(bp, 1.0, 0.1) << "P ~ dphi^" << bp;
+    // Small N with 4 seeds: G is noisy and lifted at the low end by finite size; the bound
+    // still separates the square root from a constant (0) or a linear law (1).
+    EXPECT_GT(bg, 0.25) << "G ~ dphi^" << bg;
+    EXPECT_LT(bg, 0.7) << "G ~ dphi^" << bg;
+}
+
+TEST(Ensemble, SerialAndThreadedAreBitIdentical) {
+    SweepParams p;
+    p.packing.n = 64;
+    p.seeds = 3;
+    p.phi_maxes = {0.86};
+    p.dphis = {1e-3};
+    p.do_shear = true;
+    p.shear.schedule.gamma_max = 0.01;
+    const auto a = run_sweep(p, 1, nullptr);
+    const auto b = run_sweep(p, 2, nullptr);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(a[k].seed, b[k].seed);
+        EXPECT_EQ(std::isnan(a[k].phi_j0), std::isnan(b[k].phi_j0));
+        if (std::isnan(a[k].phi_j0)) continue;
+        EXPECT_EQ(a[k].phi_j0, b[k].phi_j0);
+        ASSERT_EQ(a[k].points.size(), b[k].points.size());
+        for (size_t q = 0; q < a[k].points.size(); ++q) {
+            EXPECT_EQ(a[k].points[q].pressure, b[k].points[q].pressure);
+            ASSERT_EQ(a[k].points[q].shear.size(), b[k].points[q].shear.size());
+            for (size_t s = 0; s < a[k].points[q].shear.size(); ++s)
+                EXPECT_EQ(a[k].points[q].shear[s].sigma_xy, b[k].points[q].shear[s].sigma_xy);
+        }
+    }
+    // A replica run alone equals the same replica inside the sweep.
+    const auto specs = sweep_replicas(p);
+    const ReplicaResult alone = run_replica(p, specs[1], nullptr);
+    EXPECT_EQ(alone.phi_j0, a[1].phi_j0);
+}
+
+TEST(FitPowerLaw, RecoversExponentAndPrefactor) {
+    std::vector<double> x{1e-4, 1e-3, 1e-2, 1e-1}, y;
+    for (double v : x) y.push_back(0.29 * std::pow(v, 1.03));
+    const PowerFit f = fit_power_law(x, y);
+    EXPECT_NEAR(f.exponent, 1.03, 1e-12);
+    EXPECT_NEAR(f.prefactor, 0.29, 1e-12);
+    EXPECT_EQ(f.points, 4);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ShearResume, EndsBitForBitWhereUninterruptedRunEnds) {
+    Configuration start = random_packing({.n = 96, .phi = 0.87, .seed = 21});
+    ProtocolContext c0;
+    minimize_fire(start, c0.model, c0.fire, {.shear = true});
+    ShearParams p;
+    p.schedule.fixed_dgamma = 2e-3;
+    p.schedule.gamma_max = 0.04;  // 20 steps
+    // Uninterrupted.
+    Configuration a = start;
+    ProtocolContext ca;
+    const ShearResult ra = shear(a, p, ca);
+    // Interrupted after 9 steps (checkpoint copy), then resumed in a fresh context.
+    Configuration b = start, saved;
+    long saved_step = -1;
+    ShearParams pb = p;
+    pb.checkpoint_every = 9;
+    pb.on_checkpoint = [&](const Configuration& c, long k) {
+        if (saved_step < 0) saved = c, saved_step = k;
+    };
+    ProtocolContext cb;
+    shear(b, pb, cb);
+    ASSERT_EQ(saved_step, 9);
+    ShearParams pr = p;
+    pr.start_step = saved_step;
+    ProtocolContext cr;
+    Configuration resumed = saved;
+    const ShearResult rr = shear(resumed, pr, cr);
+    a.wrap();
+    resumed.wrap();
+    EXPECT_EQ(a.positions, resumed.positions);  // exact, not approximate
+    EXPECT_EQ(a.box.strain(), resumed.box.strain());
+    EXPECT_EQ(ra.records.back().sigma_xy, rr.records.back().sigma_xy);
+    EXPECT_EQ(rr.records.front().step, 9);
+    EXPECT_EQ(rr.records.size(), 12u);  // record 0 (the checkpointed state) + 11 steps
+}
+
+}  // namespace
