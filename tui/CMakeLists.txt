@@ -1,0 +1,42 @@
+# jam_tui: the console (command language, session, REPL, dashboard); `jamscope` is a thin main.
+set(CURSES_NEED_WIDE TRUE)
+find_package(Curses REQUIRED)
+find_library(JAM_READLINE_LIB readline REQUIRED)
+find_path(JAM_READLINE_INCLUDE readline/readline.h REQUIRED)
+
+# Demo scripts compiled in (one source of truth: assets/demos/*.jam).
+file(GLOB JAM_DEMO_SCRIPTS CONFIGURE_DEPENDS ${JAM_ASSETS_DIR}/demos/*.jam)
+set(demo_header "// Generated from assets/demos by tui/CMakeLists.txt. Do not edit.\n#pragma once\n")
+string(APPEND demo_header "namespace jam::tui {\nstruct DemoScript { const char* name; const char* text; };\n")
+string(APPEND demo_header "inline constexpr DemoScript kDemoScripts[] = {\n")
+foreach(script ${JAM_DEMO_SCRIPTS})
+  get_filename_component(demo_name ${script} NAME_WE)
+  file(READ ${script} demo_text)
+  string(APPEND demo_header "  {\"${demo_name}\", R\"JAMDEMO(${demo_text})JAMDEMO\"},\n")
+endforeach()
+string(APPEND demo_header "};\n}  // namespace jam::tui\n")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/tui_demo_scripts.hpp
+     CONTENT "${demo_header}" @ONLY)
+
+file(GLOB JAM_TUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM JAM_TUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(jam_tui STATIC ${JAM_TUI_SOURCES})
+target_include_directories(jam_tui PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CURSES_INCLUDE_DIRS}
+                           ${JAM_READLINE_INCLUDE} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(jam_tui PUBLIC jam_engine Threads::Threads
+                      PRIVATE ${CURSES_LIBRARIES} ${JAM_READLINE_LIB} jam_warnings)
+target_compile_definitions(jam_tui PRIVATE JAM_ASSETS_DIR="${JAM_ASSETS_DIR}")
+
+# The storage and renderer layers are optional at build time: the console reports "not built"
+# for the commands that need them.
+if(TARGET jam_io)
+  target_link_libraries(jam_tui PUBLIC jam_io)
+  target_compile_definitions(jam_tui PUBLIC JAM_TUI_HAVE_IO=1)
+endif()
+if(TARGET jam_viz)
+  target_link_libraries(jam_tui PUBLIC jam_viz)
+  target_compile_definitions(jam_tui PUBLIC JAM_TUI_HAVE_VIZ=1)
+endif()
+
+add_executable(jamscope main.cpp)
+target_link_libraries(jamscope PRIVATE jam_tui jam_warnings)

@@ -1,0 +1,109 @@
+#include "tui/braille.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace jam::tui {
+
+namespace {
+// Bit of dot (dx, dy) within a cell (Unicode braille patterns, U+2800).
+constexpr unsigned char kDotBit[4][2] = {{0x01, 0x08}, {0x02, 0x10}, {0x04, 0x20}, {0x40, 0x80}};
+
+std::string utf8(unsigned cp) {
+    std::string s;
+    s += static_cast<char>(0xE0 | (cp >> 12));
+    s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    s += static_cast<char>(0x80 | (cp & 0x3F));
+    return s;
+}
+
+std::string label(double v) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+}  // namespace
+
+BrailleCanvas::BrailleCanvas(int cols, int rows)
+    : cols_(std::max(1, cols)), rows_(std::max(1, rows)),
+      cells_(static_cast<size_t>(cols_) * rows_, 0) {}
+
+void BrailleCanvas::set(int x, int y) {
+    if (x < 0 || y < 0 || x >= width() || y >= height()) return;
+    cells_[static_cast<size_t>(y / 4) * cols_ + x / 2] |= kDotBit[y % 4][x % 2];
+}
+
+void BrailleCanvas::line(int x0, int y0, int x1, int y1) {
+    const int n = std::max(std::abs(x1 - x0), std::abs(y1 - y0));
+    if (n > 4 * (width() + height())) return;  // a jump across the whole canvas: skip
+    for (int i = 0; i <= n; ++i) {
+        const double t = n ? static_cast<double>(i) / n : 0;
+        set(static_cast<int>(std::lround(x0 + t * (x1 - x0))),
+            static_cast<int>(std::lround(y0 + t * (y1 - y0))));
+    }
+}
+
+std::string BrailleCanvas::row(int r) const {
+    std::string s;
+    for (int c = 0; c < cols_; ++c) s += utf8(0x2800u + cells_[static_cast<size_t>(r) * cols_ + c]);
+    return s;
+}
+
+std::vector<std::string> braille_plot(const std::vector<double>& xs, const std::vector<double>& ys,
+                                      const BrailleOptions& o) {
+    std::vector<std::pair<double, double>> pts;
+    const size_t n = std::min(xs.size(), ys.size());
+    for (size_t i = 0; i < n; ++i) {
+        double x = xs[i], y = ys[i];
+        if (!std::isfinite(x) || !std::isfinite(y)) continue;
+        if (o.log_x) {
+            if (x <= 0) continue;
+            x = std::log10(x);
+        }
+        if (o.log_y) {
+            if (y <= 0) continue;
+            y = std::log10(y);
+        }
+        pts.emplace_back(x, y);
+    }
+    if (pts.empty()) return {"(no data" + std::string(o.log_x || o.log_y ? " > 0 on a log axis)" : ")")};
+    double x0 = pts[0].first, x1 = x0, y0 = pts[0].second, y1 = y0;
+    for (const auto& [x, y] : pts) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x);
+        y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+    if (x1 == x0) x1 = x0 + 1;
+    if (y1 == y0) {
+        y0 -= 0.5 * std::max(1e-300, std::fabs(y0));
+        y1 += 0.5 * std::max(1e-300, std::fabs(y1));
+        if (y1 == y0) y1 = y0 + 1;
+    }
+    BrailleCanvas cv(o.cols, o.rows);
+    auto px = [&](double x) { return static_cast<int>(std::lround((x - x0) / (x1 - x0) * (cv.width() - 1))); };
+    auto py = [&](double y) { return static_cast<int>(std::lround((y1 - y) / (y1 - y0) * (cv.height() - 1))); };
+    for (size_t i = 0; i < pts.size(); ++i) {
+        if (i == 0) cv.set(px(pts[0].first), py(pts[0].second));
+        else cv.line(px(pts[i - 1].first), py(pts[i - 1].second), px(pts[i].first), py(pts[i].second));
+    }
+    auto unlog = [](double v, bool lg) { return lg ? std::pow(10.0, v) : v; };
+    const std::string top = label(unlog(y1, o.log_y)), bottom = label(unlog(y0, o.log_y));
+    const size_t w = std::max(top.size(), bottom.size());
+    std::vector<std::string> lines;
+    if (!o.title.empty()) lines.push_back(std::string(w + 1, ' ') + o.title);
+    for (int r = 0; r < o.rows; ++r) {
+        std::string lab = r == 0 ? top : r == o.rows - 1 ? bottom : "";
+        lab.insert(0, w - lab.size(), ' ');
+        lines.push_back(lab + "\u2502" + cv.row(r));  // U+2502 box drawing vertical
+    }
+    const std::string xl = label(unlog(x0, o.log_x)), xr = label(unlog(x1, o.log_x));
+    std::string axis = std::string(w, ' ') + "\u2514";
+    for (int c = 0; c < o.cols; ++c) axis += "\u2500";
+    lines.push_back(axis);
+    const int gap = std::max(1, o.cols - static_cast<int>(xl.size() + xr.size()));
+    lines.push_back(std::string(w + 1, ' ') + xl + std::string(gap, ' ') + xr +
+                    (o.log_x ? "  (log)" : ""));
+    return lines;
+}
+
+}  // namespace jam::tui

@@ -1,0 +1,378 @@
+// The command and parameter tables (data only; behaviour lives in the executors). Defaults are
+// the paper's (Kawasaki & Miyazaki) unless a comment says otherwise. Users' scripts depend on
+// these names: add, alias, but do not rename.
+#include "tui/command_table.hpp"
+
+namespace jam::tui {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using T = ValueType;
+
+ValueSpec num(std::string name, std::string def, std::string doc, double lo = -kInf,
+              double hi = kInf, bool lo_open = false) {
+    ValueSpec v;
+    v.name = std::move(name);
+    v.type = T::Double;
+    v.default_text = std::move(def);
+    v.doc = std::move(doc);
+    v.min = lo;
+    v.max = hi;
+    v.min_open = lo_open;
+    return v;
+}
+ValueSpec pos(std::string name, std::string def, std::string doc) {  // > 0
+    return num(std::move(name), std::move(def), std::move(doc), 0, kInf, true);
+}
+ValueSpec integer(std::string name, std::string def, std::string doc, double lo = -kInf,
+                  double hi = kInf) {
+    ValueSpec v = num(std::move(name), std::move(def), std::move(doc), lo, hi);
+    v.type = T::Int;
+    return v;
+}
+ValueSpec word(std::string name, T type, std::string def, std::string doc,
+               std::vector<std::string> choices = {}) {
+    ValueSpec v;
+    v.name = std::move(name);
+    v.type = type;
+    v.default_text = std::move(def);
+    v.doc = std::move(doc);
+    v.choices = std::move(choices);
+    return v;
+}
+ValueSpec enumeration(std::string name, std::string def, std::string doc,
+                      std::vector<std::string> choices) {
+    return word(std::move(name), T::Enum, std::move(def), std::move(doc), std::move(choices));
+}
+ValueSpec required(ValueSpec v) {
+    v.required = true;
+    return v;
+}
+ValueSpec file_arg(std::string doc, std::vector<std::string> keywords = {}) {
+    return required(word("FILE", T::Path, "", std::move(doc), std::move(keywords)));
+}
+FlagSpec json_flag() { return {"json", "print the result as one JSON object"}; }
+FlagSpec force_flag() { return {"force", "overwrite an existing file"}; }
+
+std::vector<ValueSpec> fire_keys() {
+    return {
+        pos("tolerance", "1e-14", "stop when the mean |f_j| is below this (eps/sigma_S)"),
+        enumeration("algorithm", "fire2", "minimiser: FIRE 2.0 (Guenole 2020) or Bitzek 2006",
+                    {"fire2", "bitzek"}),
+        enumeration("stabilize", "none",
+                    "shear: relax the box strain too, removing residual sigma_xy "
+                    "(Dagois-Bohy 2012)",
+                    {"none", "shear"}),
+        pos("pressure", "", "relax the box area at constant pressure P0 (eps/sigma_S^2)"),
+        integer("max_iterations", "20000000", "give up after this many FIRE iterations", 1),
+    };
+}
+
+std::vector<ValueSpec> training_keys() {
+    return {
+        pos("dphi_up", "1e-4", "compression step in phi"),
+        pos("dphi_down", "1e-4", "decompression step while U > u_fine"),
+        pos("dphi_fine", "1e-6", "decompression step once U < u_fine"),
+        pos("u_fine", "1e-8", "energy per particle below which fine steps start (eps)"),
+        pos("u_jam", "1e-16", "phi_J0 is the first phi with U below this (eps)"),
+        enumeration("stabilize", "shear", "shear-stabilised relaxation at every step",
+                    {"shear", "none"}),
+        integer("frame_every", "0", "emit a frame every k steps (0: end points only)", 0),
+    };
+}
+
+std::vector<ValueSpec> schedule_keys() {
+    return {
+        pos("dgamma", "", "constant strain step (default: the paper's log-spaced schedule)"),
+        pos("dgamma_first", "1e-7", "first strain point of the log schedule (paper: 1e-7, 1e-9)"),
+        pos("gamma_switch", "1e-3", "end of the log-spaced part"),
+        pos("dgamma_max", "1e-3", "constant step after gamma_switch"),
+        integer("per_decade", "10", "log-spaced strain points per decade", 1, 1000),
+        pos("amplitude", "", "cyclic shear: strain amplitude (0 -> +A -> -A -> 0)"),
+        integer("cycles", "1", "cyclic shear: number of cycles", 1, 1e6),
+        pos("pressure", "", "constant-pressure AQS at P0 (box area relaxed)"),
+        integer("frame_every", "1", "emit a frame every k steps (observables every step)", 1),
+    };
+}
+
+std::vector<CommandSpec> build_commands() {
+    std::vector<CommandSpec> c;
+    auto add = [&](CommandSpec s) { c.push_back(std::move(s)); };
+
+    // ---- state ----
+    add({.name = "packing random",
+         .summary = "a random binary packing (overlaps allowed; minimise or train next)",
+         .keys = {integer("n", "1156", "number of disks", 2, 1e7),
+                  num("phi", "0.8395", "packing fraction", 0, 4, true),
+                  integer("seed", "1", "random seed (same seed, same packing)", 0, 9.0e18),
+                  num("ratio", "1.4", "diameter ratio sigma_L / sigma_S", 1, 100),
+                  num("large_fraction", "0.5", "fraction of large disks", 0, 1),
+                  pos("aspect", "1", "box aspect ratio L_y / L_x")},
+         .example = "packing random n=400 phi=0.84 seed=7"});
+    add({.name = "load",
+         .summary = "read a configuration (run file frame, checkpoint, LAMMPS data, XYZ)",
+         .args = {file_arg("file to read")},
+         .keys = {enumeration("format", "auto", "file format (auto: from the extension)",
+                              {"auto", "h5", "checkpoint", "lammps", "xyz"}),
+                  integer("frame", "-1", "run files: frame index (-1: the last)", -1e12, 1e12),
+                  word("diameters", T::String, "",
+                       "LAMMPS: type-to-diameter map, e.g. 1:1.0,2:1.4")},
+         .example = "load run.h5 frame=10"});
+    add({.name = "save",
+         .summary = "write the current state (run file, checkpoint, LAMMPS data, XYZ, CSV)",
+         .args = {file_arg("file to write")},
+         .keys = {enumeration("format", "auto", "file format (auto: from the extension)",
+                              {"auto", "h5", "checkpoint", "lammps", "xyz", "csv"})},
+         .flags = {force_flag()},
+         .example = "save jammed.h5"});
+    add({.name = "export",
+         .summary = "write LAMMPS/OVITO (data, dump, contact bonds) or CSV forms",
+         .args = {file_arg("file to write")},
+         .keys = {enumeration("format", "auto",
+                              "auto: .data/.lmp LAMMPS data, .dump dump, .xyz, .csv observables",
+                              {"auto", "lammps", "dump", "contacts", "xyz", "csv"})},
+         .flags = {force_flag()},
+         .example = "export state.dump"});
+
+    // ---- protocols ----
+    add({.name = "minimize",
+         .aliases = {"minimise", "relax"},
+         .summary = "relax the current state with FIRE",
+         .keys = fire_keys(),
+         .flags = {json_flag()},
+         .long_running = true,
+         .example = "minimize stabilize=shear"});
+    add({.name = "set phi",
+         .summary = "affinely rescale to packing fraction VALUE, then minimise",
+         .args = {required(num("VALUE", "", "target packing fraction", 0, 4, true))},
+         .keys = {enumeration("stabilize", "shear", "shear-stabilised relaxation",
+                              {"shear", "none"})},
+         .long_running = true,
+         .example = "set phi 0.85"});
+    {
+        CommandSpec s{.name = "train",
+                      .summary = "mechanical training: compress to phimax, decompress to phi_J0",
+                      .long_running = true,
+                      .details = "Starts from the current state (usually `packing random` at "
+                                 "phi = 0.8395) and ends at phi_J0,\nthe first phi on the way "
+                                 "down with U < u_jam.",
+                      .example = "train phimax=1.2"};
+        s.keys = training_keys();
+        s.keys.insert(s.keys.begin(), num("phimax", "1.2", "training depth phi_MAX", 0, 4, true));
+        s.flags = {json_flag()};
+        add(std::move(s));
+    }
+    {
+        CommandSpec s{.name = "jam",
+                      .summary = "find phi_J0 of the current (jammed) state by decompression",
+                      .long_running = true,
+                      .example = "jam"};
+        s.keys = training_keys();
+        s.keys.erase(s.keys.begin());  // no compression leg: dphi_up does not apply
+        s.flags = {json_flag()};
+        add(std::move(s));
+    }
+    add({.name = "prepare",
+         .summary = "the state at phi_J0 + dphi (phi_J0 of the last train or jam), relaxed",
+         .keys = {required(num("dphi", "", "phi - phi_J0; negative: below jamming", -0.5, 0.5)),
+                  enumeration("stabilize", "shear", "shear-stabilised relaxation",
+                              {"shear", "none"})},
+         .flags = {json_flag()},
+         .long_running = true,
+         .details = "Starts from the configuration that train/jam found at phi_J0, so repeated "
+                    "prepares with\ndifferent dphi all start from the same state.",
+         .example = "prepare dphi=1e-3"});
+    {
+        CommandSpec s{.name = "shear",
+                      .summary = "athermal quasi-static simple shear",
+                      .args = {word("MODE", T::Enum, "", "cyclic: oscillatory shear", {"cyclic"})},
+                      .long_running = true,
+                      .details = "Default schedule (paper): strain points log-spaced from "
+                                 "dgamma_first up to gamma_switch,\nthen steps of dgamma_max. "
+                                 "`to` is the strain added to the current one.",
+                      .example = "shear to=1"};
+        s.keys = schedule_keys();
+        s.keys.insert(s.keys.begin(), pos("to", "", "strain to add (required unless cyclic)"));
+        s.flags = {json_flag(), {"cyclic", "same as the MODE word cyclic"}};
+        add(std::move(s));
+    }
+    add({.name = "phij",
+         .summary = "phi_J(gamma) of the current sheared state at fixed strain (Fig. 5a)",
+         .keys = {pos("dphi", "1e-4", "coarse step in phi"),
+                  pos("dphi_fine", "1e-6", "fine step near the transition"),
+                  pos("u_fine", "1e-8", "energy per particle that starts fine steps"),
+                  pos("u_jam", "1e-16", "jamming threshold on U per particle")},
+         .flags = {json_flag()},
+         .long_running = true});
+    add({.name = "modulus",
+         .summary = "linear-response shear and bulk moduli from the Hessian",
+         .flags = {json_flag()},
+         .long_running = true});
+    add({.name = "sweep",
+         .summary = "ensemble: seeds x phimax x dphi, train, prepare, shear; mean and error",
+         .keys = {integer("seeds", "4", "replicas per point", 1, 100000),
+                  integer("seed", "1", "base seed (replica seeds derive from it)", 0, 9.0e18),
+                  integer("n", "256", "disks per replica", 2, 1e7),
+                  word("phimax", T::String, "1.2", "comma-separated phi_MAX values"),
+                  word("dphi", T::String, "1e-3", "comma-separated phi - phi_J0 values"),
+                  num("to", "0", "strain to shear each prepared state to (0: no shear)", 0),
+                  integer("threads", "0", "worker threads (0: all cores)", 0, 1024),
+                  word("out", T::Path, "", "directory for per-replica results and summary.csv")},
+         .flags = {json_flag()},
+         .long_running = true,
+         .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256"});
+
+    // ---- reports ----
+    add({.name = "show",
+         .summary = "observables of the current state (or params, vars, progress, run)",
+         .args = {word("WHAT", T::Enum, "state", "what to show",
+                       {"state", "params", "vars", "progress", "run", "history"})},
+         .flags = {json_flag()},
+         .example = "show --json"});
+    add({.name = "inspect particle",
+         .summary = "one particle: position, diameter, contacts, forces, rattler",
+         .args = {required(integer("I", "", "particle index (0-based)", 0))},
+         .flags = {json_flag()}});
+    add({.name = "inspect contact",
+         .summary = "the contact between particles I and J: overlap, force, branch vector",
+         .args = {required(integer("I", "", "first particle", 0)),
+                  required(integer("J", "", "second particle", 0))},
+         .flags = {json_flag()}});
+    add({.name = "frame",
+         .summary = "move through the frames of the loaded or last run",
+         .args = {required(word("WHICH", T::Int, "", "frame index or next|prev|first|last",
+                                {"next", "prev", "first", "last"}))},
+         .flags = {json_flag()},
+         .example = "frame next"});
+
+    // ---- pictures and files ----
+    const std::vector<ValueSpec> style = {
+        integer("width", "800", "image width in pixels", 16, 7680),
+        integer("height", "800", "image height in pixels", 16, 4320),
+        enumeration("color", "species", "disk colouring",
+                    {"species", "pressure", "z", "nonaffine", "fixed"}),
+        word("contacts", T::Bool, "off", "draw the contact network"),
+        word("forces", T::Bool, "on", "draw force chains (width ~ f/<f>)"),
+        word("rattlers", T::Bool, "on", "draw rattlers (grey)"),
+        word("overlay", T::Bool, "on", "HUD and stress-strain panel"),
+        word("images", T::Bool, "on", "periodic images (seamless picture)")};
+    add({.name = "render",
+         .summary = "render the current state (or frame) to a PNG",
+         .args = {file_arg("PNG file")},
+         .keys = style,
+         .flags = {force_flag()},
+         .example = "render state.png color=pressure"});
+    {
+        CommandSpec s{.name = "record",
+                      .summary = "record a movie of every following run; `record stop` ends it",
+                      .args = {file_arg("movie file (.mp4, .webm, .gif) or the word stop",
+                                        {"stop"})},
+                      .example = "record shear.mp4 fps=25"};
+        s.keys = style;
+        s.keys.push_back(integer("fps", "25", "frames per second", 1, 240));
+        s.keys.push_back(integer("every", "1", "use every k-th frame", 1));
+        s.flags = {force_flag()};
+        add(std::move(s));
+    }
+    add({.name = "dump",
+         .summary = "write a run file (H5MD) of every following run; `dump stop` closes it",
+         .args = {file_arg("run file (.h5) or the word stop", {"stop"})},
+         .keys = {integer("every", "1", "keep every k-th frame (observables always)", 1)},
+         .flags = {force_flag()},
+         .example = "dump shear.h5"});
+    add({.name = "plot",
+         .summary = "plot a recorded quantity against gamma (terminal, or PNG with FILE)",
+         .args = {word("Y", T::Enum, "sigma_xy", "quantity",
+                       {"sigma_xy", "pressure", "energy", "z", "phi", "contacts"}),
+                  word("FILE", T::Path, "", "PNG file (default: draw in the terminal)")},
+         .keys = {enumeration("log", "none", "logarithmic axes", {"none", "x", "y", "xy"}),
+                  integer("width", "72", "terminal: columns", 10, 1000),
+                  integer("height", "16", "terminal: rows", 4, 500)},
+         .flags = {force_flag()},
+         .example = "plot sigma_xy log=xy"});
+
+    // ---- job control ----
+    add({.name = "pause", .summary = "pause the running command"});
+    add({.name = "resume", .summary = "resume a paused command"});
+    add({.name = "stop", .summary = "stop the running command (files stay valid)"});
+    add({.name = "wait", .summary = "wait until the running command ends"});
+    add({.name = "status", .summary = "what is running, progress and ETA",
+         .flags = {json_flag()}});
+
+    // ---- language ----
+    add({.name = "set var",
+         .summary = "define a variable, used as ${NAME} (also: NAME = VALUE)",
+         .args = {required(word("NAME", T::String, "", "variable name")),
+                  required(word("VALUE", T::String, "", "text (rest of the line)"))},
+         .example = "set var phimax 1.2"});
+    {
+        CommandSpec s{.name = "set",
+                      .summary = "set a session parameter (see `show params`)",
+                      .example = "set ftol 1e-12"};
+        ValueSpec p = required(word("PARAM", T::Enum, "", "parameter name"));
+        for (const ValueSpec& q : parameter_table()) p.choices.push_back(q.name);
+        s.args = {p, required(word("VALUE", T::String, "", "new value"))};
+        add(std::move(s));
+    }
+    add({.name = "include",
+         .summary = "run the commands of another script",
+         .args = {file_arg("script")}});
+    add({.name = "check",
+         .summary = "parse a script without running it; one message per mistake",
+         .args = {file_arg("script")}});
+    add({.name = "echo",
+         .summary = "print text (after ${VAR} expansion)",
+         .args = {[] {
+             ValueSpec v = word("TEXT", T::String, "", "words to print");
+             v.rest = true;
+             return v;
+         }()}});
+    add({.name = "help",
+         .summary = "list commands, or explain one command and its keys",
+         .args = {[] {
+             ValueSpec v = word("COMMAND", T::String, "", "command or parameter name");
+             v.rest = true;
+             return v;
+         }()}});
+    add({.name = "demo",
+         .summary = "run a demo (default: shear_jamming) into ./jamscope-demo/",
+         .args = {word("NAME", T::Enum, "shear_jamming", "which demo",
+                       {"shear_jamming", "shear_melting", "teaching", "quick"})},
+         .keys = {word("out", T::Path, "jamscope-demo", "output directory"),
+                  integer("n", "", "override the number of disks", 16, 1e6)}});
+    add({.name = "dashboard", .summary = "open the full-screen dashboard (interactive only)"});
+    add({.name = "quit", .aliases = {"exit"}, .summary = "leave jamscope (stops a running job)"});
+    return c;
+}
+
+std::vector<ValueSpec> build_parameters() {
+    return {
+        pos("ftol", "1e-14", "default FIRE tolerance on mean |f_j| (eps/sigma_S)"),
+        pos("box_tol", "1e-14", "tolerance on |sigma_xy| and |P - P0| with box dofs"),
+        enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
+        integer("max_iterations", "20000000", "default FIRE iteration cap", 1),
+        num("alpha", "2", "pair exponent: U = eps/alpha (1 - r/s)^alpha (2.5: Hertz)", 1, 10),
+        pos("eps", "1", "energy scale eps"),
+        pos("skin", "0.2", "Verlet skin (sigma_S)"),
+        word("progress", T::Bool, "on", "print progress lines with ETA"),
+        word("overwrite", T::Bool, "off", "allow writing over existing files without --force"),
+        enumeration("color", "auto", "colour in the terminal", {"auto", "on", "off"}),
+        enumeration("plot_log", "none", "dashboard plots: logarithmic axes",
+                    {"none", "x", "y", "xy"}),
+    };
+}
+
+}  // namespace
+
+const std::vector<ValueSpec>& parameter_table() {
+    static const std::vector<ValueSpec> table = build_parameters();
+    return table;
+}
+
+const std::vector<CommandSpec>& command_table() {
+    static const std::vector<CommandSpec> table = build_commands();
+    return table;
+}
+
+}  // namespace jam::tui

@@ -1,0 +1,280 @@
+#include "tui/interpreter.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/errors.hpp"
+#include "tui/demos.hpp"
+
+namespace jam::tui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMaxIncludeDepth = 16;
+
+std::string read_file(const std::string& path, const std::string& what) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(what + ": cannot open '" + path + "'");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string location_prefix(const SourceLocation& w) {
+    return w.line > 0 ? w.file + ":" + std::to_string(w.line) + ": " : "";
+}
+
+std::string trim(std::string s) {
+    while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.pop_back();
+    size_t b = 0;
+    while (b < s.size() && (s[b] == ' ' || s[b] == '\t')) ++b;
+    return s.substr(b);
+}
+
+}  // namespace
+
+ScriptError::ScriptError(const std::string& msg, SourceLocation where, std::string statement)
+    : std::runtime_error(location_prefix(where) + msg +
+                         (statement.empty() ? "" : "\n    " + trim(statement))),
+      where_(std::move(where)), reason_(msg) {}
+
+const std::vector<std::string>& result_variable_names() {
+    static const std::vector<std::string> names = {
+        "phi_j0", "train_steps", "dphi", "g_slope", "yield_stress", "sigma_xy",
+        "pressure", "gamma", "phi_j_gamma", "g", "bulk"};
+    return names;
+}
+
+std::vector<std::string> static_problems(const Command& c) {
+    std::vector<std::string> p;
+    if (c.name == "shear") {
+        const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
+        if (cyclic && !c.has("amplitude")) p.push_back("shear cyclic: needs amplitude=A");
+        if (cyclic && c.has("to")) p.push_back("shear cyclic: `to` does not apply (use cycles=)");
+        if (!cyclic && !c.has("to"))
+            p.push_back("shear: needs to=GAMMA (the strain to add), or `cyclic amplitude=A`");
+        if (!cyclic && c.has("amplitude")) p.push_back("shear: amplitude= needs the word cyclic");
+    }
+    if (c.name == "inspect contact" && c.args.size() == 2 && c.args[0].integer == c.args[1].integer)
+        p.push_back("inspect contact: I and J must differ");
+    return p;
+}
+
+Interpreter::Interpreter(Session& session, std::ostream& out) : session_(session), out_(out) {}
+
+Variables Interpreter::visible_variables() const {
+    Variables v = vars_;
+    for (const auto& [k, val] : session_.results()) v.emplace(k, val);  // user's vars win
+    return v;
+}
+
+void Interpreter::run_line(const std::string& line, const SourceLocation& where) {
+    std::vector<std::string> stmts;
+    try {
+        stmts = split_statements(line);
+    } catch (const std::exception& e) {
+        throw ScriptError(e.what(), where, line);
+    }
+    for (const std::string& s : stmts) {
+        if (quit_) return;
+        Statement st;
+        std::string expanded;
+        try {
+            expanded = expand_variables(s, visible_variables());
+            st = parse_statement(expanded);
+        } catch (const std::exception& e) {
+            throw ScriptError(e.what(), where, s);
+        }
+        try {
+            run_statement(st, where);
+        } catch (const ScriptError&) {
+            throw;  // from an include: already located
+        } catch (const std::exception& e) {
+            std::string msg = e.what();
+            // Engine and storage messages may not say which command failed.
+            const std::string name = st.is_assignment ? "" : st.command.name;
+            if (!name.empty() && msg.rfind(name.substr(0, name.find(' ')), 0) != 0)
+                msg = name + ": " + msg;
+            throw ScriptError(msg, where, expanded);
+        }
+    }
+}
+
+void Interpreter::run_statement(const Statement& st, const SourceLocation& where) {
+    if (st.is_assignment) {
+        vars_[st.assignment.name] = st.assignment.value;
+        return;
+    }
+    const Command& c = st.command;
+    script_log_ += c.text + "\n";
+    session_.set_script_text(script_log_);
+    const auto problems = static_problems(c);
+    throw_if_problems(problems, c.name);
+    static const std::vector<std::string> builtins = {"set var", "include", "check", "echo",
+                                                      "help",    "demo",    "dashboard", "quit"};
+    const bool builtin = std::find(builtins.begin(), builtins.end(), c.name) != builtins.end() ||
+                         (c.name == "show" && !c.args.empty() && c.args[0].text == "vars");
+    if (builtin) return run_builtin(c, where);
+    session_.execute(c);
+    if (session_.last_job_stopped() && !session_.async() && where.line > 0)
+        throw InputError("stopped by the user");
+}
+
+void Interpreter::run_builtin(const Command& c, const SourceLocation& where) {
+    const std::string& n = c.name;
+    if (n == "set var") {
+        if (!is_identifier(c.args[0].text))
+            throw InputError("set var: bad variable name '" + c.args[0].text + "'");
+        vars_[c.args[0].text] = c.args[1].text;
+    } else if (n == "echo") {
+        session_.print((c.args.empty() ? std::string() : c.args[0].text) + "\n");
+    } else if (n == "help") {
+        session_.print(help_text(c.args.empty() ? "" : c.args[0].text));
+    } else if (n == "show") {  // show vars
+        std::ostringstream os;
+        for (const auto& [k, v] : visible_variables()) os << "  " << k << " = " << v << "\n";
+        if (vars_.empty() && session_.results().empty()) os << "  (no variables)\n";
+        session_.print(os.str());
+    } else if (n == "include") {
+        if (include_depth_ >= kMaxIncludeDepth)
+            throw InputError("include: nested more than " + std::to_string(kMaxIncludeDepth) +
+                             " deep (does a script include itself?)");
+        const std::string path = resolve_include(c.args[0].text, where);
+        ++include_depth_;
+        try {
+            run_text(read_file(path, "include"), path);
+        } catch (...) {
+            --include_depth_;
+            throw;
+        }
+        --include_depth_;
+    } else if (n == "check") {
+        const auto msgs = check_file(c.args[0].text);
+        std::string text;
+        for (const auto& m : msgs) text += m + "\n";
+        text += c.args[0].text + ": " + std::to_string(msgs.size()) + " problem" +
+                (msgs.size() == 1 ? "" : "s") + "\n";
+        session_.print(text);
+        if (!msgs.empty()) throw InputError("check: " + c.args[0].text + " has mistakes");
+    } else if (n == "demo") {
+        run_demo(c);
+    } else if (n == "dashboard") {
+        if (!on_dashboard) throw InputError("dashboard: needs an interactive terminal");
+        on_dashboard();
+    } else if (n == "quit") {
+        session_.execute(c);
+        quit_ = true;
+    }
+}
+
+std::string Interpreter::resolve_include(const std::string& path, const SourceLocation& where) const {
+    if (fs::path(path).is_absolute() || where.line == 0) return path;
+    // Relative to the including script first, then to the working directory.
+    const fs::path beside = fs::path(where.file).parent_path() / path;
+    std::error_code ec;
+    if (fs::exists(beside, ec)) return beside.string();
+    return path;
+}
+
+void Interpreter::run_file(const std::string& path) {
+    std::string text;
+    try {
+        text = read_file(path, "jamscope");
+    } catch (const std::exception& e) {
+        throw ScriptError(e.what(), {}, "");
+    }
+    run_text(text, path);
+}
+
+void Interpreter::run_text(const std::string& text, const std::string& name) {
+    std::istringstream in(text);
+    std::string line;
+    int n = 0;
+    while (!quit_ && std::getline(in, line)) run_line(line, {name, ++n});
+    // A script's long commands may still run in async mode; batch callers wait.
+}
+
+std::vector<std::string> Interpreter::check_file(const std::string& path) {
+    std::vector<std::string> out;
+    Variables vars = vars_;
+    try {
+        check_lines(read_file(path, "check"), path, vars, out, 0);
+    } catch (const std::exception& e) {
+        out.push_back(e.what());
+    }
+    return out;
+}
+
+std::vector<std::string> Interpreter::check_text(const std::string& text, const std::string& name) {
+    std::vector<std::string> out;
+    Variables vars = vars_;
+    check_lines(text, name, vars, out, 0);
+    return out;
+}
+
+void Interpreter::check_lines(const std::string& text, const std::string& name, Variables& vars,
+                              std::vector<std::string>& out, int depth) {
+    // Results of commands are not known before running; any number parses.
+    for (const auto& r : result_variable_names()) vars.emplace(r, "1");
+    std::istringstream in(text);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        const SourceLocation where{name, ++n};
+        std::vector<std::string> stmts;
+        try {
+            stmts = split_statements(line);
+        } catch (const std::exception& e) {
+            out.push_back(ScriptError(e.what(), where, line).what());
+            continue;
+        }
+        for (const auto& s : stmts) {
+            try {
+                const Statement st = parse_statement(expand_variables(s, vars));
+                if (st.is_assignment) {
+                    vars[st.assignment.name] = st.assignment.value;
+                    continue;
+                }
+                const Command& c = st.command;
+                if (c.name == "set var") vars[c.args[0].text] = c.args[1].text;
+                for (const auto& p : static_problems(c)) out.push_back(ScriptError(p, where, s).what());
+                if (c.name == "include") {
+                    const std::string path = resolve_include(c.args[0].text, where);
+                    if (depth >= kMaxIncludeDepth) throw InputError("include: nested too deep");
+                    check_lines(read_file(path, "include"), path, vars, out, depth + 1);
+                }
+                if (c.name == "demo" || c.name == "check") continue;
+            } catch (const std::exception& e) {
+                out.push_back(ScriptError(e.what(), where, s).what());
+            }
+        }
+    }
+}
+
+void Interpreter::run_demo(const Command& c) {
+    const std::string name = c.args.empty() ? "shear_jamming" : c.args[0].text;
+    const std::string dir = c.str("out");
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw InputError("demo: cannot create directory '" + dir + "': " + ec.message());
+    const std::string script = demo_script(name);
+    session_.print("demo " + name + ": writing into " + dir + "/ (" +
+                   std::to_string(std::count(script.begin(), script.end(), '\n')) +
+                   "-line script; `help demo` for options)");
+    const Variables saved = vars_;
+    vars_["out"] = dir;
+    if (c.has("n")) vars_["n"] = std::to_string(c.integer("n"));
+    try {
+        run_text(script, "demo:" + name);
+    } catch (...) {
+        vars_ = saved;
+        throw;
+    }
+    vars_ = saved;
+}
+
+}  // namespace jam::tui

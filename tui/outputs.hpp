@@ -1,0 +1,90 @@
+// The console's side of the storage (jam_io) and renderer (jam_viz) layers: file formats chosen
+// from extensions, the run file and movie that stay open across commands (`dump`, `record`),
+// and pictures. Every function throws jam::InputError naming the file; when a layer was not
+// built, the message says so.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/frame.hpp"
+#include "tui/session.hpp"
+
+#ifndef JAM_TUI_HAVE_IO
+#define JAM_TUI_HAVE_IO 0
+#endif
+#ifndef JAM_TUI_HAVE_VIZ
+#define JAM_TUI_HAVE_VIZ 0
+#endif
+
+namespace jam::tui {
+
+bool have_storage();   // jam_io linked
+bool have_renderer();  // jam_viz linked
+
+// "auto" resolved from the extension: h5, checkpoint, lammps, dump, xyz, csv, png, mp4 ...
+std::string format_from_path(const std::string& path, const std::string& format,
+                             const std::string& what);
+
+struct Metadata {
+    std::string script;                        // the command script so far
+    std::map<std::string, double> numbers;     // session parameters
+    std::map<std::string, std::string> texts;
+};
+
+struct LoadedState {
+    Configuration config;
+    FramePtr frame;                       // the frame read (run files), else null
+    std::unique_ptr<FrameSource> frames;  // run files: every particle frame
+    long position = -1;                   // index into frames
+    std::vector<HistoryPoint> history;    // run files: observables of every row
+    std::string description;
+};
+
+// load FILE [format=] [frame=] [diameters=]
+LoadedState load_state(const std::string& path, const std::string& format, long frame,
+                       const std::string& diameters);
+// save / export of one frame (or, for run-wide forms, every frame of `run`).
+void save_state(const Frame& frame, const FrameSource* run, const std::string& path,
+                const std::string& format, bool overwrite, const Metadata& meta);
+
+// Picture keys shared by render and record.
+struct PictureOptions {
+    int width = 800, height = 800;
+    std::string color = "species";
+    bool contacts = false, forces = true, rattlers = true, overlay = true, images = true;
+    bool log_axes = false;
+};
+PictureOptions picture_options(const Command& c);
+
+class Renderer;  // the console's renderer (lazy GL context), defined in outputs_media.cpp
+std::shared_ptr<Renderer> make_renderer();  // shared_ptr: the deleter is bound where complete
+void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
+                const PictureOptions& o, const std::string& path);
+// A plot of y against gamma as a PNG (viz plots).
+void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::string& y,
+              const std::string& log, const std::string& path);
+
+// Sinks that stay open across commands. finish() is called when they are closed.
+class Outputs {
+public:
+    Outputs();
+    ~Outputs();
+    std::vector<FrameSink*> sinks() const;
+    FrameSink* sink(const std::string& which) const;  // "dump" or "record"; null if closed
+    void open_run(const std::string& path, long every, bool overwrite, const Metadata& meta);
+    void open_movie(const std::string& path, const PictureOptions& o, int fps, long every,
+                    bool overwrite);
+    // Close one ("dump" or "record"); returns a line describing what was written.
+    std::string close(const std::string& which);
+    void close_all();
+    std::string describe() const;
+
+private:
+    struct Slot;
+    std::vector<std::unique_ptr<Slot>> slots_;
+};
+
+}  // namespace jam::tui

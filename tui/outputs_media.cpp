@@ -1,0 +1,116 @@
+// Pictures and movies through jam_viz.
+#include <filesystem>
+
+#include "engine/errors.hpp"
+#include "tui/outputs.hpp"
+#include "tui/outputs_slot.hpp"
+
+#if JAM_TUI_HAVE_VIZ
+#include "viz/renderer.hpp"
+#endif
+
+namespace jam::tui {
+
+bool have_renderer() { return JAM_TUI_HAVE_VIZ; }
+
+PictureOptions picture_options(const Command& c) {
+    PictureOptions o;
+    o.width = static_cast<int>(c.integer("width"));
+    o.height = static_cast<int>(c.integer("height"));
+    o.color = c.str("color");
+    o.contacts = c.boolean("contacts");
+    o.forces = c.boolean("forces");
+    o.rattlers = c.boolean("rattlers");
+    o.overlay = c.boolean("overlay");
+    o.images = c.boolean("images");
+    return o;
+}
+
+#if !JAM_TUI_HAVE_VIZ
+
+class Renderer {};
+
+namespace {
+[[noreturn]] void no_viz(const std::string& what) {
+    throw InputError(what + ": this jamscope was built without the renderer (jam_viz)");
+}
+}  // namespace
+
+std::shared_ptr<Renderer> make_renderer() { return std::make_shared<Renderer>(); }
+void render_png(Renderer&, const Frame&, const std::vector<HistoryPoint>&, const PictureOptions&,
+                const std::string&) {
+    no_viz("render");
+}
+void plot_png(Renderer&, const std::vector<HistoryPoint>&, const std::string&, const std::string&,
+              const std::string&) {
+    no_viz("plot");
+}
+void Outputs::open_movie(const std::string&, const PictureOptions&, int, long, bool) {
+    no_viz("record");
+}
+
+#else
+
+// The GL context is made on first use, on the thread that renders (the console's).
+class Renderer {
+public:
+    viz::Renderer& get() {
+        if (!r_) r_ = std::make_unique<viz::Renderer>();
+        return *r_;
+    }
+
+private:
+    std::unique_ptr<viz::Renderer> r_;
+};
+
+namespace {
+
+viz::RenderStyle to_style(const PictureOptions& o) {
+    viz::RenderStyle s;
+    s.width = o.width;
+    s.height = o.height;
+    if (o.color == "pressure") s.color_by = viz::ColorBy::Pressure;
+    else if (o.color == "z") s.color_by = viz::ColorBy::Coordination;
+    else if (o.color == "nonaffine") s.color_by = viz::ColorBy::NonAffine;
+    else if (o.color == "fixed") s.color_by = viz::ColorBy::Fixed;
+    else s.color_by = viz::ColorBy::Species;
+    s.contacts = o.forces     ? viz::ContactMode::ForceChains
+                 : o.contacts ? viz::ContactMode::Network
+                              : viz::ContactMode::None;
+    s.rattlers = o.rattlers ? viz::RattlerStyle::Grey : viz::RattlerStyle::Hide;
+    s.overlay.enabled = o.overlay;
+    s.periodic_images = o.images;
+    s.overlay.log_gamma = o.log_axes;
+    return s;
+}
+
+viz::StressStrainHistory to_history(const std::vector<HistoryPoint>& h) {
+    viz::StressStrainHistory out;
+    out.reserve(h.size());
+    for (const auto& p : h) out.push_back({p.gamma, p.sigma_xy, p.plastic});
+    return out;
+}
+
+}  // namespace
+
+std::shared_ptr<Renderer> make_renderer() { return std::make_shared<Renderer>(); }
+
+void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
+                const PictureOptions& o, const std::string& path) {
+    const auto h = to_history(history);
+    const viz::Image img = r.get().render(frame, to_style(o), h.empty() ? nullptr : &h);
+    viz::write_png(img, path);
+}
+
+void plot_png(Renderer&, const std::vector<HistoryPoint>&, const std::string&, const std::string&,
+              const std::string&) {
+    throw InputError("plot: PNG plots are not wired yet (the terminal plot works: omit FILE)");
+}
+
+void Outputs::open_movie(const std::string&, const PictureOptions&, int, long, bool) {
+    throw InputError("record: movies are not wired yet (the renderer's movie sink is missing)");
+}
+
+#endif
+
+}  // namespace jam::tui

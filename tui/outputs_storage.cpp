@@ -1,0 +1,250 @@
+// Files through jam_io: load, save/export, and the run file kept open by `dump`.
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/errors.hpp"
+#include "tui/outputs.hpp"
+#include "tui/outputs_slot.hpp"
+#include "tui/session_internal.hpp"
+
+#if JAM_TUI_HAVE_IO
+#include "engine/io/checkpoint.hpp"
+#include "engine/io/csv.hpp"
+#include "engine/io/lammps.hpp"
+#include "engine/io/run_reader.hpp"
+#include "engine/io/run_writer.hpp"
+#include "engine/io/xyz.hpp"
+#endif
+
+namespace jam::tui {
+
+bool have_storage() { return JAM_TUI_HAVE_IO; }
+
+std::string format_from_path(const std::string& path, const std::string& format,
+                             const std::string& what) {
+    if (format != "auto") return format;
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (ext == ".h5" || ext == ".h5md" || ext == ".hdf5") return "h5";
+    if (ext == ".ckpt" || ext == ".checkpoint" || ext == ".chk") return "checkpoint";
+    if (ext == ".data" || ext == ".lmp" || ext == ".lammps") return "lammps";
+    if (ext == ".dump" || ext == ".lammpstrj") return "dump";
+    if (ext == ".xyz" || ext == ".extxyz") return "xyz";
+    if (ext == ".csv") return "csv";
+    if (ext == ".png") return "png";
+    if (ext == ".mp4" || ext == ".webm" || ext == ".gif" || ext == ".apng" || ext == ".mkv")
+        return ext.substr(1);
+    throw InputError(what + ": cannot tell the format of '" + path + "' from its extension" +
+                     (ext.empty() ? "" : " '" + ext + "'") + "; give format=");
+}
+
+#if !JAM_TUI_HAVE_IO
+
+namespace {
+[[noreturn]] void no_io(const std::string& what) {
+    throw InputError(what + ": this jamscope was built without the storage layer (jam_io)");
+}
+}  // namespace
+
+LoadedState load_state(const std::string&, const std::string&, long, const std::string&) {
+    no_io("load");
+}
+void save_state(const Frame&, const FrameSource*, const std::string&, const std::string&, bool,
+                const Metadata&) {
+    no_io("save");
+}
+void Outputs::open_run(const std::string&, long, bool, const Metadata&) { no_io("dump"); }
+
+#else
+
+namespace {
+
+class RunFileFrames : public FrameSource {
+public:
+    explicit RunFileFrames(std::shared_ptr<io::RunReader> r) : reader_(std::move(r)) {}
+    long count() const override { return static_cast<long>(reader_->particle_rows().size()); }
+    FramePtr get(long i) const override {
+        if (i < 0 || i >= count())
+            throw InputError("frame " + std::to_string(i) + " is out of range");
+        return std::make_shared<const Frame>(reader_->read_frame(reader_->particle_rows()[i]));
+    }
+    std::string describe() const override {
+        return reader_->path() + ": " + std::to_string(count()) + " particle frames, " +
+               std::to_string(reader_->frame_count()) + " observable rows";
+    }
+
+private:
+    std::shared_ptr<io::RunReader> reader_;
+};
+
+// "1:1.0,2:1.4" -> {1: 1.0, 2: 1.4}
+std::map<int, double> parse_type_map(const std::string& s) {
+    std::map<int, double> m;
+    std::stringstream ss(s);
+    for (std::string item; std::getline(ss, item, ',');) {
+        const auto colon = item.find(':');
+        try {
+            if (colon == std::string::npos) throw std::invalid_argument("no colon");
+            m[std::stoi(item.substr(0, colon))] = std::stod(item.substr(colon + 1));
+        } catch (const std::exception&) {
+            throw InputError("load: diameters= expects TYPE:DIAMETER pairs like 1:1.0,2:1.4, got '" +
+                             item + "'");
+        }
+    }
+    return m;
+}
+
+io::RunMetadata run_metadata(const Metadata& meta) {
+    io::RunMetadata m;
+    m.author = "jamscope console";
+    m.script = meta.script;
+    m.numbers = meta.numbers;
+    m.texts = meta.texts;
+    return m;
+}
+
+LoadedState load_run(const std::string& path, long frame) {
+    auto reader = std::make_shared<io::RunReader>(path);
+    LoadedState s;
+    const auto& rows = reader->particle_rows();
+    if (rows.empty()) throw InputError("load: " + path + " has no frame with particle data");
+    long pos = frame < 0 ? static_cast<long>(rows.size()) - 1 : -1;
+    if (frame >= 0) {  // frame= counts particle frames, like `frame N`
+        if (frame >= static_cast<long>(rows.size()))
+            throw InputError("load: " + path + " has " + std::to_string(rows.size()) +
+                             " particle frames; frame=" + std::to_string(frame) +
+                             " does not exist");
+        pos = frame;
+    }
+    auto frames = std::make_unique<RunFileFrames>(reader);
+    s.frame = frames->get(pos);
+    s.config = s.frame->config;
+    s.position = pos;
+    // The whole observable series for plots (shear-like rows only would be stricter; a run file
+    // holds one run, so take every row).
+    const auto names = reader->observable_names();
+    auto series = [&](const char* n) {
+        return std::find(names.begin(), names.end(), n) != names.end() ? reader->series(n)
+                                                                        : std::vector<double>{};
+    };
+    const auto g = series("gamma"), sxy = series("sigma_xy"), p = series("pressure"),
+               u = series("energy"), z = series("z"), phi = series("phi");
+    for (size_t i = 0; i < g.size(); ++i) {
+        HistoryPoint h;
+        h.gamma = g[i];
+        if (i < sxy.size()) h.sigma_xy = sxy[i];
+        if (i < p.size()) h.pressure = p[i];
+        if (i < u.size()) h.energy = u[i];
+        if (i < z.size()) h.z = z[i];
+        if (i < phi.size()) h.phi = phi[i];
+        s.history.push_back(h);
+    }
+    s.description = frames->describe() + "; at particle frame " + std::to_string(pos);
+    s.frames = std::move(frames);
+    return s;
+}
+
+}  // namespace
+
+LoadedState load_state(const std::string& path, const std::string& format_in, long frame,
+                       const std::string& diameters) {
+    if (!std::filesystem::exists(path)) throw InputError("load: no such file '" + path + "'");
+    const std::string format = format_from_path(path, format_in, "load");
+    LoadedState s;
+    if (format == "h5") {
+        try {
+            return load_run(path, frame);
+        } catch (const InputError& run_error) {
+            // A checkpoint is also HDF5: accept it under .h5 too, but report the run-file
+            // problem if it is neither.
+            try {
+                s.config = io::read_checkpoint(path).config;
+                s.description = path + " (checkpoint)";
+                return s;
+            } catch (const InputError&) {
+                throw InputError(std::string("load: ") + run_error.what());
+            }
+        }
+    }
+    if (format == "checkpoint") {
+        const io::Checkpoint ck = io::read_checkpoint(path);
+        s.config = ck.config;
+        s.description = path + " (checkpoint of " + ck.protocol + ")";
+    } else if (format == "lammps") {
+        io::LammpsReadOptions o;
+        if (!diameters.empty()) o.type_diameters = parse_type_map(diameters);
+        s.config = io::read_lammps_data(path, o);
+        s.description = path + " (LAMMPS data)";
+    } else if (format == "xyz") {
+        s.config = io::read_xyz(path);
+        s.description = path + " (extended XYZ)";
+    } else {
+        throw InputError("load: cannot read format '" + format + "'");
+    }
+    return s;
+}
+
+void save_state(const Frame& frame, const FrameSource* run, const std::string& path,
+                const std::string& format_in, bool overwrite, const Metadata& meta) {
+    const std::string format = format_from_path(path, format_in, "save");
+    if (format == "h5") {
+        io::RunWriterOptions o;
+        o.overwrite = overwrite;
+        io::RunWriter w(path, run_metadata(meta), o);
+        w.write(frame);
+        w.finish();
+    } else if (format == "checkpoint") {
+        io::Checkpoint ck;
+        ck.config = frame.config;
+        ck.protocol = frame.protocol;
+        io::write_checkpoint(path, ck);
+    } else if (format == "lammps") {
+        io::write_lammps_data(path, frame.config, overwrite);
+    } else if (format == "xyz") {
+        io::write_xyz(path, frame.config, overwrite);
+    } else if (format == "dump" || format == "contacts") {
+        // A LAMMPS dump of every frame of the run (or this frame), with a `dump local` contact
+        // file beside it that OVITO reads as bonds.
+        std::string contacts = path;
+        const auto dot = contacts.rfind('.');
+        contacts = (dot == std::string::npos ? contacts : contacts.substr(0, dot)) +
+                   ".contacts.dump";
+        io::LammpsDumpWriter w(path, contacts, overwrite);
+        if (run && run->count() > 0)
+            for (long i = 0; i < run->count(); ++i) w.write(*run->get(i));
+        else
+            w.write(frame);
+        w.finish();
+    } else if (format == "csv") {
+        std::vector<Frame> frames;
+        if (run && run->count() > 0)
+            for (long i = 0; i < run->count(); ++i) frames.push_back(*run->get(i));
+        else
+            frames.push_back(frame);
+        io::write_observables_csv(path, frames, overwrite);
+    } else {
+        throw InputError("save: cannot write format '" + format + "' here");
+    }
+}
+
+void Outputs::open_run(const std::string& path, long every, bool overwrite, const Metadata& meta) {
+    io::RunWriterOptions o;
+    o.overwrite = overwrite;
+    o.schedule = every <= 1 ? io::Schedule::every_frame() : io::Schedule::every_kth(every);
+    auto slot = std::make_unique<Slot>();
+    slot->kind = "dump";
+    slot->path = path;
+    auto* w = new io::RunWriter(path, run_metadata(meta), o);
+    slot->sink.reset(w);
+    slot->summary = [w] {
+        return std::to_string(w->frames_written()) + " observable rows, " +
+               std::to_string(w->particle_frames_written()) + " particle frames";
+    };
+    close("dump");
+    slots_.push_back(std::move(slot));
+}
+
+#endif
+
+}  // namespace jam::tui

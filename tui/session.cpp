@@ -1,0 +1,343 @@
+// Session core: dispatch, printing, the worker hand-off and the live sink.
+#include "tui/session.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "engine/measure.hpp"
+#include "tui/outputs.hpp"
+#include "tui/session_internal.hpp"
+
+namespace jam::tui {
+
+// ---- frames and the live sink ----
+
+bool is_shear_protocol(const std::string& p) {
+    return p.find("shear") != std::string::npos || p == "cyclic";
+}
+
+HistoryPoint history_point(const Frame& f) {
+    HistoryPoint h;
+    h.gamma = f.obs.gamma;
+    h.sigma_xy = f.obs.sigma_xy;
+    h.pressure = f.obs.pressure;
+    h.energy = f.obs.energy;
+    h.z = f.obs.z;
+    h.phi = f.obs.phi;
+    h.n_contacts = f.obs.n_contacts;
+    h.plastic = f.plastic_event;
+    return h;
+}
+
+void MemoryFrames::add(FramePtr f) {
+    if (frames_.size() >= kMaxFrames) {  // keep every other frame (and always the newest)
+        std::vector<FramePtr> kept;
+        for (size_t i = 0; i < frames_.size(); i += 2) kept.push_back(frames_[i]);
+        frames_.swap(kept);
+    }
+    frames_.push_back(std::move(f));
+}
+
+FramePtr MemoryFrames::get(long i) const {
+    if (i < 0 || i >= count())
+        throw InputError("frame " + std::to_string(i) + " is out of range (0.." +
+                         std::to_string(count() - 1) + ")");
+    return frames_[static_cast<size_t>(i)];
+}
+
+std::string MemoryFrames::describe() const {
+    return "last run in memory: " + std::to_string(count()) + " frames";
+}
+
+void LiveSink::begin() {
+    std::lock_guard lock(mutex_);
+    frames_ = std::make_unique<MemoryFrames>();
+    std::lock_guard slock(session_.state_mutex_);
+    history_start_ = session_.history_.size();
+}
+
+void LiveSink::consume(const FramePtr& frame) {
+    {
+        std::lock_guard lock(mutex_);
+        latest_ = frame;
+        if (frames_) frames_->add(frame);
+    }
+    if (is_shear_protocol(frame->protocol)) {
+        std::lock_guard slock(session_.state_mutex_);
+        session_.history_.push_back(history_point(*frame));
+    }
+}
+
+FramePtr LiveSink::latest() const {
+    std::lock_guard lock(mutex_);
+    return latest_;
+}
+
+std::unique_ptr<MemoryFrames> LiveSink::take_frames() {
+    std::lock_guard lock(mutex_);
+    latest_.reset();
+    return std::move(frames_);
+}
+
+// ---- session ----
+
+Session::Session(std::ostream& out, std::ostream& err)
+    : out_(out), err_(err), live_(std::make_unique<LiveSink>(*this)),
+      outputs_(std::make_unique<Outputs>()) {}
+
+Session::~Session() {
+    if (worker_.running()) {
+        worker_.control().request_stop();
+        try {
+            worker_.wait();
+        } catch (...) {  // a failing job must not stop the files being closed
+        }
+    }
+    close_outputs();
+}
+
+void Session::set_printer(std::function<void(const std::string&)> f) {
+    std::lock_guard lock(print_mutex_);
+    printer_ = std::move(f);
+}
+
+void Session::print(const std::string& text) {
+    if (text.empty()) return;
+    std::lock_guard lock(print_mutex_);
+    if (printer_) {
+        printer_(text);
+        return;
+    }
+    out_ << text;
+    if (text.back() != '\n') out_ << '\n';
+    out_.flush();
+}
+
+void Session::close_outputs() {
+    try {
+        outputs_->close_all();
+    } catch (const std::exception& e) {
+        err_ << "warning: closing outputs: " << e.what() << "\n";
+    }
+}
+
+void Session::require_idle(const std::string& what) const {
+    if (worker_.running())
+        throw InputError(what + ": busy with '" + worker_.progress().command +
+                         "' (use wait, pause, resume or stop)");
+}
+
+Configuration& Session::require_config(const std::string& what) {
+    if (!config_)
+        throw InputError(what + ": no configuration yet (start with `packing random` or `load`)");
+    return *config_;
+}
+
+bool Session::has_configuration() const {
+    std::lock_guard lock(state_mutex_);
+    return config_.has_value();
+}
+
+void Session::set_config(Configuration c, const std::string& protocol) {
+    std::lock_guard lock(state_mutex_);
+    config_ = std::move(c);
+    current_.reset();
+    last_iterations_ = 0;
+    last_stop_reason_ = protocol;
+}
+
+FramePtr Session::current_frame() {
+    std::lock_guard lock(state_mutex_);
+    if (!config_) return nullptr;
+    if (!current_) {
+        EnergyModel model(make_potential(params_.alpha, params_.eps), params_.skin);
+        Configuration c = *config_;
+        auto fr = std::const_pointer_cast<Frame>(make_frame(c, model, "state", frame_counter_, 0));
+        fr->obs.iterations = last_iterations_;
+        fr->obs.stop_reason = last_stop_reason_;
+        current_ = fr;
+    }
+    return current_;
+}
+
+FramePtr Session::live_frame() const {
+    if (worker_.running())
+        if (FramePtr f = live_->latest()) return f;
+    std::lock_guard lock(state_mutex_);
+    return current_;
+}
+
+std::vector<HistoryPoint> Session::history() const {
+    std::lock_guard lock(state_mutex_);
+    return history_;
+}
+
+std::map<std::string, std::string> Session::results() const {
+    std::lock_guard lock(state_mutex_);
+    return results_;
+}
+
+void Session::set_result(const std::string& key, double v) {
+    std::lock_guard lock(state_mutex_);
+    results_[key] = format_number(v);
+}
+
+void Session::check_writable(const std::string& path, bool force, const std::string& what) const {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(path, ec) && !force && !params_.overwrite)
+        throw InputError(what + ": '" + path +
+                         "' exists (add --force, or `set overwrite on`, to replace it)");
+    const fs::path dir = fs::path(path).parent_path();
+    if (!dir.empty() && !fs::is_directory(dir, ec))
+        throw InputError(what + ": directory '" + dir.string() + "' does not exist");
+}
+
+void Session::execute(const Command& c) {
+    const std::string& n = c.name;
+    // Job control works while busy.
+    if (n == "pause" || n == "resume" || n == "stop") {
+        if (!worker_.running()) {
+            print(n + ": nothing is running");
+            return;
+        }
+        if (n == "pause") worker_.control().pause();
+        if (n == "resume") worker_.control().resume();
+        if (n == "stop") worker_.control().request_stop();
+        print(n == "pause" ? "paused" : n == "resume" ? "resumed" : "stopping");
+        return;
+    }
+    if (n == "wait") return wait();
+    if (n == "status" || (n == "show" && !c.args.empty() && c.args[0].text == "progress"))
+        return cmd_status(c);
+    if (n == "show") return cmd_show(c);
+    if (n == "quit") {
+        if (worker_.running()) worker_.control().request_stop();
+        return;
+    }
+    require_idle(n);
+    if (n == "packing random") return cmd_packing(c);
+    if (n == "inspect particle" || n == "inspect contact") return cmd_inspect(c);
+    if (n == "set") return cmd_set_param(c);
+    if (n == "frame") return cmd_frame(c);
+    if (n == "minimize") return cmd_minimize(c);
+    if (n == "set phi") return cmd_set_phi(c);
+    if (n == "train") return cmd_train(c, false);
+    if (n == "jam") return cmd_train(c, true);
+    if (n == "prepare") return cmd_prepare(c);
+    if (n == "shear") return cmd_shear(c);
+    if (n == "phij") return cmd_phij(c);
+    if (n == "modulus") return cmd_modulus(c);
+    if (n == "sweep") return cmd_sweep(c);
+    if (n == "load") return cmd_load(c);
+    if (n == "save") return cmd_save(c, false);
+    if (n == "export") return cmd_save(c, true);
+    if (n == "dump") return cmd_dump(c);
+    if (n == "record") return cmd_record(c);
+    if (n == "render") return cmd_render(c);
+    if (n == "plot") return cmd_plot(c);
+    throw InputError(n + ": not available in this context");
+}
+
+// ---- jobs ----
+
+void Session::launch(const Command& c, std::function<void(Job&)> body, bool needs_config) {
+    auto job = std::make_shared<Job>();
+    {
+        if (needs_config) require_config(c.name);
+        std::lock_guard lock(state_mutex_);
+        if (config_) job->config = *config_;
+        job->ctx.model = EnergyModel(make_potential(params_.alpha, params_.eps), params_.skin);
+        job->ctx.frame_counter = frame_counter_;
+    }
+    job->ctx.fire = params_.fire;
+    job->ctx.control = &worker_.control();
+    job->ctx.progress = [this](const Progress& p) { worker_.report(p); };
+    job->ctx.sinks.push_back(live_.get());
+    for (FrameSink* s : outputs_->sinks()) job->ctx.sinks.push_back(s);
+    live_->begin();
+    last_stopped_ = false;
+    const bool async = async_;
+    worker_.start(c.name, [this, job, async, name = c.name, body = std::move(body)] {
+        try {
+            body(*job);
+        } catch (const std::exception& e) {
+            live_->take_frames();
+            {
+                std::lock_guard lock(state_mutex_);
+                frame_counter_ = job->ctx.frame_counter;  // run files need increasing indices
+            }
+            if (!async) throw;
+            print(name + ": " + e.what());  // nobody waits for an async job
+            return;
+        }
+        job->stopped = job->stopped || worker_.control().stop_requested();
+        commit(*job);
+    });
+    if (!async_) wait_foreground();
+}
+
+void Session::commit(Job& job) {
+    auto frames = live_->take_frames();
+    {
+        std::lock_guard lock(state_mutex_);
+        config_ = job.config;
+        current_.reset();
+        frame_counter_ = job.ctx.frame_counter;
+        last_iterations_ = job.iterations;
+        last_stop_reason_ = job.stop_reason.empty() ? job.protocol : job.stop_reason;
+        if (!job.history.empty()) {
+            history_.resize(std::min(history_.size(), live_->history_start()));
+            history_.insert(history_.end(), job.history.begin(), job.history.end());
+        }
+        if (job.at_phi_j0) at_phi_j0_ = job.at_phi_j0;
+        if (job.phi_j0) phi_j0_ = job.phi_j0;
+        for (const auto& [k, v] : job.results) results_[k] = format_number(v);
+        if (frames && !frames->empty()) {
+            frames_ = std::move(frames);
+            frame_pos_ = frames_->count() - 1;
+        }
+    }
+    last_stopped_ = job.stopped;
+    if (job.stopped) job.report << job.protocol << ": stopped; the state is where it stopped\n";
+    print(job.report.str());
+}
+
+void Session::wait_foreground() {
+    using namespace std::chrono;
+    auto last_print = steady_clock::now();
+    bool printed = false;
+    while (!worker_.wait_for(milliseconds(100))) {
+        if (foreground_poll_) foreground_poll_();
+        if (!params_.progress) continue;
+        const auto now = steady_clock::now();
+        // A terminal gets a live line twice a second; a log file a line every 10 s.
+        const auto period = progress_tty_ ? milliseconds(500) : milliseconds(10000);
+        if (now - last_print < period) continue;
+        last_print = now;
+        const std::string line = worker_.progress().line();
+        std::lock_guard lock(print_mutex_);
+        if (progress_tty_) err_ << "\r" << line << "\x1b[K";
+        else err_ << line << "\n";
+        err_.flush();
+        printed = true;
+    }
+    if (printed && progress_tty_) {
+        std::lock_guard lock(print_mutex_);
+        err_ << "\r\x1b[K";
+        err_.flush();
+    }
+    worker_.wait();
+}
+
+void Session::wait() {
+    if (async_) {
+        // An explicit wait in the dashboard or REPL: block here until the job ends.
+        while (!worker_.wait_for(std::chrono::milliseconds(100))) {
+        }
+    }
+    wait_foreground();
+}
+
+}  // namespace jam::tui

@@ -1,0 +1,173 @@
+// Session: the state the console works on (current configuration, parameters, the loaded or
+// last run for frame navigation, open outputs) and the executors of every command that is not
+// part of the language itself (interpreter.hpp handles variables, include, help, demo).
+//
+// Threads: long commands run on the Worker with a private copy of the configuration, which is
+// committed back when they end (also when stopped). Reports and job messages go through
+// print(), which is safe from any thread. While a job runs, commands that need the state are
+// refused with a message that says what to do (wait, pause, stop), except `show`, which reports
+// the latest frame the job emitted.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "engine/configuration.hpp"
+#include "engine/fire.hpp"
+#include "engine/frame.hpp"
+#include "tui/command.hpp"
+#include "tui/worker.hpp"
+
+namespace jam::tui {
+
+// One point of the live stress-strain history (dashboard plots, `plot`, the movie panel).
+struct HistoryPoint {
+    double gamma = 0, sigma_xy = 0, pressure = 0, energy = 0, z = 0, phi = 0;
+    int n_contacts = 0;
+    bool plastic = false;
+};
+
+// Session parameters (`set NAME VALUE`); defaults are parameter_table()'s.
+struct SessionParams {
+    FireParams fire;
+    double alpha = 2.0, eps = 1.0, skin = 0.2;
+    bool progress = true;
+    bool overwrite = false;
+    std::string color = "auto";
+    std::string plot_log = "none";
+};
+
+// Frames that `frame N` moves through: the loaded run file, or the frames of the last run.
+class FrameSource {
+public:
+    virtual ~FrameSource() = default;
+    virtual long count() const = 0;
+    virtual FramePtr get(long i) const = 0;  // throws InputError if i has no particle data
+    virtual std::string describe() const = 0;
+};
+
+class LiveSink;
+class Outputs;
+class Renderer;
+
+class Session {
+public:
+    // out: reports; err: progress lines and warnings.
+    Session(std::ostream& out, std::ostream& err);
+    ~Session();
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+    // Executes one parsed command. Input errors throw jam::InputError (or ParseError) with a
+    // message naming the command; the caller adds file:line.
+    void execute(const Command& cmd);
+
+    // Long commands return at once when async (dashboard; REPL lines ending in '&').
+    void set_async(bool on) { async_ = on; }
+    bool async() const { return async_; }
+    // Called every ~100 ms while a foreground command runs (the REPL reads p/r/s keys there).
+    void set_foreground_poll(std::function<void()> f) { foreground_poll_ = std::move(f); }
+    // Progress lines overwrite each other with '\r' when err is a terminal.
+    void set_progress_tty(bool on) { progress_tty_ = on; }
+    // Redirects print() (the dashboard's log pane); empty: back to `out`.
+    void set_printer(std::function<void(const std::string&)> f);
+
+    bool busy() const { return worker_.running(); }
+    void wait();  // waits for the job; rethrows its error
+    RunControl& control() { return worker_.control(); }
+    ProgressInfo progress() const { return worker_.progress(); }
+    // True if the last job ended because of a stop request (stop, Ctrl-C).
+    bool last_job_stopped() const { return last_stopped_; }
+    // Closes open outputs (movie, run file) so they are valid files. Idempotent.
+    void close_outputs();
+
+    // Thread-safe snapshots for display.
+    FramePtr live_frame() const;                 // latest frame of a job, else the current state
+    std::vector<HistoryPoint> history() const;
+    bool has_configuration() const;
+    // Values that scripts can use as ${name}: phi_j0, g, yield_stress, ... (after commands).
+    std::map<std::string, std::string> results() const;
+    void set_script_text(std::string s) { script_text_ = std::move(s); }
+    const SessionParams& params() const { return params_; }
+
+    // Writes text (a complete line or more) to the output, from any thread.
+    void print(const std::string& text);
+
+    struct Job;  // a running command's private state (session_internal.hpp)
+
+private:
+    friend class LiveSink;
+
+    // Command groups (session_state.cpp, session_run.cpp, session_files.cpp).
+    void cmd_packing(const Command& c);
+    void cmd_show(const Command& c);
+    void cmd_inspect(const Command& c);
+    void cmd_set_param(const Command& c);
+    void cmd_status(const Command& c);
+    void cmd_frame(const Command& c);
+    void cmd_minimize(const Command& c);
+    void cmd_set_phi(const Command& c);
+    void cmd_train(const Command& c, bool jam_only);
+    void cmd_prepare(const Command& c);
+    void cmd_shear(const Command& c);
+    void cmd_phij(const Command& c);
+    void cmd_modulus(const Command& c);
+    void cmd_sweep(const Command& c);
+    void cmd_load(const Command& c);
+    void cmd_save(const Command& c, bool export_form);
+    void cmd_dump(const Command& c);
+    void cmd_record(const Command& c);
+    void cmd_render(const Command& c);
+    void cmd_plot(const Command& c);
+
+    // Runs `body` on the worker with a copy of the configuration (committed at the end).
+    void launch(const Command& c, std::function<void(Job&)> body, bool needs_config = true);
+    void wait_foreground();
+    void commit(Job& job);
+    void require_idle(const std::string& what) const;
+    Configuration& require_config(const std::string& what);
+    // The current state measured (contacts, observables), recomputed after a change.
+    FramePtr current_frame();
+    void set_config(Configuration c, const std::string& protocol);
+    void set_result(const std::string& key, double v);
+    void check_writable(const std::string& path, bool force, const std::string& what) const;
+    struct Metadata metadata() const;
+
+    std::ostream& out_;
+    std::ostream& err_;
+    mutable std::mutex print_mutex_;
+    std::function<void(const std::string&)> printer_;
+    std::atomic<bool> async_{false};
+    std::function<void()> foreground_poll_;
+    bool progress_tty_ = false;
+    bool last_stopped_ = false;
+
+    SessionParams params_;
+    mutable std::mutex state_mutex_;  // guards everything below that a job or display touches
+    std::optional<Configuration> config_;
+    FramePtr current_;                 // measured current state (null: recompute)
+    long last_iterations_ = 0;
+    std::string last_stop_reason_;
+    std::vector<HistoryPoint> history_;
+    std::map<std::string, std::string> results_;
+    std::optional<double> phi_j0_;     // from the last train / jam
+    std::optional<Configuration> at_phi_j0_;  // the state train / jam found at phi_J0
+    std::string script_text_;
+    long frame_counter_ = 0;           // run-wide frame index (run files need it increasing)
+
+    std::unique_ptr<FrameSource> frames_;
+    long frame_pos_ = -1;
+    std::unique_ptr<LiveSink> live_;
+    std::unique_ptr<Outputs> outputs_;
+    std::shared_ptr<Renderer> renderer_;  // GL context made on first use, console thread only
+    Worker worker_;                    // last member: its thread is joined before the rest dies
+};
+
+}  // namespace jam::tui

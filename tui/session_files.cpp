@@ -1,0 +1,148 @@
+// Executors that read and write files or pictures: load, save, export, dump, record, render,
+// plot. The formats themselves live in jam_io and jam_viz (outputs_*.cpp).
+#include <filesystem>
+
+#include "tui/braille.hpp"
+#include "tui/outputs.hpp"
+#include "tui/session_internal.hpp"
+
+namespace jam::tui {
+
+Metadata Session::metadata() const {
+    Metadata m;
+    m.script = script_text_;
+    m.numbers = {{"ftol", params_.fire.ftol},       {"box_tol", params_.fire.box_tol},
+                 {"alpha", params_.alpha},          {"eps", params_.eps},
+                 {"skin", params_.skin},
+                 {"max_iterations", static_cast<double>(params_.fire.max_iterations)}};
+    m.texts = {{"algorithm", params_.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
+               {"program", "jamscope " JAM_VERSION}};
+    std::lock_guard lock(state_mutex_);
+    if (phi_j0_) m.numbers["phi_j0"] = *phi_j0_;
+    return m;
+}
+
+void Session::cmd_load(const Command& c) {
+    const std::string& path = c.args[0].text;
+    LoadedState s = load_state(path, c.str("format"), static_cast<long>(c.integer("frame")),
+                               c.has("diameters") ? c.str("diameters") : "");
+    {
+        std::lock_guard lock(state_mutex_);
+        config_ = s.config;
+        current_ = s.frame;
+        last_iterations_ = s.frame ? s.frame->obs.iterations : 0;
+        last_stop_reason_ = s.frame ? s.frame->obs.stop_reason : "loaded";
+        history_ = std::move(s.history);
+        phi_j0_.reset();
+        at_phi_j0_.reset();
+        if (s.frames) {
+            frames_ = std::move(s.frames);
+            frame_pos_ = s.position;
+            // Continue frame numbering after the loaded frame so a later dump stays monotone.
+            if (s.frame) frame_counter_ = std::max(frame_counter_, s.frame->index + 1);
+        }
+    }
+    const FramePtr f = current_frame();
+    print("load: " + s.description + "; " + std::to_string(f->obs.n) + " disks, phi = " +
+          format_number(f->obs.phi) + ", gamma = " + format_number(f->obs.gamma));
+}
+
+void Session::cmd_save(const Command& c, bool export_form) {
+    const std::string& path = c.args[0].text;
+    const std::string what = export_form ? "export" : "save";
+    const FramePtr f = current_frame();
+    if (!f) require_config(what);
+    const std::string format = format_from_path(path, c.str("format"), what);
+    if (export_form && (format == "h5" || format == "checkpoint"))
+        throw InputError("export: use save for run files and checkpoints");
+    // Checkpoints replace the previous one by design (written to a temporary, renamed).
+    const bool force = c.flag("force") || params_.overwrite;
+    if (format != "checkpoint") check_writable(path, force, what);
+    save_state(*f, frames_.get(), path, format, force, metadata());
+    print(what + ": wrote " + path + " (" + format + ")");
+}
+
+void Session::cmd_dump(const Command& c) {
+    const std::string& path = c.args[0].text;
+    if (path == "stop") {
+        const std::string msg = outputs_->close("dump");
+        print(msg.empty() ? "dump: no run file is open" : msg);
+        return;
+    }
+    if (format_from_path(path, "auto", "dump") != "h5")
+        throw InputError("dump: run files are HDF5 (.h5); use export for other forms");
+    const bool force = c.flag("force") || params_.overwrite;
+    check_writable(path, force, "dump");
+    outputs_->open_run(path, static_cast<long>(c.integer("every")), force, metadata());
+    // The current state is the run's first frame, so the file starts where the run starts.
+    if (const FramePtr f = current_frame()) {
+        auto first = std::make_shared<Frame>(*f);
+        first->index = frame_counter_++;
+        outputs_->sink("dump")->consume(first);
+    }
+    print("dump: writing " + path + " for every following run (`dump stop` closes it)");
+}
+
+void Session::cmd_record(const Command& c) {
+    const std::string& path = c.args[0].text;
+    if (path == "stop") {
+        const std::string msg = outputs_->close("record");
+        print(msg.empty() ? "record: no movie is being recorded" : msg);
+        return;
+    }
+    const bool force = c.flag("force") || params_.overwrite;
+    check_writable(path, force, "record");
+    const std::string format = format_from_path(path, "auto", "record");
+    if (format == "png" || format == "h5" || format == "csv")
+        throw InputError("record: '" + path + "' is not a movie (.mp4, .webm, .gif)");
+    outputs_->open_movie(path, picture_options(c), static_cast<int>(c.integer("fps")),
+                         static_cast<long>(c.integer("every")), force);
+    print("record: recording " + path + " for every following run (`record stop` ends it)");
+}
+
+void Session::cmd_render(const Command& c) {
+    const std::string& path = c.args[0].text;
+    const FramePtr f = current_frame();
+    if (!f) require_config("render");
+    check_writable(path, c.flag("force"), "render");
+    if (!renderer_) renderer_ = make_renderer();
+    render_png(*renderer_, *f, history(), picture_options(c), path);
+    print("render: wrote " + path);
+}
+
+void Session::cmd_plot(const Command& c) {
+    const std::string y = c.args.empty() ? "sigma_xy" : c.args[0].text;
+    const std::string log = c.str("log");
+    const auto h = history();
+    if (h.empty())
+        throw InputError("plot: no history yet (run shear, or load a run file)");
+    if (c.args.size() > 1) {
+        const std::string& path = c.args[1].text;
+        check_writable(path, c.flag("force"), "plot");
+        if (!renderer_) renderer_ = make_renderer();
+        plot_png(*renderer_, h, y, log, path);
+        print("plot: wrote " + path);
+        return;
+    }
+    std::vector<double> xs, ys;
+    for (const auto& p : h) {
+        xs.push_back(p.gamma);
+        ys.push_back(y == "sigma_xy"   ? p.sigma_xy
+                     : y == "pressure" ? p.pressure
+                     : y == "energy"   ? p.energy
+                     : y == "z"        ? p.z
+                     : y == "phi"      ? p.phi
+                                       : static_cast<double>(p.n_contacts));
+    }
+    BrailleOptions o;
+    o.cols = static_cast<int>(c.integer("width"));
+    o.rows = static_cast<int>(c.integer("height"));
+    o.log_x = log == "x" || log == "xy";
+    o.log_y = log == "y" || log == "xy";
+    o.title = y + " vs gamma (" + std::to_string(h.size()) + " points)";
+    std::string text;
+    for (const auto& line : braille_plot(xs, ys, o)) text += line + "\n";
+    print(text);
+}
+
+}  // namespace jam::tui

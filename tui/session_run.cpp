@@ -1,0 +1,303 @@
+// Executors of the long commands. Each maps typed keys onto the engine's Params, runs the
+// protocol on the worker (launch), and reports. No physics here: the protocols do the work.
+#include <cmath>
+
+#include "engine/measure.hpp"
+#include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/linear_response.hpp"
+#include "engine/protocols/phi_j_gamma.hpp"
+#include "engine/protocols/training.hpp"
+#include "tui/session_internal.hpp"
+
+namespace jam::tui {
+
+namespace {
+
+std::string num(double v) { return format_number(v); }
+
+// Emits the final state as one frame (so run files and movies get it) and records the
+// relaxation's statistics on the job.
+void finish_relaxation(Session::Job& job, const FireResult& r, const std::string& protocol) {
+    job.protocol = protocol;
+    job.iterations = r.iterations;
+    job.stop_reason = to_string(r.reason);
+    job.stopped = r.reason == StopReason::Stopped;
+    job.ctx.emit(make_frame(job.config, job.ctx.model, protocol, job.ctx.frame_counter++, 0, &r));
+}
+
+void report_fire(Session::Job& job, const Command& c, const FireResult& r) {
+    const Observables o = measure(job.config, job.ctx.model);
+    if (c.flag("json")) {
+        JsonWriter w(job.report);
+        w.begin_object().field("command", c.name).field("stop_reason", to_string(r.reason));
+        w.field("iterations", r.iterations).field("mean_force", r.mean_force);
+        w.field("energy", o.energy).field("pressure", o.pressure).field("sigma_xy", o.sigma_xy);
+        w.field("phi", o.phi).field("gamma", o.gamma).end_object();
+        job.report << "\n";
+    } else {
+        job.report << c.name << ": " << to_string(r.reason) << " after " << r.iterations
+                   << " iterations; mean |f| = " << num(r.mean_force) << ", U/N = "
+                   << num(o.energy) << ", P = " << num(o.pressure) << ", phi = " << num(o.phi)
+                   << "\n";
+    }
+}
+
+// FIRE's progress has no planned length: measure it on the log scale from the first force to
+// the tolerance, fraction = log(f0/f) / log(f0/ftol).
+struct FireProgress {
+    double f0 = -1;
+    double log_span = 1;
+    bool operator()(ProtocolContext& ctx, long it, double f, double u, double ftol) {
+        if (f0 < 0 && f > 0) {
+            f0 = f;
+            log_span = std::max(1e-12, std::log(f0 / ftol));
+        }
+        const double frac = f0 > 0 && f > 0 ? std::log(f0 / f) / log_span : -1;
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "mean|f| = %.3g  U/N = %.6g", f, u);
+        ctx.report({"minimize", it, std::clamp(frac, 0.0, 0.999), buf});
+        return true;
+    }
+};
+
+}  // namespace
+
+void Session::cmd_minimize(const Command& c) {
+    FireParams fp = params_.fire;
+    if (c.given("tolerance")) fp.ftol = c.number("tolerance");
+    fp.variant = c.str("algorithm") == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
+    if (c.given("max_iterations")) fp.max_iterations = c.integer("max_iterations");
+    throw_if_problems(fp.problems(), c.name);
+    BoxDofs dofs;
+    dofs.shear = c.str("stabilize") == "shear";
+    if (c.has("pressure")) dofs.pressure = c.number("pressure");
+    launch(c, [c, fp, dofs](Job& job) {
+        job.ctx.fire = fp;
+        auto prog = std::make_shared<FireProgress>();
+        ProtocolContext* ctx = &job.ctx;
+        const FireObserver obs = [prog, ctx, fp](long it, double f, double u) {
+            return (*prog)(*ctx, it, f, u / 1.0, fp.ftol);
+        };
+        const FireResult r = minimize_fire(job.config, job.ctx.model, fp, dofs, job.ctx.control,
+                                           obs, 2000);
+        if (r.reason == StopReason::NonFinite)
+            throw InputError("minimize: non-finite forces (is the packing valid?)");
+        finish_relaxation(job, r, "minimize");
+        report_fire(job, c, r);
+    });
+}
+
+void Session::cmd_set_phi(const Command& c) {
+    const double phi = c.args[0].number;
+    const bool stab = c.str("stabilize") == "shear";
+    launch(c, [c, phi, stab](Job& job) {
+        job.ctx.report({"set phi", 0, -1, "relaxing at phi = " + num(phi)});
+        const FireResult r = prepare_at_phi(job.config, phi, stab, job.ctx);
+        finish_relaxation(job, r, "set_phi");
+        report_fire(job, c, r);
+    });
+}
+
+void Session::cmd_train(const Command& c, bool jam_only) {
+    TrainingParams p;
+    if (!jam_only) p.phi_max = c.number("phimax");
+    if (!jam_only) p.dphi_up = c.number("dphi_up");
+    p.dphi_down = c.number("dphi_down");
+    p.dphi_fine = c.number("dphi_fine");
+    p.u_fine = c.number("u_fine");
+    p.u_jam = c.number("u_jam");
+    p.stabilize = c.str("stabilize") == "shear";
+    p.frame_every = static_cast<int>(c.integer("frame_every"));
+    throw_if_problems(p.problems(), c.name);
+    if (!jam_only) {
+        const double phi0 = require_config(c.name).packing_fraction();
+        if (p.phi_max <= phi0)
+            throw InputError("train: phimax = " + num(p.phi_max) +
+                             " must be above the current phi = " + num(phi0));
+    }
+    launch(c, [c, p, jam_only](Job& job) {
+        const TrainingResult r =
+            jam_only ? find_phi_j(job.config, p, job.ctx) : train(job.config, p, job.ctx);
+        job.protocol = jam_only ? "jam" : "train";
+        job.stopped = r.stopped;
+        job.iterations = r.iterations;
+        if (!r.stopped && r.phi_j0 > 0) {
+            job.phi_j0 = r.phi_j0;
+            job.at_phi_j0 = r.at_phi_j0;
+            job.results["phi_j0"] = r.phi_j0;
+        }
+        job.results["train_steps"] = static_cast<double>(r.steps);
+        job.ctx.emit(make_frame(job.config, job.ctx.model, job.protocol,
+                                job.ctx.frame_counter++, r.steps));
+        if (c.flag("json")) {
+            JsonWriter w(job.report);
+            w.begin_object().field("command", c.name).field("phi_j0", r.phi_j0);
+            w.field("steps", r.steps).field("iterations", r.iterations);
+            w.field("stopped", r.stopped).field("failure", r.failure);
+            w.field("curve_points", static_cast<long>(r.curve.size())).end_object();
+            job.report << "\n";
+        } else if (!r.stopped) {
+            job.report << c.name << ": phi_J0 = " << num(r.phi_j0) << " after " << r.steps
+                       << " steps (" << r.iterations << " FIRE iterations)\n";
+        }
+        if (!r.failure.empty()) job.report << c.name << ": warning: " << r.failure << "\n";
+    });
+}
+
+void Session::cmd_prepare(const Command& c) {
+    std::optional<Configuration> start;
+    double phi_j0 = 0;
+    {
+        std::lock_guard lock(state_mutex_);
+        if (!phi_j0_ || !at_phi_j0_)
+            throw InputError("prepare: phi_J0 unknown (run `train` or `jam` first)");
+        start = at_phi_j0_;
+        phi_j0 = *phi_j0_;
+    }
+    const double dphi = c.number("dphi");
+    const bool stab = c.str("stabilize") == "shear";
+    launch(c, [c, start, phi_j0, dphi, stab](Job& job) {
+        job.config = *start;
+        job.ctx.report({"prepare", 0, -1, "relaxing at phi_J0 + " + num(dphi)});
+        const FireResult r = prepare_at_phi(job.config, phi_j0 + dphi, stab, job.ctx);
+        finish_relaxation(job, r, "prepare");
+        job.results["dphi"] = dphi;
+        report_fire(job, c, r);
+    });
+}
+
+void Session::cmd_shear(const Command& c) {
+    ShearParams p;
+    const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
+    auto& s = p.schedule;
+    if (c.has("dgamma")) s.fixed_dgamma = c.number("dgamma");
+    s.dgamma_first = c.number("dgamma_first");
+    s.gamma_switch = c.number("gamma_switch");
+    s.dgamma_max = c.number("dgamma_max");
+    s.per_decade = static_cast<int>(c.integer("per_decade"));
+    if (cyclic) {
+        if (!c.has("amplitude")) throw InputError("shear cyclic: needs amplitude=A");
+        s.amplitude = c.number("amplitude");
+        s.cycles = static_cast<int>(c.integer("cycles"));
+        if (c.has("to")) throw InputError("shear cyclic: `to` does not apply (use cycles=)");
+    } else {
+        if (!c.has("to"))
+            throw InputError("shear: needs to=GAMMA (the strain to add), or `cyclic amplitude=A`");
+        if (c.has("amplitude")) throw InputError("shear: amplitude= needs the word cyclic");
+        s.gamma_max = c.number("to");
+    }
+    if (c.has("pressure")) p.pressure = c.number("pressure");
+    p.frame_every = static_cast<int>(c.integer("frame_every"));
+    throw_if_problems(p.problems(), c.name);
+    launch(c, [c, p, cyclic](Job& job) {
+        const ShearResult r = shear(job.config, p, job.ctx);
+        job.protocol = cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear");
+        job.stopped = r.stopped;
+        for (const ShearRecord& rec : r.records) {
+            HistoryPoint h;
+            h.gamma = rec.gamma;
+            h.sigma_xy = rec.sigma_xy;
+            h.pressure = rec.pressure;
+            h.energy = rec.energy;
+            h.z = rec.z;
+            h.phi = rec.phi;
+            h.n_contacts = rec.n_contacts;
+            h.plastic = rec.plastic;
+            job.history.push_back(h);
+        }
+        int plastic = 0;
+        for (const auto& rec : r.records) plastic += rec.plastic;
+        const ShearRecord* last = r.records.empty() ? nullptr : &r.records.back();
+        if (last) {
+            job.iterations = last->iterations;
+            job.stop_reason = last->stop_reason;
+        }
+        const double span = last ? last->gamma - r.records.front().gamma : 0;
+        const bool has_g = !cyclic && !p.schedule.fixed_dgamma && r.records.size() > 1;
+        const bool has_y = !cyclic && span > 0.2;
+        if (has_g) job.results["g_slope"] = r.g_slope();
+        if (has_y) job.results["yield_stress"] = r.yield_stress();
+        if (last) {
+            job.results["sigma_xy"] = last->sigma_xy;
+            job.results["pressure"] = last->pressure;
+            job.results["gamma"] = last->gamma;
+        }
+        if (c.flag("json")) {
+            JsonWriter w(job.report);
+            w.begin_object().field("command", c.name).field("mode", job.protocol);
+            w.field("steps", static_cast<long>(r.records.empty() ? 0 : r.records.size() - 1));
+            if (last) {
+                w.field("gamma", last->gamma).field("sigma_xy", last->sigma_xy);
+                w.field("pressure", last->pressure).field("energy", last->energy);
+                w.field("z", last->z).field("phi", last->phi);
+            }
+            w.field("plastic_events", plastic);
+            if (has_g) w.field("g_slope", r.g_slope());
+            if (has_y) w.field("yield_stress", r.yield_stress());
+            w.field("stopped", r.stopped).field("failure", r.failure).end_object();
+            job.report << "\n";
+        } else if (last) {
+            job.report << job.protocol << ": " << r.records.size() - 1 << " steps to gamma = "
+                       << num(last->gamma) << "; sigma_xy = " << num(last->sigma_xy)
+                       << ", P = " << num(last->pressure) << ", z = " << num(last->z) << ", "
+                       << plastic << " plastic events";
+            if (has_g) job.report << "; G(slope) = " << num(r.g_slope());
+            if (has_y) job.report << "; sigma_Y = " << num(r.yield_stress());
+            job.report << "\n";
+        }
+        if (!r.failure.empty()) job.report << "shear: warning: " << r.failure << "\n";
+    });
+}
+
+void Session::cmd_phij(const Command& c) {
+    PhiJParams p;
+    p.dphi = c.number("dphi");
+    p.dphi_fine = c.number("dphi_fine");
+    p.u_fine = c.number("u_fine");
+    p.u_jam = c.number("u_jam");
+    throw_if_problems(p.problems(), c.name);
+    launch(c, [c, p](Job& job) {
+        const PhiJResult r = find_phi_j_fixed_strain(job.config, p, job.ctx);
+        job.protocol = "phij";
+        job.stopped = r.stopped;
+        if (r.found) job.results["phi_j_gamma"] = r.phi_j;
+        job.ctx.emit(make_frame(job.config, job.ctx.model, "phij", job.ctx.frame_counter++,
+                                r.steps));
+        if (c.flag("json")) {
+            JsonWriter w(job.report);
+            w.begin_object().field("command", c.name).field("found", r.found);
+            w.field("phi_j", r.phi_j).field("gamma", job.config.box.strain());
+            w.field("steps", r.steps).field("stopped", r.stopped).end_object();
+            job.report << "\n";
+        } else if (r.found) {
+            job.report << "phij: phi_J(gamma = " << num(job.config.box.strain())
+                       << ") = " << num(r.phi_j) << " after " << r.steps << " steps\n";
+        } else if (!r.stopped) {
+            job.report << "phij: no transition found inside the search window\n";
+        }
+    });
+}
+
+void Session::cmd_modulus(const Command& c) {
+    launch(c, [c](Job& job) {
+        job.ctx.report({"modulus", 0, -1, "solving the Hessian"});
+        const LinearResponse r = linear_response(job.config, job.ctx.model);
+        job.protocol = "modulus";
+        job.results["g"] = r.g;
+        job.results["bulk"] = r.bulk;
+        if (c.flag("json")) {
+            JsonWriter w(job.report);
+            w.begin_object().field("command", c.name).field("g", r.g);
+            w.field("g_affine", r.g_affine).field("bulk", r.bulk);
+            w.field("n_rattlers", r.n_rattlers).field("cg_iterations", r.cg_iterations);
+            w.field("cg_error", r.cg_error).end_object();
+            job.report << "\n";
+        } else {
+            job.report << "modulus: G = " << num(r.g) << " (affine " << num(r.g_affine)
+                       << "), K = " << num(r.bulk) << "; " << r.n_rattlers << " rattlers, "
+                       << r.cg_iterations << " CG iterations\n";
+        }
+    });
+}
+
+}  // namespace jam::tui

@@ -1,0 +1,296 @@
+// Executors that read or set the state directly: packing, show, inspect, set, status, frame.
+#include <cmath>
+#include <cstdio>
+
+#include "engine/observables.hpp"
+#include "tui/outputs.hpp"
+#include "tui/session_internal.hpp"
+
+namespace jam::tui {
+
+namespace {
+
+std::string num(double v) { return format_number(v); }
+
+// Net contact force on particle i: each contact pushes i away from j, f_i = -sum f rij/|rij|.
+Vec2 net_force(const Frame& f, int i) {
+    Vec2 s = Vec2::Zero();
+    for (const Contact& k : f.contacts) {
+        if (k.i != i && k.j != i) continue;
+        const Vec2 dir = k.rij / k.rij.norm();  // from i to j for k.i == i
+        s += (k.i == i ? -1.0 : 1.0) * k.force * dir;
+    }
+    return s;
+}
+
+}  // namespace
+
+void Session::cmd_packing(const Command& c) {
+    RandomPackingParams p;
+    p.n = static_cast<int>(c.integer("n"));
+    p.phi = c.number("phi");
+    p.seed = static_cast<std::uint64_t>(c.integer("seed"));
+    p.size_ratio = c.number("ratio");
+    p.large_fraction = c.number("large_fraction");
+    p.aspect = c.number("aspect");
+    throw_if_problems(p.problems(), c.name);
+    Configuration conf = random_packing(p);
+    set_config(std::move(conf), "random");
+    {
+        std::lock_guard lock(state_mutex_);
+        history_.clear();
+        phi_j0_.reset();
+        at_phi_j0_.reset();
+        frames_.reset();
+        frame_pos_ = -1;
+    }
+    const FramePtr f = current_frame();
+    print("packing: " + std::to_string(p.n) + " disks, phi = " + num(f->obs.phi) + ", L = " +
+          num(f->config.box.lx()) + ", seed " + std::to_string(p.seed));
+}
+
+void Session::cmd_show(const Command& c) {
+    const std::string what = c.args.empty() ? "state" : c.args[0].text;
+    const bool json = c.flag("json");
+    std::ostringstream os;
+    JsonWriter w(os);
+    if (what == "params") {
+        const auto& fp = params_.fire;
+        const std::vector<std::pair<std::string, std::string>> rows = {
+            {"ftol", num(fp.ftol)},
+            {"box_tol", num(fp.box_tol)},
+            {"algorithm", fp.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
+            {"max_iterations", std::to_string(fp.max_iterations)},
+            {"alpha", num(params_.alpha)},
+            {"eps", num(params_.eps)},
+            {"skin", num(params_.skin)},
+            {"progress", params_.progress ? "on" : "off"},
+            {"overwrite", params_.overwrite ? "on" : "off"},
+            {"color", params_.color},
+            {"plot_log", params_.plot_log}};
+        if (json) w.begin_object();
+        for (const auto& [k, v] : rows) {
+            if (json) w.field(k, v);
+            else os << "  " << k << " = " << v << "\n";
+        }
+        if (json) w.end_object();
+        print(os.str());
+        return;
+    }
+    if (what == "run") {
+        std::lock_guard lock(state_mutex_);
+        const std::string d = frames_ ? frames_->describe() : "no run loaded";
+        if (json) {
+            w.begin_object().field("source", d);
+            w.field("frames", frames_ ? frames_->count() : 0L).field("position", frame_pos_);
+            w.field("outputs", outputs_->describe());
+            w.end_object();
+        } else {
+            os << "  frames: " << d << ", at frame " << frame_pos_ << "\n  outputs: "
+               << outputs_->describe();
+        }
+        print(os.str());
+        return;
+    }
+    if (what == "history") {
+        const auto h = history();
+        if (json) {
+            w.begin_object().key("history").begin_array();
+            for (const auto& p : h) {
+                w.begin_object().field("gamma", p.gamma).field("sigma_xy", p.sigma_xy);
+                w.field("pressure", p.pressure).field("energy", p.energy).field("z", p.z);
+                w.field("phi", p.phi).field("n_contacts", p.n_contacts);
+                w.field("plastic", p.plastic).end_object();
+            }
+            w.end_array().end_object();
+        } else {
+            os << "  gamma             sigma_xy          pressure          energy            z\n";
+            char buf[160];
+            for (const auto& p : h) {
+                std::snprintf(buf, sizeof buf, "  %-17.10g %-17.10g %-17.10g %-17.10g %.6g%s\n",
+                              p.gamma, p.sigma_xy, p.pressure, p.energy, p.z,
+                              p.plastic ? "  plastic" : "");
+                os << buf;
+            }
+        }
+        print(os.str());
+        return;
+    }
+    if (what == "vars") throw InputError("show vars: handled by the interpreter");
+    // state
+    FramePtr f = worker_.running() ? live_frame() : current_frame();
+    if (!f) {
+        if (worker_.running())
+            throw InputError("show: the running command has not produced a frame yet");
+        require_config("show");
+    }
+    if (json) {
+        w.begin_object();
+        write_observables_json(w, f->obs, f->config);
+        {
+            std::lock_guard lock(state_mutex_);
+            if (phi_j0_) w.field("phi_j0", *phi_j0_);
+        }
+        w.field("busy", worker_.running());
+        w.end_object();
+    } else {
+        if (worker_.running()) os << "  (live: latest frame of the running command)\n";
+        write_observables_text(os, f->obs, f->config);
+        std::lock_guard lock(state_mutex_);
+        if (phi_j0_) os << "  phi_j0       " << num(*phi_j0_) << "\n";
+    }
+    print(os.str());
+}
+
+void Session::cmd_inspect(const Command& c) {
+    const FramePtr f = current_frame();
+    if (!f) require_config(c.name);
+    const int n = f->config.size();
+    auto index = [&](size_t a) {
+        const long long i = c.args[a].integer;
+        if (i >= n)
+            throw InputError(c.name + ": particle " + std::to_string(i) + " does not exist (0.." +
+                             std::to_string(n - 1) + ")");
+        return static_cast<int>(i);
+    };
+    const bool json = c.flag("json");
+    std::ostringstream os;
+    JsonWriter w(os);
+    if (c.name == "inspect particle") {
+        const int i = index(0);
+        const auto z = contact_numbers(n, f->contacts);
+        const auto rattler = find_rattlers(n, f->contacts);
+        const auto pp = particle_pressure(f->config, f->contacts);
+        const Vec2 r = f->config.positions.col(i);
+        const Vec2 fn = net_force(*f, i);
+        if (json) {
+            w.begin_object().field("index", i).key("position").begin_array().value(r.x());
+            w.value(r.y()).end_array().field("diameter", f->config.diameters[i]);
+            w.field("species", f->config.species[i]).field("z", z[i]);
+            w.field("rattler", static_cast<bool>(rattler[i])).field("pressure", pp[i]);
+            w.key("net_force").begin_array().value(fn.x()).value(fn.y()).end_array();
+            w.key("contacts").begin_array();
+        } else {
+            os << "particle " << i << ": r = (" << num(r.x()) << ", " << num(r.y())
+               << "), diameter " << num(f->config.diameters[i]) << ", species "
+               << f->config.species[i] << (rattler[i] ? ", RATTLER" : "") << "\n  z = " << z[i]
+               << ", p_i = " << num(pp[i]) << ", |net force| = " << num(fn.norm()) << "\n";
+        }
+        for (const Contact& k : f->contacts) {
+            if (k.i != i && k.j != i) continue;
+            const int other = k.i == i ? k.j : k.i;
+            if (json) {
+                w.begin_object().field("with", other).field("overlap", k.overlap);
+                w.field("force", k.force).end_object();
+            } else {
+                os << "  contact with " << other << ": overlap " << num(k.overlap) << ", force "
+                   << num(k.force) << "\n";
+            }
+        }
+        if (json) w.end_array().end_object();
+    } else {
+        int i = index(0), j = index(1);
+        if (i == j) throw InputError(c.name + ": I and J must differ");
+        if (i > j) std::swap(i, j);
+        const Contact* hit = nullptr;
+        for (const Contact& k : f->contacts)
+            if (k.i == i && k.j == j) hit = &k;
+        const Vec2 d = f->config.box.minimum_image(
+            Vec2(f->config.positions.col(j) - f->config.positions.col(i)));
+        const double s = 0.5 * (f->config.diameters[i] + f->config.diameters[j]);
+        if (json) {
+            w.begin_object().field("i", i).field("j", j).field("in_contact", hit != nullptr);
+            w.field("distance", d.norm()).field("contact_distance", s);
+            w.key("rij").begin_array().value(d.x()).value(d.y()).end_array();
+            w.field("overlap", hit ? hit->overlap : 1.0 - d.norm() / s);
+            w.field("force", hit ? hit->force : 0.0).end_object();
+        } else if (hit) {
+            os << "contact " << i << "-" << j << ": overlap 1 - r/s = " << num(hit->overlap)
+               << ", force " << num(hit->force) << ", rij = (" << num(d.x()) << ", "
+               << num(d.y()) << ")\n";
+        } else {
+            os << "no contact between " << i << " and " << j << ": r = " << num(d.norm())
+               << ", s = " << num(s) << " (gap " << num(d.norm() / s - 1.0) << " s)\n";
+        }
+    }
+    print(os.str());
+}
+
+void Session::cmd_set_param(const Command& c) {
+    const std::string& p = c.args[0].text;
+    const Value& v = c.args[1];
+    if (p == "ftol") params_.fire.ftol = v.number;
+    else if (p == "box_tol") params_.fire.box_tol = v.number;
+    else if (p == "algorithm")
+        params_.fire.variant = v.text == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
+    else if (p == "max_iterations") params_.fire.max_iterations = v.integer;
+    else if (p == "alpha") params_.alpha = v.number;
+    else if (p == "eps") params_.eps = v.number;
+    else if (p == "skin") params_.skin = v.number;
+    else if (p == "progress") params_.progress = v.boolean;
+    else if (p == "overwrite") params_.overwrite = v.boolean;
+    else if (p == "color") params_.color = v.text;
+    else if (p == "plot_log") params_.plot_log = v.text;
+    else throw InputError("set: parameter '" + p + "' is not handled");  // table out of sync
+    if (p == "alpha" || p == "eps" || p == "skin") {
+        std::lock_guard lock(state_mutex_);
+        current_.reset();  // the energy model changed: re-measure
+    }
+    print(p + " = " + v.text);
+}
+
+void Session::cmd_status(const Command& c) {
+    const ProgressInfo p = worker_.progress();
+    std::ostringstream os;
+    if (c.flag("json")) {
+        JsonWriter w(os);
+        w.begin_object().field("running", p.running).field("paused", p.paused);
+        w.field("command", p.command).field("protocol", p.protocol).field("step", p.step);
+        w.field("fraction", p.fraction).field("elapsed_s", p.elapsed_s).field("eta_s", p.eta_s);
+        w.field("message", p.message).end_object();
+    } else if (p.running) {
+        os << p.line();
+    } else {
+        os << "idle" << (p.command.empty() ? "" : " (last: " + p.command + ")");
+    }
+    print(os.str());
+}
+
+void Session::cmd_frame(const Command& c) {
+    std::unique_lock lock(state_mutex_);
+    if (!frames_ || frames_->count() == 0)
+        throw InputError("frame: no run loaded (load a run file, or run shear/train first)");
+    const std::string& w = c.args[0].text;
+    long target = frame_pos_;
+    const long n = frames_->count();
+    if (w == "next") target = frame_pos_ + 1;
+    else if (w == "prev") target = frame_pos_ - 1;
+    else if (w == "first") target = 0;
+    else if (w == "last") target = n - 1;
+    else target = c.args[0].integer;
+    if (target < 0 || target >= n)
+        throw InputError("frame: " + std::to_string(target) + " is outside 0.." +
+                         std::to_string(n - 1) + " (" + frames_->describe() + ")");
+    FramePtr f = frames_->get(target);
+    frame_pos_ = target;
+    config_ = f->config;
+    current_ = f;
+    last_iterations_ = f->obs.iterations;
+    last_stop_reason_ = f->obs.stop_reason;
+    lock.unlock();
+    std::ostringstream os;
+    if (c.flag("json")) {
+        JsonWriter jw(os);
+        jw.begin_object().field("frame", target).field("frames", n).field("index", f->index);
+        write_observables_json(jw, f->obs, f->config);
+        jw.end_object();
+    } else {
+        os << "frame " << target << "/" << n - 1 << " (index " << f->index << ", " << f->protocol
+           << "): gamma = " << num(f->obs.gamma) << ", phi = " << num(f->obs.phi)
+           << ", sigma_xy = " << num(f->obs.sigma_xy) << ", P = " << num(f->obs.pressure)
+           << ", z = " << num(f->obs.z);
+    }
+    print(os.str());
+}
+
+}  // namespace jam::tui
