@@ -143,7 +143,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference,
         if (!reference) throw InputError("colour by non-affine displacement needs a reference frame");
         value.resize(n);
         for (int i = 0; i < n; ++i) value[i] = na.col(i).norm();
-        legend.label = "|non-affine displacement| / sigma_S";
+        legend.label = "|non-affine displacement| / σ_S";
     }
     if (!value.empty()) {
         legend.has_color_bar = true;

@@ -147,3 +147,23 @@ TEST(Scene, ZoomOnParticleCentresIt) {
 
 }  // namespace
 }  // namespace jam::viz
+
+namespace jam::viz {
+namespace {
+
+TEST(Scene, SlowRenders4KUhd) {
+    const Frame f = test::relaxed_frame(300, 0.86);
+    RenderStyle s;
+    s.width = 3840;
+    s.height = 2160;
+    s.contacts = ContactMode::ForceChains;
+    const Image img = test::shared_renderer().render(f, s);
+    EXPECT_EQ(img.width, 3840);
+    EXPECT_EQ(img.height, 2160);
+    EXPECT_GT(test::count_different(img, s.background, 0, 0, 2160, 2160), 2160 * 2160 / 2);
+    s.width = 5000;
+    EXPECT_THROW(test::shared_renderer().render(f, s), InputError);
+}
+
+}  // namespace
+}  // namespace jam::viz
