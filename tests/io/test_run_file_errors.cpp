@@ -238,9 +238,11 @@ TEST(RunFileErrors, FullDiskIsAnInputError) {
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 42);
     RunReader r(p);
-    EXPECT_GE(r.frame_count(), 1);
+    EXPECT_GE(r.frame_count(), 3);  // the limit leaves room for several frames
     for (long row = 0; row < r.frame_count(); ++row)
         test::expect_same_frame(r.read_frame(row), make_frame(row, 0.001 * row, 200));
+    // The failed writer did not leave a longer, unreadable tail: the next frame is not there.
+    EXPECT_THROW(r.read_observables(r.frame_count()), InputError);
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ TEST(Lammps, ExportThenImportIsIdentity) {
     for (double gamma : {0.0, 0.3, 1.37, -2.9}) {
         SCOPED_TRACE(gamma);
         const Configuration c = sheared(gamma);
-        const std::string p = dir.file("c" + std::to_string(int(gamma * 100)) + ".data");
+        const std::string p = dir.file(std::to_string(int(gamma * 100)).append(".data"));
         write_lammps_data(p, c);
         const Configuration back = read_lammps_data(p);
         EXPECT_TRUE(back == c);
@@ -175,7 +175,7 @@ TEST(Xyz, ExportThenImportIsIdentity) {
     for (double gamma : {0.0, 0.45, 1.37, -2.9}) {
         SCOPED_TRACE(gamma);
         const Configuration c = sheared(gamma);
-        const std::string p = dir.file("c" + std::to_string(int(gamma * 100)) + ".xyz");
+        const std::string p = dir.file(std::to_string(int(gamma * 100)).append(".xyz"));
         write_xyz(p, c);
         const Configuration back = read_xyz(p);
         EXPECT_TRUE(back == c);
