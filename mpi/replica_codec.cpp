@@ -83,7 +83,7 @@ std::string encode(const ReplicaResult& r) {
     for (const StatePoint& s : r.points) {
         w.put(s.dphi), w.put(s.phi), w.put(s.energy), w.put(s.pressure), w.put(s.sigma_xy);
         w.put(s.z), w.put(s.n_rattlers), w.put(s.g_hessian), w.put(s.bulk_hessian);
-        w.put(s.g_slope), w.put(s.yield_stress);
+        w.put(s.g_slope), w.put(s.yield_stress), w.put(s.gamma_s);
         w.put<std::uint64_t>(s.shear.size());
         for (const ShearRecord& k : s.shear) {
             w.put(k.step), w.put(k.gamma), w.put(k.dgamma), w.put(k.sigma_xy), w.put(k.pressure);
@@ -121,6 +121,7 @@ ReplicaResult decode(const std::string& bytes) {
         s.n_rattlers = rd.get<int>(), s.g_hessian = rd.get<double>();
         s.bulk_hessian = rd.get<double>(), s.g_slope = rd.get<double>();
         s.yield_stress = rd.get<double>();
+        s.gamma_s = rd.get<double>();
         s.shear.resize(rd.count());
         for (ShearRecord& k : s.shear) {
             k.step = rd.get<long>(), k.gamma = rd.get<double>(), k.dgamma = rd.get<double>();

@@ -11,6 +11,7 @@
 
 #include "engine/errors.hpp"
 #include "engine/measure.hpp"
+#include "engine/protocols/analysis.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/rng.hpp"
 
@@ -113,6 +114,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
                 }
                 sp.g_slope = sr.g_slope();
                 sp.yield_stress = sr.yield_stress();
+                sp.gamma_s = crossover_strain(sr.records);
                 if (p.keep_shear_records) sp.shear = std::move(sr.records);
             }
             res.points.push_back(std::move(sp));
@@ -224,7 +226,7 @@ std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
         a.phi_max = key.first;
         a.dphi = key.second;
         a.count = static_cast<int>(pts.size());
-        MeanErr pj, pr, gh, gs, en, z, sy;
+        MeanErr pj, pr, gh, gs, en, z, sy, gx;
         for (double v : phij0[key]) pj.add(v);
         for (const StatePoint* s : pts) {
             pr.add(s->pressure);
@@ -233,6 +235,7 @@ std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
             en.add(s->energy);
             z.add(s->z);
             sy.add(s->yield_stress);
+            gx.add(s->gamma_s);
         }
         a.phi_j0 = pj.mean(), a.phi_j0_err = pj.err();
         a.pressure = pr.mean(), a.pressure_err = pr.err();
@@ -241,6 +244,7 @@ std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
         a.energy = en.mean(), a.energy_err = en.err();
         a.z = z.mean(), a.z_err = z.err();
         a.yield_stress = sy.mean(), a.yield_stress_err = sy.err();
+        a.gamma_s = gx.mean(), a.gamma_s_err = gx.err();
         out.push_back(a);
     }
     return out;
@@ -282,27 +286,29 @@ PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& 
 void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
     // No wall times here (timing.csv has them), so tables from different runs compare exactly.
     os << "replica,seed_index,seed,phi_max,phi_j0,dphi,phi,energy,pressure,sigma_xy,z,n_rattlers,"
-          "g_hessian,bulk_hessian,g_slope,yield_stress,failure\n";
+          "g_hessian,bulk_hessian,g_slope,yield_stress,gamma_s,failure\n";
     os << std::setprecision(17);
     for (const ReplicaResult& r : results)
         for (const StatePoint& s : r.points)
             os << r.replica << ',' << r.seed_index << ',' << r.seed << ',' << r.phi_max << ','
                << r.phi_j0 << ',' << s.dphi << ',' << s.phi << ',' << s.energy << ',' << s.pressure
                << ',' << s.sigma_xy << ',' << s.z << ',' << s.n_rattlers << ',' << s.g_hessian
-               << ',' << s.bulk_hessian << ',' << s.g_slope << ',' << s.yield_stress << ",\""
+               << ',' << s.bulk_hessian << ',' << s.g_slope << ',' << s.yield_stress << ','
+               << s.gamma_s << ",\""
                << r.failure << "\"\n";
 }
 
 void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {
     os << "phi_max,dphi,count,phi_j0,phi_j0_err,pressure,pressure_err,g_hessian,g_hessian_err,"
-          "g_slope,g_slope_err,energy,energy_err,z,z_err,yield_stress,yield_stress_err\n";
+          "g_slope,g_slope_err,energy,energy_err,z,z_err,yield_stress,yield_stress_err,gamma_s,"
+          "gamma_s_err\n";
     os << std::setprecision(12);
     for (const Aggregate& a : agg)
         os << a.phi_max << ',' << a.dphi << ',' << a.count << ',' << a.phi_j0 << ',' << a.phi_j0_err
            << ',' << a.pressure << ',' << a.pressure_err << ',' << a.g_hessian << ','
            << a.g_hessian_err << ',' << a.g_slope << ',' << a.g_slope_err << ',' << a.energy << ','
            << a.energy_err << ',' << a.z << ',' << a.z_err << ',' << a.yield_stress << ','
-           << a.yield_stress_err << '\n';
+           << a.yield_stress_err << ',' << a.gamma_s << ',' << a.gamma_s_err << '\n';
 }
 
 void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {

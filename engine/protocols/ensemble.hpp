@@ -5,6 +5,7 @@
 // depth starts from the same random configurations.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <ostream>
@@ -42,6 +43,7 @@ struct StatePoint {
     int n_rattlers = 0;
     double g_hessian = 0, bulk_hessian = 0;
     double g_slope = 0, yield_stress = 0;
+    double gamma_s = NAN;   // elastic-to-softening crossover strain (analysis.hpp)
     std::vector<ShearRecord> shear;
 };
 
@@ -88,6 +90,7 @@ struct Aggregate {
     double energy = 0, energy_err = 0;
     double z = 0, z_err = 0;
     double yield_stress = 0, yield_stress_err = 0;
+    double gamma_s = 0, gamma_s_err = 0;
 };
 std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results);
 

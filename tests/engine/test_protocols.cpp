@@ -223,3 +223,41 @@ TEST(ShearResume, EndsBitForBitWhereUninterruptedRunEnds) {
 }
 
 }  // namespace
+
+#include "engine/protocols/analysis.hpp"
+
+namespace {
+
+TEST(Analysis, CrossoverStrainOfElasticToSofteningCurve) {
+    // mu = gamma / (1 + sqrt(gamma/a)): slope 1 below a, 1/2 above, exactly 3/4 at gamma = a.
+    for (double a : {1e-5, 3e-4}) {
+        ShearSchedule s;
+        s.gamma_max = 1e-3;
+        std::vector<ShearRecord> rec(1);
+        rec[0].pressure = 1e-3;
+        double g = 0;
+        for (double d : s.increments()) {
+            g += d;
+            ShearRecord r{};
+            r.gamma = g;
+            r.pressure = 1e-3;
+            r.sigma_xy = 1e-3 * g / (1 + std::sqrt(g / a));
+            rec.push_back(r);
+        }
+        EXPECT_NEAR(crossover_strain(rec), a, 0.02 * a);
+    }
+    std::vector<ShearRecord> elastic(10);
+    for (int k = 0; k < 10; ++k) elastic[k].gamma = 1e-6 * k, elastic[k].pressure = 1, elastic[k].sigma_xy = 1e-6 * k;
+    EXPECT_TRUE(std::isnan(crossover_strain(elastic)));
+}
+
+TEST(Analysis, JammingChangeClassifies) {
+    std::vector<ShearRecord> rec(100);
+    for (int k = 0; k < 100; ++k) rec[k].gamma = 0.01 * k, rec[k].pressure = k < 50 ? 0.0 : 1e-4;
+    EXPECT_TRUE(jamming_change(rec).shear_jamming());
+    EXPECT_FALSE(jamming_change(rec).shear_melting());
+    for (auto& r : rec) r.pressure = r.pressure > 0 ? 0.0 : 1e-4;
+    EXPECT_TRUE(jamming_change(rec).shear_melting());
+}
+
+}  // namespace
