@@ -113,12 +113,14 @@ void Overlay::draw(const Frame& frame, const SceneLegend& legend, const RenderSt
     const OverlayStyle& o = style.overlay;
     if (!o.enabled) return;
     const float fpx = o.font_px > 0 ? o.font_px : std::max(13.f, painter_.height() / 45.f);
+    if (panel.w() > 8 * fpx)
+        painter_.fill_rect(int(panel.x0), int(panel.y0), int(panel.x1), int(panel.y1),
+                           Rgba{248, 248, 248, 255});
     with_frame(fpx, [&] {
         ImDrawList* dl = ImGui::GetForegroundDrawList();
         PanelPainter pp{dl, font_, fpx};
         const bool side = panel.w() > 8 * fpx;
         const float pad = 0.8f * fpx;
-        if (side) dl->AddRectFilled({panel.x0, panel.y0}, {panel.x1, panel.y1}, IM_COL32(248, 248, 248, 255));
         // Column on which HUD and colour bars are stacked.
         PixelRect col = side ? PixelRect{panel.x0 + pad, panel.y0 + pad, panel.x1 - pad,
                                          panel.y1 - pad}

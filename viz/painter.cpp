@@ -283,6 +283,14 @@ void Painter::draw_imgui(const ImDrawData& data) {
     g.BindVertexArray(0);
 }
 
+void Painter::fill_rect(int x0, int y0, int x1, int y1, Rgba c) {
+    const GlApi& g = gl();
+    g.Enable(GL_SCISSOR_TEST);
+    g.Scissor(x0, height_ - y1, x1 - x0, y1 - y0);
+    g.ClearColor(c.r / 255.f, c.g / 255.f, c.b / 255.f, c.a / 255.f);
+    g.Clear(GL_COLOR_BUFFER_BIT);
+}
+
 Image Painter::read() {
     Image img;
     read(img);

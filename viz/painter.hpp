@@ -87,6 +87,9 @@ public:
     // ImGui draw data (16-bit indices, per-command clip rectangles), font atlas texture bound by
     // the commands' TextureId.
     void draw_imgui(const ImDrawData& data);
+    // Fills the pixel rectangle (top-left origin) with an opaque colour via a scissored clear,
+    // which llvmpipe does far faster than blending a quad.
+    void fill_rect(int x0, int y0, int x1, int y1, Rgba color);
     // A 1x1 white texture, for untextured triangles.
     unsigned white_texture() const { return white_.id(); }
 

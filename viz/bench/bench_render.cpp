@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 
@@ -63,6 +64,12 @@ int main(int argc, char** argv) {
     const int frames = argc > 1 ? std::atoi(argv[1]) : 20;
     const int aqs_steps = argc > 2 ? std::atoi(argv[2]) : 20;
     Renderer renderer;
+    double load = 0;
+    if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+        if (std::fscanf(f, "%lf", &load) != 1) load = 0;
+        std::fclose(f);
+    }
+    std::printf("load average at start: %.2f (other jobs slow every number below)\n", load);
     std::printf("GL: %s (%s)\n", renderer.context().description().c_str(),
                 to_string(renderer.context().backend()));
     RenderStyle style;  // 1920x1080
@@ -80,9 +87,13 @@ int main(int argc, char** argv) {
                     ms_since(t_setup) / 1000);
         Image img = renderer.render(f, style, &history);  // warm-up
         const auto t0 = Clock::now();
+        const std::clock_t c0 = std::clock();
         for (int k = 0; k < frames; ++k) renderer.render_into(img, f, style, &history);
-        std::printf("  render 1920x1080 (force chains + overlay + read-back): %.1f ms/frame\n",
-                    ms_since(t0) / frames);
+        // CPU time (all threads: llvmpipe rasterises on every core) is less sensitive than wall
+        // time to other jobs on a shared machine.
+        const double cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC / frames;
+        std::printf("  render 1920x1080 (force chains + overlay + read-back): %.1f ms/frame wall, "
+                    "%.1f ms CPU\n", ms_since(t0) / frames, cpu_ms);
         write_png(img, (dir / ("bench_render_" + std::to_string(n) + ".png")).string());
         if (n == 1156) {
             // Distinct pictures for the encoder: the packing sheared affinely a little more
@@ -103,11 +114,14 @@ int main(int argc, char** argv) {
         MovieEncoder enc(mp);
         const int n_enc = 96;
         const auto t0 = Clock::now();
+        const std::clock_t c0 = std::clock();
         for (int k = 0; k < n_enc; ++k) enc.add(images[k % images.size()]);
         enc.finish();
         const double s = ms_since(t0) / 1000;
-        std::printf("H.264 1080p encode (%s, preset %s, crf %d): %.1f frames/s\n",
-                    enc.encoder_name().c_str(), mp.preset.c_str(), mp.crf, n_enc / s);
+        const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+        std::printf("H.264 1080p encode (%s, preset %s, crf %d): %.1f frames/s wall, "
+                    "%.1f ms CPU/frame\n", enc.encoder_name().c_str(), mp.preset.c_str(), mp.crf,
+                    n_enc / s, 1000 * cpu / n_enc);
     }
 
     if (aqs_steps > 0) {
