@@ -210,18 +210,22 @@ std::vector<CommandSpec> build_commands() {
          .flags = {json_flag()},
          .long_running = true});
     add({.name = "sweep",
-         .summary = "ensemble: seeds x phimax x dphi, train, prepare, shear; mean and error",
-         .keys = {integer("seeds", "4", "replicas per point", 1, 100000),
+         .summary = "ensemble: seeds x phimax x dphi: train, prepare, moduli, shear; mean +- error",
+         .keys = {integer("seeds", "4", "replicas (seeds) per point", 1, 100000),
                   integer("seed", "1", "base seed (replica seeds derive from it)", 0, 9.0e18),
+                  integer("first_seed", "0", "first seed index (split a sweep across runs)", 0,
+                          1e9),
                   integer("n", "256", "disks per replica", 2, 1e7),
                   word("phimax", T::String, "1.2", "comma-separated phi_MAX values"),
                   word("dphi", T::String, "1e-3", "comma-separated phi - phi_J0 values"),
-                  num("to", "0", "strain to shear each prepared state to (0: no shear)", 0),
+                  word("moduli", T::Bool, "on", "G and K from the Hessian at each state"),
+                  num("to", "0", "AQS shear of each state to this strain (0: no shear)", 0),
+                  pos("dgamma", "", "sweep shear: constant step (default: paper schedule)"),
                   integer("threads", "0", "worker threads (0: all cores)", 0, 1024),
-                  word("out", T::Path, "", "directory for per-replica results and summary.csv")},
+                  word("out", T::Path, "", "directory for summary.csv, replicas.csv, ...")},
          .flags = {json_flag()},
          .long_running = true,
-         .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256"});
+         .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256 out=sweep1"});
 
     // ---- reports ----
     add({.name = "show",

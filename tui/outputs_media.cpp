@@ -6,7 +6,10 @@
 #include "tui/outputs_slot.hpp"
 
 #if JAM_TUI_HAVE_VIZ
+#include "viz/movie.hpp"
+#include "viz/plot.hpp"
 #include "viz/renderer.hpp"
+#include "viz/sinks.hpp"
 #endif
 
 namespace jam::tui {
@@ -102,13 +105,63 @@ void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>
     viz::write_png(img, path);
 }
 
-void plot_png(Renderer&, const std::vector<HistoryPoint>&, const std::string&, const std::string&,
-              const std::string&) {
-    throw InputError("plot: PNG plots are not wired yet (the terminal plot works: omit FILE)");
+void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::string& y,
+              const std::string& log, const std::string& path) {
+    viz::Plot p;
+    p.title = y + " vs gamma";
+    p.x = {"gamma", log == "x" || log == "xy"};
+    p.y = {y, log == "y" || log == "xy"};
+    viz::Series s;
+    s.name = y;
+    for (const auto& h : history) {
+        s.x.push_back(h.gamma);
+        s.y.push_back(y == "sigma_xy"   ? h.sigma_xy
+                      : y == "pressure" ? h.pressure
+                      : y == "energy"   ? h.energy
+                      : y == "z"        ? h.z
+                      : y == "phi"      ? h.phi
+                                        : static_cast<double>(h.n_contacts));
+    }
+    p.series.push_back(std::move(s));
+    p.legend = viz::LegendPos::None;
+    viz::write_png(viz::render_plot(p, r.get()), path);
 }
 
-void Outputs::open_movie(const std::string&, const PictureOptions&, int, long, bool) {
-    throw InputError("record: movies are not wired yet (the renderer's movie sink is missing)");
+void Outputs::open_movie(const std::string& path, const PictureOptions& o, int fps, long every,
+                         bool overwrite) {
+    (void)overwrite;  // checked by the caller (the encoder replaces the file)
+    viz::RenderSinkParams rp;
+    rp.style = to_style(o);
+    rp.style.force_range = {0, 0};
+    std::unique_ptr<FrameSink> sink;
+    std::function<std::string()> summary;
+    const bool sequence = path.find('%') != std::string::npos ||
+                          format_from_path(path, "auto", "record") == "png";
+    if (sequence) {
+        auto* s = new viz::PngSequenceSink(path, rp);
+        sink.reset(s);
+        summary = [s] { return std::to_string(s->frames_written()) + " PNG frames"; };
+    } else {
+        viz::MovieParams mp;
+        mp.path = path;
+        mp.width = o.width + (o.width % 2);  // yuv420p needs even sizes
+        mp.height = o.height + (o.height % 2);
+        rp.style.width = mp.width;
+        rp.style.height = mp.height;
+        mp.fps = fps;
+        mp.codec = viz::codec_for_path(path);
+        throw_if_problems(mp.problems(), "record");
+        auto* s = new viz::MovieSink(mp, rp);
+        sink.reset(s);
+        summary = [s] { return std::to_string(s->frames_written()) + " frames"; };
+    }
+    auto slot = std::make_unique<Slot>();
+    slot->kind = "record";
+    slot->path = path;
+    slot->summary = summary;
+    slot->sink = every > 1 ? std::make_unique<EveryKSink>(std::move(sink), every) : std::move(sink);
+    close("record");
+    slots_.push_back(std::move(slot));
 }
 
 #endif

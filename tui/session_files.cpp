@@ -91,10 +91,12 @@ void Session::cmd_record(const Command& c) {
         return;
     }
     const bool force = c.flag("force") || params_.overwrite;
-    check_writable(path, force, "record");
     const std::string format = format_from_path(path, "auto", "record");
-    if (format == "png" || format == "h5" || format == "csv")
-        throw InputError("record: '" + path + "' is not a movie (.mp4, .webm, .gif)");
+    const bool sequence = path.find('%') != std::string::npos;
+    if (!sequence && (format == "png" || format == "h5" || format == "csv"))
+        throw InputError("record: '" + path +
+                         "' is not a movie (.mp4, .webm, .gif) or a PNG pattern (frame_%04d.png)");
+    if (!sequence) check_writable(path, force, "record");
     outputs_->open_movie(path, picture_options(c), static_cast<int>(c.integer("fps")),
                          static_cast<long>(c.integer("every")), force);
     print("record: recording " + path + " for every following run (`record stop` ends it)");

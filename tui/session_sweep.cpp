@@ -1,7 +1,120 @@
+// sweep: the engine's ensemble runner (engine/protocols/ensemble.hpp) on the worker thread.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "engine/protocols/ensemble.hpp"
 #include "tui/session_internal.hpp"
 
 namespace jam::tui {
 
-void Session::cmd_sweep(const Command&) { throw InputError("sweep: not yet"); }
+namespace {
+
+std::vector<double> parse_list(const std::string& text, const std::string& what) {
+    std::vector<double> out;
+    std::stringstream ss(text);
+    for (std::string item; std::getline(ss, item, ',');) {
+        ValueSpec v;
+        v.type = ValueType::Double;
+        out.push_back(convert_value(v, item, "sweep: " + what + " list item").number);
+    }
+    if (out.empty()) throw InputError("sweep: " + what + "= needs at least one value");
+    return out;
+}
+
+void write_table(const std::string& path, const std::function<void(std::ostream&)>& fn) {
+    std::ofstream os(path);
+    fn(os);
+    if (!os) throw InputError("sweep: cannot write '" + path + "'");
+}
+
+}  // namespace
+
+void Session::cmd_sweep(const Command& c) {
+    SweepParams p;
+    p.packing.n = static_cast<int>(c.integer("n"));
+    p.packing.seed = static_cast<std::uint64_t>(c.integer("seed"));
+    p.fire = params_.fire;
+    p.alpha = params_.alpha;
+    p.phi_maxes = parse_list(c.str("phimax"), "phimax");
+    p.dphis = parse_list(c.str("dphi"), "dphi");
+    p.seeds = static_cast<int>(c.integer("seeds"));
+    p.first_seed = static_cast<int>(c.integer("first_seed"));
+    p.linear_response = c.boolean("moduli");
+    p.do_shear = c.number("to") > 0;
+    p.shear.schedule.gamma_max = p.do_shear ? c.number("to") : 1.0;
+    if (c.has("dgamma")) p.shear.schedule.fixed_dgamma = c.number("dgamma");
+    throw_if_problems(p.problems(), "sweep");
+    const std::string out_dir = c.has("out") ? c.str("out") : "";
+    if (!out_dir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(out_dir, ec);
+        if (ec) throw InputError("sweep: cannot create '" + out_dir + "': " + ec.message());
+    }
+    int threads = static_cast<int>(c.integer("threads"));
+    if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    launch(
+        c,
+        [this, c, p, threads, out_dir](Job& job) {
+            const size_t total = sweep_replicas(p).size();
+            size_t done = 0;
+            const auto on_done = [&](const ReplicaResult& r) {
+                ++done;
+                char buf[128];
+                std::snprintf(buf, sizeof buf, "replica %d (phimax %.5g): phi_J0 = %.6f", r.replica,
+                              r.phi_max, r.phi_j0);
+                job.ctx.report({"sweep", static_cast<long>(done),
+                                static_cast<double>(done) / static_cast<double>(total), buf});
+            };
+            job.ctx.report({"sweep", 0, 0.0, std::to_string(total) + " replicas on " +
+                                                 std::to_string(threads) + " threads"});
+            const auto results = run_sweep(p, threads, job.ctx.control, on_done);
+            const auto agg = aggregate(results);
+            job.protocol = "sweep";
+            job.stopped = job.ctx.control && job.ctx.control->stop_requested();
+            if (!out_dir.empty()) {
+                write_table(out_dir + "/summary.csv", [&](std::ostream& os) { write_aggregate_csv(os, agg); });
+                write_table(out_dir + "/replicas.csv", [&](std::ostream& os) { write_replica_csv(os, results); });
+                write_table(out_dir + "/training.csv", [&](std::ostream& os) { write_training_csv(os, results); });
+                if (p.do_shear)
+                    write_table(out_dir + "/shear.csv", [&](std::ostream& os) { write_shear_csv(os, results); });
+            }
+            if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0;
+            if (c.flag("json")) {
+                JsonWriter w(job.report);
+                w.begin_object().field("command", "sweep").field("replicas", static_cast<long>(total));
+                w.field("stopped", job.stopped).key("points").begin_array();
+                for (const Aggregate& a : agg) {
+                    w.begin_object().field("phimax", a.phi_max).field("dphi", a.dphi);
+                    w.field("count", a.count).field("phi_j0", a.phi_j0).field("phi_j0_err", a.phi_j0_err);
+                    w.field("pressure", a.pressure).field("pressure_err", a.pressure_err);
+                    w.field("g", a.g_hessian).field("g_err", a.g_hessian_err);
+                    w.field("z", a.z).field("z_err", a.z_err);
+                    w.field("yield_stress", a.yield_stress).field("yield_stress_err", a.yield_stress_err);
+                    w.end_object();
+                }
+                w.end_array().end_object();
+                job.report << "\n";
+            } else {
+                job.report << "sweep: " << total << " replicas\n"
+                           << "  phimax     dphi       count  phi_J0              P                   G\n";
+                for (const Aggregate& a : agg) {
+                    char buf[200];
+                    std::snprintf(buf, sizeof buf,
+                                  "  %-10.5g %-10.3g %-6d %.6f+-%.1e  %.4e+-%.1e  %.4e+-%.1e\n",
+                                  a.phi_max, a.dphi, a.count, a.phi_j0, a.phi_j0_err, a.pressure,
+                                  a.pressure_err, a.g_hessian, a.g_hessian_err);
+                    job.report << buf;
+                }
+                if (!out_dir.empty()) job.report << "  tables in " << out_dir << "/\n";
+            }
+            for (const auto& r : results)
+                if (!r.failure.empty())
+                    job.report << "sweep: replica " << r.replica << ": " << r.failure << "\n";
+            (void)this;
+        },
+        /*needs_config=*/false);
+}
 
 }  // namespace jam::tui
