@@ -31,7 +31,8 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     // their separations, (2) evaluate the potential on those arrays (sqrt and division, SIMD),
     // (3) reduce energy and virial and scatter forces in pair order (deterministic sums).
     const double* x = c.positions.data();
-    const double lx = c.box.lx(), ly = c.box.ly(), shift = c.box.shift();
+    double ox[NeighborList::kImages], oy[NeighborList::kImages];
+    NeighborList::image_offsets(c.box, ox, oy);
     const std::vector<NeighborPair>& pairs = list_.pairs();
     const std::vector<int>& starts = list_.starts();
     const int n = c.size();
@@ -42,8 +43,8 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
         const double xi = x[2 * i], yi = x[2 * i + 1];
         for (int k = starts[i]; k < starts[i + 1]; ++k) {
             const NeighborPair& p = pairs[k];
-            const double dx = x[2 * p.j] - xi + p.nx * lx + p.ny * shift;
-            const double dy = x[2 * p.j + 1] - yi + p.ny * ly;
+            const double dx = x[2 * p.j] - xi + ox[p.image];
+            const double dy = x[2 * p.j + 1] - yi + oy[p.image];
             const double r2 = dx * dx + dy * dy;
             if (r2 < p.s * p.s) {
                 b.dx[m] = dx;

@@ -7,6 +7,15 @@
 
 namespace jam {
 
+void NeighborList::image_offsets(const Box& box, double (&ox)[kImages], double (&oy)[kImages]) {
+    for (int nx = -2; nx <= 2; ++nx)
+        for (int ny = -1; ny <= 1; ++ny) {
+            const Vec2 o = box.image_offset(nx, ny);
+            ox[image_code(nx, ny)] = o.x();
+            oy[image_code(nx, ny)] = o.y();
+        }
+}
+
 bool NeighborList::needs_rebuild(const Configuration& c) const {
     if (!built_ || c.size() != ref_n_) return true;
     const Box& b = c.box;
@@ -42,7 +51,9 @@ void NeighborList::add_if_close(const Configuration& c, int i, int j, double ski
     const Vec2 off = d - raw;
     const long ny = std::lround(off.y() / c.box.ly());
     const long nx = std::lround((off.x() - ny * c.box.shift()) / c.box.lx());
-    pairs_.push_back({i, j, static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny), s, 1.0 / s});
+    JAM_ASSERT(std::abs(nx) <= 2 && std::abs(ny) <= 1, "pair image outside the 15-cell table");
+    pairs_.push_back({i, j, static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny),
+                      image_code(static_cast<int>(nx), static_cast<int>(ny)), s, 1.0 / s});
 }
 
 std::vector<NeighborPair> NeighborList::brute_force(const Configuration& c, double skin) {
@@ -125,7 +136,8 @@ void NeighborList::build_cells(const Configuration& c) {
                     const double rcp = s + skin_;
                     if (dxx * dxx + dyy * dyy < rcp * rcp)
                         pairs_.push_back({i, j, static_cast<std::int16_t>(nx),
-                                          static_cast<std::int16_t>(ny), s, 1.0 / s});
+                                          static_cast<std::int16_t>(ny), image_code(nx, ny), s,
+                                          1.0 / s});
                 }
             }
         }

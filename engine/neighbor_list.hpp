@@ -19,7 +19,8 @@ namespace jam {
 
 struct NeighborPair {
     int i, j;
-    std::int16_t nx, ny;
+    std::int16_t nx, ny;   // image cell of j: r_ij = r_j - r_i + box.image_offset(nx, ny)
+    std::uint8_t image;    // (nx + 2) * 3 + (ny + 1): index into image_offsets()
     double s;      // contact distance (s_i + s_j) / 2
     double inv_s;  // 1 / s
 };
@@ -47,6 +48,14 @@ public:
     // The O(N^2) reference search for the same pairs (for tests): all pairs with minimum-image
     // distance below s + skin. Does not touch the list.
     static std::vector<NeighborPair> brute_force(const Configuration& c, double skin);
+
+    // The 15 image offsets a pair can have (n_x in -2..2, n_y in -1..1), indexed by
+    // NeighborPair::image, for the box as it is now.
+    static constexpr int kImages = 15;
+    static void image_offsets(const Box& box, double (&ox)[kImages], double (&oy)[kImages]);
+    static std::uint8_t image_code(int nx, int ny) {
+        return static_cast<std::uint8_t>((nx + 2) * 3 + (ny + 1));
+    }
 
 private:
     void build_cells(const Configuration& c);
