@@ -8,9 +8,9 @@
 namespace jam::viz {
 
 struct AxisMap {
-    double lo = 0, hi = 1;   // data range (log axes: lo > 0)
+    double lo = 0, hi = 1;  // data range (log axes: lo > 0)
     bool log = false;
-    double p0 = 0, p1 = 1;   // pixel positions of lo and hi (p1 < p0 for a y axis)
+    double p0 = 0, p1 = 1;  // pixel positions of lo and hi (p1 < p0 for a y axis)
     double operator()(double v) const;
     bool valid(double v) const { return !log || v > 0; }
 };

@@ -13,13 +13,20 @@ namespace {
 
 const unsigned char* table(ColorMap m) {
     switch (m) {
-        case ColorMap::Viridis: return k_viridis;
-        case ColorMap::Magma: return k_magma;
-        case ColorMap::Inferno: return k_inferno;
-        case ColorMap::Plasma: return k_plasma;
-        case ColorMap::Cividis: return k_cividis;
-        case ColorMap::RdBu: return k_rdbu;
-        case ColorMap::Gray: return k_gray;
+        case ColorMap::Viridis:
+            return k_viridis;
+        case ColorMap::Magma:
+            return k_magma;
+        case ColorMap::Inferno:
+            return k_inferno;
+        case ColorMap::Plasma:
+            return k_plasma;
+        case ColorMap::Cividis:
+            return k_cividis;
+        case ColorMap::RdBu:
+            return k_rdbu;
+        case ColorMap::Gray:
+            return k_gray;
     }
     return k_viridis;
 }
@@ -30,13 +37,20 @@ constexpr ColorMap kAll[] = {ColorMap::Viridis, ColorMap::Magma,   ColorMap::Inf
 
 const char* to_string(ColorMap m) {
     switch (m) {
-        case ColorMap::Viridis: return "viridis";
-        case ColorMap::Magma: return "magma";
-        case ColorMap::Inferno: return "inferno";
-        case ColorMap::Plasma: return "plasma";
-        case ColorMap::Cividis: return "cividis";
-        case ColorMap::RdBu: return "rdbu";
-        case ColorMap::Gray: return "gray";
+        case ColorMap::Viridis:
+            return "viridis";
+        case ColorMap::Magma:
+            return "magma";
+        case ColorMap::Inferno:
+            return "inferno";
+        case ColorMap::Plasma:
+            return "plasma";
+        case ColorMap::Cividis:
+            return "cividis";
+        case ColorMap::RdBu:
+            return "rdbu";
+        case ColorMap::Gray:
+            return "gray";
     }
     return "?";
 }
@@ -79,7 +93,7 @@ double ColorRange::normalize(double v) const {
 
 Rgba categorical(int index) {
     // Okabe-Ito: blue, vermillion, bluish green, orange, reddish purple, sky blue, yellow, black.
-    static const Rgba kPal[] = {{0, 114, 178, 255},  {213, 94, 0, 255},   {0, 158, 115, 255},
+    static const Rgba kPal[] = {{0, 114, 178, 255},  {213, 94, 0, 255},    {0, 158, 115, 255},
                                 {230, 159, 0, 255},  {204, 121, 167, 255}, {86, 180, 233, 255},
                                 {240, 228, 66, 255}, {0, 0, 0, 255}};
     const int n = sizeof kPal / sizeof kPal[0];

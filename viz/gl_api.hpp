@@ -12,35 +12,55 @@
 namespace jam::viz {
 
 // X(name without "gl", PFN infix): glClear -> X(Clear, CLEAR).
-#define JAM_GL_FUNCTIONS(X)                                                                 \
-    X(Clear, CLEAR) X(ClearColor, CLEARCOLOR) X(Viewport, VIEWPORT) X(Enable, ENABLE)        \
-    X(Disable, DISABLE) X(BlendFuncSeparate, BLENDFUNCSEPARATE)                              \
-    X(BlendEquation, BLENDEQUATION) X(Scissor, SCISSOR) X(GetError, GETERROR)                \
-    X(GetString, GETSTRING) X(GetIntegerv, GETINTEGERV) X(ReadPixels, READPIXELS)            \
-    X(PixelStorei, PIXELSTOREI) X(Finish, FINISH) X(CreateShader, CREATESHADER)              \
-    X(ShaderSource, SHADERSOURCE) X(CompileShader, COMPILESHADER)                            \
-    X(GetShaderiv, GETSHADERIV) X(GetShaderInfoLog, GETSHADERINFOLOG)                        \
-    X(CreateProgram, CREATEPROGRAM) X(AttachShader, ATTACHSHADER)                            \
-    X(LinkProgram, LINKPROGRAM) X(GetProgramiv, GETPROGRAMIV)                                \
-    X(GetProgramInfoLog, GETPROGRAMINFOLOG) X(DeleteShader, DELETESHADER)                    \
-    X(DeleteProgram, DELETEPROGRAM) X(UseProgram, USEPROGRAM)                                \
-    X(GetUniformLocation, GETUNIFORMLOCATION) X(Uniform1i, UNIFORM1I)                        \
-    X(Uniform1f, UNIFORM1F) X(Uniform2f, UNIFORM2F) X(Uniform4f, UNIFORM4F)                  \
-    X(GenBuffers, GENBUFFERS) X(BindBuffer, BINDBUFFER) X(BufferData, BUFFERDATA)            \
-    X(DeleteBuffers, DELETEBUFFERS) X(GenVertexArrays, GENVERTEXARRAYS)                      \
-    X(BindVertexArray, BINDVERTEXARRAY) X(DeleteVertexArrays, DELETEVERTEXARRAYS)            \
-    X(EnableVertexAttribArray, ENABLEVERTEXATTRIBARRAY)                                      \
-    X(VertexAttribPointer, VERTEXATTRIBPOINTER) X(VertexAttribDivisor, VERTEXATTRIBDIVISOR)  \
-    X(DrawArraysInstanced, DRAWARRAYSINSTANCED) X(DrawArrays, DRAWARRAYS)                    \
-    X(DrawElementsBaseVertex, DRAWELEMENTSBASEVERTEX) X(GenTextures, GENTEXTURES)            \
-    X(BindTexture, BINDTEXTURE) X(TexImage2D, TEXIMAGE2D) X(TexParameteri, TEXPARAMETERI)    \
-    X(DeleteTextures, DELETETEXTURES) X(ActiveTexture, ACTIVETEXTURE)                        \
-    X(GenFramebuffers, GENFRAMEBUFFERS) X(BindFramebuffer, BINDFRAMEBUFFER)                  \
-    X(FramebufferRenderbuffer, FRAMEBUFFERRENDERBUFFER)                                      \
-    X(CheckFramebufferStatus, CHECKFRAMEBUFFERSTATUS)                                        \
-    X(DeleteFramebuffers, DELETEFRAMEBUFFERS) X(GenRenderbuffers, GENRENDERBUFFERS)          \
-    X(BindRenderbuffer, BINDRENDERBUFFER) X(RenderbufferStorage, RENDERBUFFERSTORAGE)        \
-    X(DeleteRenderbuffers, DELETERENDERBUFFERS)
+#define JAM_GL_FUNCTIONS(X)                                                                        \
+    X(Clear, CLEAR)                                                                                \
+    X(ClearColor, CLEARCOLOR) X(Viewport, VIEWPORT) X(Enable, ENABLE) X(Disable, DISABLE) X(       \
+        BlendFuncSeparate, BLENDFUNCSEPARATE) X(BlendEquation, BLENDEQUATION) X(Scissor, SCISSOR)  \
+        X(GetError, GETERROR) X(GetString, GETSTRING) X(GetIntegerv, GETINTEGERV) X(               \
+            ReadPixels, READPIXELS) X(PixelStorei, PIXELSTOREI) X(Finish, FINISH)                  \
+            X(CreateShader, CREATESHADER) X(ShaderSource, SHADERSOURCE) X(                         \
+                CompileShader, COMPILESHADER) X(GetShaderiv, GETSHADERIV) X(GetShaderInfoLog,      \
+                                                                            GETSHADERINFOLOG)      \
+                X(CreateProgram, CREATEPROGRAM) X(AttachShader, ATTACHSHADER) X(                   \
+                    LinkProgram, LINKPROGRAM) X(GetProgramiv, GETPROGRAMIV) X(GetProgramInfoLog,   \
+                                                                              GETPROGRAMINFOLOG)   \
+                    X(DeleteShader, DELETESHADER) X(DeleteProgram, DELETEPROGRAM) X(               \
+                        UseProgram, USEPROGRAM) X(GetUniformLocation,                              \
+                                                  GETUNIFORMLOCATION) X(Uniform1i, UNIFORM1I)      \
+                        X(Uniform1f, UNIFORM1F) X(Uniform2f, UNIFORM2F) X(Uniform4f, UNIFORM4F) X( \
+                            GenBuffers, GENBUFFERS) X(BindBuffer, BINDBUFFER) X(BufferData,        \
+                                                                                BUFFERDATA)        \
+                            X(DeleteBuffers, DELETEBUFFERS) X(GenVertexArrays, GENVERTEXARRAYS) X( \
+                                BindVertexArray,                                                   \
+                                BINDVERTEXARRAY) X(DeleteVertexArrays, DELETEVERTEXARRAYS)         \
+                                X(EnableVertexAttribArray, ENABLEVERTEXATTRIBARRAY) X(             \
+                                    VertexAttribPointer,                                           \
+                                    VERTEXATTRIBPOINTER) X(VertexAttribDivisor,                    \
+                                                           VERTEXATTRIBDIVISOR)                    \
+                                    X(DrawArraysInstanced,                                         \
+                                      DRAWARRAYSINSTANCED) X(DrawArrays, DRAWARRAYS)               \
+                                        X(DrawElementsBaseVertex, DRAWELEMENTSBASEVERTEX) X(       \
+                                            GenTextures, GENTEXTURES) X(BindTexture, BINDTEXTURE)  \
+                                            X(TexImage2D, TEXIMAGE2D) X(                           \
+                                                TexParameteri,                                     \
+                                                TEXPARAMETERI) X(DeleteTextures, DELETETEXTURES)   \
+                                                X(ActiveTexture, ACTIVETEXTURE) X(GenFramebuffers, \
+                                                                                  GENFRAMEBUFFERS) \
+                                                    X(BindFramebuffer, BINDFRAMEBUFFER) X(         \
+                                                        FramebufferRenderbuffer,                   \
+                                                        FRAMEBUFFERRENDERBUFFER)                   \
+                                                        X(CheckFramebufferStatus,                  \
+                                                          CHECKFRAMEBUFFERSTATUS)                  \
+                                                            X(DeleteFramebuffers,                  \
+                                                              DELETEFRAMEBUFFERS)                  \
+                                                                X(GenRenderbuffers,                \
+                                                                  GENRENDERBUFFERS)                \
+                                                                    X(BindRenderbuffer,            \
+                                                                      BINDRENDERBUFFER)            \
+                                                                        X(RenderbufferStorage,     \
+                                                                          RENDERBUFFERSTORAGE)     \
+                                                                            X(DeleteRenderbuffers, \
+                                                                              DELETERENDERBUFFERS)
 
 struct GlApi {
 #define JAM_GL_MEMBER(name, pfn) PFNGL##pfn##PROC name = nullptr;

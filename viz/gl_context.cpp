@@ -16,9 +16,12 @@ namespace jam::viz {
 
 const char* to_string(GlBackend b) {
     switch (b) {
-        case GlBackend::Auto: return "auto";
-        case GlBackend::OsMesa: return "osmesa";
-        case GlBackend::Egl: return "egl";
+        case GlBackend::Auto:
+            return "auto";
+        case GlBackend::OsMesa:
+            return "osmesa";
+        case GlBackend::Egl:
+            return "egl";
     }
     return "?";
 }
@@ -61,7 +64,7 @@ F symbol(void* lib, const char* name) {
 }
 
 class OsMesaContext final : public GlContext {
-public:
+  public:
     OsMesaContext() {
         static const char* const kNames[] = {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so",
                                              nullptr};
@@ -73,9 +76,18 @@ public:
         make_current_ = symbol<decltype(make_current_)>(lib, "OSMesaMakeCurrent");
         destroy_ = symbol<decltype(destroy_)>(lib, "OSMesaDestroyContext");
         auto get_proc = symbol<void* (*)(const char*)>(lib, "OSMesaGetProcAddress");
-        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                               OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                               OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3,
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               0,
+                               OSMESA_STENCIL_BITS,
+                               0,
+                               OSMESA_PROFILE,
+                               OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION,
+                               3,
+                               OSMESA_CONTEXT_MINOR_VERSION,
+                               3,
                                0};
         ctx_ = create_(attribs, nullptr);
         if (!ctx_) throw InputError("OSMesaCreateContextAttribs failed for a GL 3.3 core context");
@@ -90,7 +102,7 @@ public:
     }
     GlBackend backend() const override { return GlBackend::OsMesa; }
 
-private:
+  private:
     OSMesaContext (*create_)(const int*, OSMesaContext) = nullptr;
     GLboolean (*make_current_)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
     void (*destroy_)(OSMesaContext) = nullptr;
@@ -99,7 +111,7 @@ private:
 };
 
 class EglContext final : public GlContext {
-public:
+  public:
     EglContext() {
         static const char* const kNames[] = {"libEGL.so.1", "libEGL.so", nullptr};
         std::string why;
@@ -118,8 +130,8 @@ public:
         const char* client_ext = query(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         if (!client_ext || !std::strstr(client_ext, "EGL_MESA_platform_surfaceless"))
             throw InputError("EGL client lacks EGL_MESA_platform_surfaceless");
-        auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-            get_proc("eglGetPlatformDisplayEXT"));
+        auto get_display =
+            reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(get_proc("eglGetPlatformDisplayEXT"));
         if (!get_display) throw InputError("eglGetPlatformDisplayEXT missing");
         dpy_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         EGLint major = 0, minor = 0;
@@ -130,7 +142,8 @@ public:
             throw InputError("EGL display lacks EGL_KHR_surfaceless_context");
         if (!bind_api(EGL_OPENGL_API)) throw InputError("eglBindAPI(EGL_OPENGL_API) failed");
         const EGLint cfg_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                      EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_NONE};
+                                      EGL_OPENGL_BIT,   EGL_RED_SIZE,    8,
+                                      EGL_NONE};
         EGLConfig cfg = nullptr;
         EGLint n = 0;
         if (!choose(dpy_, cfg_attribs, &cfg, 1, &n) || n < 1) {
@@ -138,9 +151,13 @@ public:
             if (!choose(dpy_, any, &cfg, 1, &n) || n < 1)
                 throw InputError("no EGL config with EGL_OPENGL_BIT");
         }
-        const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+        const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      3,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      3,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_NONE};
         ctx_ = create(dpy_, cfg, EGL_NO_CONTEXT, ctx_attribs);
         if (ctx_ == EGL_NO_CONTEXT) throw InputError("eglCreateContext (GL 3.3 core) failed");
         make_current();
@@ -158,7 +175,7 @@ public:
     }
     GlBackend backend() const override { return GlBackend::Egl; }
 
-private:
+  private:
     PFNEGLMAKECURRENTPROC make_current_ = nullptr;
     PFNEGLDESTROYCONTEXTPROC destroy_ = nullptr;
     PFNEGLTERMINATEPROC terminate_ = nullptr;

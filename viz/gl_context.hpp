@@ -22,7 +22,7 @@ const char* to_string(GlBackend b);
 GlBackend parse_gl_backend(const std::string& name);
 
 class GlContext {
-public:
+  public:
     virtual ~GlContext() = default;
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;
@@ -34,7 +34,7 @@ public:
     // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile)".
     std::string description() const;
 
-protected:
+  protected:
     GlContext() = default;
     GlApi gl_;
 };

@@ -88,8 +88,7 @@ std::string sequence_path(const std::string& pattern, long index) {
         // Exactly one integer conversion: "%d" or "%0Nd" (the pattern becomes a format string).
         std::size_t k = pct + 1;
         while (k < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[k]))) ++k;
-        if (k >= pattern.size() || pattern[k] != 'd' ||
-            pattern.find('%', k) != std::string::npos)
+        if (k >= pattern.size() || pattern[k] != 'd' || pattern.find('%', k) != std::string::npos)
             throw InputError("image sequence pattern '" + pattern +
                              "' needs exactly one %d or %0Nd conversion");
     }

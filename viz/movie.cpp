@@ -54,11 +54,16 @@ std::uint8_t quantize(int v, int levels, int threshold) {
 
 const char* to_string(MovieCodec c) {
     switch (c) {
-        case MovieCodec::H264: return "h264";
-        case MovieCodec::Mpeg4: return "mpeg4";
-        case MovieCodec::Vp9: return "vp9";
-        case MovieCodec::Gif: return "gif";
-        case MovieCodec::Apng: return "apng";
+        case MovieCodec::H264:
+            return "h264";
+        case MovieCodec::Mpeg4:
+            return "mpeg4";
+        case MovieCodec::Vp9:
+            return "vp9";
+        case MovieCodec::Gif:
+            return "gif";
+        case MovieCodec::Apng:
+            return "apng";
     }
     return "?";
 }
@@ -109,24 +114,34 @@ struct MovieEncoder::Impl {
 
 void MovieEncoder::Impl::open() {
     const MovieCodec c = params.codec;
-    const char* muxer = c == MovieCodec::Vp9 ? "webm" : c == MovieCodec::Gif ? "gif"
-                        : c == MovieCodec::Apng ? "apng" : "mp4";
+    const char* muxer = c == MovieCodec::Vp9    ? "webm"
+                        : c == MovieCodec::Gif  ? "gif"
+                        : c == MovieCodec::Apng ? "apng"
+                                                : "mp4";
     int err = avformat_alloc_output_context2(&fmt, nullptr, muxer, params.path.c_str());
-    if (err < 0 || !fmt) throw InputError("cannot set up " + std::string(muxer) + " output: " +
-                                          av_error(err));
+    if (err < 0 || !fmt)
+        throw InputError("cannot set up " + std::string(muxer) + " output: " + av_error(err));
     const AVCodec* codec = nullptr;
     switch (c) {
         case MovieCodec::H264:
             codec = avcodec_find_encoder_by_name("libx264");
             if (!codec) codec = avcodec_find_encoder(AV_CODEC_ID_MPEG4);  // documented fallback
             break;
-        case MovieCodec::Mpeg4: codec = avcodec_find_encoder(AV_CODEC_ID_MPEG4); break;
-        case MovieCodec::Vp9: codec = avcodec_find_encoder_by_name("libvpx-vp9"); break;
-        case MovieCodec::Gif: codec = avcodec_find_encoder(AV_CODEC_ID_GIF); break;
-        case MovieCodec::Apng: codec = avcodec_find_encoder(AV_CODEC_ID_APNG); break;
+        case MovieCodec::Mpeg4:
+            codec = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
+            break;
+        case MovieCodec::Vp9:
+            codec = avcodec_find_encoder_by_name("libvpx-vp9");
+            break;
+        case MovieCodec::Gif:
+            codec = avcodec_find_encoder(AV_CODEC_ID_GIF);
+            break;
+        case MovieCodec::Apng:
+            codec = avcodec_find_encoder(AV_CODEC_ID_APNG);
+            break;
     }
-    if (!codec) throw InputError(std::string("no encoder for ") + to_string(c) +
-                                 " in this libavcodec");
+    if (!codec)
+        throw InputError(std::string("no encoder for ") + to_string(c) + " in this libavcodec");
     encoder = codec->name;
     enc = avcodec_alloc_context3(codec);
     enc->width = params.width;
@@ -183,8 +198,7 @@ void MovieEncoder::Impl::open() {
         if (is_yuv(c)) {
             // Source full-range RGB; destination BT.709 limited range, as tagged above.
             sws_setColorspaceDetails(sws, sws_getCoefficients(SWS_CS_ITU709), 1,
-                                     sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16,
-                                     1 << 16);
+                                     sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
         }
     }
 }

@@ -35,7 +35,7 @@ struct MovieParams {
 };
 
 class MovieEncoder {
-public:
+  public:
     // Opens the file and writes the header. Throws InputError (bad parameters, no encoder,
     // cannot open the file).
     explicit MovieEncoder(const MovieParams& params);
@@ -53,7 +53,7 @@ public:
     std::string encoder_name() const;
     const MovieParams& params() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

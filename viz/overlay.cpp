@@ -63,8 +63,8 @@ void Overlay::ensure_font(float font_px) {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     // Latin-1, Greek (gamma, phi, sigma), super/subscripts and the minus sign.
-    static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2070, 0x209F,
-                                      0x2212, 0x2212, 0};
+    static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2070,
+                                      0x209F, 0x2212, 0x2212, 0};
     ImFontConfig cfg;
     cfg.OversampleH = 2;
     cfg.OversampleV = 2;
@@ -122,11 +122,10 @@ void Overlay::draw(const Frame& frame, const SceneLegend& legend, const RenderSt
         const bool side = panel.w() > 8 * fpx;
         const float pad = 0.8f * fpx;
         // Column on which HUD and colour bars are stacked.
-        PixelRect col = side ? PixelRect{panel.x0 + pad, panel.y0 + pad, panel.x1 - pad,
-                                         panel.y1 - pad}
-                             : PixelRect{scene.x0 + pad, scene.y0 + pad,
-                                         scene.x0 + std::min(22 * fpx, 0.45f * scene.w()),
-                                         scene.y1 - pad};
+        PixelRect col =
+            side ? PixelRect{panel.x0 + pad, panel.y0 + pad, panel.x1 - pad, panel.y1 - pad}
+                 : PixelRect{scene.x0 + pad, scene.y0 + pad,
+                             scene.x0 + std::min(22 * fpx, 0.45f * scene.w()), scene.y1 - pad};
         float y = col.y0;
         if (o.hud) y = pp.hud(frame, o.title, col, !side) + pad;
         PixelRect bars = side ? PixelRect{col.x0, y, col.x1, col.y1}
@@ -135,10 +134,12 @@ void Overlay::draw(const Frame& frame, const SceneLegend& legend, const RenderSt
         float by = bars.y0;
         if (o.color_bar && legend.has_color_bar)
             by = pp.color_bar({bars.x0, by, bars.x1, by}, legend.map, legend.range, legend.label,
-                              !side) + 0.5f * pad;
+                              !side) +
+                 0.5f * pad;
         if (o.color_bar && legend.has_force_bar)
             by = pp.color_bar({bars.x0, by, bars.x1, by}, legend.force_map, legend.force_range,
-                              "contact force f", !side) + 0.5f * pad;
+                              "contact force f", !side) +
+                 0.5f * pad;
         if (side) y = std::max(y, by);
         if (o.scale_bar) pp.scale_bar(legend.view, scene);
         if (o.stress_strain && history) {

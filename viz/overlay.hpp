@@ -27,9 +27,9 @@ struct ImFont;
 namespace jam::viz {
 
 struct StressStrainPoint {
-    double gamma = 0;     // accumulated strain
-    double sigma_xy = 0;  // shear stress as the engine reports it
-    bool plastic = false; // a plastic event (stress drop) happened at this step
+    double gamma = 0;      // accumulated strain
+    double sigma_xy = 0;   // shear stress as the engine reports it
+    bool plastic = false;  // a plastic event (stress drop) happened at this step
 };
 using StressStrainHistory = std::vector<StressStrainPoint>;
 
@@ -45,7 +45,7 @@ struct PixelRect {
 };
 
 class Overlay {
-public:
+  public:
     explicit Overlay(Painter& painter, std::string font_path = "");
     ~Overlay();
     Overlay(const Overlay&) = delete;
@@ -62,7 +62,7 @@ public:
     template <class F>
     void with_frame(float font_px, F&& draw_fn);
 
-private:
+  private:
     void begin_frame(float font_px);
     void end_frame();
     void ensure_font(float font_px);

@@ -172,8 +172,7 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
         const float y = float(ay(t.value));
         if (t.major) dl->AddLine({left, y}, {right, y}, kGrid);
         dl->AddLine({left - (t.major ? 0.35f : 0.2f) * fpx, y}, {left, y}, kInk);
-        if (!t.label.empty())
-            text(left - 0.45f * fpx, y - 0.45f * fpx, t.label, kInk, 1.f, 0.8f);
+        if (!t.label.empty()) text(left - 0.45f * fpx, y - 0.45f * fpx, t.label, kInk, 1.f, 0.8f);
     }
     dl->PushClipRect({left, top}, {right + 1, bottom + 1}, true);
     // Decimated polyline (points closer than a pixel are merged) and plastic-event marks.
@@ -185,8 +184,8 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
         if (pts.empty() || std::fabs(q.x - pts.back().x) + std::fabs(q.y - pts.back().y) >= 1.f)
             pts.push_back(q);
         if (p.plastic &&
-            (marks.empty() || std::fabs(q.x - marks.back().x) + std::fabs(q.y - marks.back().y) >=
-                                  0.3f * fpx))
+            (marks.empty() ||
+             std::fabs(q.x - marks.back().x) + std::fabs(q.y - marks.back().y) >= 0.3f * fpx))
             marks.push_back(q);
     }
     if (pts.size() >= 2)

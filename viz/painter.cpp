@@ -64,8 +64,8 @@ Texture::Texture(const GlApi* gl, const Image& img, bool linear) : gl_(gl) {
     gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     gl_->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA,
-                    GL_UNSIGNED_BYTE, img.rgba.data());
+    gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    img.rgba.data());
 }
 
 Texture::~Texture() {
@@ -151,8 +151,8 @@ void Painter::resize_target(int width, int height) {
     g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
     if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw InputError("cannot create a " + std::to_string(width) + "x" +
-                         std::to_string(height) + " offscreen framebuffer");
+        throw InputError("cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
+                         " offscreen framebuffer");
     target_w_ = width;
     target_h_ = height;
 }
@@ -215,8 +215,8 @@ void Painter::draw_segments(const std::vector<SegmentInstance>& segs, const View
     g.BindVertexArray(0);
 }
 
-void Painter::draw_triangles(const TexVertex* vtx, int n_vtx, const std::uint16_t* idx,
-                             int n_idx, unsigned texture, const float clip[4]) {
+void Painter::draw_triangles(const TexVertex* vtx, int n_vtx, const std::uint16_t* idx, int n_idx,
+                             unsigned texture, const float clip[4]) {
     if (n_idx <= 0) return;
     const GlApi& g = gl();
     g.Viewport(0, 0, width_, height_);
@@ -240,8 +240,8 @@ void Painter::draw_triangles(const TexVertex* vtx, int n_vtx, const std::uint16_
 
 void Painter::draw_texture(unsigned texture, float x0, float y0, float x1, float y1) {
     const std::uint32_t w = 0xffffffffu;
-    const TexVertex v[4] = {{x0, y0, 0, 0, w}, {x1, y0, 1, 0, w}, {x1, y1, 1, 1, w},
-                            {x0, y1, 0, 1, w}};
+    const TexVertex v[4] = {
+        {x0, y0, 0, 0, w}, {x1, y0, 1, 0, w}, {x1, y1, 1, 1, w}, {x0, y1, 0, 1, w}};
     const std::uint16_t idx[6] = {0, 1, 2, 0, 2, 3};
     const float clip[4] = {0, 0, float(width_), float(height_)};
     draw_triangles(v, 4, idx, 6, texture, clip);

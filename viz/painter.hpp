@@ -19,10 +19,10 @@ struct ImDrawData;
 namespace jam::viz {
 
 struct DiskInstance {
-    float x = 0, y = 0;      // centre, world units
-    float radius = 0;        // world units
-    float line_width = 0;    // outline width inside the rim, world units (0: none)
-    Rgba fill, line;         // fill.a = 0 draws the disk hollow
+    float x = 0, y = 0;    // centre, world units
+    float radius = 0;      // world units
+    float line_width = 0;  // outline width inside the rim, world units (0: none)
+    Rgba fill, line;       // fill.a = 0 draws the disk hollow
 };
 
 struct SegmentInstance {
@@ -48,7 +48,7 @@ struct View {
 };
 
 class Texture {
-public:
+  public:
     Texture() = default;
     Texture(const GlApi* gl, const Image& img, bool linear);
     ~Texture();
@@ -56,13 +56,13 @@ public:
     Texture& operator=(Texture&& o) noexcept;
     unsigned id() const { return id_; }
 
-private:
+  private:
     const GlApi* gl_ = nullptr;
     unsigned id_ = 0;
 };
 
 class Painter {
-public:
+  public:
     // The context must be current on the calling thread for the Painter's whole life.
     explicit Painter(GlContext& ctx);
     ~Painter();
@@ -98,7 +98,7 @@ public:
     // The same into `out`, reusing its buffer when the size matches (no per-frame allocation).
     void read(Image& out);
 
-private:
+  private:
     struct Pipeline {
         unsigned program = 0, vao = 0, vbo = 0, ebo = 0;
         int u_view = -1, u_px = -1, u_tex = -1;

@@ -86,8 +86,8 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
     painter.begin(plot.width, plot.height, plot.background);
     // World coordinates of the data pipelines = pixels with y negated; the View's scissor clips
     // the data to the plot frame.
-    const View area{left, -bottom, right, -top, int(left), int(top), int(right - left),
-                    int(bottom - top)};
+    const View area{
+        left, -bottom, right, -top, int(left), int(top), int(right - left), int(bottom - top)};
 
     ColorRange zr;
     if (heat) {
@@ -108,7 +108,8 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
         for (int iy = 0; iy < heat->ny; ++iy)
             for (int ix = 0; ix < heat->nx; ++ix) {
                 const double v = heat->z[std::size_t(iy) * heat->nx + ix];
-                if (std::isfinite(v)) img.set(ix, heat->ny - 1 - iy, sample(heat->map, zr.normalize(v)));
+                if (std::isfinite(v))
+                    img.set(ix, heat->ny - 1 - iy, sample(heat->map, zr.normalize(v)));
             }
         Texture tex(&painter.gl(), img, false);
         painter.draw_texture(tex.id(), float(ax(heat->x0)), float(ay(heat->y1)),
@@ -208,7 +209,8 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
             for (const Tick& t : make_ticks(zr.lo, zr.hi, zr.log, 5)) {
                 const float y = float(az(t.value));
                 dl->AddLine({bx1, y}, {bx1 + (t.major ? 0.35f : 0.2f) * fpx, y}, ink);
-                if (!t.label.empty()) pp.text(bx1 + 0.45f * fpx, y - 0.42f * fpx, t.label, ink, 0, 0.8f);
+                if (!t.label.empty())
+                    pp.text(bx1 + 0.45f * fpx, y - 0.42f * fpx, t.label, ink, 0, 0.8f);
             }
             pp.text_vertical(plot.width - 0.9f * fpx, 0.5f * (top + bottom), heat->label, ink);
         }
@@ -219,9 +221,12 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
         if (plot.legend != LegendPos::None && !entries.empty()) {
             float tw = 0;
             for (int i : entries) tw = std::max(tw, pp.text_size(plot.series[i].name, 0.9f).x);
-            const float line = 1.25f * fpx, w = tw + 3.4f * fpx, h = line * entries.size() + 0.5f * fpx;
-            const bool at_right = plot.legend == LegendPos::TopRight || plot.legend == LegendPos::BottomRight;
-            const bool at_top = plot.legend == LegendPos::TopRight || plot.legend == LegendPos::TopLeft;
+            const float line = 1.25f * fpx, w = tw + 3.4f * fpx,
+                        h = line * entries.size() + 0.5f * fpx;
+            const bool at_right =
+                plot.legend == LegendPos::TopRight || plot.legend == LegendPos::BottomRight;
+            const bool at_top =
+                plot.legend == LegendPos::TopRight || plot.legend == LegendPos::TopLeft;
             const float lx = at_right ? right - w - 0.6f * fpx : left + 0.6f * fpx;
             const float ly = at_top ? top + 0.6f * fpx : bottom - h - 0.6f * fpx;
             dl->AddRectFilled({lx, ly}, {lx + w, ly + h}, IM_COL32(255, 255, 255, 230), 0.2f * fpx);

@@ -20,20 +20,20 @@ class Renderer;
 enum class SeriesStyle { Line, Scatter, LineAndMarkers };
 
 struct Series {
-    std::string name;            // legend entry (empty: not listed)
-    std::vector<double> x, y;    // same length; non-finite points (and <= 0 on log axes) break
-                                 // the line
+    std::string name;          // legend entry (empty: not listed)
+    std::vector<double> x, y;  // same length; non-finite points (and <= 0 on log axes) break
+                               // the line
     SeriesStyle style = SeriesStyle::Line;
-    Rgba color{0, 0, 0, 0};      // alpha 0: the categorical palette by series index
-    float line_px = 2.5f;        // line width, pixels
-    float marker_px = 5.f;       // marker radius, pixels
+    Rgba color{0, 0, 0, 0};  // alpha 0: the categorical palette by series index
+    float line_px = 2.5f;    // line width, pixels
+    float marker_px = 5.f;   // marker radius, pixels
     bool dashed = false;
 };
 
 struct Axis {
     std::string label;
     bool log = false;
-    double min = 0, max = 0;     // max <= min: automatic (data range, padded)
+    double min = 0, max = 0;  // max <= min: automatic (data range, padded)
 };
 
 // Cells uniform in the axes' scales (log-spaced on a log axis) over [x0, x1] x [y0, y1];
@@ -43,9 +43,9 @@ struct HeatMap {
     double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
     std::vector<double> z;
     ColorMap map = ColorMap::Viridis;
-    ColorRange range{0, 0};      // hi <= lo: data min..max (log: positive min..max)
+    ColorRange range{0, 0};  // hi <= lo: data min..max (log: positive min..max)
     bool log_z = false;
-    std::string label;           // colour-bar label
+    std::string label;  // colour-bar label
 };
 
 enum class LegendPos { TopRight, TopLeft, BottomRight, BottomLeft, None };
@@ -58,7 +58,7 @@ struct Plot {
     std::vector<HeatMap> heat_maps;  // at most one is drawn (the first)
     LegendPos legend = LegendPos::TopRight;
     bool grid = true;
-    float font_px = 0;               // 0: height / 38, at least 13
+    float font_px = 0;  // 0: height / 38, at least 13
     Rgba background{255, 255, 255, 255};
     std::vector<std::string> problems() const;
 };

@@ -16,7 +16,7 @@
 namespace jam::viz {
 
 class Renderer {
-public:
+  public:
     explicit Renderer(GlBackend backend = GlBackend::Auto);
     ~Renderer();
 
@@ -33,7 +33,7 @@ public:
     Painter& painter() { return *painter_; }
     Overlay& overlay();  // created on first use (loads the font)
 
-private:
+  private:
     std::unique_ptr<GlContext> ctx_;
     std::unique_ptr<Painter> painter_;
     std::unique_ptr<SceneRenderer> scene_;

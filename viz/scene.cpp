@@ -111,8 +111,8 @@ Positions non_affine_displacement(const Frame& frame, const Frame& reference) {
     return d;
 }
 
-SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference,
-                                const RenderStyle& st, int px, int py, int pw, int ph) {
+SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, const RenderStyle& st,
+                                int px, int py, int pw, int ph) {
     const Configuration& cfg = frame.config;
     const Box& box = cfg.box;
     const int n = cfg.size();
@@ -122,8 +122,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference,
     const Rect vr{view.x0, view.y0, view.x1, view.y1};
     const double dmax = n > 0 ? cfg.diameters.maxCoeff() : 1.0;
     const double reach = 1.5 * dmax + st.chain_max_width;
-    const std::vector<Vec2> offsets =
-        image_offsets(box, vr, reach);
+    const std::vector<Vec2> offsets = image_offsets(box, vr, reach);
 
     const std::vector<bool> rattler = find_rattlers(n, frame.contacts);
     Positions na;
@@ -140,7 +139,8 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference,
         value.assign(z.begin(), z.end());
         legend.label = "contact number z_i";
     } else if (st.color_by == ColorBy::NonAffine) {
-        if (!reference) throw InputError("colour by non-affine displacement needs a reference frame");
+        if (!reference)
+            throw InputError("colour by non-affine displacement needs a reference frame");
         value.resize(n);
         for (int i = 0; i < n; ++i) value[i] = na.col(i).norm();
         legend.label = "|non-affine displacement| / σ_S";
@@ -229,7 +229,8 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference,
                 if (weak && st.weak == WeakForces::Hide) continue;
                 s.half_width = float(0.5 * std::min(st.chain_width * rel, st.chain_max_width));
                 s.color = sample(st.force_map, fr.normalize(c.force));
-                if (weak && st.weak == WeakForces::Dim) s.color = with_alpha(s.color, st.weak_alpha);
+                if (weak && st.weak == WeakForces::Dim)
+                    s.color = with_alpha(s.color, st.weak_alpha);
             } else {
                 s.half_width = float(0.5 * st.network_width);
                 s.color = st.network_color;
@@ -255,8 +256,8 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference,
     if (reference && st.arrows && n > 0) {
         double dmax_na = 0;
         for (int i = 0; i < n; ++i) dmax_na = std::max(dmax_na, na.col(i).norm());
-        const double scale = st.arrow_scale > 0 ? st.arrow_scale
-                                                : (dmax_na > 0 ? 2.0 / dmax_na : 0.0);
+        const double scale =
+            st.arrow_scale > 0 ? st.arrow_scale : (dmax_na > 0 ? 2.0 / dmax_na : 0.0);
         const float hw = float(0.5 * st.arrow_width);
         for (int i = 0; i < n && scale > 0; ++i) {
             const Vec2 d = na.col(i) * scale;

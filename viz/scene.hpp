@@ -13,12 +13,12 @@ namespace jam::viz {
 
 // What the overlay needs to explain the picture.
 struct SceneLegend {
-    View view;                  // world rectangle and where it went on the image
+    View view;  // world rectangle and where it went on the image
     bool has_color_bar = false;
     ColorMap map = ColorMap::Viridis;
     ColorRange range;
-    std::string label;          // e.g. "particle pressure p_i"
-    bool has_force_bar = false; // force chains colour-mapped
+    std::string label;           // e.g. "particle pressure p_i"
+    bool has_force_bar = false;  // force chains colour-mapped
     ColorMap force_map = ColorMap::Inferno;
     ColorRange force_range;
 };
@@ -31,13 +31,13 @@ View scene_view(const Frame& frame, const RenderStyle& style, int px, int py, in
 Positions non_affine_displacement(const Frame& frame, const Frame& reference);
 
 class SceneRenderer {
-public:
+  public:
     explicit SceneRenderer(Painter& painter) : painter_(painter) {}
     // Draws into the painter's current picture, inside the pixel rectangle (px, py, pw, ph).
     SceneLegend draw(const Frame& frame, const Frame* reference, const RenderStyle& style, int px,
                      int py, int pw, int ph);
 
-private:
+  private:
     Painter& painter_;
     // Scratch buffers reused across frames (no allocation per frame once warmed up).
     std::vector<DiskInstance> disks_;

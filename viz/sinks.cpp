@@ -11,7 +11,9 @@ RenderSink::RenderSink(RenderSinkParams params) : params_(std::move(params)) {
 
 RenderSink::~RenderSink() { stop_noexcept(); }
 
-void RenderSink::start() { worker_ = std::thread([this] { run(); }); }
+void RenderSink::start() {
+    worker_ = std::thread([this] { run(); });
+}
 
 void RenderSink::stop_noexcept() {
     try {
@@ -66,7 +68,8 @@ void RenderSink::run() {
             }
             history.push_back({f->obs.gamma, f->obs.sigma_xy, f->plastic_event});
             if (!reference || params_.reference == ReferenceFrame::None) reference = f;
-            const Frame* ref = params_.reference == ReferenceFrame::None ? nullptr : reference.get();
+            const Frame* ref =
+                params_.reference == ReferenceFrame::None ? nullptr : reference.get();
             renderer.render_into(img, *f, params_.style, &history, ref);
             write(img, *f);
             if (params_.reference == ReferenceFrame::Previous) reference = f;

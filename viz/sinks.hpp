@@ -27,19 +27,19 @@ enum class ReferenceFrame { None, First, Previous };  // for non-affine arrows a
 
 struct RenderSinkParams {
     RenderStyle style;
-    int queue_capacity = 4;            // frames waiting before consume() blocks
+    int queue_capacity = 4;  // frames waiting before consume() blocks
     ReferenceFrame reference = ReferenceFrame::None;
     GlBackend backend = GlBackend::Auto;
 };
 
 class RenderSink : public FrameSink {
-public:
+  public:
     ~RenderSink() override;
     void consume(const FramePtr& frame) override;
     void finish() override;
     long frames_written() const;
 
-protected:
+  protected:
     explicit RenderSink(RenderSinkParams params);
     // Called on the worker thread for every rendered image, in order.
     virtual void write(const Image& image, const Frame& frame) = 0;
@@ -49,7 +49,7 @@ protected:
     void start();
     void stop_noexcept();
 
-private:
+  private:
     void run();
 
     RenderSinkParams params_;
@@ -64,25 +64,25 @@ private:
 };
 
 class MovieSink final : public RenderSink {
-public:
+  public:
     // The movie size is params.style's width x height (even for yuv420p codecs; checked here).
     MovieSink(MovieParams movie, RenderSinkParams params);
     ~MovieSink() override;
 
-private:
+  private:
     void write(const Image& image, const Frame& frame) override;
     void close() override;
     MovieEncoder encoder_;
 };
 
 class PngSequenceSink final : public RenderSink {
-public:
+  public:
     // `pattern`: see sequence_path() ("out/frame_%05d.png" or a prefix). Frame k of the sink
     // (0, 1, ...) goes to sequence_path(pattern, k).
     PngSequenceSink(std::string pattern, RenderSinkParams params);
     ~PngSequenceSink() override;
 
-private:
+  private:
     void write(const Image& image, const Frame& frame) override;
     std::string pattern_;
     long index_ = 0;

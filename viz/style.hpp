@@ -28,10 +28,10 @@ enum class ContactMode { None, Network, ForceChains };
 enum class WeakForces { Show, Dim, Hide };  // force chains with f <= weak_threshold * <f>
 
 struct OverlayStyle {
-    bool enabled = true;        // master switch for everything below
-    bool side_panel = true;     // wide images: scene in a left square, panel on the right
-    bool hud = true;            // step, gamma, phi, P, sigma_xy, U, Z, rattlers
-    bool color_bar = true;      // when the disks or bonds are colour-mapped
+    bool enabled = true;     // master switch for everything below
+    bool side_panel = true;  // wide images: scene in a left square, panel on the right
+    bool hud = true;         // step, gamma, phi, P, sigma_xy, U, Z, rattlers
+    bool color_bar = true;   // when the disks or bonds are colour-mapped
     bool scale_bar = true;
     bool stress_strain = true;  // needs a history from the caller
     bool log_gamma = false;     // stress-strain panel axes
@@ -51,44 +51,44 @@ struct RenderStyle {
     std::array<Rgba, 2> species_colors{Rgba{86, 180, 233, 255}, Rgba{0, 114, 178, 255}};
     Rgba fixed_color{120, 160, 210, 255};
     double disk_alpha = 1.0;
-    double outline_width = 0.04;   // 0: no outline
+    double outline_width = 0.04;  // 0: no outline
     Rgba outline_color{25, 25, 25, 255};
     RattlerStyle rattlers = RattlerStyle::Grey;
     Rgba rattler_color{200, 200, 200, 255};
 
     // Periodicity and the cell.
-    bool periodic_images = true;   // draw images near the edges so the picture is seamless
-    double outside_alpha = 0.55;   // opacity factor of images whose centre is outside the cell
+    bool periodic_images = true;  // draw images near the edges so the picture is seamless
+    double outside_alpha = 0.55;  // opacity factor of images whose centre is outside the cell
     BoxFrame box_frame = BoxFrame::Sheared;
     bool draw_box = true;
     Rgba box_color{200, 30, 30, 255};
     double box_line_width = 0.12;
-    double margin = 0.04;          // around the default view, as a fraction of max(L_x, L_y)
+    double margin = 0.04;  // around the default view, as a fraction of max(L_x, L_y)
 
     // Contacts. Network: a thin bond per contact. ForceChains: width and colour by force.
     ContactMode contacts = ContactMode::None;
     double network_width = 0.08;
     Rgba network_color{30, 30, 30, 255};
-    double chain_width = 0.22;        // bond width at f = <f>; width = chain_width * f / <f>
-    double chain_max_width = 0.9;     // cap, so one huge force does not cover its neighbours
-    double chain_reference_force = 0; // <f> used for widths; 0: this frame's mean contact force
+    double chain_width = 0.22;         // bond width at f = <f>; width = chain_width * f / <f>
+    double chain_max_width = 0.9;      // cap, so one huge force does not cover its neighbours
+    double chain_reference_force = 0;  // <f> used for widths; 0: this frame's mean contact force
     ColorMap force_map = ColorMap::Inferno;
-    ColorRange force_range{0, 0};     // absolute force; hi <= lo: [0, 3 <f>] of this frame.
-                                      // Fix it across a movie so colours are comparable.
+    ColorRange force_range{0, 0};  // absolute force; hi <= lo: [0, 3 <f>] of this frame.
+                                   // Fix it across a movie so colours are comparable.
     WeakForces weak = WeakForces::Show;
-    double weak_threshold = 1.0;      // in units of <f>
-    double weak_alpha = 0.25;         // opacity of dimmed weak bonds
+    double weak_threshold = 1.0;  // in units of <f>
+    double weak_alpha = 0.25;     // opacity of dimmed weak bonds
 
     // Non-affine displacement arrows (drawn when a reference frame is given).
     bool arrows = true;
-    double arrow_scale = 0;           // arrow length / displacement; 0: longest arrow = 2 sigma_S
+    double arrow_scale = 0;  // arrow length / displacement; 0: longest arrow = 2 sigma_S
     double arrow_width = 0.07;
     Rgba arrow_color{10, 10, 10, 230};
 
     // View. Empty region (x1 <= x0) and no particle: the whole cell plus margin.
     std::array<double, 4> zoom_region{0, 0, 0, 0};  // x0, y0, x1, y1 in world units
-    int zoom_particle = -1;            // >= 0: centre the view on this particle ...
-    double zoom_half_width = 6.0;      // ... showing this half-width around it
+    int zoom_particle = -1;                         // >= 0: centre the view on this particle ...
+    double zoom_half_width = 6.0;                   // ... showing this half-width around it
 
     OverlayStyle overlay;
 };

@@ -74,8 +74,9 @@ Image test_pattern(int w, int h, int k) {
     Image img(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            img.set(x, y, Rgba{std::uint8_t((x + 3 * k) & 255), std::uint8_t(y & 255),
-                               std::uint8_t((x * y + k) & 255), 255});
+            img.set(x, y,
+                    Rgba{std::uint8_t((x + 3 * k) & 255), std::uint8_t(y & 255),
+                         std::uint8_t((x * y + k) & 255), 255});
     return img;
 }
 
@@ -121,7 +122,9 @@ TEST(Output, MoviesDecodeBackWithFrameCountSizeAndCodec) {
         EXPECT_EQ(d.frames, 17) << c.file;
         EXPECT_EQ(d.width, 160) << c.file;
         EXPECT_EQ(d.height, 96) << c.file;
-        if (c.codec == MovieCodec::H264) EXPECT_EQ(d.colorspace, AVCOL_SPC_BT709);
+        if (c.codec == MovieCodec::H264) {
+            EXPECT_EQ(d.colorspace, AVCOL_SPC_BT709);
+        }
     }
 }
 
@@ -177,7 +180,8 @@ TEST(Output, SinksRenderOnTheirWorkerThread) {
     const Decoded d = decode((dir / "run.mp4").string());
     EXPECT_EQ(d.frames, 6);
     EXPECT_EQ(d.width, 320);
-    for (int k = 0; k < 6; ++k) EXPECT_TRUE(fs::exists(sequence_path((dir / "f_%03d.png").string(), k)));
+    for (int k = 0; k < 6; ++k)
+        EXPECT_TRUE(fs::exists(sequence_path((dir / "f_%03d.png").string(), k)));
     EXPECT_EQ(read_png(sequence_path((dir / "f_%03d.png").string(), 5)).width, 320);
 }
 

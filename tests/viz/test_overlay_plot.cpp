@@ -91,8 +91,10 @@ TEST(Plot, HeatMapCellsTakeTheColourMap) {
     p.heat_maps.push_back(h);
     const Image img = render_plot(p, shared_renderer());
     // The plot frame spans most of the image; sample near the four quadrant centres.
-    const Rgba tl = img.at(int(0.3 * 600), int(0.3 * 500)), br = img.at(int(0.6 * 600), int(0.7 * 500));
-    const Rgba want_tl = sample(ColorMap::Viridis, 2.0 / 3), want_br = sample(ColorMap::Viridis, 1.0 / 3);
+    const Rgba tl = img.at(int(0.3 * 600), int(0.3 * 500)),
+               br = img.at(int(0.6 * 600), int(0.7 * 500));
+    const Rgba want_tl = sample(ColorMap::Viridis, 2.0 / 3),
+               want_br = sample(ColorMap::Viridis, 1.0 / 3);
     EXPECT_NEAR(tl.g, want_tl.g, 3);
     EXPECT_NEAR(br.g, want_br.g, 3);
     EXPECT_NEAR(tl.r, want_tl.r, 3);

@@ -48,11 +48,11 @@ TEST(Scene, DiskCrossingTheEdgeAppearsOnBothSides) {
     auto lit = [&](double x, double y) {
         return img.at(int(v.to_px_x(x)), int(v.to_px_y(y))).r > 200;
     };
-    EXPECT_TRUE(lit(0.1, 5.0));      // the disk itself
-    EXPECT_TRUE(lit(9.85, 5.0));     // its image at +L_x
-    EXPECT_TRUE(lit(6.0, 9.9));      // the top disk
-    EXPECT_TRUE(lit(3.5, 0.1));      // its Lees-Edwards image below: x - gamma L
-    EXPECT_FALSE(lit(6.0, 0.1));     // not where an unsheared image would be
+    EXPECT_TRUE(lit(0.1, 5.0));   // the disk itself
+    EXPECT_TRUE(lit(9.85, 5.0));  // its image at +L_x
+    EXPECT_TRUE(lit(6.0, 9.9));   // the top disk
+    EXPECT_TRUE(lit(3.5, 0.1));   // its Lees-Edwards image below: x - gamma L
+    EXPECT_FALSE(lit(6.0, 0.1));  // not where an unsheared image would be
     EXPECT_FALSE(lit(5.0, 5.0));
     // Without images only the primary disks are drawn.
     s.periodic_images = false;
@@ -63,8 +63,7 @@ TEST(Scene, DiskCrossingTheEdgeAppearsOnBothSides) {
 
 TEST(Scene, ForceChainWidthGrowsWithForce) {
     const double l = 10;
-    Frame f = test::manual_frame(l, {Vec2(2, 3), Vec2(6, 3), Vec2(2, 7), Vec2(6, 7)},
-                                 {1, 1, 1, 1});
+    Frame f = test::manual_frame(l, {Vec2(2, 3), Vec2(6, 3), Vec2(2, 7), Vec2(6, 7)}, {1, 1, 1, 1});
     f.contacts = {{0, 1, Vec2(4, 0), 0.01, 1.0}, {2, 3, Vec2(4, 0), 0.03, 3.0}};
     RenderStyle s;
     s.width = s.height = 600;

@@ -52,8 +52,8 @@ StressStrainHistory fake_history() {
     StressStrainHistory h;
     for (int k = 0; k < 2000; ++k) {
         const double g = 1e-3 * k;
-        h.push_back({g, 2e-3 * (1 - std::exp(-g / 0.05)) * (1 + 0.05 * std::sin(0.7 * k)),
-                     k % 41 == 0});
+        h.push_back(
+            {g, 2e-3 * (1 - std::exp(-g / 0.05)) * (1 + 0.05 * std::sin(0.7 * k)), k % 41 == 0});
     }
     return h;
 }
@@ -92,8 +92,10 @@ int main(int argc, char** argv) {
         // CPU time (all threads: llvmpipe rasterises on every core) is less sensitive than wall
         // time to other jobs on a shared machine.
         const double cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC / frames;
-        std::printf("  render 1920x1080 (force chains + overlay + read-back): %.1f ms/frame wall, "
-                    "%.1f ms CPU\n", ms_since(t0) / frames, cpu_ms);
+        std::printf(
+            "  render 1920x1080 (force chains + overlay + read-back): %.1f ms/frame wall, "
+            "%.1f ms CPU\n",
+            ms_since(t0) / frames, cpu_ms);
         write_png(img, (dir / ("bench_render_" + std::to_string(n) + ".png")).string());
         if (n == 1156) {
             // Distinct pictures for the encoder: the packing sheared affinely a little more
@@ -119,9 +121,10 @@ int main(int argc, char** argv) {
         enc.finish();
         const double s = ms_since(t0) / 1000;
         const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-        std::printf("H.264 1080p encode (%s, preset %s, crf %d): %.1f frames/s wall, "
-                    "%.1f ms CPU/frame\n", enc.encoder_name().c_str(), mp.preset.c_str(), mp.crf,
-                    n_enc / s, 1000 * cpu / n_enc);
+        std::printf(
+            "H.264 1080p encode (%s, preset %s, crf %d): %.1f frames/s wall, "
+            "%.1f ms CPU/frame\n",
+            enc.encoder_name().c_str(), mp.preset.c_str(), mp.crf, n_enc / s, 1000 * cpu / n_enc);
     }
 
     if (aqs_steps > 0) {
@@ -150,9 +153,10 @@ int main(int argc, char** argv) {
         rp.style = style;
         MovieSink sink(MovieParams{(dir / "bench_aqs.mp4").string()}, rp);
         const double recorded = run(&sink);
-        std::printf("AQS %d steps N = 1156: %.2f s bare, %.2f s recording (%.2f s/step): "
-                    "overhead %+.1f%%\n",
-                    aqs_steps, bare, recorded, bare / aqs_steps, 100 * (recorded / bare - 1));
+        std::printf(
+            "AQS %d steps N = 1156: %.2f s bare, %.2f s recording (%.2f s/step): "
+            "overhead %+.1f%%\n",
+            aqs_steps, bare, recorded, bare / aqs_steps, 100 * (recorded / bare - 1));
     }
     return 0;
 }
