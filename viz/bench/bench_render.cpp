@@ -142,6 +142,11 @@ int main(int argc, char** argv) {
                 f.step = k;
                 f.obs.gamma = f.config.box.strain();
                 f.contacts = model.contacts(f.config);
+                const ForceResult fr = model.energy(f.config);
+                const Mat2 stress = stress_from_virial(fr.virial, f.config.box.area());
+                f.obs.sigma_xy = stress(0, 1);
+                f.obs.pressure = pressure_from_stress(stress);
+                f.obs.energy = fr.energy / 1156;
                 fill_contact_observables(1156, f.contacts, f.obs);
                 if (sink) sink->consume(std::make_shared<const Frame>(f));
             }
