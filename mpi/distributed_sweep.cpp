@@ -91,6 +91,9 @@ void write_sweep_tables(const std::filesystem::path& outdir, const SweepParams& 
         write_atomically(outdir / "shear.csv", table([&](std::ostream& o) { write_shear_csv(o, results); }));
     if (!p.phij_gammas.empty())
         write_atomically(outdir / "phij.csv", table([&](std::ostream& o) { write_phij_csv(o, results); }));
+    if (p.np_pressure)
+        write_atomically(outdir / "np_shear.csv",
+                         table([&](std::ostream& o) { write_np_shear_csv(o, results); }));
 }
 
 SweepOutput run_sweep_distributed(const SweepParams& p, int threads, const RunControl* control,

@@ -59,7 +59,30 @@ private:
     size_t pos_ = 0;
 };
 
-constexpr std::uint32_t kMagic = 0x4A414D31;  // "JAM1"
+constexpr std::uint32_t kMagic = 0x4A414D32;  // "JAM2"
+
+void put_records(Writer& w, const std::vector<ShearRecord>& recs) {
+    w.put<std::uint64_t>(recs.size());
+    for (const ShearRecord& k : recs) {
+        w.put(k.step), w.put(k.gamma), w.put(k.dgamma), w.put(k.sigma_xy), w.put(k.pressure);
+        w.put(k.energy), w.put(k.phi), w.put(k.z), w.put(k.n_contacts), w.put(k.n_rattlers);
+        w.put(k.contacts_made), w.put(k.contacts_broken), w.put(k.plastic), w.put(k.iterations);
+        w.put_str(k.stop_reason);
+    }
+}
+
+std::vector<ShearRecord> get_records(Reader& rd) {
+    std::vector<ShearRecord> recs(rd.count());
+    for (ShearRecord& k : recs) {
+        k.step = rd.get<long>(), k.gamma = rd.get<double>(), k.dgamma = rd.get<double>();
+        k.sigma_xy = rd.get<double>(), k.pressure = rd.get<double>(), k.energy = rd.get<double>();
+        k.phi = rd.get<double>(), k.z = rd.get<double>(), k.n_contacts = rd.get<int>();
+        k.n_rattlers = rd.get<int>(), k.contacts_made = rd.get<int>();
+        k.contacts_broken = rd.get<int>(), k.plastic = rd.get<bool>();
+        k.iterations = rd.get<long>(), k.stop_reason = rd.get_str();
+    }
+    return recs;
+}
 
 }  // namespace
 
@@ -84,16 +107,11 @@ std::string encode(const ReplicaResult& r) {
         w.put(s.dphi), w.put(s.phi), w.put(s.energy), w.put(s.pressure), w.put(s.sigma_xy);
         w.put(s.z), w.put(s.n_rattlers), w.put(s.g_hessian), w.put(s.bulk_hessian);
         w.put(s.g_slope), w.put(s.yield_stress), w.put(s.gamma_s);
-        w.put<std::uint64_t>(s.shear.size());
-        for (const ShearRecord& k : s.shear) {
-            w.put(k.step), w.put(k.gamma), w.put(k.dgamma), w.put(k.sigma_xy), w.put(k.pressure);
-            w.put(k.energy), w.put(k.phi), w.put(k.z), w.put(k.n_contacts), w.put(k.n_rattlers);
-            w.put(k.contacts_made), w.put(k.contacts_broken), w.put(k.plastic), w.put(k.iterations);
-            w.put_str(k.stop_reason);
-        }
+        put_records(w, s.shear);
     }
     w.put<std::uint64_t>(r.phij_gamma.size());
     for (const auto& [g, p] : r.phij_gamma) w.put(g), w.put(p);
+    put_records(w, r.np_shear);
     return w.take();
 }
 
@@ -122,18 +140,11 @@ ReplicaResult decode(const std::string& bytes) {
         s.bulk_hessian = rd.get<double>(), s.g_slope = rd.get<double>();
         s.yield_stress = rd.get<double>();
         s.gamma_s = rd.get<double>();
-        s.shear.resize(rd.count());
-        for (ShearRecord& k : s.shear) {
-            k.step = rd.get<long>(), k.gamma = rd.get<double>(), k.dgamma = rd.get<double>();
-            k.sigma_xy = rd.get<double>(), k.pressure = rd.get<double>(), k.energy = rd.get<double>();
-            k.phi = rd.get<double>(), k.z = rd.get<double>(), k.n_contacts = rd.get<int>();
-            k.n_rattlers = rd.get<int>(), k.contacts_made = rd.get<int>();
-            k.contacts_broken = rd.get<int>(), k.plastic = rd.get<bool>();
-            k.iterations = rd.get<long>(), k.stop_reason = rd.get_str();
-        }
+        s.shear = get_records(rd);
     }
     r.phij_gamma.resize(rd.count());
     for (auto& [g, p] : r.phij_gamma) g = rd.get<double>(), p = rd.get<double>();
+    r.np_shear = get_records(rd);
     if (!rd.done()) throw InputError("replica record: trailing bytes");
     return r;
 }

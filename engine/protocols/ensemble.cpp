@@ -29,6 +29,7 @@ std::vector<std::string> SweepParams::problems() const {
     for (double g : phij_gammas)
         if (!(g >= 0)) out.push_back("phi_J(gamma) strains must be >= 0");
     if (!(alpha > 1)) out.push_back("alpha must be > 1");
+    if (np_pressure && !(*np_pressure > 0)) out.push_back("np pressure must be positive");
     return out;
 }
 
@@ -118,6 +119,17 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
                 if (p.keep_shear_records) sp.shear = std::move(sr.records);
             }
             res.points.push_back(std::move(sp));
+        }
+        if (p.np_pressure) {
+            Configuration s = tr.at_phi_j0;
+            ShearParams sp = p.shear;
+            sp.pressure = p.np_pressure;
+            ShearResult sr = shear(s, sp, ctx);  // relaxes at P0 first (record 0), then shears
+            if (sr.stopped) {
+                res.stopped = true;
+                return finish();
+            }
+            res.np_shear = std::move(sr.records);
         }
         if (!p.phij_gammas.empty()) {
             Configuration s = tr.at_phi_j0;
@@ -339,6 +351,16 @@ void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& resu
         for (const TrainingPoint& t : r.training_curve)
             os << r.replica << ',' << r.phi_max << ',' << t.phi << ',' << t.energy << ','
                << t.pressure << ',' << t.sigma_xy << ',' << t.iterations << ',' << t.compressing << '\n';
+}
+
+void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
+    os << "replica,phi_max,phi_j0,step,gamma,phi,pressure,sigma_xy,energy,z,iterations\n"
+       << std::setprecision(17);
+    for (const ReplicaResult& r : results)
+        for (const ShearRecord& k : r.np_shear)
+            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << k.step << ',' << k.gamma
+               << ',' << k.phi << ',' << k.pressure << ',' << k.sigma_xy << ',' << k.energy << ','
+               << k.z << ',' << k.iterations << '\n';
 }
 
 }  // namespace jam

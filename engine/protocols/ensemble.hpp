@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ struct SweepParams {
     std::vector<double> phij_gammas;       // phi_J(gamma): shear the phi = phij_phi state to each
     double phij_phi = 0.843;               // gamma, then decompress (paper Fig. 5a)
     PhiJParams phij;
+    // Constant-pressure AQS (paper Fig. 5b): the trained state relaxed at pressure np_pressure,
+    // then sheared at that pressure with the `shear` schedule, recording phi(gamma, P).
+    std::optional<double> np_pressure;
     std::vector<std::string> problems() const;
 };
 
@@ -56,6 +60,7 @@ struct ReplicaResult {
     std::vector<TrainingPoint> training_curve;
     std::vector<StatePoint> points;
     std::vector<std::pair<double, double>> phij_gamma;  // (gamma, phi_J(gamma))
+    std::vector<ShearRecord> np_shear;                   // constant-pressure AQS records
     double seconds = 0;
     bool stopped = false;
     std::string failure;
@@ -109,5 +114,6 @@ void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg);
 void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
 void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
 void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
+void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
 
 }  // namespace jam

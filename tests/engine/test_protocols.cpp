@@ -261,3 +261,27 @@ TEST(Analysis, JammingChangeClassifies) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ConstantPressureShear, HoldsPressureAndLetsDensityMove) {
+    Configuration c = random_packing({.n = 96, .phi = 0.86, .seed = 31});
+    ProtocolContext ctx;
+    ctx.fire.box_tol = 1e-11;
+    ShearParams p;
+    p.pressure = 1e-3;
+    p.schedule.fixed_dgamma = 5e-3;
+    p.schedule.gamma_max = 0.05;
+    const ShearResult r = shear(c, p, ctx);
+    ASSERT_EQ(r.records.size(), 11u);
+    EXPECT_TRUE(r.failure.empty()) << r.failure;
+    double phimin = 1, phimax = 0;
+    for (const ShearRecord& k : r.records) {
+        EXPECT_NEAR(k.pressure, 1e-3, 1.01e-11) << "step " << k.step;
+        phimin = std::min(phimin, k.phi), phimax = std::max(phimax, k.phi);
+    }
+    EXPECT_GT(phimax - phimin, 1e-6);  // dilatancy: phi(gamma) changes at fixed P
+    EXPECT_GT(phimin, 0.8);
+}
+
+}  // namespace
