@@ -3,6 +3,10 @@
 // these names: add, alias, but do not rename.
 #include "tui/command_table.hpp"
 
+// The table uses designated initialisers that leave most members at their in-class defaults on
+// purpose; GCC's -Wextra would flag every entry.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 namespace jam::tui {
 
 namespace {
@@ -307,8 +311,11 @@ std::vector<CommandSpec> build_commands() {
     // ---- language ----
     add({.name = "set var",
          .summary = "define a variable, used as ${NAME} (also: NAME = VALUE)",
-         .args = {required(word("NAME", T::String, "", "variable name")),
-                  required(word("VALUE", T::String, "", "text (rest of the line)"))},
+         .args = {required(word("NAME", T::String, "", "variable name")), [] {
+                      ValueSpec v = required(word("VALUE", T::String, "", "text (rest of line)"));
+                      v.rest = true;
+                      return v;
+                  }()},
          .example = "set var phimax 1.2"});
     {
         CommandSpec s{.name = "set",

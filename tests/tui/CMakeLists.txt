@@ -1,0 +1,13 @@
+if(TARGET jam_tui)
+  file(GLOB TUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  jam_add_test(tui_tests LIBS jam_tui SOURCES ${TUI_TEST_SOURCES})
+  add_dependencies(tui_tests jamscope)
+  target_compile_definitions(tui_tests PRIVATE JAMSCOPE_EXE="$<TARGET_FILE:jamscope>"
+                             JAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET jam_io)
+    target_compile_definitions(tui_tests PRIVATE JAM_TUI_TEST_IO=1)
+  endif()
+  if(TARGET jam_viz)
+    target_compile_definitions(tui_tests PRIVATE JAM_TUI_TEST_VIZ=1)
+  endif()
+endif()
