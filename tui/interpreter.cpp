@@ -120,8 +120,11 @@ void Interpreter::run_statement(const Statement& st, const SourceLocation& where
                          (c.name == "show" && !c.args.empty() && c.args[0].text == "vars");
     if (builtin) return run_builtin(c, where);
     session_.execute(c);
-    if (session_.last_job_stopped() && !session_.async() && where.line > 0)
-        throw InputError("stopped by the user");
+    // A foreground job stopped by Ctrl-C ends a script (the REPL, line 0, carries on).
+    if (c.spec->long_running && !session_.async() && session_.last_job_stopped() &&
+        where.line > 0)
+        throw InputError(c.name + ": interrupted; the script stops here (open files were kept "
+                         "valid)");
 }
 
 void Interpreter::run_builtin(const Command& c, const SourceLocation& where) {

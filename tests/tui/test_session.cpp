@@ -1,0 +1,237 @@
+// The session and interpreter in-process: commands against the real engine at small N, JSON
+// reports parsed, errors with file:line, check mode, job control (pause, stop) on the worker.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "json_reader.hpp"
+#include "tui/interpreter.hpp"
+#include "tui/session.hpp"
+
+#if JAM_TUI_TEST_IO
+#include "engine/io/run_reader.hpp"
+#endif
+
+namespace jam::tui {
+namespace {
+
+namespace fs = std::filesystem;
+using test::parse_json;
+
+struct Console {
+    std::ostringstream out, err;
+    Session session{out, err};
+    Interpreter interp{session, out};
+    Console() { interp.run_line("set progress off", {}); }
+    std::string run(const std::string& line) {
+        out.str("");
+        interp.run_line(line, {"test", 1});
+        return out.str();
+    }
+    // The last line of output that is a JSON object.
+    test::Json json(const std::string& line) {
+        std::istringstream is(run(line));
+        std::string l, last;
+        while (std::getline(is, l))
+            if (!l.empty() && l[0] == '{') last = l;
+        return parse_json(last);
+    }
+};
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("jamscope_tui_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+TEST(Session, ShowJsonHasTheContractKeys) {
+    Console c;
+    c.run("packing random n=64 phi=0.85 seed=3");
+    c.run("minimize");
+    const auto j = c.json("show --json");
+    for (const char* k : {"n", "phi", "gamma", "energy", "pressure", "sigma_xy", "stress", "z",
+                          "n_rattlers", "n_contacts", "mean_force", "iterations", "stop_reason"})
+        EXPECT_TRUE(j.has(k)) << k;
+    EXPECT_EQ(j["n"].number, 64);
+    EXPECT_NEAR(j["phi"].number, 0.85, 1e-12);
+    EXPECT_EQ(j["stress"].array.size(), 2u);
+    EXPECT_EQ(j["stress"][0].array.size(), 2u);
+    EXPECT_EQ(j["stop_reason"].string, "converged");
+    EXPECT_LT(j["mean_force"].number, 1e-14);
+    EXPECT_GT(j["iterations"].number, 0);
+    // P = -(sxx + syy)/2 as the engine defines it.
+    EXPECT_NEAR(j["pressure"].number,
+                -0.5 * (j["stress"][0][0].number + j["stress"][1][1].number), 1e-15);
+}
+
+TEST(Session, ErrorsNameCommandFileAndLine) {
+    Console c;
+    try {
+        c.interp.run_text("# comment\nset ftol 1e-12\nshow\n", "script.jam");
+        FAIL() << "show without a configuration must fail";
+    } catch (const ScriptError& e) {
+        EXPECT_EQ(e.where().line, 3);
+        EXPECT_EQ(std::string(e.what()),
+                  "script.jam:3: show: no configuration yet (start with `packing random` or "
+                  "`load`)\n    show");
+    }
+    c.run("packing random n=16 seed=1");
+    try {
+        c.run("inspect particle 99");
+        FAIL();
+    } catch (const ScriptError& e) {
+        EXPECT_EQ(e.reason(), "inspect particle: particle 99 does not exist (0..15)");
+    }
+}
+
+TEST(Session, CheckReportsEveryMistakeOnce) {
+    Console c;
+    const std::string script =
+        "packing random n=64\n"
+        "shaer to=1\n"                    // unknown command
+        "shear to=1 dgama=1e-3\n"         // unknown key
+        "phimax = 1.2\n"
+        "train phimax=${phimax}\n"        // fine
+        "train phimax=${phimx}\n"         // undefined variable
+        "shear\n"                         // missing to=
+        "echo ${phi_j0}\n"                // a result variable: fine
+        "inspect particle x\n";           // not an integer
+    const auto msgs = c.interp.check_text(script, "bad.jam");
+    ASSERT_EQ(msgs.size(), 5u);
+    EXPECT_EQ(msgs[0].rfind("bad.jam:2: unknown command 'shaer'", 0), 0u) << msgs[0];
+    EXPECT_EQ(msgs[1].rfind("bad.jam:3: shear: unknown key 'dgama'", 0), 0u) << msgs[1];
+    EXPECT_EQ(msgs[2].rfind("bad.jam:6: undefined variable 'phimx'", 0), 0u) << msgs[2];
+    EXPECT_EQ(msgs[3].rfind("bad.jam:7: shear: needs to=GAMMA", 0), 0u) << msgs[3];
+    EXPECT_EQ(msgs[4].rfind("bad.jam:9: inspect particle: argument I expects an integer", 0), 0u)
+        << msgs[4];
+    EXPECT_TRUE(c.interp.check_text("packing random n=64\nshow --json\n", "ok.jam").empty());
+}
+
+TEST(Session, IncludeAndVariables) {
+    Console c;
+    const fs::path d = temp_dir("include");
+    {
+        std::ofstream(d / "inner.jam") << "n = 32\n";
+        std::ofstream(d / "outer.jam") << "include inner.jam\npacking random n=${n}\n";
+        std::ofstream(d / "loop.jam") << "include loop.jam\n";
+    }
+    c.interp.run_file((d / "outer.jam").string());
+    EXPECT_EQ(c.json("show --json")["n"].number, 32);
+    EXPECT_THROW(c.interp.run_file((d / "loop.jam").string()), ScriptError);
+    EXPECT_NE(c.run("show vars").find("n = 32"), std::string::npos);
+}
+
+TEST(Session, TrainPrepareShearAndFrames) {
+    Console c;
+    c.run("packing random n=64 seed=3");
+    c.run("train phimax=0.86");
+    const auto vars = c.session.results();
+    ASSERT_TRUE(vars.count("phi_j0"));
+    const double phi_j0 = std::stod(vars.at("phi_j0"));
+    EXPECT_GT(phi_j0, 0.80);
+    EXPECT_LT(phi_j0, 0.86);
+    c.run("prepare dphi=1e-2");
+    EXPECT_NEAR(c.json("show --json")["phi"].number, phi_j0 + 1e-2, 1e-9);
+    const auto s = c.json("shear to=0.005 dgamma=1e-3 --json");
+    EXPECT_EQ(s["steps"].number, 5);
+    EXPECT_GT(s["pressure"].number, 0);
+    EXPECT_EQ(c.session.history().size(), 6u);
+    // Frames of the last run: 6 (start + 5 steps).
+    EXPECT_EQ(c.json("frame first --json")["frame"].number, 0);
+    EXPECT_EQ(c.json("frame next --json")["frame"].number, 1);
+    EXPECT_THROW(c.run("frame 99"), ScriptError);
+    const auto last = c.json("frame last --json");
+    EXPECT_EQ(last["frame"].number, 5);
+    EXPECT_NEAR(last["pressure"].number, s["pressure"].number, 1e-15);
+    const auto p = c.json("inspect particle 0 --json");
+    EXPECT_TRUE(p.has("contacts"));
+    if (!p["contacts"].array.empty()) {
+        const int j = static_cast<int>(p["contacts"][0]["with"].number);
+        const auto k = c.json("inspect contact 0 " + std::to_string(j) + " --json");
+        EXPECT_TRUE(k["in_contact"].boolean);
+        EXPECT_GT(k["force"].number, 0);
+    }
+}
+
+TEST(Session, StopAndPauseActWithinASecond) {
+    Console c;
+    c.run("packing random n=256 seed=5");
+    c.session.set_async(true);
+    c.run("train phimax=1.2");  // minutes of work
+    ASSERT_TRUE(c.session.busy());
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    c.run("pause");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the pause take hold
+    const long step = c.session.progress().step;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_TRUE(c.session.progress().paused);
+    EXPECT_EQ(c.session.progress().step, step);
+    c.run("resume");
+    const auto t0 = std::chrono::steady_clock::now();
+    c.run("stop");
+    c.run("wait");
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(dt, 1.0);
+    EXPECT_FALSE(c.session.busy());
+    EXPECT_TRUE(c.session.last_job_stopped());
+    EXPECT_NE(c.out.str().find("train: stopped"), std::string::npos);
+    c.session.set_async(false);
+    EXPECT_EQ(c.json("show --json")["n"].number, 256);  // the state is usable after a stop
+}
+
+#if JAM_TUI_TEST_IO
+TEST(Session, StopDuringShearLeavesAValidRunFile) {
+    const fs::path d = temp_dir("stop_shear");
+    const std::string run = (d / "run.h5").string();
+    {
+        Console c;
+        c.run("packing random n=128 seed=2");
+        c.run("set phi 0.86");
+        c.run("dump " + run);
+        c.session.set_async(true);
+        c.run("shear to=5 dgamma=1e-3");  // far more than a second of work
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+        c.run("stop");
+        c.run("wait");
+        c.session.set_async(false);
+        c.run("dump stop");
+    }
+    io::RunReader r(run);
+    EXPECT_GT(r.frame_count(), 2);
+    EXPECT_EQ(r.particle_count(), 128);
+    EXPECT_NO_THROW(r.last_configuration());
+}
+
+TEST(Session, SaveLoadRoundTrips) {
+    const fs::path d = temp_dir("roundtrip");
+    Console c;
+    c.run("packing random n=40 seed=9");
+    c.run("minimize");
+    const auto before = c.json("show --json");
+    for (const char* ext : {"xyz", "data", "h5"}) {
+        const std::string f = (d / (std::string("s.") + ext)).string();
+        c.run("save " + f);
+        EXPECT_THROW(c.run("save " + f), ScriptError) << "must refuse to overwrite " << f;
+        c.run("save " + f + " --force");
+        c.run("load " + f);
+        const auto after = c.json("show --json");
+        EXPECT_EQ(after["n"].number, 40) << ext;
+        EXPECT_NEAR(after["phi"].number, before["phi"].number, 1e-12) << ext;
+        EXPECT_NEAR(after["energy"].number, before["energy"].number, 1e-12) << ext;
+    }
+    try {
+        c.run("load " + (d / "missing.xyz").string());
+        FAIL();
+    } catch (const ScriptError& e) {
+        EXPECT_NE(e.reason().find("no such file"), std::string::npos) << e.what();
+    }
+}
+#endif
+
+}  // namespace
+}  // namespace jam::tui
