@@ -44,7 +44,7 @@ ScriptError::ScriptError(const std::string& msg, SourceLocation where, std::stri
 
 const std::vector<std::string>& result_variable_names() {
     static const std::vector<std::string> names = {
-        "phi_j0", "train_steps", "dphi", "g_slope", "yield_stress", "sigma_xy",
+        "phi_j0", "train_steps", "g_slope", "yield_stress", "sigma_xy",
         "pressure", "gamma", "phi_j_gamma", "g", "bulk"};
     return names;
 }

@@ -161,7 +161,6 @@ void Session::cmd_prepare(const Command& c) {
         job.ctx.report({"prepare", 0, -1, "relaxing at phi_J0 + " + num(dphi)});
         const FireResult r = prepare_at_phi(job.config, phi_j0 + dphi, stab, job.ctx);
         finish_relaxation(job, r, "prepare");
-        job.results["dphi"] = dphi;
         report_fire(job, c, r);
     });
 }

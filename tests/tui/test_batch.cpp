@@ -1,0 +1,235 @@
+// The jamscope executable end to end: scripts, -c, stdin, --check, exit codes, Ctrl-C (SIGINT)
+// during a run, and the console driven in tmux (prompt, progress line, dashboard preview).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "json_reader.hpp"
+
+#if JAM_TUI_TEST_IO
+#include "engine/io/run_reader.hpp"
+#endif
+
+namespace jam::tui {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("jamscope_batch_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Runs `args` (a shell fragment) after the jamscope path, in `dir`.
+Result jamscope(const std::string& args, const fs::path& dir, const std::string& stdin_text = "") {
+    const fs::path in = dir / "stdin.txt", out = dir / "stdout.txt", err = dir / "stderr.txt";
+    std::ofstream(in) << stdin_text;
+    const std::string cmd = "cd '" + dir.string() + "' && " JAMSCOPE_EXE " " + args + " < '" +
+                            in.string() + "' > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int st = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+test::Json last_json(const std::string& text) {
+    std::istringstream is(text);
+    std::string l, last;
+    while (std::getline(is, l))
+        if (!l.empty() && l[0] == '{') last = l;
+    return test::parse_json(last);
+}
+
+TEST(Batch, ScriptRunsAndWritesJson) {
+    const fs::path d = temp_dir("script");
+    std::ofstream(d / "ok.jam") << "# a comment\nn = 48\npacking random n=${n} seed=4\n"
+                                   "minimize ; show --json\n";
+    const Result r = jamscope("ok.jam", d);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const auto j = last_json(r.out);
+    EXPECT_EQ(j["n"].number, 48);
+    EXPECT_EQ(j["stop_reason"].string, "converged");
+}
+
+TEST(Batch, FirstErrorStopsWithFileLineAndCommand) {
+    const fs::path d = temp_dir("error");
+    std::ofstream(d / "bad.jam") << "packing random n=32\nshear to=abc\necho not reached\n";
+    const Result r = jamscope("bad.jam", d);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.err, "bad.jam:2: shear: key 'to' expects a number, got 'abc'\n    shear to=abc\n");
+    EXPECT_EQ(r.out.find("not reached"), std::string::npos);
+    const Result missing = jamscope("nosuch.jam", d);
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_NE(missing.err.find("cannot open 'nosuch.jam'"), std::string::npos) << missing.err;
+}
+
+TEST(Batch, DashCAndStdinAndUsage) {
+    const fs::path d = temp_dir("modes");
+    Result r = jamscope("-c 'packing random n=20 seed=1; show --json'", d);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(last_json(r.out)["n"].number, 20);
+    r = jamscope("", d, "packing random n=24\nshow --json\n");  // stdin is not a terminal
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(last_json(r.out)["n"].number, 24);
+    r = jamscope("", d, "packing random n=24\nbogus\n");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.err.rfind("<stdin>:2: unknown command 'bogus'", 0), 0u) << r.err;
+    r = jamscope("--frobnicate", d);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("unknown option --frobnicate"), std::string::npos);
+}
+
+TEST(Batch, CheckModeListsEveryMistake) {
+    const fs::path d = temp_dir("check");
+    std::ofstream(d / "mistakes.jam") << "packing random n=0\nshaer to=1\nminimize algorithm=x\n"
+                                         "show\nrender out.png color=rainbow\n";
+    const Result r = jamscope("--check mistakes.jam", d);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("mistakes.jam:1: packing random: key 'n' must be"), std::string::npos);
+    EXPECT_NE(r.err.find("mistakes.jam:2: unknown command 'shaer'"), std::string::npos);
+    EXPECT_NE(r.err.find("mistakes.jam:3: minimize: key 'algorithm' must be one of"),
+              std::string::npos);
+    EXPECT_NE(r.err.find("mistakes.jam:5: render: key 'color' must be one of"), std::string::npos);
+    EXPECT_NE(r.err.find("4 problems found"), std::string::npos) << r.err;
+    // Nothing ran: no files.
+    EXPECT_FALSE(fs::exists(d / "out.png"));
+    // Every shipped script parses.
+    for (const auto& dir : {"/assets/demos", "/assets/examples"})
+        for (const auto& e : fs::directory_iterator(std::string(JAM_SOURCE_DIR) + dir))
+            if (e.path().extension() == ".jam") {
+                const Result c = jamscope("--check '" + e.path().string() + "'", d);
+                EXPECT_EQ(c.code, 0) << e.path() << ": " << c.err;
+            }
+}
+
+#if JAM_TUI_TEST_IO
+TEST(Batch, QuickDemoWritesARunFile) {
+    const fs::path d = temp_dir("demo");
+    const Result r = jamscope("demo quick out=demo_out", d);
+    EXPECT_EQ(r.code, 0) << r.err;
+    ASSERT_TRUE(fs::exists(d / "demo_out" / "quick.h5"));
+    io::RunReader run((d / "demo_out" / "quick.h5").string());
+    EXPECT_GE(run.frame_count(), 11);  // the start state + 10 shear steps
+    EXPECT_NE(run.metadata().script.find("packing random"), std::string::npos);
+}
+
+TEST(Batch, SigintDuringShearExits130WithValidFiles) {
+    const fs::path d = temp_dir("sigint");
+    std::ofstream(d / "long.jam") << "packing random n=200 seed=1\nset phi 0.86\n"
+                                     "dump run.h5\nshear to=10 dgamma=1e-3\necho not reached\n";
+    const std::string cmd = "cd '" + d.string() + "' && exec " JAMSCOPE_EXE
+                            " long.jam > out.txt 2> err.txt";
+    FILE* p = popen(("sh -c \"" + cmd + "\" & echo $!").c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    int pid = 0;
+    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+    // Wait until the shear is running (the run file has rows), then interrupt.
+    for (int i = 0; i < 100 && !fs::exists(d / "run.h5"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    const auto t0 = std::chrono::steady_clock::now();
+    kill(pid, SIGINT);
+    // Not our child (the shell's), so poll for its disappearance.
+    for (int i = 0; i < 300 && kill(pid, 0) == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    pclose(p);
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(dt, 1.5);
+    const std::string err = slurp(d / "err.txt");
+    EXPECT_NE(err.find("long.jam:4: shear: interrupted"), std::string::npos) << err;
+    EXPECT_EQ(slurp(d / "out.txt").find("not reached"), std::string::npos);
+    io::RunReader r((d / "run.h5").string());
+    EXPECT_GT(r.frame_count(), 1);
+    EXPECT_EQ(r.particle_count(), 200);
+}
+#endif
+
+// ---- tmux ----
+
+bool have_tmux() { return std::system("command -v tmux > /dev/null 2>&1") == 0; }
+
+std::string tmux_capture(const std::string& session) {
+    const fs::path f = fs::temp_directory_path() / ("jamscope_tmux_" + session + ".txt");
+    std::system(("tmux capture-pane -p -t " + session + " > '" + f.string() + "'").c_str());
+    return slurp(f);
+}
+
+bool wait_for_text(const std::string& session, const std::string& text, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+        if (tmux_capture(session).find(text) != std::string::npos) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+}
+
+struct TmuxSession {
+    std::string name;
+    TmuxSession(const std::string& n, const std::string& command) : name(n) {
+        std::system(("tmux kill-session -t " + name + " 2>/dev/null").c_str());
+        const fs::path home = temp_dir("home_" + n);  // history file goes here
+        std::system(("tmux new-session -d -s " + name + " -x 150 -y 45 \"env HOME='" +
+                     home.string() + "' COLORTERM=truecolor " + command + "\"")
+                        .c_str());
+    }
+    void keys(const std::string& k) { std::system(("tmux send-keys -t " + name + " " + k).c_str()); }
+    ~TmuxSession() { std::system(("tmux kill-session -t " + name + " 2>/dev/null").c_str()); }
+};
+
+TEST(Tmux, ReplPromptProgressAndStop) {
+    if (!have_tmux()) GTEST_SKIP() << "tmux not installed";
+    TmuxSession t("jamscope_repl", JAMSCOPE_EXE);
+    ASSERT_TRUE(wait_for_text(t.name, "jamscope>", 5)) << tmux_capture(t.name);
+    t.keys("'packing random n=200 seed=1' Enter");
+    ASSERT_TRUE(wait_for_text(t.name, "packing: 200 disks", 5)) << tmux_capture(t.name);
+    t.keys("'train phimax=1.2' Enter");
+    // The live progress line: percentage and ETA.
+    ASSERT_TRUE(wait_for_text(t.name, "ETA", 8)) << tmux_capture(t.name);
+    EXPECT_NE(tmux_capture(t.name).find("%  step"), std::string::npos);
+    t.keys("s");  // the stop key while a command runs
+    ASSERT_TRUE(wait_for_text(t.name, "train: stopped", 3)) << tmux_capture(t.name);
+    t.keys("'sh' Tab Tab");  // completion lists shear and show
+    ASSERT_TRUE(wait_for_text(t.name, "shear", 3));
+    t.keys("C-u 'quit' Enter");
+}
+
+TEST(Tmux, DashboardShowsStatePreviewAndProgress) {
+    if (!have_tmux()) GTEST_SKIP() << "tmux not installed";
+    TmuxSession t("jamscope_dash", std::string(JAMSCOPE_EXE) + " --dashboard");
+    ASSERT_TRUE(wait_for_text(t.name, "jamscope>", 5)) << tmux_capture(t.name);
+    t.keys("'packing random n=150 seed=2' Enter");
+    ASSERT_TRUE(wait_for_text(t.name, "150 disks", 5)) << tmux_capture(t.name);
+    // The half-block colour preview of the packing.
+    ASSERT_TRUE(wait_for_text(t.name, "\u2580\u2580\u2580", 3)) << tmux_capture(t.name);
+    t.keys("'train phimax=1.2' Enter");
+    ASSERT_TRUE(wait_for_text(t.name, "ETA", 8)) << tmux_capture(t.name);
+    t.keys("'stop' Enter");
+    ASSERT_TRUE(wait_for_text(t.name, "train: stopped", 3)) << tmux_capture(t.name);
+    t.keys("'quit' Enter");
+}
+
+}  // namespace
+}  // namespace jam::tui
