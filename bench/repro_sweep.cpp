@@ -28,7 +28,7 @@ static std::vector<double> parse_list(const char* s) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] [--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian]\n");
+        std::fprintf(stderr, "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] [--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0]\n");
         return 2;
     }
     const std::filesystem::path out = argv[1];
@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
         else if (a == "--shear") { p.do_shear = true; p.shear.schedule.gamma_max = std::atof(next()); }
         else if (a == "--phij") p.phij_gammas = parse_list(next());
         else if (a == "--no-hessian") p.linear_response = false;
+        else if (a == "--np") p.np_pressure = std::atof(next());
         else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
     }
     std::filesystem::create_directories(out);
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     write("training.csv", [&](std::ostream& f) { write_training_csv(f, results); });
     if (p.do_shear) write("shear.csv", [&](std::ostream& f) { write_shear_csv(f, results); });
     if (!p.phij_gammas.empty()) write("phij.csv", [&](std::ostream& f) { write_phij_csv(f, results); });
+    if (p.np_pressure) write("np_shear.csv", [&](std::ostream& f) { write_np_shear_csv(f, results); });
     std::printf("wall time %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return 0;
 }
