@@ -41,7 +41,8 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
         const double t1 = bench::thread_cpu_seconds();
         for (int k = 0; k < 2000; ++k) model.compute(c, f);
         const double us = 1e6 * (bench::thread_cpu_seconds() - t1) / 2000;
-        std::printf("    force kernel: %.2f us per call, %zu pairs in list\n", us, model.neighbor_list().pairs().size());
+        std::printf("    force kernel: %.2f us per call, %zu pairs in list\n", us,
+                    model.neighbor_list().pairs().size());
     }
     return {r.iterations, 1e6 * s / std::max(1L, r.iterations), r.mean_force, to_string(r.reason),
             r.list_builds};
@@ -49,7 +50,9 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
 
 static double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+    return v.empty()
+               ? 0
+               : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
 int main(int argc, char** argv) {
@@ -57,14 +60,22 @@ int main(int argc, char** argv) {
     bool large = false;
     FireParams fp;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--dt") && i + 1 < argc) fp.dt = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--bitzek")) fp.variant = FireVariant::Bitzek;
-        else if (!std::strcmp(argv[i], "--large")) large = true;
-        else { std::fprintf(stderr, "usage: bench_fire [--seeds K] [--dt DT] [--bitzek] [--large]\n"); return 2; }
+        if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
+            seeds = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--dt") && i + 1 < argc)
+            fp.dt = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--bitzek"))
+            fp.variant = FireVariant::Bitzek;
+        else if (!std::strcmp(argv[i], "--large"))
+            large = true;
+        else {
+            std::fprintf(stderr, "usage: bench_fire [--seeds K] [--dt DT] [--bitzek] [--large]\n");
+            return 2;
+        }
     }
     std::printf("FIRE %s, dt = %g, dt_max = %g, ftol = %g\n",
-                fp.variant == FireVariant::Fire2 ? "2.0" : "Bitzek", fp.dt, fp.dt * fp.dt_max_factor, fp.ftol);
+                fp.variant == FireVariant::Fire2 ? "2.0" : "Bitzek", fp.dt,
+                fp.dt * fp.dt_max_factor, fp.ftol);
     double us_n1156 = 0;
     for (double phi : {0.90, 0.85}) {
         std::vector<double> its, us;
@@ -72,19 +83,24 @@ int main(int argc, char** argv) {
             const Run r = run(1156, phi, s, fp);
             its.push_back(r.iterations);
             us.push_back(r.us_per_iter);
-            std::printf("  N=1156 phi=%.2f seed=%d: %ld iterations, %.2f us/iter, mean|f| = %.2e, %s, %ld list builds\n",
-                        phi, s, r.iterations, r.us_per_iter, r.mean_force, r.reason.c_str(), r.builds);
+            std::printf(
+                "  N=1156 phi=%.2f seed=%d: %ld iterations, %.2f us/iter, mean|f| = %.2e, %s, %ld "
+                "list builds\n",
+                phi, s, r.iterations, r.us_per_iter, r.mean_force, r.reason.c_str(), r.builds);
         }
-        std::printf("N=1156 phi=%.2f: median %.0f iterations, median %.2f us/iteration (CPU time)\n", phi,
-                    median(its), median(us));
+        std::printf(
+            "N=1156 phi=%.2f: median %.0f iterations, median %.2f us/iteration (CPU time)\n", phi,
+            median(its), median(us));
         if (phi == 0.90) us_n1156 = median(us);
     }
     if (large) {
         for (int n : {10000, 100000}) {
             const Run r = run(n, 0.90, 1, fp);
             const double per = r.us_per_iter / n * 1156.0;
-            std::printf("N=%d phi=0.90: %ld iterations, %.1f us/iter, per-particle cost %.2fx of N=1156, %s\n",
-                        n, r.iterations, r.us_per_iter, per / us_n1156, r.reason.c_str());
+            std::printf(
+                "N=%d phi=0.90: %ld iterations, %.1f us/iter, per-particle cost %.2fx of N=1156, "
+                "%s\n",
+                n, r.iterations, r.us_per_iter, per / us_n1156, r.reason.c_str());
         }
     }
     return 0;

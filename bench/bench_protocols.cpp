@@ -28,14 +28,26 @@ int main(int argc, char** argv) {
     bool skip_train = false, skip_run = false;
     FireParams fire;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--n") && i + 1 < argc) n = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--phimax") && i + 1 < argc) phimax = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-        else if (!std::strcmp(argv[i], "--skip-train")) skip_train = true;
-        else if (!std::strcmp(argv[i], "--dt") && i + 1 < argc) fire.dt = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--dtmax") && i + 1 < argc) fire.dt_max_factor = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--skip-run")) skip_run = true;
-        else { std::fprintf(stderr, "usage: bench_protocols [--n N] [--phimax X] [--seed S] [--skip-train] [--skip-run]\n"); return 2; }
+        if (!std::strcmp(argv[i], "--n") && i + 1 < argc)
+            n = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--phimax") && i + 1 < argc)
+            phimax = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
+            seed = std::strtoull(argv[++i], nullptr, 10);
+        else if (!std::strcmp(argv[i], "--skip-train"))
+            skip_train = true;
+        else if (!std::strcmp(argv[i], "--dt") && i + 1 < argc)
+            fire.dt = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--dtmax") && i + 1 < argc)
+            fire.dt_max_factor = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--skip-run"))
+            skip_run = true;
+        else {
+            std::fprintf(stderr,
+                         "usage: bench_protocols [--n N] [--phimax X] [--seed S] [--skip-train] "
+                         "[--skip-run]\n");
+            return 2;
+        }
     }
     RandomPackingParams rp;
     rp.n = n;
@@ -58,8 +70,10 @@ int main(int argc, char** argv) {
             its += r.iterations;
         }
         std::sort(ms.begin(), ms.end());
-        std::printf("AQS step dgamma=1e-3 at phi=0.90, N=%d: median %.2f ms (%.0f FIRE iterations per step)\n",
-                    n, ms[ms.size() / 2], its / 21.0);
+        std::printf(
+            "AQS step dgamma=1e-3 at phi=0.90, N=%d: median %.2f ms (%.0f FIRE iterations per "
+            "step)\n",
+            n, ms[ms.size() / 2], its / 21.0);
     }
     if (skip_train) return 0;
     rp.phi = 0.8395;
@@ -70,9 +84,11 @@ int main(int argc, char** argv) {
     tp.phi_max = phimax;
     const auto t0 = Clock::now();
     const TrainingResult tr = train(c, tp, ctx);
-    std::printf("training to phi_MAX=%.4f, N=%d, seed %llu: phi_J0 = %.6f, %ld steps, %ld FIRE iterations, %.1f s%s%s\n",
-                phimax, n, (unsigned long long)seed, tr.phi_j0, tr.steps, tr.iterations, seconds_since(t0),
-                tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
+    std::printf(
+        "training to phi_MAX=%.4f, N=%d, seed %llu: phi_J0 = %.6f, %ld steps, %ld FIRE iterations, "
+        "%.1f s%s%s\n",
+        phimax, n, (unsigned long long)seed, tr.phi_j0, tr.steps, tr.iterations, seconds_since(t0),
+        tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
     if (skip_run) return 0;
     Configuration s = tr.at_phi_j0;
     prepare_at_phi(s, tr.phi_j0 + 1e-3, true, ctx);
@@ -82,8 +98,10 @@ int main(int argc, char** argv) {
     const ShearResult sr = shear(s, sp, ctx);
     long its = 0;
     for (const auto& r : sr.records) its += r.iterations;
-    std::printf("AQS to gamma=1 at phi_J0+1e-3 (paper schedule, %zu steps): %.1f s, %ld FIRE iterations, G(slope) = %.4f, sigma_Y = %.3e%s%s\n",
-                sr.records.size() - 1, seconds_since(t1), its, sr.g_slope(), sr.yield_stress(),
-                sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
+    std::printf(
+        "AQS to gamma=1 at phi_J0+1e-3 (paper schedule, %zu steps): %.1f s, %ld FIRE iterations, "
+        "G(slope) = %.4f, sigma_Y = %.3e%s%s\n",
+        sr.records.size() - 1, seconds_since(t1), its, sr.g_slope(), sr.yield_stress(),
+        sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
     return 0;
 }

@@ -73,28 +73,36 @@ int main(int argc, char** argv) {
     std::printf("| phi_MAX | seeds | phi_J0 (mean +- s.e.) | min | max |\n|---|---|---|---|---|\n");
     for (const auto& [pm, m] : pj) {
         double s = 0, s2 = 0, lo = 1, hi = 0;
-        for (const auto& [rep, v] : m) s += v, s2 += v * v, lo = std::min(lo, v), hi = std::max(hi, v);
+        for (const auto& [rep, v] : m)
+            s += v, s2 += v * v, lo = std::min(lo, v), hi = std::max(hi, v);
         const double n = m.size(), mean = s / n;
         const double se = n > 1 ? std::sqrt(std::max(0.0, s2 / n - mean * mean) / (n - 1)) : NAN;
-        std::printf("| %.4f | %zu | %.5f +- %.5f | %.5f | %.5f |\n", pm, m.size(), mean, se, lo, hi);
+        std::printf("| %.4f | %zu | %.5f +- %.5f | %.5f | %.5f |\n", pm, m.size(), mean, se, lo,
+                    hi);
     }
     std::printf("\nFits of seed-averaged values, %g <= dphi <= %g:\n\n", fit_min, fit_max);
-    std::printf("| phi_MAX | P = A dphi^a | G = B dphi^b (Hessian) | U = C dphi^c | Z at smallest dphi |\n|---|---|---|---|---|\n");
+    std::printf(
+        "| phi_MAX | P = A dphi^a | G = B dphi^b (Hessian) | U = C dphi^c | Z at smallest dphi "
+        "|\n|---|---|---|---|---|\n");
     for (const auto& [pm, byd] : pts) {
         std::vector<double> x, p, g, u;
         double z0 = NAN;
         for (const auto& [d, list] : byd) {
             if (d < fit_min || d > fit_max) continue;
             double sp = 0, sg = 0, su = 0, sz = 0;
-            for (const auto* r : list) sp += num(*r, "pressure"), sg += num(*r, "g_hessian"), su += num(*r, "energy"), sz += num(*r, "z");
+            for (const auto* r : list)
+                sp += num(*r, "pressure"), sg += num(*r, "g_hessian"), su += num(*r, "energy"),
+                    sz += num(*r, "z");
             const double n = list.size();
             x.push_back(d), p.push_back(sp / n), g.push_back(sg / n), u.push_back(su / n);
             if (std::isnan(z0)) z0 = sz / n;
         }
         const PowerFit fp = fit_power_law(x, p), fg = fit_power_law(x, g), fu = fit_power_law(x, u);
-        std::printf("| %.4f | %.4f dphi^(%.3f +- %.3f) | %.4f dphi^(%.3f +- %.3f) | %.4f dphi^(%.3f +- %.3f) | %.3f |\n",
-                    pm, fp.prefactor, fp.exponent, fp.exponent_err, fg.prefactor, fg.exponent,
-                    fg.exponent_err, fu.prefactor, fu.exponent, fu.exponent_err, z0);
+        std::printf(
+            "| %.4f | %.4f dphi^(%.3f +- %.3f) | %.4f dphi^(%.3f +- %.3f) | %.4f dphi^(%.3f +- "
+            "%.3f) | %.3f |\n",
+            pm, fp.prefactor, fp.exponent, fp.exponent_err, fg.prefactor, fg.exponent,
+            fg.exponent_err, fu.prefactor, fu.exponent, fu.exponent_err, z0);
     }
     return 0;
 }

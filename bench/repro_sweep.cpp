@@ -28,7 +28,10 @@ static std::vector<double> parse_list(const char* s) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] [--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0]\n");
+        std::fprintf(
+            stderr,
+            "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
+            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0]\n");
         return 2;
     }
     const std::filesystem::path out = argv[1];
@@ -38,44 +41,65 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> const char* {
-            if (i + 1 >= argc) { std::fprintf(stderr, "%s needs a value\n", a.c_str()); std::exit(2); }
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "%s needs a value\n", a.c_str());
+                std::exit(2);
+            }
             return argv[++i];
         };
-        if (a == "--n") p.packing.n = std::atoi(next());
-        else if (a == "--seeds") p.seeds = std::atoi(next());
-        else if (a == "--first-seed") p.first_seed = std::atoi(next());
-        else if (a == "--phimax") p.phi_maxes = parse_list(next());
-        else if (a == "--dphi") p.dphis = parse_list(next());
-        else if (a == "--threads") threads = std::atoi(next());
-        else if (a == "--shear") { p.do_shear = true; p.shear.schedule.gamma_max = std::atof(next()); }
-        else if (a == "--phij") p.phij_gammas = parse_list(next());
-        else if (a == "--no-hessian") p.linear_response = false;
-        else if (a == "--np") p.np_pressure = std::atof(next());
-        else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
+        if (a == "--n")
+            p.packing.n = std::atoi(next());
+        else if (a == "--seeds")
+            p.seeds = std::atoi(next());
+        else if (a == "--first-seed")
+            p.first_seed = std::atoi(next());
+        else if (a == "--phimax")
+            p.phi_maxes = parse_list(next());
+        else if (a == "--dphi")
+            p.dphis = parse_list(next());
+        else if (a == "--threads")
+            threads = std::atoi(next());
+        else if (a == "--shear") {
+            p.do_shear = true;
+            p.shear.schedule.gamma_max = std::atof(next());
+        } else if (a == "--phij")
+            p.phij_gammas = parse_list(next());
+        else if (a == "--no-hessian")
+            p.linear_response = false;
+        else if (a == "--np")
+            p.np_pressure = std::atof(next());
+        else {
+            std::fprintf(stderr, "unknown option %s\n", a.c_str());
+            return 2;
+        }
     }
     std::filesystem::create_directories(out);
     const auto t0 = std::chrono::steady_clock::now();
     // Seed-major order, so a sweep cut short still covers every phi_MAX; each finished replica
     // is appended to partial.csv at once.
     auto specs = sweep_replicas(p);
-    std::stable_sort(specs.begin(), specs.end(),
-                     [](const ReplicaSpec& a, const ReplicaSpec& b) { return a.seed_index < b.seed_index; });
+    std::stable_sort(specs.begin(), specs.end(), [](const ReplicaSpec& a, const ReplicaSpec& b) {
+        return a.seed_index < b.seed_index;
+    });
     std::printf("%zu replicas, N = %d, %d threads\n", specs.size(), p.packing.n, threads);
     std::fflush(stdout);
     std::ofstream partial(out / "partial.csv");
     bool header = true;
-    const auto results = run_sweep(p, threads, nullptr, [&](const ReplicaResult& r) {
-        std::printf("replica %d (phi_MAX %.4f, seed %d): phi_J0 = %.6f, %.1f s%s%s\n", r.replica,
-                    r.phi_max, r.seed_index, r.phi_j0, r.seconds, r.failure.empty() ? "" : "  ",
-                    r.failure.c_str());
-        std::fflush(stdout);
-        std::ostringstream os;
-        write_replica_csv(os, {r});
-        std::string text = os.str();
-        if (!header) text = text.substr(text.find('\n') + 1);
-        header = false;
-        partial << text << std::flush;
-    }, specs);
+    const auto results = run_sweep(
+        p, threads, nullptr,
+        [&](const ReplicaResult& r) {
+            std::printf("replica %d (phi_MAX %.4f, seed %d): phi_J0 = %.6f, %.1f s%s%s\n",
+                        r.replica, r.phi_max, r.seed_index, r.phi_j0, r.seconds,
+                        r.failure.empty() ? "" : "  ", r.failure.c_str());
+            std::fflush(stdout);
+            std::ostringstream os;
+            write_replica_csv(os, {r});
+            std::string text = os.str();
+            if (!header) text = text.substr(text.find('\n') + 1);
+            header = false;
+            partial << text << std::flush;
+        },
+        specs);
     auto write = [&](const char* name, auto fn) {
         std::ofstream f(out / name);
         fn(f);
@@ -84,8 +108,11 @@ int main(int argc, char** argv) {
     write("aggregate.csv", [&](std::ostream& f) { write_aggregate_csv(f, aggregate(results)); });
     write("training.csv", [&](std::ostream& f) { write_training_csv(f, results); });
     if (p.do_shear) write("shear.csv", [&](std::ostream& f) { write_shear_csv(f, results); });
-    if (!p.phij_gammas.empty()) write("phij.csv", [&](std::ostream& f) { write_phij_csv(f, results); });
-    if (p.np_pressure) write("np_shear.csv", [&](std::ostream& f) { write_np_shear_csv(f, results); });
-    std::printf("wall time %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (!p.phij_gammas.empty())
+        write("phij.csv", [&](std::ostream& f) { write_phij_csv(f, results); });
+    if (p.np_pressure)
+        write("np_shear.csv", [&](std::ostream& f) { write_np_shear_csv(f, results); });
+    std::printf("wall time %.1f s\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return 0;
 }

@@ -18,7 +18,7 @@
 namespace jam {
 
 class Box {
-public:
+  public:
     Box() = default;
     Box(double lx, double ly, double strain = 0.0);
     static Box square(double l, double strain = 0.0) { return Box(l, l, strain); }
@@ -36,9 +36,7 @@ public:
     void set_strain(double gamma) { strain_ = gamma; }
 
     // Displacement vector of image cell (nx, ny).
-    Vec2 image_offset(int nx, int ny) const {
-        return {nx * lx_ + ny * shift(), ny * ly_};
-    }
+    Vec2 image_offset(int nx, int ny) const { return {nx * lx_ + ny * shift(), ny * ly_}; }
 
     // Minimum-image separation of d = r_j - r_i. Valid for any |d| (not only |d| < L).
     Vec2 minimum_image(Vec2 d) const {
@@ -61,7 +59,7 @@ public:
 
     bool operator==(const Box&) const = default;
 
-private:
+  private:
     double lx_ = 1.0, ly_ = 1.0, strain_ = 0.0;
 };
 

@@ -14,7 +14,8 @@ double Configuration::packing_fraction() const { return disk_area() / box.area()
 std::vector<std::string> Configuration::problems() const {
     std::vector<std::string> out;
     const auto n = diameters.size();
-    if (n < 2) out.push_back("a packing needs at least 2 particles (got " + std::to_string(n) + ")");
+    if (n < 2)
+        out.push_back("a packing needs at least 2 particles (got " + std::to_string(n) + ")");
     if (positions.cols() != n)
         out.push_back("positions has " + std::to_string(positions.cols()) + " columns for " +
                       std::to_string(n) + " diameters");
@@ -53,9 +54,11 @@ void Configuration::wrap() { box.wrap_all(positions, &images); }
 std::vector<std::string> RandomPackingParams::problems() const {
     std::vector<std::string> out;
     if (n < 2) out.push_back("n must be at least 2 (got " + std::to_string(n) + ")");
-    if (!(phi > 0 && phi < 10)) out.push_back("phi must be in (0, 10) (got " + std::to_string(phi) + ")");
+    if (!(phi > 0 && phi < 10))
+        out.push_back("phi must be in (0, 10) (got " + std::to_string(phi) + ")");
     if (!(size_ratio > 0)) out.push_back("size ratio must be positive");
-    if (!(large_fraction >= 0 && large_fraction <= 1)) out.push_back("large fraction must be in [0, 1]");
+    if (!(large_fraction >= 0 && large_fraction <= 1))
+        out.push_back("large fraction must be in [0, 1]");
     if (!(aspect > 0)) out.push_back("aspect must be positive");
     return out;
 }
@@ -70,7 +73,8 @@ Configuration random_packing(const std::vector<double>& diameters, double phi, R
         const double dmin = c.diameters.minCoeff();
         for (Eigen::Index j = 0; j < n; ++j) c.species[j] = c.diameters[j] > dmin * (1 + 1e-12);
     }
-    if (!(phi > 0 && phi < 10)) throw InputError("phi must be in (0, 10) (got " + std::to_string(phi) + ")");
+    if (!(phi > 0 && phi < 10))
+        throw InputError("phi must be in (0, 10) (got " + std::to_string(phi) + ")");
     const double area = c.disk_area() / phi;
     const double lx = std::sqrt(area / aspect);
     c.box = Box(lx, lx * aspect);

@@ -13,10 +13,10 @@ namespace jam {
 class Rng;
 
 struct Configuration {
-    Positions positions;    // 2 x N, lab frame; may lie outside the primary cell between
-                            // neighbour-list rebuilds (wrapped() gives the wrapped copy)
-    Images images;          // 2 x N, periodic image counters (n_x, n_y) for unwrapped trajectories
-    VecX diameters;         // N, in units of sigma_S
+    Positions positions;  // 2 x N, lab frame; may lie outside the primary cell between
+                          // neighbour-list rebuilds (wrapped() gives the wrapped copy)
+    Images images;        // 2 x N, periodic image counters (n_x, n_y) for unwrapped trajectories
+    VecX diameters;       // N, in units of sigma_S
     Eigen::VectorXi species;  // N, 0 = small, 1 = large (free labels for arbitrary lists)
     Box box;
 
@@ -49,9 +49,9 @@ struct Configuration {
 struct RandomPackingParams {
     int n = 1156;
     double phi = 0.8395;
-    double size_ratio = 1.4;        // sigma_L / sigma_S
-    double large_fraction = 0.5;    // fraction of large particles (rounded down to whole particles)
-    double aspect = 1.0;            // L_y / L_x
+    double size_ratio = 1.4;      // sigma_L / sigma_S
+    double large_fraction = 0.5;  // fraction of large particles (rounded down to whole particles)
+    double aspect = 1.0;          // L_y / L_x
     std::uint64_t seed = 1;
     std::vector<std::string> problems() const;
 };

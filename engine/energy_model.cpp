@@ -91,7 +91,8 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
         out->reserve(out->size() + m);
         for (int q = 0; q < m; ++q) {
             const double r = std::sqrt(r2[q]);
-            out->push_back({b.i[q], b.j[q], Vec2(b.dx[q], b.dy[q]), 1.0 - r * inv_s[q], -fr[q] * r});
+            out->push_back(
+                {b.i[q], b.j[q], Vec2(b.dx[q], b.dy[q]), 1.0 - r * inv_s[q], -fr[q] * r});
         }
     }
     ForceResult res;
@@ -105,18 +106,30 @@ ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces)
     list_.update(c);
     forces.setZero();
     double* f = forces.data();
-    return std::visit([&](const auto& pot) { return pair_loop<std::decay_t<decltype(pot)>, true>(pot, c, f, nullptr); }, pot_);
+    return std::visit(
+        [&](const auto& pot) {
+            return pair_loop<std::decay_t<decltype(pot)>, true>(pot, c, f, nullptr);
+        },
+        pot_);
 }
 
 ForceResult EnergyModel::energy(Configuration& c) {
     list_.update(c);
-    return std::visit([&](const auto& pot) { return pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, nullptr); }, pot_);
+    return std::visit(
+        [&](const auto& pot) {
+            return pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, nullptr);
+        },
+        pot_);
 }
 
 ContactList EnergyModel::contacts(Configuration& c) {
     list_.update(c);
     ContactList out;
-    std::visit([&](const auto& pot) { pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, &out); }, pot_);
+    std::visit(
+        [&](const auto& pot) {
+            pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, &out);
+        },
+        pot_);
     return out;
 }
 

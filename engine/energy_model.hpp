@@ -12,15 +12,14 @@
 namespace jam {
 
 struct ForceResult {
-    double energy = 0;         // total potential energy U_tot
+    double energy = 0;           // total potential energy U_tot
     Mat2 virial = Mat2::Zero();  // sum over contacts r^a r^b U'(r)/r  (= A sigma_ab)
     int n_contacts = 0;
 };
 
 class EnergyModel {
-public:
-    explicit EnergyModel(Potential pot = Harmonic{}, double skin = 0.2)
-        : pot_(pot), list_(skin) {}
+  public:
+    explicit EnergyModel(Potential pot = Harmonic{}, double skin = 0.2) : pot_(pot), list_(skin) {}
 
     const Potential& potential() const { return pot_; }
     NeighborList& neighbor_list() { return list_; }
@@ -34,7 +33,7 @@ public:
     // The contact list (i < j, ordered) with forces and overlaps.
     ContactList contacts(Configuration& c);
 
-private:
+  private:
     template <class Pot, bool kForces>
     ForceResult pair_loop(const Pot& pot, const Configuration& c, double* f, ContactList* out);
 

@@ -13,12 +13,12 @@
 namespace jam {
 
 class InputError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class InternalError : public std::logic_error {
-public:
+  public:
     using std::logic_error::logic_error;
 };
 
@@ -27,12 +27,12 @@ void throw_if_problems(const std::vector<std::string>& problems, const std::stri
 
 }  // namespace jam
 
-#define JAM_ASSERT(cond, msg)                                                             \
-    do {                                                                                  \
-        if (!(cond)) {                                                                    \
-            std::ostringstream jam_assert_os_;                                            \
-            jam_assert_os_ << __FILE__ << ":" << __LINE__ << ": assertion '" #cond "' failed: " \
-                           << msg;                                                        \
-            throw ::jam::InternalError(jam_assert_os_.str());                             \
-        }                                                                                 \
+#define JAM_ASSERT(cond, msg)                                            \
+    do {                                                                 \
+        if (!(cond)) {                                                   \
+            std::ostringstream jam_assert_os_;                           \
+            jam_assert_os_ << __FILE__ << ":" << __LINE__                \
+                           << ": assertion '" #cond "' failed: " << msg; \
+            throw ::jam::InternalError(jam_assert_os_.str());            \
+        }                                                                \
     } while (0)

@@ -9,11 +9,16 @@ namespace jam {
 
 const char* to_string(StopReason r) {
     switch (r) {
-        case StopReason::Converged: return "converged";
-        case StopReason::MaxIterations: return "max_iterations";
-        case StopReason::Stalled: return "stalled";
-        case StopReason::NonFinite: return "non_finite";
-        case StopReason::Stopped: return "stopped";
+        case StopReason::Converged:
+            return "converged";
+        case StopReason::MaxIterations:
+            return "max_iterations";
+        case StopReason::Stalled:
+            return "stalled";
+        case StopReason::NonFinite:
+            return "non_finite";
+        case StopReason::Stopped:
+            return "stopped";
     }
     return "unknown";
 }
@@ -24,7 +29,8 @@ std::vector<std::string> FireParams::problems() const {
     if (!(box_tol > 0)) out.push_back("box_tol must be positive");
     if (!(dt > 0)) out.push_back("dt must be positive");
     if (!(dt_max_factor >= 1)) out.push_back("dt_max_factor must be >= 1");
-    if (!(dt_min_factor > 0 && dt_min_factor <= 1)) out.push_back("dt_min_factor must be in (0, 1]");
+    if (!(dt_min_factor > 0 && dt_min_factor <= 1))
+        out.push_back("dt_min_factor must be in (0, 1]");
     if (!(f_inc >= 1)) out.push_back("f_inc must be >= 1");
     if (!(f_dec > 0 && f_dec < 1)) out.push_back("f_dec must be in (0, 1)");
     if (!(alpha0 > 0 && alpha0 < 1)) out.push_back("alpha0 must be in (0, 1)");
@@ -41,7 +47,7 @@ namespace {
 // The minimised system: particle coordinates plus optional box coordinates, as one flat vector
 // of 2N + k degrees of freedom.
 class System {
-public:
+  public:
     System(Configuration& c, EnergyModel& model, const BoxDofs& box)
         : c_(c), model_(model), box_(box), n2_(2 * c.size()) {
         k_ = (box.shear ? 1 : 0) + (box.pressure ? 1 : 0);
@@ -84,7 +90,7 @@ public:
     const Mat2& stress() const { return stress_; }
     const Configuration& config() const { return c_; }
 
-private:
+  private:
     Configuration& c_;
     EnergyModel& model_;
     BoxDofs box_;

@@ -33,21 +33,21 @@ enum class FireVariant { Fire2, Bitzek };
 
 struct FireParams {
     FireVariant variant = FireVariant::Fire2;
-    double ftol = 1e-14;             // mean per-particle |f| (eps/sigma_S) to stop at
-    double box_tol = 1e-14;          // |sigma_xy| and |P - P0| (eps/sigma_S^2) with box dofs
+    double ftol = 1e-14;     // mean per-particle |f| (eps/sigma_S) to stop at
+    double box_tol = 1e-14;  // |sigma_xy| and |P - P0| (eps/sigma_S^2) with box dofs
     long max_iterations = 20'000'000;
-    double dt = 0.05;                // initial time step (tuned, see bench/bench_fire)
-    double dt_max_factor = 10.0;     // dt_max = factor * dt
-    double dt_min_factor = 0.02;     // dt_min = factor * dt (FIRE 2.0 only)
-    int n_delay = 20;                // steps with P > 0 before dt may grow
+    double dt = 0.05;             // initial time step (tuned, see bench/bench_fire)
+    double dt_max_factor = 10.0;  // dt_max = factor * dt
+    double dt_min_factor = 0.02;  // dt_min = factor * dt (FIRE 2.0 only)
+    int n_delay = 20;             // steps with P > 0 before dt may grow
     double f_inc = 1.1;
     double f_dec = 0.5;
     double alpha0 = 0.25;
     double f_alpha = 0.99;
-    int n_neg_max = 2000;            // consecutive P <= 0 steps before giving up (Stalled)
-    bool initial_delay = true;       // FIRE 2.0: no dt shrink during the first n_delay steps
-    double max_step = 0.1;           // displacement cap per particle and step (sigma_S)
-    long stall_window = 500'000;     // iterations without a 1% improvement of |F| -> Stalled
+    int n_neg_max = 2000;         // consecutive P <= 0 steps before giving up (Stalled)
+    bool initial_delay = true;    // FIRE 2.0: no dt shrink during the first n_delay steps
+    double max_step = 0.1;        // displacement cap per particle and step (sigma_S)
+    long stall_window = 500'000;  // iterations without a 1% improvement of |F| -> Stalled
     std::vector<std::string> problems() const;
 };
 
@@ -59,8 +59,8 @@ struct BoxDofs {
 struct FireResult {
     StopReason reason = StopReason::MaxIterations;
     long iterations = 0;
-    double mean_force = 0;   // mean |f_j| at the end
-    double energy = 0;       // U_tot at the end
+    double mean_force = 0;  // mean |f_j| at the end
+    double energy = 0;      // U_tot at the end
     Mat2 stress = Mat2::Zero();
     long list_builds = 0;
     bool converged() const { return reason == StopReason::Converged; }

@@ -12,16 +12,16 @@
 namespace jam {
 
 struct Frame {
-    long index = 0;            // frame number within the run (0, 1, ...)
-    long step = 0;             // protocol step that produced it
-    std::string protocol;      // "minimize", "train", "shear", "cyclic", "phij", "npshear", ...
-    double dgamma = 0;         // strain increment of the step that led here (shear protocols)
-    Configuration config;      // positions wrapped into the box
-    ContactList contacts;      // with forces
+    long index = 0;        // frame number within the run (0, 1, ...)
+    long step = 0;         // protocol step that produced it
+    std::string protocol;  // "minimize", "train", "shear", "cyclic", "phij", "npshear", ...
+    double dgamma = 0;     // strain increment of the step that led here (shear protocols)
+    Configuration config;  // positions wrapped into the box
+    ContactList contacts;  // with forces
     Observables obs;
     // Shear bookkeeping (zero elsewhere):
-    int contacts_made = 0;     // contacts present now but not in the previous frame
-    int contacts_broken = 0;   // contacts present in the previous frame but not now
+    int contacts_made = 0;       // contacts present now but not in the previous frame
+    int contacts_broken = 0;     // contacts present in the previous frame but not now
     bool plastic_event = false;  // stress drop beyond the elastic expectation
 };
 
@@ -31,7 +31,7 @@ using FramePtr = std::shared_ptr<const Frame>;
 // work (rendering, encoding) hands it to its own thread. finish() is called once at the end of a
 // run, also when it was stopped or failed, so files are closed valid.
 class FrameSink {
-public:
+  public:
     virtual ~FrameSink() = default;
     virtual void consume(const FramePtr& frame) = 0;
     virtual void finish() {}

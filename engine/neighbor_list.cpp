@@ -98,8 +98,12 @@ void NeighborList::build_cells(const Configuration& c) {
     const int n = c.size();
     cell_head_.assign(static_cast<size_t>(ncx) * ncy, -1);
     cell_next_.assign(n, -1);
-    auto cell_x = [&](double x) { return std::clamp(static_cast<int>(std::floor(x / csx)), 0, ncx - 1); };
-    auto cell_y = [&](double y) { return std::clamp(static_cast<int>(std::floor(y / csy)), 0, ncy - 1); };
+    auto cell_x = [&](double x) {
+        return std::clamp(static_cast<int>(std::floor(x / csx)), 0, ncx - 1);
+    };
+    auto cell_y = [&](double y) {
+        return std::clamp(static_cast<int>(std::floor(y / csy)), 0, ncy - 1);
+    };
     // Insert in reverse so each cell lists particles in increasing index (deterministic order).
     for (int j = n - 1; j >= 0; --j) {
         const int cell = cell_y(c.positions(1, j)) * ncx + cell_x(c.positions(0, j));
@@ -117,8 +121,14 @@ void NeighborList::build_cells(const Configuration& c) {
         const int cy = cell_y(yi);
         for (int dy = -1; dy <= 1; ++dy) {
             int row = cy + dy, ny = 0;
-            if (row >= ncy) { row -= ncy; ny = 1; }
-            if (row < 0) { row += ncy; ny = -1; }
+            if (row >= ncy) {
+                row -= ncy;
+                ny = 1;
+            }
+            if (row < 0) {
+                row += ncy;
+                ny = -1;
+            }
             const double xs = ny * shift;
             const int lo = static_cast<int>(std::floor((xi - xs - rc) / csx));
             const int hi = static_cast<int>(std::floor((xi - xs + rc) / csx));

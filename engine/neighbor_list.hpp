@@ -19,18 +19,21 @@ namespace jam {
 
 struct NeighborPair {
     int i, j;
-    std::int16_t nx, ny;   // image cell of j: r_ij = r_j - r_i + box.image_offset(nx, ny)
-    std::uint8_t image;    // (nx + 2) * 3 + (ny + 1): index into image_offsets()
-    double s;      // contact distance (s_i + s_j) / 2
-    double inv_s;  // 1 / s
+    std::int16_t nx, ny;  // image cell of j: r_ij = r_j - r_i + box.image_offset(nx, ny)
+    std::uint8_t image;   // (nx + 2) * 3 + (ny + 1): index into image_offsets()
+    double s;             // contact distance (s_i + s_j) / 2
+    double inv_s;         // 1 / s
 };
 
 class NeighborList {
-public:
+  public:
     explicit NeighborList(double skin = 0.2) : skin_(skin) {}
 
     double skin() const { return skin_; }
-    void set_skin(double skin) { skin_ = skin; invalidate(); }
+    void set_skin(double skin) {
+        skin_ = skin;
+        invalidate();
+    }
     void invalidate() { built_ = false; }
 
     // Rebuilds if needed (wrapping c's positions first, which updates its images). Returns true
@@ -57,7 +60,7 @@ public:
         return static_cast<std::uint8_t>((nx + 2) * 3 + (ny + 1));
     }
 
-private:
+  private:
     void build_cells(const Configuration& c);
     void add_if_close(const Configuration& c, int i, int j, double rc_extra);
 

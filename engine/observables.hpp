@@ -16,17 +16,17 @@ struct Observables {
     int n = 0;
     double phi = 0;
     double gamma = 0;
-    double energy = 0;       // U_tot / N
+    double energy = 0;  // U_tot / N
     Mat2 stress = Mat2::Zero();
     double pressure = 0;
-    double sigma_xy = 0;     // stress(0, 1)
-    double z = 0;            // mean contacts per non-rattler
+    double sigma_xy = 0;  // stress(0, 1)
+    double z = 0;         // mean contacts per non-rattler
     int n_rattlers = 0;
-    int n_contacts = 0;      // all contacts
-    int n_contacts_nr = 0;   // contacts between non-rattlers
-    double mean_force = 0;   // mean |f_j| over all particles (FIRE convergence measure)
-    long iterations = 0;     // minimiser iterations that produced this state
-    std::string stop_reason; // minimiser stop reason
+    int n_contacts = 0;       // all contacts
+    int n_contacts_nr = 0;    // contacts between non-rattlers
+    double mean_force = 0;    // mean |f_j| over all particles (FIRE convergence measure)
+    long iterations = 0;      // minimiser iterations that produced this state
+    std::string stop_reason;  // minimiser stop reason
 };
 
 // Rattlers: particles with fewer than `min_contacts` (default 3, d+1 in 2D) contacts, removed

@@ -55,10 +55,14 @@ inline Potential make_potential(double alpha, double eps = 1.0) {
 }
 
 inline double potential_alpha(const Potential& p) {
-    return std::visit([](const auto& q) -> double {
-        if constexpr (std::is_same_v<std::decay_t<decltype(q)>, Harmonic>) return 2.0;
-        else return q.alpha;
-    }, p);
+    return std::visit(
+        [](const auto& q) -> double {
+            if constexpr (std::is_same_v<std::decay_t<decltype(q)>, Harmonic>)
+                return 2.0;
+            else
+                return q.alpha;
+        },
+        p);
 }
 
 inline double potential_eps(const Potential& p) {

@@ -22,7 +22,7 @@ inline std::uint64_t replica_seed(std::uint64_t base, std::uint64_t replica) {
 }
 
 class Rng {
-public:
+  public:
     explicit Rng(std::uint64_t seed) : engine_(seed) {}
     // Uniform in [0, 1), built from the raw 64-bit stream so it is identical on every platform
     // (std::uniform_real_distribution is not specified bit-for-bit).
@@ -39,7 +39,7 @@ public:
         is >> engine_;
     }
 
-private:
+  private:
     std::mt19937_64 engine_;
 };
 

@@ -11,7 +11,7 @@
 namespace jam {
 
 class RunControl {
-public:
+  public:
     void request_stop() { stop_.store(true); }
     void pause() { pause_.store(true); }
     void resume() { pause_.store(false); }
@@ -28,7 +28,7 @@ public:
         return stop_requested();
     }
 
-private:
+  private:
     std::atomic<bool> stop_{false};
     std::atomic<bool> pause_{false};
 };

@@ -62,7 +62,9 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) throw InputError("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+    if (ec)
+        throw InputError("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                         ec.message());
 }
 
 template <class Fn>
@@ -77,20 +79,25 @@ std::string table(Fn fn) {
 void write_sweep_tables(const std::filesystem::path& outdir, const SweepParams& p,
                         const std::vector<ReplicaResult>& results) {
     std::filesystem::create_directories(outdir);
-    write_atomically(outdir / "replicas.csv", table([&](std::ostream& o) { write_replica_csv(o, results); }));
+    write_atomically(outdir / "replicas.csv",
+                     table([&](std::ostream& o) { write_replica_csv(o, results); }));
     write_atomically(outdir / "aggregate.csv",
                      table([&](std::ostream& o) { write_aggregate_csv(o, aggregate(results)); }));
-    write_atomically(outdir / "training.csv", table([&](std::ostream& o) { write_training_csv(o, results); }));
+    write_atomically(outdir / "training.csv",
+                     table([&](std::ostream& o) { write_training_csv(o, results); }));
     write_atomically(outdir / "timing.csv", table([&](std::ostream& o) {
-        o << "replica,phi_max,seed_index,seconds,stopped,failure\n";
-        for (const ReplicaResult& r : results)
-            o << r.replica << ',' << std::setprecision(12) << r.phi_max << ',' << r.seed_index << ','
-              << std::setprecision(4) << r.seconds << ',' << r.stopped << ",\"" << r.failure << "\"\n";
-    }));
+                         o << "replica,phi_max,seed_index,seconds,stopped,failure\n";
+                         for (const ReplicaResult& r : results)
+                             o << r.replica << ',' << std::setprecision(12) << r.phi_max << ','
+                               << r.seed_index << ',' << std::setprecision(4) << r.seconds << ','
+                               << r.stopped << ",\"" << r.failure << "\"\n";
+                     }));
     if (p.do_shear)
-        write_atomically(outdir / "shear.csv", table([&](std::ostream& o) { write_shear_csv(o, results); }));
+        write_atomically(outdir / "shear.csv",
+                         table([&](std::ostream& o) { write_shear_csv(o, results); }));
     if (!p.phij_gammas.empty())
-        write_atomically(outdir / "phij.csv", table([&](std::ostream& o) { write_phij_csv(o, results); }));
+        write_atomically(outdir / "phij.csv",
+                         table([&](std::ostream& o) { write_phij_csv(o, results); }));
     if (p.np_pressure)
         write_atomically(outdir / "np_shear.csv",
                          table([&](std::ostream& o) { write_np_shear_csv(o, results); }));
@@ -151,8 +158,9 @@ SweepOutput run_sweep_distributed(const SweepParams& p, int threads, const RunCo
                 pos += n;
             }
         }
-        std::sort(merged.begin(), merged.end(),
-                  [](const ReplicaResult& a, const ReplicaResult& b) { return a.replica < b.replica; });
+        std::sort(merged.begin(), merged.end(), [](const ReplicaResult& a, const ReplicaResult& b) {
+            return a.replica < b.replica;
+        });
         out.results = std::move(merged);
         write_sweep_tables(outdir, p, out.results);
         return out;

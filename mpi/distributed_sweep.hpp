@@ -19,7 +19,7 @@ bool launched_by_mpirun();
 // MPI for the lifetime of the process: initialises only when launched by mpirun (a plain run
 // never touches MPI), finalises in the destructor. One per process, created in main.
 class MpiSession {
-public:
+  public:
     MpiSession(int* argc, char*** argv);
     ~MpiSession();
     MpiSession(const MpiSession&) = delete;
@@ -29,7 +29,7 @@ public:
     int size() const { return size_; }
     static bool compiled_with_mpi();
 
-private:
+  private:
     bool active_ = false;
     int rank_ = 0, size_ = 1;
 };

@@ -10,7 +10,7 @@ namespace jam::par {
 namespace {
 
 class Writer {
-public:
+  public:
     template <class T>
     void put(const T& v) {
         static_assert(std::is_trivially_copyable_v<T>);
@@ -22,12 +22,12 @@ public:
     }
     std::string take() { return std::move(buf_); }
 
-private:
+  private:
     std::string buf_;
 };
 
 class Reader {
-public:
+  public:
     explicit Reader(const std::string& b) : b_(b) {}
     template <class T>
     T get() {
@@ -51,7 +51,7 @@ public:
     }
     bool done() const { return pos_ == b_.size(); }
 
-private:
+  private:
     void need(size_t n) const {
         if (pos_ + n > b_.size()) throw InputError("replica record: truncated");
     }
@@ -130,7 +130,8 @@ ReplicaResult decode(const std::string& bytes) {
     r.training_curve.resize(rd.count());
     for (TrainingPoint& t : r.training_curve) {
         t.phi = rd.get<double>(), t.energy = rd.get<double>(), t.pressure = rd.get<double>();
-        t.sigma_xy = rd.get<double>(), t.iterations = rd.get<long>(), t.compressing = rd.get<bool>();
+        t.sigma_xy = rd.get<double>(), t.iterations = rd.get<long>(),
+        t.compressing = rd.get<bool>();
     }
     r.points.resize(rd.count());
     for (StatePoint& s : r.points) {

@@ -7,14 +7,16 @@ namespace jam {
 std::vector<double> friction_coefficient(const std::vector<ShearRecord>& records) {
     std::vector<double> mu;
     mu.reserve(records.size());
-    for (const ShearRecord& r : records) mu.push_back(r.pressure > 0 ? r.sigma_xy / r.pressure : 0.0);
+    for (const ShearRecord& r : records)
+        mu.push_back(r.pressure > 0 ? r.sigma_xy / r.pressure : 0.0);
     return mu;
 }
 
 double crossover_strain(const std::vector<ShearRecord>& records, double slope) {
     if (records.size() < 4) return NAN;
     const double g0 = records.front().gamma;
-    const double mu0 = records.front().pressure > 0 ? records.front().sigma_xy / records.front().pressure : 0;
+    const double mu0 =
+        records.front().pressure > 0 ? records.front().sigma_xy / records.front().pressure : 0;
     std::vector<double> lg, lm;
     for (size_t k = 1; k < records.size(); ++k) {
         const ShearRecord& r = records[k];
@@ -49,7 +51,8 @@ double mean_sigma_after(const std::vector<ShearRecord>& records, double gamma_fr
     return n ? sum / n : NAN;
 }
 
-JammingChange jamming_change(const std::vector<ShearRecord>& records, double p_jammed, double window) {
+JammingChange jamming_change(const std::vector<ShearRecord>& records, double p_jammed,
+                             double window) {
     JammingChange out;
     if (records.size() < 2) return out;
     const double g0 = records.front().gamma, g1 = records.back().gamma;

@@ -17,7 +17,8 @@ std::vector<double> friction_coefficient(const std::vector<ShearRecord>& records
 // falls below it (no softening in the recorded range) or P vanishes (unjammed).
 double crossover_strain(const std::vector<ShearRecord>& records, double slope = 0.75);
 
-// Mean over the records with gamma - gamma_0 > gamma_from (yield stress, sigma^Y: 0.2 in the paper).
+// Mean over the records with gamma - gamma_0 > gamma_from (yield stress, sigma^Y: 0.2 in the
+// paper).
 double mean_sigma_after(const std::vector<ShearRecord>& records, double gamma_from);
 
 // Shear jamming / melting classification of a stress-strain curve: the fraction of records with

@@ -17,10 +17,14 @@ std::vector<std::string> ShearSchedule::problems() const {
         if (!(d > 0 && d <= amplitude)) out.push_back("dgamma must be in (0, amplitude]");
         return out;
     }
-    if (!(gamma_max > 0)) out.push_back("shear target strain must be positive (got " + std::to_string(gamma_max) + ")");
+    if (!(gamma_max > 0))
+        out.push_back("shear target strain must be positive (got " + std::to_string(gamma_max) +
+                      ")");
     if (fixed_dgamma) {
-        if (!(*fixed_dgamma > 0)) out.push_back("dgamma must be positive");
-        else if (gamma_max / *fixed_dgamma > 1e8) out.push_back("more than 1e8 steps: increase dgamma");
+        if (!(*fixed_dgamma > 0))
+            out.push_back("dgamma must be positive");
+        else if (gamma_max / *fixed_dgamma > 1e8)
+            out.push_back("more than 1e8 steps: increase dgamma");
         return out;
     }
     if (!(dgamma_first > 0)) out.push_back("dgamma_first must be positive");
@@ -109,9 +113,21 @@ std::set<std::pair<int, int>> contact_set(const ContactList& cl) {
 
 ShearRecord record_of(const Frame& f, double dgamma, long step) {
     const Observables& o = f.obs;
-    return {step, o.gamma, dgamma, o.sigma_xy, o.pressure, o.energy, o.phi, o.z,
-            o.n_contacts, o.n_rattlers, f.contacts_made, f.contacts_broken, f.plastic_event,
-            o.iterations, o.stop_reason};
+    return {step,
+            o.gamma,
+            dgamma,
+            o.sigma_xy,
+            o.pressure,
+            o.energy,
+            o.phi,
+            o.z,
+            o.n_contacts,
+            o.n_rattlers,
+            f.contacts_made,
+            f.contacts_broken,
+            f.plastic_event,
+            o.iterations,
+            o.stop_reason};
 }
 
 }  // namespace
@@ -123,11 +139,12 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     BoxDofs dofs;
     dofs.pressure = p.pressure;
     const std::vector<double> inc = p.schedule.increments();
-    const std::string name = p.pressure ? "npshear" : (p.schedule.amplitude > 0 ? "cyclic" : "shear");
+    const std::string name =
+        p.pressure ? "npshear" : (p.schedule.amplitude > 0 ? "cyclic" : "shear");
 
     if (p.start_step > static_cast<long>(inc.size()))
-        throw InputError("shear: resume step " + std::to_string(p.start_step) + " is past the end (" +
-                         std::to_string(inc.size()) + " steps)");
+        throw InputError("shear: resume step " + std::to_string(p.start_step) +
+                         " is past the end (" + std::to_string(inc.size()) + " steps)");
     // The start state, relaxed at the current strain so record 0 is a true minimum (a resumed
     // run starts from a checkpointed minimum and is not touched).
     ctx.model.neighbor_list().build(c);
@@ -156,7 +173,8 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
             break;
         }
         if (r.reason == StopReason::NonFinite)
-            throw ProtocolError("shear step " + std::to_string(step) + " produced non-finite forces");
+            throw ProtocolError("shear step " + std::to_string(step) +
+                                " produced non-finite forces");
         if (!r.converged() && res.failure.empty())
             res.failure = "step " + std::to_string(step) + ": " + to_string(r.reason);
         auto fr = std::const_pointer_cast<Frame>(make_frame(c, ctx.model, name, 0, step, &r));

@@ -18,11 +18,11 @@
 namespace jam {
 
 struct ShearSchedule {
-    double gamma_max = 1.0;       // final accumulated strain (relative to the start)
-    double dgamma_first = 1e-7;   // first strain point (paper: 1e-7 or 1e-9)
-    double gamma_switch = 1e-3;   // end of the log-spaced part
-    double dgamma_max = 1e-3;     // constant step afterwards
-    int per_decade = 10;          // log-spaced points per decade
+    double gamma_max = 1.0;              // final accumulated strain (relative to the start)
+    double dgamma_first = 1e-7;          // first strain point (paper: 1e-7 or 1e-9)
+    double gamma_switch = 1e-3;          // end of the log-spaced part
+    double dgamma_max = 1e-3;            // constant step afterwards
+    int per_decade = 10;                 // log-spaced points per decade
     std::optional<double> fixed_dgamma;  // if set: constant steps of this size throughout
     // Cyclic (oscillatory) AQS: 0 -> +amplitude -> -amplitude -> 0, `cycles` times, in steps of
     // fixed_dgamma (or dgamma_max). amplitude > 0 selects cyclic shear.
@@ -63,8 +63,8 @@ struct ShearRecord {
 struct ShearResult {
     std::vector<ShearRecord> records;  // record 0 is the start state (gamma = gamma0)
     bool stopped = false;
-    std::string failure;               // first non-converged step, if any
-    double g_slope() const;            // sigma_xy(first point) - sigma_xy(0) over dgamma_first
+    std::string failure;     // first non-converged step, if any
+    double g_slope() const;  // sigma_xy(first point) - sigma_xy(0) over dgamma_first
     double yield_stress(double gamma_from = 0.2) const;  // mean sigma_xy over gamma - gamma0 > from
 };
 

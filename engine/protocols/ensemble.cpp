@@ -139,7 +139,8 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
             ShearSchedule sch = p.shear.schedule;
             sch.amplitude = 0;
             sch.gamma_max = std::max(targets.back(), 1e-12);
-            const std::vector<double> inc = targets.back() > 0 ? sch.increments() : std::vector<double>{};
+            const std::vector<double> inc =
+                targets.back() > 0 ? sch.increments() : std::vector<double>{};
             double g = 0;
             size_t next = 0, k = 0;
             while (next < targets.size()) {
@@ -277,7 +278,8 @@ PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& 
     for (int k = 0; k < n; ++k) mx += lx[k], my += ly[k];
     mx /= n, my /= n;
     double sxx = 0, sxy = 0;
-    for (int k = 0; k < n; ++k) sxx += (lx[k] - mx) * (lx[k] - mx), sxy += (lx[k] - mx) * (ly[k] - my);
+    for (int k = 0; k < n; ++k)
+        sxx += (lx[k] - mx) * (lx[k] - mx), sxy += (lx[k] - mx) * (ly[k] - my);
     if (sxx == 0) return f;
     f.exponent = sxy / sxx;
     const double lna = my - f.exponent * mx;
@@ -306,8 +308,7 @@ void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& resul
                << r.phi_j0 << ',' << s.dphi << ',' << s.phi << ',' << s.energy << ',' << s.pressure
                << ',' << s.sigma_xy << ',' << s.z << ',' << s.n_rattlers << ',' << s.g_hessian
                << ',' << s.bulk_hessian << ',' << s.g_slope << ',' << s.yield_stress << ','
-               << s.gamma_s << ",\""
-               << r.failure << "\"\n";
+               << s.gamma_s << ",\"" << r.failure << "\"\n";
 }
 
 void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {
@@ -346,11 +347,13 @@ void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results)
 }
 
 void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi,energy,pressure,sigma_xy,iterations,compressing\n" << std::setprecision(17);
+    os << "replica,phi_max,phi,energy,pressure,sigma_xy,iterations,compressing\n"
+       << std::setprecision(17);
     for (const ReplicaResult& r : results)
         for (const TrainingPoint& t : r.training_curve)
             os << r.replica << ',' << r.phi_max << ',' << t.phi << ',' << t.energy << ','
-               << t.pressure << ',' << t.sigma_xy << ',' << t.iterations << ',' << t.compressing << '\n';
+               << t.pressure << ',' << t.sigma_xy << ',' << t.iterations << ',' << t.compressing
+               << '\n';
 }
 
 void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
@@ -358,9 +361,9 @@ void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& resu
        << std::setprecision(17);
     for (const ReplicaResult& r : results)
         for (const ShearRecord& k : r.np_shear)
-            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << k.step << ',' << k.gamma
-               << ',' << k.phi << ',' << k.pressure << ',' << k.sigma_xy << ',' << k.energy << ','
-               << k.z << ',' << k.iterations << '\n';
+            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << k.step << ','
+               << k.gamma << ',' << k.phi << ',' << k.pressure << ',' << k.sigma_xy << ','
+               << k.energy << ',' << k.z << ',' << k.iterations << '\n';
 }
 
 }  // namespace jam

@@ -20,20 +20,20 @@
 namespace jam {
 
 struct SweepParams {
-    RandomPackingParams packing;           // n, start phi (0.8395), composition; seed = base seed
-    TrainingParams training;               // phi_max is overwritten per point
+    RandomPackingParams packing;  // n, start phi (0.8395), composition; seed = base seed
+    TrainingParams training;      // phi_max is overwritten per point
     FireParams fire;
-    double alpha = 2.0;                    // pair potential exponent (2 = harmonic)
+    double alpha = 2.0;  // pair potential exponent (2 = harmonic)
     std::vector<double> phi_maxes{1.2};
-    std::vector<double> dphis{1e-3};       // states at phi_J0 + dphi (negative allowed)
+    std::vector<double> dphis{1e-3};  // states at phi_J0 + dphi (negative allowed)
     int seeds = 1;
-    int first_seed = 0;                    // seed indices first_seed .. first_seed + seeds - 1
-    bool linear_response = true;           // G and K from the Hessian at each state
-    bool do_shear = false;                 // AQS shear of each state
+    int first_seed = 0;           // seed indices first_seed .. first_seed + seeds - 1
+    bool linear_response = true;  // G and K from the Hessian at each state
+    bool do_shear = false;        // AQS shear of each state
     ShearParams shear;
     bool keep_shear_records = true;
-    std::vector<double> phij_gammas;       // phi_J(gamma): shear the phi = phij_phi state to each
-    double phij_phi = 0.843;               // gamma, then decompress (paper Fig. 5a)
+    std::vector<double> phij_gammas;  // phi_J(gamma): shear the phi = phij_phi state to each
+    double phij_phi = 0.843;          // gamma, then decompress (paper Fig. 5a)
     PhiJParams phij;
     // Constant-pressure AQS (paper Fig. 5b): the trained state relaxed at pressure np_pressure,
     // then sheared at that pressure with the `shear` schedule, recording phi(gamma, P).
@@ -47,12 +47,12 @@ struct StatePoint {
     int n_rattlers = 0;
     double g_hessian = 0, bulk_hessian = 0;
     double g_slope = 0, yield_stress = 0;
-    double gamma_s = NAN;   // elastic-to-softening crossover strain (analysis.hpp)
+    double gamma_s = NAN;  // elastic-to-softening crossover strain (analysis.hpp)
     std::vector<ShearRecord> shear;
 };
 
 struct ReplicaResult {
-    int replica = 0;          // global index: phi_max index * seeds + (seed index - first_seed)
+    int replica = 0;  // global index: phi_max index * seeds + (seed index - first_seed)
     int seed_index = 0;
     std::uint64_t seed = 0;
     double phi_max = 0;
@@ -60,7 +60,7 @@ struct ReplicaResult {
     std::vector<TrainingPoint> training_curve;
     std::vector<StatePoint> points;
     std::vector<std::pair<double, double>> phij_gamma;  // (gamma, phi_J(gamma))
-    std::vector<ShearRecord> np_shear;                   // constant-pressure AQS records
+    std::vector<ShearRecord> np_shear;                  // constant-pressure AQS records
     double seconds = 0;
     bool stopped = false;
     std::string failure;

@@ -15,10 +15,12 @@ struct Curvature {
 };
 
 Curvature curvature(const Potential& pot, double r, double s) {
-    return std::visit([&](const auto& q) {
-        const PairTerm pt = q.evaluate(r, s);
-        return Curvature{q.stiffness(r, s), pt.dudr / r};
-    }, pot);
+    return std::visit(
+        [&](const auto& q) {
+            const PairTerm pt = q.evaluate(r, s);
+            return Curvature{q.stiffness(r, s), pt.dudr / r};
+        },
+        pot);
 }
 
 }  // namespace
@@ -46,7 +48,8 @@ LinearResponse linear_response(Configuration& c, EnergyModel& model) {
         const Curvature cv = curvature(model.potential(), r, s);
         const Vec2 nhat = ct.rij / r;
         // Pair Hessian block K = k n n^T + t (1 - n n^T).
-        const Mat2 K = cv.k * nhat * nhat.transpose() + cv.t * (Mat2::Identity() - nhat * nhat.transpose());
+        const Mat2 K =
+            cv.k * nhat * nhat.transpose() + cv.t * (Mat2::Identity() - nhat * nhat.transpose());
         for (int p = 0; p < 2; ++p)
             for (int q = 0; q < 2; ++q) {
                 trip.emplace_back(2 * a + p, 2 * a + q, K(p, q));

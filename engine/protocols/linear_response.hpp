@@ -11,9 +11,9 @@
 namespace jam {
 
 struct LinearResponse {
-    double g = 0;          // shear modulus (eps / sigma_S^2)
-    double g_affine = 0;   // Born (affine) part
-    double bulk = 0;       // bulk modulus K = A d2U/dA2 (affine minus non-affine), same method
+    double g = 0;         // shear modulus (eps / sigma_S^2)
+    double g_affine = 0;  // Born (affine) part
+    double bulk = 0;      // bulk modulus K = A d2U/dA2 (affine minus non-affine), same method
     int n_rattlers = 0;
     int cg_iterations = 0;
     double cg_error = 0;

@@ -37,7 +37,8 @@ PhiJResult find_phi_j_fixed_strain(Configuration& c, const PhiJParams& p, Protoc
             if (phi < p.phi_min) return res;
             u = relax(phi);
             if (res.stopped) return res;
-            if (res.steps % 20 == 0) ctx.report({"phij", res.steps, -1, "phi = " + std::to_string(phi)});
+            if (res.steps % 20 == 0)
+                ctx.report({"phij", res.steps, -1, "phi = " + std::to_string(phi)});
         }
     } else {
         // Unjammed: compress in coarse steps until jammed, then step back and approach from

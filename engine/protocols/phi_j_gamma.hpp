@@ -14,7 +14,7 @@ struct PhiJParams {
     double dphi_fine = 1e-6;
     double u_fine = 1e-8;
     double u_jam = 1e-16;
-    double phi_min = 0.80, phi_max = 0.90;   // give up outside this window
+    double phi_min = 0.80, phi_max = 0.90;  // give up outside this window
     std::vector<std::string> problems() const;
 };
 

@@ -18,17 +18,17 @@ namespace jam {
 struct Progress {
     std::string protocol;
     long step = 0;
-    double fraction = 0;      // 0..1 of the planned work, or -1 if unknown
-    std::string message;      // one line, e.g. "phi = 0.84512  U = 3.1e-9"
+    double fraction = 0;  // 0..1 of the planned work, or -1 if unknown
+    std::string message;  // one line, e.g. "phi = 0.84512  U = 3.1e-9"
 };
 
 struct ProtocolContext {
-    EnergyModel model;                     // potential and neighbour list
-    FireParams fire;                       // minimiser settings for every relaxation
-    const RunControl* control = nullptr;   // pause / stop (may be null)
-    std::vector<FrameSink*> sinks;         // receive every emitted frame
+    EnergyModel model;                              // potential and neighbour list
+    FireParams fire;                                // minimiser settings for every relaxation
+    const RunControl* control = nullptr;            // pause / stop (may be null)
+    std::vector<FrameSink*> sinks;                  // receive every emitted frame
     std::function<void(const Progress&)> progress;  // may be empty
-    long frame_counter = 0;                // index given to the next emitted frame
+    long frame_counter = 0;                         // index given to the next emitted frame
 
     bool stop_requested() const { return control && control->checkpoint(); }
     void emit(const FramePtr& f) {
@@ -42,7 +42,7 @@ struct ProtocolContext {
 // Thrown by a protocol when a relaxation fails in a way that makes the result meaningless
 // (non-finite forces). Stops by the user are not errors: protocols return with `stopped` set.
 class ProtocolError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

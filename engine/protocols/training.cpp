@@ -12,7 +12,8 @@ std::vector<std::string> TrainingParams::problems() const {
     if (!(phi_max > 0 && phi_max < 5)) out.push_back("phimax must be in (0, 5)");
     if (!(dphi_up > 0)) out.push_back("dphi_up must be positive");
     if (!(dphi_down > 0)) out.push_back("dphi_down must be positive");
-    if (!(dphi_fine > 0 && dphi_fine <= dphi_down)) out.push_back("dphi_fine must be in (0, dphi_down]");
+    if (!(dphi_fine > 0 && dphi_fine <= dphi_down))
+        out.push_back("dphi_fine must be in (0, dphi_down]");
     if (!(u_jam > 0)) out.push_back("u_jam must be positive");
     if (!(u_fine >= u_jam)) out.push_back("u_fine must be >= u_jam");
     if (frame_every < 0) out.push_back("frame_every must be >= 0");
@@ -26,7 +27,8 @@ FireResult prepare_at_phi(Configuration& c, double phi, bool stabilize, Protocol
     dofs.shear = stabilize;
     FireResult r = minimize_fire(c, ctx.model, ctx.fire, dofs, ctx.control);
     if (r.reason == StopReason::NonFinite)
-        throw ProtocolError("relaxation at phi = " + std::to_string(phi) + " produced non-finite forces");
+        throw ProtocolError("relaxation at phi = " + std::to_string(phi) +
+                            " produced non-finite forces");
     return r;
 }
 
@@ -46,8 +48,8 @@ struct Stepper {
         res.iterations += r.iterations;
         if (r.reason == StopReason::Stopped) return false;
         if (!r.converged() && res.failure.empty())
-            res.failure = std::string("step ") + std::to_string(step) + " at phi = " +
-                          std::to_string(phi) + ": " + to_string(r.reason) +
+            res.failure = std::string("step ") + std::to_string(step) +
+                          " at phi = " + std::to_string(phi) + ": " + to_string(r.reason) +
                           " (mean |f| = " + std::to_string(r.mean_force) + ")";
         const double e = r.energy / c.size();
         const Mat2& s = r.stress;
@@ -76,7 +78,8 @@ void decompress(Configuration& c, const TrainingParams& p, Stepper& st, double p
         const double dphi = energy > p.u_fine ? p.dphi_down : p.dphi_fine;
         phi -= dphi;
         if (phi <= 0.05) throw ProtocolError("decompression reached phi = 0.05 without unjamming");
-        const double frac = total > 0 ? std::clamp(0.5 + 0.5 * (phi_top - phi) / total, 0.0, 1.0) : -1;
+        const double frac =
+            total > 0 ? std::clamp(0.5 + 0.5 * (phi_top - phi) / total, 0.0, 1.0) : -1;
         if (!st.go(c, phi, false, frac)) {
             res.stopped = true;
             return;

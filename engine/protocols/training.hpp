@@ -13,14 +13,14 @@
 namespace jam {
 
 struct TrainingParams {
-    double phi_max = 1.2;        // training depth
+    double phi_max = 1.2;  // training depth
     double dphi_up = 1e-4;
     double dphi_down = 1e-4;
     double dphi_fine = 1e-6;
-    double u_fine = 1e-8;        // switch to fine steps below this energy per particle
-    double u_jam = 1e-16;        // phi_J0: first phi on the way down with U below this
-    bool stabilize = true;       // shear-stabilised relaxations (Dagois-Bohy et al. 2012)
-    int frame_every = 0;         // emit a frame every k steps (0: only the end points)
+    double u_fine = 1e-8;   // switch to fine steps below this energy per particle
+    double u_jam = 1e-16;   // phi_J0: first phi on the way down with U below this
+    bool stabilize = true;  // shear-stabilised relaxations (Dagois-Bohy et al. 2012)
+    int frame_every = 0;    // emit a frame every k steps (0: only the end points)
     std::vector<std::string> problems() const;
 };
 
@@ -31,14 +31,14 @@ struct TrainingPoint {
 };
 
 struct TrainingResult {
-    double phi_j0 = 0;           // NaN if the packing never jammed up to phi_max
-    Configuration at_phi_j0;     // the first unjammed state (U < u_jam)
-    Configuration last_jammed;   // the last state with U >= u_jam, just above phi_J0
+    double phi_j0 = 0;                 // NaN if the packing never jammed up to phi_max
+    Configuration at_phi_j0;           // the first unjammed state (U < u_jam)
+    Configuration last_jammed;         // the last state with U >= u_jam, just above phi_J0
     std::vector<TrainingPoint> curve;  // U(phi) along the cycle (Fig. 1a)
     long steps = 0;
     long iterations = 0;
-    bool stopped = false;        // the user stopped it; phi_j0 is then 0
-    std::string failure;         // a minimisation that did not converge (empty if none)
+    bool stopped = false;  // the user stopped it; phi_j0 is then 0
+    std::string failure;   // a minimisation that did not converge (empty if none)
 };
 
 // c: the start configuration (typically random_packing at phi = 0.8395); ends at phi_J0.

@@ -32,7 +32,8 @@ TEST(RandomPacking, HasExactCompositionAndPhi) {
 }
 
 TEST(RandomPacking, OtherRatiosAndFractions) {
-    const Configuration c = random_packing({.n = 100, .phi = 0.8, .size_ratio = 2.0, .large_fraction = 0.3, .seed = 1});
+    const Configuration c =
+        random_packing({.n = 100, .phi = 0.8, .size_ratio = 2.0, .large_fraction = 0.3, .seed = 1});
     EXPECT_EQ(c.species.sum(), 30);
     EXPECT_DOUBLE_EQ(c.diameters.maxCoeff(), 2.0);
     Rng rng(3);
@@ -46,7 +47,8 @@ TEST(RandomPacking, RejectsImpossibleInputWithAllReasons) {
     EXPECT_NE(m.find("n must be at least 2"), std::string::npos) << m;
     EXPECT_NE(m.find("phi must be in"), std::string::npos) << m;
     // Too few particles for the box to hold the contact cut-off.
-    EXPECT_NE(error_of([] { random_packing({.n = 2, .phi = 0.9}); }).find("smaller than twice"), std::string::npos);
+    EXPECT_NE(error_of([] { random_packing({.n = 2, .phi = 0.9}); }).find("smaller than twice"),
+              std::string::npos);
 }
 
 TEST(Configuration, ValidateNamesTheProblem) {

@@ -138,7 +138,8 @@ TEST(TriangularLattice, PressureByHand) {
     const ForceResult res = m.compute(c, f);
     EXPECT_EQ(res.n_contacts, 3 * n);
     EXPECT_NEAR(res.energy / n, 1.5 * (1 - a) * (1 - a), 1e-14);
-    EXPECT_NEAR(pressure_from_stress(res.virial / c.box.area()), std::sqrt(3.0) * (1 - a) / a, 1e-12);
+    EXPECT_NEAR(pressure_from_stress(res.virial / c.box.area()), std::sqrt(3.0) * (1 - a) / a,
+                1e-12);
     EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-13);
 }
 

@@ -25,7 +25,8 @@ TEST(NeighborList, CellListEqualsBruteForce) {
                 NeighborList list(0.3);
                 list.build(c);
                 const auto ref = NeighborList::brute_force(c, 0.3);
-                EXPECT_EQ(as_set(list.pairs()), as_set(ref)) << "n " << n << " phi " << phi << " gamma " << g;
+                EXPECT_EQ(as_set(list.pairs()), as_set(ref))
+                    << "n " << n << " phi " << phi << " gamma " << g;
                 EXPECT_GT(ref.size(), 0u);
             }
         }
@@ -44,11 +45,12 @@ TEST(NeighborList, StaysCompleteUnderShearUntilRebuild) {
         std::set<std::pair<int, int>> have;
         for (const auto& p : list.pairs()) have.insert({p.i, p.j});
         for (const auto& p : NeighborList::brute_force(c, 0.0)) {
-            ASSERT_TRUE(have.count({p.i, p.j})) << "missing pair " << p.i << "," << p.j << " at step " << k;
+            ASSERT_TRUE(have.count({p.i, p.j}))
+                << "missing pair " << p.i << "," << p.j << " at step " << k;
         }
     }
-    EXPECT_GT(list.builds(), 1);      // it did rebuild
-    EXPECT_LT(list.builds(), 400);    // but not every step
+    EXPECT_GT(list.builds(), 1);    // it did rebuild
+    EXPECT_LT(list.builds(), 400);  // but not every step
 }
 
 }  // namespace

@@ -75,7 +75,8 @@ TEST(Training, GivesSensiblePhiJ0AndIsostaticState) {
     EXPECT_GT(r.phi_j0, 0.82);
     EXPECT_LT(r.phi_j0, 0.87);
     EXPECT_TRUE(r.failure.empty()) << r.failure;
-    // The curve: compression to phi_max, then decompression to phi_J0 with U < 1e-16 only at the end.
+    // The curve: compression to phi_max, then decompression to phi_J0 with U < 1e-16 only at the
+    // end.
     EXPECT_NEAR(r.curve.front().phi, 0.8395, 1e-12);
     double top = 0;
     for (const auto& p : r.curve) top = std::max(top, p.phi);
@@ -247,7 +248,8 @@ TEST(Analysis, CrossoverStrainOfElasticToSofteningCurve) {
         EXPECT_NEAR(crossover_strain(rec), a, 0.02 * a);
     }
     std::vector<ShearRecord> elastic(10);
-    for (int k = 0; k < 10; ++k) elastic[k].gamma = 1e-6 * k, elastic[k].pressure = 1, elastic[k].sigma_xy = 1e-6 * k;
+    for (int k = 0; k < 10; ++k)
+        elastic[k].gamma = 1e-6 * k, elastic[k].pressure = 1, elastic[k].sigma_xy = 1e-6 * k;
     EXPECT_TRUE(std::isnan(crossover_strain(elastic)));
 }
 

@@ -43,15 +43,16 @@ TEST(ReplicaCodec, RoundTripsExactly) {
 TEST(MpiSweep, TwoRanksEqualSerial) {
     if (!par::MpiSession::compiled_with_mpi()) GTEST_SKIP() << "built without MPI";
     if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
-    const auto base = std::filesystem::temp_directory_path() / ("jam_mpi_" + std::to_string(::getpid()));
+    const auto base =
+        std::filesystem::temp_directory_path() / ("jam_mpi_" + std::to_string(::getpid()));
     std::filesystem::remove_all(base);
     const std::string probe = JAM_SWEEP_PROBE;
     ASSERT_EQ(std::system((probe + " " + (base / "serial").string() + " > /dev/null").c_str()), 0);
     const std::string mpirun =
         "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp "
         "OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo "
-        "mpirun --oversubscribe -np 2 " + probe + " " + (base / "mpi").string() + " > " +
-        (base / "mpirun.log").string() + " 2>&1";
+        "mpirun --oversubscribe -np 2 " +
+        probe + " " + (base / "mpi").string() + " > " + (base / "mpirun.log").string() + " 2>&1";
     std::filesystem::create_directories(base);
     const int rc = std::system(mpirun.c_str());
     ASSERT_EQ(rc, 0) << slurp(base / "mpirun.log");
