@@ -39,12 +39,12 @@ struct Stepper {
     const TrainingParams& p;
     ProtocolContext& ctx;
     TrainingResult& res;
-    long step = 0;
+    TrainingState state;
 
     // Returns false when stopped.
     bool go(Configuration& c, double phi, bool compressing, double planned_fraction) {
         const FireResult r = prepare_at_phi(c, phi, p.stabilize, ctx);
-        ++step;
+        const long step = ++state.step;
         res.iterations += r.iterations;
         if (r.reason == StopReason::Stopped) return false;
         if (!r.converged() && res.failure.empty())
@@ -54,6 +54,14 @@ struct Stepper {
         const double e = r.energy / c.size();
         const Mat2& s = r.stress;
         res.curve.push_back({phi, e, pressure_from_stress(s), s(0, 1), r.iterations, compressing});
+        state.phi = phi;
+        state.compressing = compressing;
+        if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0) {
+            state.iterations = res.iterations;
+            state.curve = res.curve;
+            ctx.model.neighbor_list().build(c);  // wraps c: the checkpoint holds the exact state
+            p.on_checkpoint(c, state);
+        }
         if (p.frame_every > 0 && step % p.frame_every == 0)
             ctx.emit(make_frame(c, ctx.model, "train", ctx.frame_counter++, step, &r));
         if (step % 20 == 0) {
@@ -69,8 +77,9 @@ struct Stepper {
 // Decompression leg shared by train() and find_phi_j(): from c (jammed) down until U < u_jam.
 void decompress(Configuration& c, const TrainingParams& p, Stepper& st, double phi_top,
                 TrainingResult& res) {
-    double phi = c.packing_fraction();
+    double phi = st.state.phi > 0 ? st.state.phi : c.packing_fraction();
     double energy = res.curve.empty() ? INFINITY : res.curve.back().energy;
+    st.state.phi_top = phi_top;
     const double total = phi_top - 0.84;
     while (true) {
         if (energy < p.u_jam) break;
@@ -96,21 +105,34 @@ TrainingResult train(Configuration& c, const TrainingParams& p, ProtocolContext&
     throw_if_problems(p.problems(), "train");
     c.validate();
     TrainingResult res;
-    Stepper st{p, ctx, res};
-    // Relax the start state first (the random start is full of overlaps).
+    Stepper st{p, ctx, res, p.resume.value_or(TrainingState{})};
     double phi = c.packing_fraction();
-    if (!st.go(c, phi, true, 0.0)) {
-        res.stopped = true;
-        return res;
-    }
-    const double phi0 = phi;
-    const long n_up = std::max(0L, std::lround(std::floor((p.phi_max - phi0) / p.dphi_up + 1e-9)));
-    for (long k = 1; k <= n_up; ++k) {
-        phi = phi0 + k * p.dphi_up;  // no accumulated rounding
-        if (!st.go(c, phi, true, 0.5 * k / double(n_up))) {
+    if (p.resume) {
+        res.curve = p.resume->curve;
+        res.iterations = p.resume->iterations;
+        if (res.curve.empty()) throw InputError("train: the resume state has no recorded steps");
+        phi = p.resume->phi;
+    } else {
+        // Relax the start state first (the random start is full of overlaps).
+        st.state.phi0 = phi;
+        if (!st.go(c, phi, true, 0.0)) {
             res.stopped = true;
             return res;
         }
+    }
+    const double phi0 = st.state.phi0;
+    const long n_up = std::max(0L, std::lround(std::floor((p.phi_max - phi0) / p.dphi_up + 1e-9)));
+    if (st.state.compressing) {
+        for (long k = st.state.k + 1; k <= n_up; ++k) {
+            phi = phi0 + k * p.dphi_up;  // no accumulated rounding
+            st.state.k = k;
+            if (!st.go(c, phi, true, 0.5 * k / double(n_up))) {
+                res.stopped = true;
+                return res;
+            }
+        }
+    } else {
+        phi = st.state.phi_top;
     }
     if (res.curve.back().energy < p.u_jam) {
         // Never jammed: phi_J0 lies above phi_max and the decompression rule cannot find it.
@@ -118,12 +140,13 @@ TrainingResult train(Configuration& c, const TrainingParams& p, ProtocolContext&
         res.at_phi_j0 = c;
         res.failure = "not jammed at phi_max = " + std::to_string(p.phi_max) +
                       " (U < u_jam): phi_J0 is above the training depth; train deeper";
-        res.steps = st.step;
+        res.steps = st.state.step;
         return res;
     }
     decompress(c, p, st, phi, res);
-    res.steps = st.step;
-    if (!res.stopped) ctx.emit(make_frame(c, ctx.model, "train", ctx.frame_counter++, st.step));
+    res.steps = st.state.step;
+    if (!res.stopped)
+        ctx.emit(make_frame(c, ctx.model, "train", ctx.frame_counter++, st.state.step));
     return res;
 }
 
@@ -141,7 +164,7 @@ TrainingResult find_phi_j(Configuration& c, const TrainingParams& p, ProtocolCon
         throw InputError("jam: the state at phi = " + std::to_string(phi) +
                          " is not jammed (U < u_jam); compress it first (set phi VALUE)");
     decompress(c, p, st, phi, res);
-    res.steps = st.step;
+    res.steps = st.state.step;
     return res;
 }
 

@@ -5,6 +5,8 @@
 // (by default shear-stabilised) FIRE minimisation. U is the energy per particle.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,22 +14,39 @@
 
 namespace jam {
 
+struct TrainingPoint {  // one relaxed state along the cycle
+    double phi, energy, pressure, sigma_xy;
+    long iterations;
+    bool compressing;
+};
+
+// Where a training run is, for checkpoints: with the configuration at that point, enough to
+// continue exactly (every step starts from a freshly built neighbour list, so the continuation
+// is bit-for-bit the uninterrupted run).
+struct TrainingState {
+    long step = 0;  // relaxations done
+    bool compressing = true;
+    long k = 0;          // compression steps done: phi = phi0 + k dphi_up
+    double phi0 = 0;     // the start packing fraction
+    double phi = 0;      // packing fraction of the configuration
+    double phi_top = 0;  // where the compression ended (decompressing)
+    long iterations = 0;
+    std::vector<TrainingPoint> curve;  // U(phi) so far
+};
+
 struct TrainingParams {
     double phi_max = 1.2;  // training depth
     double dphi_up = 1e-4;
     double dphi_down = 1e-4;
     double dphi_fine = 1e-6;
-    double u_fine = 1e-8;   // switch to fine steps below this energy per particle
-    double u_jam = 1e-16;   // phi_J0: first phi on the way down with U below this
-    bool stabilize = true;  // shear-stabilised relaxations (Dagois-Bohy et al. 2012)
-    int frame_every = 0;    // emit a frame every k steps (0: only the end points)
+    double u_fine = 1e-8;                 // switch to fine steps below this energy per particle
+    double u_jam = 1e-16;                 // phi_J0: first phi on the way down with U below this
+    bool stabilize = true;                // shear-stabilised relaxations (Dagois-Bohy et al. 2012)
+    int frame_every = 0;                  // emit a frame every k steps (0: only the end points)
+    std::optional<TrainingState> resume;  // continue from a checkpoint (c is its configuration)
+    long checkpoint_every = 0;            // call on_checkpoint every k steps (0: never)
+    std::function<void(const Configuration&, const TrainingState&)> on_checkpoint;
     std::vector<std::string> problems() const;
-};
-
-struct TrainingPoint {
-    double phi, energy, pressure, sigma_xy;
-    long iterations;
-    bool compressing;
 };
 
 struct TrainingResult {

@@ -287,3 +287,41 @@ TEST(ConstantPressureShear, HoldsPressureAndLetsDensityMove) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TrainingResume, EndsBitForBitWhereUninterruptedRunEnds) {
+    const Configuration start = random_packing({.n = 64, .phi = 0.8395, .seed = 2});
+    TrainingParams tp;
+    tp.phi_max = 0.865;  // 255 compression steps, then the decompression
+    Configuration a = start;
+    ProtocolContext ca;
+    const TrainingResult ra = train(a, tp, ca);
+    ASSERT_TRUE(std::isfinite(ra.phi_j0));
+    for (long at : {100L, 300L}) {  // once while compressing, once while decompressing
+        std::optional<std::pair<Configuration, TrainingState>> saved;
+        TrainingParams tb = tp;
+        tb.checkpoint_every = at;
+        tb.on_checkpoint = [&](const Configuration& c, const TrainingState& s) {
+            if (!saved) saved.emplace(c, s);
+        };
+        Configuration b = start;
+        ProtocolContext cb;
+        train(b, tb, cb);
+        ASSERT_TRUE(saved);
+        EXPECT_EQ(saved->second.compressing, at < 256);
+        TrainingParams tr = tp;
+        tr.resume = saved->second;
+        Configuration r = saved->first;
+        ProtocolContext cr;
+        const TrainingResult rr = train(r, tr, cr);
+        EXPECT_EQ(rr.phi_j0, ra.phi_j0) << "checkpoint at step " << at;
+        EXPECT_EQ(rr.steps, ra.steps);
+        ASSERT_EQ(rr.curve.size(), ra.curve.size());
+        EXPECT_EQ(rr.curve.back().energy, ra.curve.back().energy);
+        Configuration x = ra.at_phi_j0.wrapped(), y = rr.at_phi_j0.wrapped();
+        EXPECT_EQ(x.positions, y.positions);
+    }
+}
+
+}  // namespace
