@@ -38,7 +38,13 @@ void PanelPainter::text(float x, float y, const std::string& s, ImU32 col, float
 void PanelPainter::text_vertical(float cx, float cy, const std::string& s, ImU32 col) const {
     const ImVec2 sz = text_size(s);
     const int v0 = dl->VtxBuffer.Size;
+    // ImGui culls glyphs outside the clip rect before we rotate them, so a label longer than
+    // twice its distance to the image edge lost its first letters: clip to a square around the
+    // centre that holds both the unrotated and the rotated text instead.
+    const float r = 0.5f * std::max(sz.x, sz.y) + 2.f;
+    dl->PushClipRect(ImVec2(cx - r, cy - r), ImVec2(cx + r, cy + r), false);
     dl->AddText(font, fpx, ImVec2(cx - 0.5f * sz.x, cy - 0.5f * sz.y), col, s.c_str());
+    dl->PopClipRect();
     // Rotate the glyph quads just emitted by +90 degrees on screen (reads bottom to top).
     for (int i = v0; i < dl->VtxBuffer.Size; ++i) {
         ImVec2& p = dl->VtxBuffer[i].pos;
