@@ -1,0 +1,308 @@
+// Sweep tables are read by column name with errors that name file and column; the figure
+// builders give the paper's series, axes that hold their data, fits that match the data, and
+// pictures with ink inside the plot frame.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/errors.hpp"
+#include "engine/protocols/ensemble.hpp"
+#include "viz/figures.hpp"
+#include "viz/sweep_tables.hpp"
+#include "viz_fixtures.hpp"
+
+namespace jam::viz {
+namespace {
+
+const std::string kData = JAM_FIGURE_DATA_DIR;  // tests/data/figures
+const std::string kSweep = kData + "/sweep";    // a small sweep with every table
+const std::string kOld = kData + "/old";        // an older sweep: no gamma_s, no shear
+
+// The message of the InputError `f` throws ("" when it throws none).
+template <class F>
+std::string input_error(F f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+long named_series(const Plot& p) {
+    long n = 0;
+    for (const Series& s : p.series) n += !s.name.empty();
+    return n;
+}
+
+// Largest and smallest drawable values of the named series on one axis.
+void series_range(const Plot& p, bool for_x, double& lo, double& hi) {
+    const Axis& a = for_x ? p.x : p.y;
+    lo = INFINITY;
+    hi = -INFINITY;
+    for (const Series& s : p.series) {
+        if (s.name.empty()) continue;
+        for (std::size_t k = 0; k < s.x.size(); ++k) {
+            const double v = for_x ? s.x[k] : s.y[k];
+            if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
+            if ((p.x.log && !(s.x[k] > 0)) || (p.y.log && !(s.y[k] > 0))) continue;
+            if (a.log && !(v > 0)) continue;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+    }
+}
+
+// An explicit axis range holds the data's maximum (and, for x, all of it); an automatic one
+// is the data range by construction.
+void expect_axes_hold_data(const Plot& p, const std::string& what) {
+    double lo, hi;
+    series_range(p, true, lo, hi);
+    ASSERT_TRUE(std::isfinite(lo)) << what << ": no drawable points";
+    if (p.x.max > p.x.min) {
+        EXPECT_LE(p.x.min, lo * (1 + 1e-12)) << what;
+        EXPECT_GE(p.x.max, hi * (1 - 1e-12)) << what;
+    }
+    series_range(p, false, lo, hi);
+    if (p.y.max > p.y.min) {
+        EXPECT_GE(p.y.max, hi * (1 - 1e-12)) << what;
+        EXPECT_LE(p.y.min, hi) << what;
+    }
+}
+
+// Pixels inside the plot frame that differ from the white background: the frame spans
+// about [5.6 f, w - 7.5 f] x [2.2 f, h - 3.4 f] with f = h / 38; sample well inside it.
+long ink_inside_frame(const Image& img) {
+    const int f = img.height / 38;
+    return test::count_different(img, {255, 255, 255, 255}, 7 * f, 3 * f, img.width - 9 * f,
+                                 img.height - 5 * f, 40);
+}
+
+TEST(SweepTables, ReadsColumnsByName) {
+    const Table t = Table::read(kSweep + "/replicas.csv");
+    EXPECT_GT(t.rows(), 3u);
+    EXPECT_TRUE(t.has("gamma_s"));
+    EXPECT_EQ(t.col("phi_max").size(), t.rows());
+    EXPECT_EQ(t.columns().front(), "replica");
+    // The failure text is quoted and may be non-empty; the numbers of that row are NaN.
+    bool failed = false;
+    for (std::size_t k = 0; k < t.rows(); ++k)
+        if (!t.text("failure")[k].empty()) failed = std::isnan(t.col("phi_j0")[k]);
+    EXPECT_TRUE(failed) << "the fixture should hold a replica that did not jam";
+    const Table old = Table::read(kOld + "/replicas.csv");
+    EXPECT_FALSE(old.has("gamma_s"));
+    for (double v : old.col_or("gamma_s", NAN)) EXPECT_TRUE(std::isnan(v));
+}
+
+TEST(SweepTables, MissingColumnAndFileNameWhatAndWhere) {
+    const Table old = Table::read(kOld + "/replicas.csv");
+    const std::string e = input_error([&] { old.col("gamma_s"); });
+    EXPECT_NE(e.find(kOld + "/replicas.csv"), std::string::npos) << e;
+    EXPECT_NE(e.find("'gamma_s'"), std::string::npos) << e;
+    const Table bad = Table::read(kData + "/missing_phi_j0.csv");
+    const std::string e2 = input_error([&] { state_stats_from_replicas(bad); });
+    EXPECT_NE(e2.find("missing_phi_j0.csv"), std::string::npos) << e2;
+    EXPECT_NE(e2.find("'phi_j0'"), std::string::npos) << e2;
+    const std::string e3 = input_error([&] { Table::read(kData + "/no_such_table.csv"); });
+    EXPECT_NE(e3.find("no_such_table.csv"), std::string::npos) << e3;
+    EXPECT_NE(input_error([&] { load_sweep_tables(kData + "/no_such_dir"); }), "");
+}
+
+TEST(SweepTables, ParsesQuotesNanRepeatedHeadersAndReportsRaggedRows) {
+    std::istringstream in(
+        "a,b,note\n1,nan,\"x, y\"\na,b,note\n2,3.5,\"say \"\"hi\"\"\"\n\n-4,,plain\n");
+    const Table t = Table::parse(in, "mem.csv");
+    ASSERT_EQ(t.rows(), 3u);
+    EXPECT_EQ(t.col("a")[2], -4);
+    EXPECT_TRUE(std::isnan(t.col("b")[0]));
+    EXPECT_TRUE(std::isnan(t.col("b")[2]));
+    EXPECT_EQ(t.col("b")[1], 3.5);
+    EXPECT_EQ(t.text("note")[0], "x, y");
+    EXPECT_EQ(t.text("note")[1], "say \"hi\"");
+    std::istringstream ragged("a,b\n1,2\n3\n");
+    const std::string e = input_error([&] { Table::parse(ragged, "r.csv"); });
+    EXPECT_NE(e.find("r.csv:3"), std::string::npos) << e;
+    std::istringstream empty("");
+    EXPECT_NE(input_error([&] { Table::parse(empty, "e.csv"); }), "");
+}
+
+TEST(SweepTables, SeedAveragesReproduceTheAggregateTable) {
+    for (const std::string& dir : {kSweep, kOld}) {
+        const SweepTables t = load_sweep_tables(dir);
+        ASSERT_TRUE(t.replicas && t.aggregate) << dir;
+        const auto mine = state_stats_from_replicas(*t.replicas);
+        const auto theirs = state_stats_from_aggregate(*t.aggregate);
+        ASSERT_EQ(mine.size(), theirs.size()) << dir;
+        auto near = [](double a, double b) {
+            return (std::isnan(a) && std::isnan(b)) || std::fabs(a - b) <= 1e-9 * std::fabs(b);
+        };
+        for (std::size_t k = 0; k < mine.size(); ++k) {
+            EXPECT_EQ(mine[k].count, theirs[k].count);
+            EXPECT_TRUE(near(mine[k].phi_j0.mean, theirs[k].phi_j0.mean)) << dir << " " << k;
+            EXPECT_TRUE(near(mine[k].pressure.mean, theirs[k].pressure.mean)) << dir << " " << k;
+            EXPECT_TRUE(near(mine[k].g_hessian.mean, theirs[k].g_hessian.mean));
+            if (mine[k].count > 1) {
+                EXPECT_NEAR(mine[k].pressure.err, theirs[k].pressure.err,
+                            1e-6 * theirs[k].pressure.err + 1e-30);
+            }
+        }
+    }
+}
+
+TEST(SweepTables, ShearCurvesStartAtZeroAppliedStrain) {
+    const Table shear = Table::read(kSweep + "/shear.csv");
+    const auto pms = distinct_values(shear, "phi_max");
+    ASSERT_FALSE(pms.empty());
+    const auto curves = shear_curves(shear, pms.back());
+    EXPECT_EQ(curves.size(), distinct_values(shear, "dphi").size());
+    for (const ShearCurve& c : curves) {
+        ASSERT_FALSE(c.gamma.empty());
+        EXPECT_EQ(c.gamma.front(), 0);
+        for (std::size_t k = 1; k < c.gamma.size(); ++k) EXPECT_GT(c.gamma[k], c.gamma[k - 1]);
+        EXPECT_EQ(c.at("sigma_xy").size(), c.gamma.size());
+    }
+    EXPECT_NE(input_error([&] { curves.front().at("z"); }), "");
+}
+
+TEST(Figures, BuildersGiveOneSeriesPerGroupAndAxesHoldTheData) {
+    const SweepTables t = load_sweep_tables(kSweep);
+    ASSERT_TRUE(t.training && t.shear && t.phij && t.np_shear);
+    const auto stats = state_stats(t);
+    const std::size_t n_pm = distinct_values(*t.training, "phi_max").size();
+
+    const Plot f1a = training_energy_plot(*t.training);
+    EXPECT_EQ(f1a.series.size(), n_pm);
+    EXPECT_TRUE(f1a.y.log);
+    expect_axes_hold_data(f1a, "fig1a");
+
+    const Plot f1b = phi_j0_plot(stats);
+    EXPECT_EQ(named_series(f1b), 1);
+    expect_axes_hold_data(f1b, "fig1b");
+
+    const double pm = distinct_values(*t.shear, "phi_max").back();
+    const auto curves = shear_curves(*t.shear, pm, {"sigma_xy", "pressure", "energy", "phi", "mu"});
+    for (ShearQuantity q : {ShearQuantity::SigmaXY, ShearQuantity::Pressure, ShearQuantity::Energy,
+                            ShearQuantity::Friction}) {
+        const Plot p = shear_response_plot(curves, q);
+        EXPECT_EQ(named_series(p), long(curves.size()));
+        EXPECT_TRUE(p.x.log && p.y.log);
+        expect_axes_hold_data(p, "fig2 " + std::to_string(int(q)));
+    }
+    const Plot f4 = stress_map_plot(curves);
+    ASSERT_EQ(f4.heat_maps.size(), 1u);
+    EXPECT_TRUE(f4.y.log);
+    EXPECT_EQ(f4.x.label, "φ");
+
+    const auto pj = phi_j_curves(*t.phij);
+    const Plot f5a = phi_j_gamma_plot(pj);
+    EXPECT_EQ(named_series(f5a), long(pj.size()) + 1);  // + the phi_JS line
+    expect_axes_hold_data(f5a, "fig5a");
+    const Plot f5b = np_phi_gamma_plot(np_shear_curves(*t.np_shear));
+    EXPECT_EQ(named_series(f5b), long(distinct_values(*t.np_shear, "phi_max").size()) + 1);
+
+    for (StateQuantity q :
+         {StateQuantity::Pressure, StateQuantity::ShearModulus, StateQuantity::Energy}) {
+        const Plot p = critical_scaling_plot(stats, q);
+        EXPECT_EQ(named_series(p), long(n_pm) + 1);  // one per phi_MAX + the fit
+        expect_axes_hold_data(p, "fig6");
+    }
+    const Plot f7b = yield_stress_plot(stats, true);
+    EXPECT_GE(named_series(f7b), 1);
+    const Plot f8 = jamming_distance_plot(*t.shear, *t.phij, pm, false);
+    EXPECT_EQ(named_series(f8), long(distinct_values(*t.phij, "gamma").size()) + 1);
+    expect_axes_hold_data(f8, "fig8a");
+    const Plot f9c = friction_collapse_plot(curves);
+    expect_axes_hold_data(f9c, "fig9c");
+}
+
+TEST(Figures, PowerLawFitLineHasTheDataExponent) {
+    // Synthetic P = 0.3 dphi^1.05 at two training depths: the fit recovers it exactly.
+    std::vector<StateStats> stats;
+    for (double pm : {0.86, 1.2})
+        for (double dphi : {1e-5, 1e-4, 1e-3, 1e-2}) {
+            StateStats s;
+            s.phi_max = pm;
+            s.dphi = dphi;
+            s.count = 3;
+            s.pressure = {0.3 * std::pow(dphi, 1.05), 0.1 * 0.3 * std::pow(dphi, 1.05), 3};
+            stats.push_back(s);
+        }
+    const Plot p = critical_scaling_plot(stats, StateQuantity::Pressure);
+    ASSERT_FALSE(p.series.empty());
+    const Series& fit = p.series.back();
+    ASSERT_TRUE(fit.dashed);
+    EXPECT_NE(fit.name.find("^1.05"), std::string::npos) << fit.name;
+    EXPECT_NE(fit.name.find("0.3 "), std::string::npos) << fit.name;
+    const double slope =
+        std::log(fit.y.back() / fit.y.front()) / std::log(fit.x.back() / fit.x.front());
+    EXPECT_NEAR(slope, 1.05, 1e-9);
+    EXPECT_DOUBLE_EQ(fit.x.front(), 1e-5);
+    EXPECT_DOUBLE_EQ(fit.x.back(), 1e-2);
+
+    // Real data: the line's slope is fit_power_law's exponent of the plotted means.
+    const auto real = state_stats(load_sweep_tables(kSweep));
+    ASSERT_FALSE(real.empty());
+    for (StateQuantity q :
+         {StateQuantity::Pressure, StateQuantity::ShearModulus, StateQuantity::Energy}) {
+        const Plot r = critical_scaling_plot(real, q);
+        std::vector<double> x, y;
+        for (const Series& s : r.series)
+            if (!s.name.empty() && !s.dashed) {
+                x.insert(x.end(), s.x.begin(), s.x.end());
+                y.insert(y.end(), s.y.begin(), s.y.end());
+            }
+        const PowerFit want = fit_power_law(x, y);
+        ASSERT_FALSE(r.series.empty());
+        const Series& line = r.series.back();
+        ASSERT_TRUE(line.dashed);
+        EXPECT_NEAR(
+            std::log(line.y.back() / line.y.front()) / std::log(line.x.back() / line.x.front()),
+            want.exponent, 1e-9);
+        // Pressure and energy of harmonic disks: alpha ~ 1, ~ 2 (paper Fig. 6).
+        if (q == StateQuantity::Pressure) {
+            EXPECT_NEAR(want.exponent, 1.0, 0.15);
+        } else if (q == StateQuantity::Energy) {
+            EXPECT_NEAR(want.exponent, 2.0, 0.2);
+        }
+    }
+    EXPECT_EQ(power_law_label("P", "φ − φ_J0", 0.2866, 1.0266), "fit P = 0.2866 (φ − φ_J0)^1.03");
+}
+
+TEST(Figures, EveryFigureRendersWithInkInsideItsFrame) {
+    const std::vector<Figure> figs = build_figures(load_sweep_tables(kSweep));
+    int rendered = 0;
+    for (const Figure& f : figs) {
+        ASSERT_TRUE(f.plot) << f.name << " skipped: " << f.skipped;
+        Plot p = *f.plot;
+        p.width = 600;
+        p.height = 450;
+        const Image img = render_plot(p, test::shared_renderer());
+        ASSERT_EQ(img.width, 600);
+        EXPECT_GT(ink_inside_frame(img), 300) << f.name;
+        ++rendered;
+    }
+    EXPECT_GE(rendered, 20);
+}
+
+TEST(Figures, MissingTablesAreSkippedWithAReason) {
+    const std::vector<Figure> figs = build_figures(load_sweep_tables(kOld));
+    int skipped = 0;
+    bool fig6 = false;
+    for (const Figure& f : figs) {
+        if (!f.plot) {
+            ++skipped;
+            EXPECT_FALSE(f.skipped.empty()) << f.name;
+        }
+        fig6 = fig6 || (f.name == "fig6a_pressure" && f.plot);
+        if (f.name == "fig5a_phi_j_gamma") {
+            EXPECT_NE(f.skipped.find("phij.csv"), std::string::npos);
+        }
+    }
+    EXPECT_TRUE(fig6);
+    EXPECT_GE(skipped, 5);  // shear, phi_J, constant-pressure figures and gamma_s
+}
+
+}  // namespace
+}  // namespace jam::viz

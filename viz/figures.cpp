@@ -1,0 +1,641 @@
+#include "viz/figures.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "engine/protocols/ensemble.hpp"
+#include "viz/axes.hpp"
+#include "viz/colormap.hpp"
+
+namespace jam::viz {
+
+namespace {
+
+const Rgba kWhite{255, 255, 255, 255};
+const Rgba kFitInk{30, 30, 30, 255};
+const char* const kDphiJ0 = "φ − φ_J0";
+
+// "1.2", "0.8415", "10⁻³", "2×10⁻³", "−10⁻³": powers of ten as superscripts (the overlay font
+// carries U+2070..U+209F and Latin-1's ¹²³).
+std::string sci(double v) {
+    if (v == 0) return "0";
+    if (!std::isfinite(v)) return "nan";
+    const std::string sign = v < 0 ? "−" : "";
+    const double a = std::fabs(v);
+    int e = int(std::floor(std::log10(a) + 1e-9));
+    if (e >= -2 && e <= 3) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4g", a);
+        return sign + buf;
+    }
+    double m = a / std::pow(10.0, e);
+    m = std::round(m * 10) / 10;
+    if (m >= 10) m /= 10, ++e;
+    static const char* const kSup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    std::string exp = e < 0 ? "⁻" : "";
+    for (char c : std::to_string(std::abs(e))) exp += kSup[c - '0'];
+    std::string mant;
+    if (m != 1) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%g×", m);
+        mant = buf;
+    }
+    return sign + mant + "10" + exp;
+}
+
+std::string phi_max_name(double phi_max) { return "φ_MAX = " + sci(phi_max); }
+std::string dphi_name(double dphi) { return "δφ = " + sci(dphi); }
+
+Rgba color_of(int k) { return categorical(k); }
+
+Series line(std::string name, Rgba c, SeriesStyle style = SeriesStyle::Line) {
+    Series s;
+    s.name = std::move(name);
+    s.color = c;
+    s.style = style;
+    return s;
+}
+
+// Vertical +- err segments at each point, unnamed, in colour c. On a log y axis a lower end at
+// or below zero is drawn at y / 20 (the error exceeds the value).
+Series error_bars(const std::vector<double>& x, const std::vector<Stat>& y, Rgba c, bool log_y) {
+    Series s = line("", c);
+    s.line_px = 1.6f;
+    for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) {
+        if (!(y[k].err > 0) || !std::isfinite(y[k].mean)) continue;
+        double lo = y[k].mean - y[k].err;
+        if (log_y && !(lo > 0)) lo = y[k].mean / 20;
+        s.x.insert(s.x.end(), {x[k], x[k], NAN});
+        s.y.insert(s.y.end(), {lo, y[k].mean + y[k].err, NAN});
+    }
+    return s;
+}
+
+// Mean +- err as two thin lines in a lighter shade of c (a band's edges).
+void add_band(Plot& p, const std::vector<double>& x, const std::vector<Stat>& y, Rgba c) {
+    bool any = false;
+    for (const Stat& s : y) any = any || s.err > 0;
+    if (!any) return;
+    for (double sign : {-1.0, 1.0}) {
+        Series s = line("", mix(c, kWhite, 0.55));
+        s.line_px = 1.2f;
+        s.x = x;
+        for (const Stat& v : y) s.y.push_back(v.mean + sign * v.err);
+        p.series.push_back(std::move(s));
+    }
+}
+
+std::vector<double> means(const std::vector<Stat>& v) {
+    std::vector<double> m;
+    for (const Stat& s : v) m.push_back(s.mean);
+    return m;
+}
+
+// Keeps a log axis to at most `decades` below the largest positive value of the named series
+// (so values at round-off level, e.g. the stress of an unjammed state, fall off the bottom).
+void limit_log_decades(Plot& p, bool for_x, double decades) {
+    Axis& a = for_x ? p.x : p.y;
+    if (!a.log || a.max > a.min) return;
+    double lo = DBL_MAX, hi = 0;
+    for (const Series& s : p.series)
+        for (double v : for_x ? s.x : s.y)
+            if (std::isfinite(v) && v > 0) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (!(hi > 0) || hi / lo <= std::pow(10.0, decades)) return;
+    lo = hi / std::pow(10.0, decades);
+    pad_range(lo, hi, true, 0.04);
+    a.min = lo;
+    a.max = hi;
+}
+
+// A dashed black power-law line over the fitted x range, named by its formula.
+void add_fit(Plot& p, const std::vector<double>& x, const std::vector<double>& y,
+             const std::string& y_name, const std::string& x_name) {
+    const PowerFit f = fit_power_law(x, y);
+    if (f.points < 2 || !(f.prefactor > 0)) return;
+    double lo = DBL_MAX, hi = 0;
+    for (std::size_t k = 0; k < x.size(); ++k)
+        if (x[k] > 0 && y[k] > 0 && std::isfinite(x[k]) && std::isfinite(y[k]))
+            lo = std::min(lo, x[k]), hi = std::max(hi, x[k]);
+    Series s = line(power_law_label(y_name, x_name, f.prefactor, f.exponent), kFitInk);
+    s.dashed = true;
+    s.line_px = 2.f;
+    constexpr int kPoints = 16;
+    for (int k = 0; k <= kPoints; ++k) {
+        const double xv = lo * std::pow(hi / lo, double(k) / kPoints);
+        s.x.push_back(xv);
+        s.y.push_back(f.prefactor * std::pow(xv, f.exponent));
+    }
+    p.series.push_back(std::move(s));
+}
+
+// A horizontal dashed line at y over [x0, x1].
+Series hline(double y, double x0, double x1, std::string name, Rgba c) {
+    Series s = line(std::move(name), c);
+    s.dashed = true;
+    s.line_px = 2.f;
+    s.x = {x0, x1};
+    s.y = {y, y};
+    return s;
+}
+
+// Positive x range of the curves' points, widened by a factor 1.5 each side.
+void positive_range(const std::vector<double>& x, double& lo, double& hi) {
+    for (double v : x)
+        if (v > 0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+}
+
+// Stats grouped by phi_MAX, in increasing phi_MAX and dphi.
+std::map<double, std::vector<StateStats>> by_phi_max(const std::vector<StateStats>& stats) {
+    std::map<double, std::vector<StateStats>> g;
+    for (const StateStats& s : stats) g[s.phi_max].push_back(s);
+    for (auto& [pm, v] : g)
+        std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.dphi < b.dphi; });
+    return g;
+}
+
+// Scatter-with-line series per phi_MAX of `get(stat)` against `xof(stat)`, with error bars.
+template <class GetY, class GetX>
+void add_state_series(Plot& p, const std::vector<StateStats>& stats, GetY get, GetX xof,
+                      std::vector<double>* all_x = nullptr, std::vector<double>* all_y = nullptr) {
+    int k = 0;
+    for (const auto& [pm, v] : by_phi_max(stats)) {
+        const Rgba c = color_of(k++);
+        Series s = line(phi_max_name(pm), c, SeriesStyle::LineAndMarkers);
+        std::vector<double> x;
+        std::vector<Stat> y;
+        for (const StateStats& st : v) {
+            x.push_back(xof(st));
+            y.push_back(get(st));
+        }
+        s.x = x;
+        s.y = means(y);
+        p.series.push_back(error_bars(x, y, c, p.y.log));
+        p.series.push_back(s);
+        if (all_x) all_x->insert(all_x->end(), s.x.begin(), s.x.end());
+        if (all_y) all_y->insert(all_y->end(), s.y.begin(), s.y.end());
+    }
+}
+
+}  // namespace
+
+std::string power_law_label(const std::string& y, const std::string& x, double prefactor,
+                            double exponent) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " = %.4g (", prefactor);
+    char e[32];
+    std::snprintf(e, sizeof e, ")^%.3g", exponent);
+    return "fit " + y + buf + x + e;
+}
+
+Plot training_energy_plot(const Table& t) {
+    t.require({"replica", "phi_max", "phi", "energy"});
+    Plot p;
+    p.title = "Fig. 1a  training: compression to φ_MAX, decompression";
+    p.x = {"φ"};
+    p.y = {"U (energy per particle, ε)", true};
+    p.legend = LegendPos::TopLeft;
+    const auto &rep = t.col("replica"), &pm = t.col("phi_max"), &phi = t.col("phi"),
+               &u = t.col("energy");
+    int k = 0;
+    for (double phi_max : distinct_values(t, "phi_max")) {
+        long first = -1;
+        Series s = line(phi_max_name(phi_max), color_of(k++));
+        for (std::size_t r = 0; r < t.rows(); ++r) {
+            if (!same_value(pm[r], phi_max)) continue;
+            if (first < 0) first = long(rep[r]);
+            if (long(rep[r]) != first) continue;
+            s.x.push_back(phi[r]);
+            s.y.push_back(u[r] > 0 ? u[r] : NAN);  // U = 0 exactly: unjammed, off the log axis
+        }
+        p.series.push_back(std::move(s));
+    }
+    limit_log_decades(p, false, 22);
+    return p;
+}
+
+Plot phi_j0_plot(const std::vector<StateStats>& stats) {
+    Plot p;
+    p.title = "Fig. 1b  jamming density vs training depth";
+    p.x = {"φ_MAX"};
+    p.y = {"φ_J0 (mean ± s.e.)"};
+    p.legend = LegendPos::BottomRight;
+    std::vector<double> x;
+    std::vector<Stat> y;
+    for (const auto& [pm, v] : by_phi_max(stats)) {
+        x.push_back(pm);
+        y.push_back(v.front().phi_j0);  // phi_J0 is a property of the replica, not of dphi
+    }
+    const Rgba c = color_of(0);
+    p.series.push_back(error_bars(x, y, c, false));
+    Series s = line("φ_J0", c, SeriesStyle::LineAndMarkers);
+    s.x = x;
+    s.y = means(y);
+    s.marker_px = 7;
+    p.series.push_back(std::move(s));
+    return p;
+}
+
+Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q) {
+    static const char* const kColumn[] = {"sigma_xy", "pressure", "energy", "mu"};
+    static const char* const kLabel[] = {"σ_xy (ε/σ_S²)", "P (ε/σ_S²)",
+                                         "U (energy per particle, ε)", "μ = σ_xy / P"};
+    static const char* const kTitle[] = {"shear stress", "pressure", "energy",
+                                         "Fig. 9a  friction coefficient"};
+    const int qi = int(q);
+    Plot p;
+    const double pm = curves.empty() ? NAN : curves.front().phi_max;
+    p.title = std::string(kTitle[qi]) + " vs strain, " + phi_max_name(pm);
+    p.x = {"γ (applied strain)", true};
+    p.y = {kLabel[qi], true};
+    p.legend = LegendPos::BottomRight;
+    std::vector<Series> mains;
+    int k = 0;
+    for (const ShearCurve& c : curves) {
+        const Rgba col = color_of(k++);
+        const std::vector<Stat>& v = c.at(kColumn[qi]);
+        add_band(p, c.gamma, v, col);
+        Series s = line(dphi_name(c.dphi), col);
+        s.x = c.gamma;
+        s.y = means(v);
+        mains.push_back(std::move(s));
+    }
+    for (Series& s : mains) p.series.push_back(std::move(s));
+    limit_log_decades(p, false, 9);
+    limit_log_decades(p, true, 8);
+    return p;
+}
+
+Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
+    Plot p;
+    const double pm = curves.empty() ? NAN : curves.front().phi_max;
+    p.title = "Fig. 4  σ_xy(φ, γ), " + phi_max_name(pm);
+    p.legend = LegendPos::None;
+    if (curves.empty()) return p;
+    // Column positions on the x axis.
+    const bool have_phi = curves.front().values.count("phi") != 0;
+    bool all_positive = true;
+    for (const ShearCurve& c : curves) all_positive = all_positive && c.dphi > 0;
+    std::vector<std::pair<double, const ShearCurve*>> cols;
+    for (const ShearCurve& c : curves) {
+        const double x = have_phi ? c.at("phi").front().mean : c.dphi;
+        cols.push_back({x, &c});
+    }
+    std::sort(cols.begin(), cols.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    const bool log_x = !have_phi && all_positive;
+    p.x = {have_phi ? "φ" : "δφ = φ − φ_J0", log_x};
+    p.y = {"γ (applied strain)", true};
+    auto to_s = [&](double v) { return log_x ? std::log10(v) : v; };
+    auto from_s = [&](double v) { return log_x ? std::pow(10.0, v) : v; };
+    std::vector<double> edges;  // in axis scale, cols.size() + 1
+    for (std::size_t k = 0; k + 1 < cols.size(); ++k)
+        edges.push_back(0.5 * (to_s(cols[k].first) + to_s(cols[k + 1].first)));
+    const double half =
+        cols.size() > 1 ? 0.5 * (to_s(cols[1].first) - to_s(cols[0].first)) : (log_x ? 0.5 : 0.001);
+    const double half_end =
+        cols.size() > 1 ? 0.5 * (to_s(cols.back().first) - to_s(cols[cols.size() - 2].first))
+                        : half;
+    edges.insert(edges.begin(), to_s(cols.front().first) - half);
+    edges.push_back(to_s(cols.back().first) + half_end);
+    // Strain range: positive strains of every curve.
+    double g0 = DBL_MAX, g1 = 0, zmax = 0;
+    for (const auto& [x, c] : cols) {
+        positive_range(c->gamma, g0, g1);
+        for (const Stat& s : c->at("sigma_xy")) zmax = std::max(zmax, s.mean);
+    }
+    if (!(g1 > g0) || !(zmax > 0)) return p;
+    HeatMap h;
+    h.nx = 400;
+    h.ny = 240;
+    h.x0 = from_s(edges.front());
+    h.x1 = from_s(edges.back());
+    h.y0 = g0;
+    h.y1 = g1;
+    h.log_z = true;
+    h.range = {zmax * 1e-6, zmax, true};
+    h.map = ColorMap::Viridis;
+    h.label = "σ_xy (ε/σ_S²)";
+    h.z.assign(std::size_t(h.nx) * h.ny, NAN);
+    std::vector<std::vector<double>> sig;
+    for (const auto& [x, c] : cols) sig.push_back(means(c->at("sigma_xy")));
+    for (int ix = 0; ix < h.nx; ++ix) {
+        const double xs = edges.front() + (edges.back() - edges.front()) * (ix + 0.5) / h.nx;
+        std::size_t col = 0;
+        while (col + 1 < cols.size() && xs > edges[col + 1]) ++col;
+        for (int iy = 0; iy < h.ny; ++iy) {
+            const double g = g0 * std::pow(g1 / g0, (iy + 0.5) / h.ny);
+            const double v = interpolate(cols[col].second->gamma, sig[col], g);
+            if (std::isfinite(v)) h.z[std::size_t(iy) * h.nx + ix] = std::max(v, zmax * 1e-6);
+        }
+    }
+    p.heat_maps.push_back(std::move(h));
+    // Column centres as small white ticks along the bottom edge.
+    Series marks = line("", kWhite, SeriesStyle::Scatter);
+    marks.marker_px = 4;
+    for (const auto& [x, c] : cols) {
+        marks.x.push_back(x);
+        marks.y.push_back(g0 * std::pow(g1 / g0, 0.015));
+    }
+    p.series.push_back(std::move(marks));
+    p.x.min = p.heat_maps.front().x0;
+    p.x.max = p.heat_maps.front().x1;
+    p.y.min = g0;
+    p.y.max = g1;
+    return p;
+}
+
+Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves) {
+    Plot p;
+    p.title = "Fig. 5a  φ_J(γ) (thin dotted: γ = 0)";
+    p.x = {"γ (applied strain)", true};
+    p.y = {"φ_J(γ) (mean ± s.e.)"};
+    p.legend = LegendPos::BottomRight;
+    double g0 = DBL_MAX, g1 = 0;
+    for (const PhiJCurve& c : curves) positive_range(c.gamma, g0, g1);
+    if (!(g1 > 0)) g0 = 1e-3, g1 = 1;
+    if (!(g1 > g0)) g0 /= 10, g1 *= 10;
+    p.x.min = g0 / 2;
+    p.x.max = g1 * 2;
+    int k = 0;
+    for (const PhiJCurve& c : curves) {
+        const Rgba col = color_of(k++);
+        for (std::size_t j = 0; j < c.gamma.size(); ++j)
+            if (c.gamma[j] == 0) {
+                Series z = hline(c.phi_j[j].mean, p.x.min, p.x.max, "", col);
+                z.line_px = 1.2f;
+                p.series.push_back(std::move(z));
+            }
+        p.series.push_back(error_bars(c.gamma, c.phi_j, col, false));
+        Series s = line(phi_max_name(c.phi_max), col, SeriesStyle::LineAndMarkers);
+        s.x = c.gamma;
+        s.y = means(c.phi_j);
+        p.series.push_back(std::move(s));
+    }
+    p.series.push_back(hline(kPhiJS, p.x.min, p.x.max, "φ_JS = 0.8426", kFitInk));
+    return p;
+}
+
+Plot np_phi_gamma_plot(const std::vector<ShearCurve>& curves) {
+    Plot p;
+    double pressure = NAN;
+    if (!curves.empty() && !curves.front().at("pressure").empty())
+        pressure = curves.front().at("pressure").front().mean;
+    p.title = "Fig. 5b  φ(γ) at constant pressure P = " + sci(pressure);
+    p.x = {"γ (applied strain)", true};
+    p.y = {"φ(γ, P)"};
+    p.legend = LegendPos::BottomRight;
+    double g0 = DBL_MAX, g1 = 0;
+    for (const ShearCurve& c : curves) positive_range(c.gamma, g0, g1);
+    if (!(g1 > g0)) g0 = 1e-3, g1 = 1;
+    std::vector<Series> mains;
+    int k = 0;
+    for (const ShearCurve& c : curves) {
+        const Rgba col = color_of(k++);
+        add_band(p, c.gamma, c.at("phi"), col);
+        Series s = line(phi_max_name(c.phi_max), col);
+        s.x = c.gamma;
+        s.y = means(c.at("phi"));
+        mains.push_back(std::move(s));
+    }
+    for (Series& s : mains) p.series.push_back(std::move(s));
+    p.series.push_back(hline(kPhiJS, g0, g1, "φ_JS = 0.8426", kFitInk));
+    return p;
+}
+
+Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q) {
+    static const char* const kName[] = {"P", "G", "U"};
+    static const char* const kLabel[] = {"P (ε/σ_S²)", "G (Hessian, ε/σ_S²)",
+                                         "U (energy per particle, ε)"};
+    static const char* const kPanel[] = {"6a", "6b", "6c"};
+    const int qi = int(q);
+    Plot p;
+    p.title = std::string("Fig. ") + kPanel[qi] + "  " + kName[qi] + " vs distance to φ_J0";
+    p.x = {kDphiJ0, true};
+    p.y = {kLabel[qi], true};
+    p.legend = LegendPos::TopLeft;
+    auto get = [qi](const StateStats& s) {
+        return qi == 0 ? s.pressure : qi == 1 ? s.g_hessian : s.energy;
+    };
+    std::vector<double> fx, fy;
+    add_state_series(
+        p, stats, get, [](const StateStats& s) { return s.dphi; }, &fx, &fy);
+    add_fit(p, fx, fy, kName[qi], kDphiJ0);
+    return p;
+}
+
+Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js) {
+    Plot p;
+    p.title = vs_phi_js ? "Fig. 7b  yield stress vs φ − φ_JS (φ_JS = 0.8426)"
+                        : "Fig. 7a  yield stress vs φ − φ_J0";
+    p.x = {vs_phi_js ? "φ − φ_JS" : kDphiJ0, true};
+    p.y = {"σ^Y (ε/σ_S²)", true};
+    p.legend = LegendPos::TopLeft;
+    auto get = [](const StateStats& s) { return s.yield_stress; };
+    std::vector<double> fx, fy;
+    if (vs_phi_js) {
+        add_state_series(
+            p, stats, get, [](const StateStats& s) { return s.phi.mean - kPhiJS; }, &fx, &fy);
+        add_fit(p, fx, fy, "σ^Y", "φ − φ_JS");
+    } else {
+        add_state_series(p, stats, get, [](const StateStats& s) { return s.dphi; });
+    }
+    return p;
+}
+
+Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max, bool sigma) {
+    shear.require({"replica", "phi_max", "dphi", "step", "gamma", "phi", "pressure", "sigma_xy"});
+    phij.require({"replica", "phi_max", "gamma", "phi_j"});
+    Plot p;
+    p.title = std::string(sigma ? "Fig. 8b  σ_xy" : "Fig. 8a  P") + " vs φ − φ_J(γ), " +
+              phi_max_name(phi_max);
+    p.x = {"φ − φ_J(γ)", true};
+    p.y = {sigma ? "σ_xy (ε/σ_S²)" : "P (ε/σ_S²)", true};
+    p.legend = LegendPos::TopLeft;
+    // phi_J(gamma) of each replica.
+    std::map<long, std::vector<std::pair<double, double>>> pj;
+    {
+        const auto &r = phij.col("replica"), &pm = phij.col("phi_max"), &g = phij.col("gamma"),
+                   &v = phij.col("phi_j");
+        for (std::size_t k = 0; k < phij.rows(); ++k)
+            if (same_value(pm[k], phi_max) && std::isfinite(v[k]))
+                pj[long(r[k])].push_back({g[k], v[k]});
+    }
+    // (gamma, dphi) -> samples of x and y over replicas.
+    std::map<std::pair<double, double>, std::pair<std::vector<double>, std::vector<double>>> acc;
+    const auto &rep = shear.col("replica"), &pm = shear.col("phi_max"), &dp = shear.col("dphi"),
+               &step = shear.col("step"), &gam = shear.col("gamma"), &phi = shear.col("phi"),
+               &yv = shear.col(sigma ? "sigma_xy" : "pressure");
+    std::size_t k = 0;
+    while (k < shear.rows()) {  // one run per (replica, dphi): rows from a step-0 row on
+        std::size_t e = k + 1;
+        while (e < shear.rows() && step[e] != 0) ++e;
+        const auto it = pj.find(long(rep[k]));
+        if (same_value(pm[k], phi_max) && it != pj.end()) {
+            std::vector<double> g, y;
+            for (std::size_t r = k; r < e; ++r) {
+                g.push_back(gam[r] - gam[k]);
+                y.push_back(yv[r]);
+            }
+            for (const auto& [gq, phi_j] : it->second) {
+                const double yq = gq == 0 ? y.front() : interpolate(g, y, gq);
+                auto& slot = acc[{gq, dp[k]}];
+                slot.first.push_back(phi[k] - phi_j);
+                slot.second.push_back(yq);
+            }
+        }
+        k = e;
+    }
+    std::map<double, Series> by_gamma;
+    std::vector<double> fx, fy;
+    for (const auto& [key, xy] : acc) {
+        const double x = mean_and_error(xy.first).mean, y = mean_and_error(xy.second).mean;
+        Series& s = by_gamma[key.first];
+        s.x.push_back(x);
+        s.y.push_back(y);
+        if (!sigma || key.first >= 0.01) fx.push_back(x), fy.push_back(y);
+    }
+    int ci = 0;
+    for (auto& [g, s] : by_gamma) {
+        Series out = line("γ = " + sci(g), color_of(ci++), SeriesStyle::Scatter);
+        std::vector<std::size_t> order(s.x.size());
+        for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+        std::sort(order.begin(), order.end(), [&](auto a, auto b) { return s.x[a] < s.x[b]; });
+        for (std::size_t j : order) out.x.push_back(s.x[j]), out.y.push_back(s.y[j]);
+        out.marker_px = 6;
+        p.series.push_back(std::move(out));
+    }
+    add_fit(p, fx, fy, sigma ? "σ_xy (γ ≥ 0.01)" : "P", "φ − φ_J");
+    return p;
+}
+
+Plot gamma_s_plot(const std::vector<StateStats>& stats) {
+    Plot p;
+    p.title = "Fig. 9b  elastic-to-softening crossover strain";
+    p.x = {kDphiJ0, true};
+    p.y = {"γ_s", true};
+    p.legend = LegendPos::TopLeft;
+    std::vector<double> fx, fy;
+    add_state_series(
+        p, stats, [](const StateStats& s) { return s.gamma_s; },
+        [](const StateStats& s) { return s.dphi; }, &fx, &fy);
+    add_fit(p, fx, fy, "γ_s", kDphiJ0);
+    return p;
+}
+
+Plot friction_collapse_plot(const std::vector<ShearCurve>& curves) {
+    Plot p;
+    const double pm = curves.empty() ? NAN : curves.front().phi_max;
+    p.title = "Fig. 9c  collapse of μ, " + phi_max_name(pm);
+    p.x = {"γ / δφ", true};
+    p.y = {"μ / δφ^0.5", true};
+    p.legend = LegendPos::BottomRight;
+    int k = 0;
+    for (const ShearCurve& c : curves) {
+        const Rgba col = color_of(k++);
+        if (!(c.dphi > 0)) continue;
+        Series s = line(dphi_name(c.dphi), col);
+        const std::vector<Stat>& mu = c.at("mu");
+        for (std::size_t j = 0; j < c.gamma.size(); ++j) {
+            s.x.push_back(c.gamma[j] / c.dphi);
+            s.y.push_back(mu[j].mean / std::sqrt(c.dphi));
+        }
+        p.series.push_back(std::move(s));
+    }
+    limit_log_decades(p, false, 6);
+    limit_log_decades(p, true, 8);
+    return p;
+}
+
+namespace {
+
+// Points of the plot that land on its axes (finite, positive on log axes).
+long drawable_points(const Plot& p) {
+    if (!p.heat_maps.empty()) return 1;
+    long n = 0;
+    for (const Series& s : p.series)
+        for (std::size_t k = 0; k < s.x.size(); ++k)
+            n += std::isfinite(s.x[k]) && std::isfinite(s.y[k]) && (!p.x.log || s.x[k] > 0) &&
+                 (!p.y.log || s.y[k] > 0);
+    return n;
+}
+
+std::string pm_suffix(double pm) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "_phimax%g", pm);
+    return buf;
+}
+
+}  // namespace
+
+std::vector<Figure> build_figures(const SweepTables& t) {
+    std::vector<Figure> out;
+    auto add = [&](std::string name, Plot p) {
+        if (drawable_points(p) == 0)
+            out.push_back({std::move(name), std::nullopt, "no data points land on the axes"});
+        else
+            out.push_back({std::move(name), std::move(p), ""});
+    };
+    auto skip = [&](std::string name, const std::string& why) {
+        out.push_back({std::move(name), std::nullopt, why + " in " + t.dir});
+    };
+    if (t.training)
+        add("fig1a_training_energy", training_energy_plot(*t.training));
+    else
+        skip("fig1a_training_energy", "no training.csv");
+    const std::vector<StateStats> stats = state_stats(t);
+    if (stats.empty()) {
+        for (const char* n :
+             {"fig1b_phi_j0", "fig6a_pressure", "fig6b_shear_modulus", "fig6c_energy",
+              "fig7a_yield_phi_j0", "fig7b_yield_phi_js", "fig9b_gamma_s"})
+            skip(n, "no replicas.csv, partial.csv or aggregate.csv (or no successful replica)");
+    } else {
+        add("fig1b_phi_j0", phi_j0_plot(stats));
+        add("fig6a_pressure", critical_scaling_plot(stats, StateQuantity::Pressure));
+        add("fig6b_shear_modulus", critical_scaling_plot(stats, StateQuantity::ShearModulus));
+        add("fig6c_energy", critical_scaling_plot(stats, StateQuantity::Energy));
+        add("fig7a_yield_phi_j0", yield_stress_plot(stats, false));
+        add("fig7b_yield_phi_js", yield_stress_plot(stats, true));
+        add("fig9b_gamma_s", gamma_s_plot(stats));
+    }
+    if (t.shear) {
+        for (double pm : distinct_values(*t.shear, "phi_max")) {
+            const auto curves =
+                shear_curves(*t.shear, pm, {"sigma_xy", "pressure", "energy", "phi", "mu"});
+            const std::string sfx = pm_suffix(pm);
+            // The paper's Fig. 2 is well trained (phi_MAX = 1.2), Fig. 3 poorly (0.8415).
+            const std::string fig = pm < 0.85 ? "fig3" : "fig2";
+            add(fig + "a_sigma_xy" + sfx, shear_response_plot(curves, ShearQuantity::SigmaXY));
+            add(fig + "b_pressure" + sfx, shear_response_plot(curves, ShearQuantity::Pressure));
+            add(fig + "c_energy" + sfx, shear_response_plot(curves, ShearQuantity::Energy));
+            add("fig4_sigma_map" + sfx, stress_map_plot(curves));
+            add("fig9a_mu" + sfx, shear_response_plot(curves, ShearQuantity::Friction));
+            add("fig9c_mu_collapse" + sfx, friction_collapse_plot(curves));
+        }
+    } else {
+        for (const char* n :
+             {"fig2_3_shear_response", "fig4_sigma_map", "fig9a_mu", "fig9c_mu_collapse"})
+            skip(n, "no shear.csv");
+    }
+    if (t.phij)
+        add("fig5a_phi_j_gamma", phi_j_gamma_plot(phi_j_curves(*t.phij)));
+    else
+        skip("fig5a_phi_j_gamma", "no phij.csv");
+    if (t.np_shear)
+        add("fig5b_np_phi_gamma", np_phi_gamma_plot(np_shear_curves(*t.np_shear)));
+    else
+        skip("fig5b_np_phi_gamma", "no np_shear.csv");
+    if (t.shear && t.phij) {
+        for (double pm : distinct_values(*t.phij, "phi_max")) {
+            const std::string sfx = pm_suffix(pm);
+            add("fig8a_pressure_phi_j" + sfx, jamming_distance_plot(*t.shear, *t.phij, pm, false));
+            add("fig8b_sigma_phi_j" + sfx, jamming_distance_plot(*t.shear, *t.phij, pm, true));
+        }
+    } else {
+        skip("fig8_phi_j_distance", "needs shear.csv and phij.csv: one is missing");
+    }
+    return out;
+}
+
+}  // namespace jam::viz

@@ -1,0 +1,75 @@
+// The figure types of Kawasaki & Miyazaki, "Shear jamming and shear melting in mechanically
+// trained frictionless particles", built as Plots from a sweep's CSV tables (sweep_tables.hpp).
+// Each builder returns one panel; render it with render_plot(plot, renderer). Error bars are
+// +- one standard error over seeds, drawn as unnamed vertical segments in the series' colour.
+//   SweepTables t = load_sweep_tables(dir);
+//   for (const Figure& f : build_figures(t)) if (f.plot) write_png(render_plot(*f.plot, r), ...);
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viz/plot.hpp"
+#include "viz/sweep_tables.hpp"
+
+namespace jam::viz {
+
+// The jamming density of sheared configurations (paper Sec. 3.3, Figs. 5a and 7b).
+constexpr double kPhiJS = 0.8426;
+
+// Fig. 1a: U vs phi along the compression-decompression training, the first replica of each
+// phi_MAX, log U (zero energies are off the log axis).
+Plot training_energy_plot(const Table& training);
+
+// Fig. 1b: phi_J0 vs phi_MAX, mean +- s.e. over seeds.
+Plot phi_j0_plot(const std::vector<StateStats>& stats);
+
+// Figs. 2 and 3 (and 9a): a seed-averaged shear observable vs the applied strain, log-log, one
+// series per dphi at one phi_MAX, with +- s.e. bands as thin lines.
+enum class ShearQuantity { SigmaXY, Pressure, Energy, Friction };
+Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q);
+
+// Fig. 4: sigma_xy colour map over (phi, gamma) for one phi_MAX (log gamma). x is the curves'
+// mean "phi" column when they carry it, else dphi (log dphi when every dphi is positive). Each
+// column is a seed-averaged shear curve drawn over the half-way span to its neighbours;
+// sigma_xy below 1e-6 of the maximum (unjammed) takes the bottom colour.
+Plot stress_map_plot(const std::vector<ShearCurve>& curves);
+
+// Fig. 5a: phi_J(gamma) per phi_MAX (log gamma), dashed line at phi_JS.
+Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves);
+// Fig. 5b: phi(gamma) at constant pressure per phi_MAX (log gamma), dashed line at phi_JS.
+Plot np_phi_gamma_plot(const std::vector<ShearCurve>& np_curves);
+
+// Fig. 6: P, G (Hessian) or U vs phi - phi_J0, log-log, one series per phi_MAX, with the
+// power-law fit over every dphi > 0 point as a dashed black line named by its formula.
+enum class StateQuantity { Pressure, ShearModulus, Energy };
+Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q);
+
+// Fig. 7: yield stress vs phi - phi_J0 (a) or phi - phi_JS (b, with the power-law fit).
+Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js);
+
+// Fig. 8: P (or sigma_xy) vs phi - phi_J(gamma) at the gammas of phij.csv for one phi_MAX: each
+// shear curve is read at gamma and paired with its replica's phi_J(gamma); one series per gamma,
+// power-law fit over all points.
+Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max, bool sigma);
+
+// Fig. 9b: gamma_s vs dphi per phi_MAX, log-log, with the power-law fit.
+Plot gamma_s_plot(const std::vector<StateStats>& stats);
+// Fig. 9c: mu / dphi^0.5 vs gamma / dphi per dphi > 0 (curves averaged with the "mu" column).
+Plot friction_collapse_plot(const std::vector<ShearCurve>& curves);
+
+// Legend text of a fit: "fit P = 0.287 (φ−φ_J0)^1.03".
+std::string power_law_label(const std::string& y, const std::string& x, double prefactor,
+                            double exponent);
+
+// Every figure the tables have data for, in paper order; a figure without its table carries
+// the reason in `skipped` instead of a plot. Names are file stems ("fig2a_sigma_xy_phimax1.2").
+struct Figure {
+    std::string name;
+    std::optional<Plot> plot;
+    std::string skipped;
+};
+std::vector<Figure> build_figures(const SweepTables& tables);
+
+}  // namespace jam::viz

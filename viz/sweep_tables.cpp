@@ -1,0 +1,376 @@
+#include "viz/sweep_tables.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/errors.hpp"
+
+namespace jam::viz {
+
+namespace {
+
+// Splits one CSV line; double quotes protect commas and "" is a literal quote.
+std::vector<std::string> split_csv(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+        const char c = line[k];
+        if (quoted) {
+            if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') {
+                out.back() += '"';
+                ++k;
+            } else if (c == '"') {
+                quoted = false;
+            } else {
+                out.back() += c;
+            }
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            out.emplace_back();
+        } else if (c != '\r') {
+            out.back() += c;
+        }
+    }
+    return out;
+}
+
+double to_number(const std::string& s) {
+    if (s.empty()) return NAN;
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);  // accepts "nan", "inf", "-0"
+    if (end == s.c_str() || *end != '\0') return NAN;
+    return v;
+}
+
+}  // namespace
+
+Table Table::read(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open the table");
+    return parse(in, path);
+}
+
+Table Table::parse(std::istream& in, const std::string& source) {
+    Table t;
+    t.source_ = source;
+    std::string line;
+    if (!std::getline(in, line) || line.empty())
+        throw InputError(source + ": empty table (no header line)");
+    t.names_ = split_csv(line);
+    for (std::size_t c = 0; c < t.names_.size(); ++c) {
+        if (t.names_[c].empty())
+            throw InputError(source + ":1: column " + std::to_string(c + 1) + " has no name");
+        if (!t.index_.emplace(t.names_[c], c).second)
+            throw InputError(source + ":1: column '" + t.names_[c] + "' appears twice");
+    }
+    t.values_.resize(t.names_.size());
+    t.texts_.resize(t.names_.size());
+    long line_no = 1;
+    while (std::getline(in, line)) {
+        ++line_no;
+        if (line.empty() || line == "\r") continue;
+        std::vector<std::string> cells = split_csv(line);
+        // A repeated header (a partial table appended to by a resumed run) is skipped.
+        if (cells == t.names_) continue;
+        if (cells.size() != t.names_.size())
+            throw InputError(source + ":" + std::to_string(line_no) + ": " +
+                             std::to_string(cells.size()) + " cells, the header has " +
+                             std::to_string(t.names_.size()));
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+            t.values_[c].push_back(to_number(cells[c]));
+            t.texts_[c].push_back(std::move(cells[c]));
+        }
+        ++t.rows_;
+    }
+    return t;
+}
+
+std::size_t Table::column_index(const std::string& column) const {
+    const auto it = index_.find(column);
+    if (it == index_.end()) {
+        std::string have;
+        for (const std::string& n : names_) have += (have.empty() ? "" : ", ") + n;
+        throw InputError(source_ + ": no column '" + column + "' (columns: " + have + ")");
+    }
+    return it->second;
+}
+
+const std::vector<double>& Table::col(const std::string& column) const {
+    return values_[column_index(column)];
+}
+
+const std::vector<std::string>& Table::text(const std::string& column) const {
+    return texts_[column_index(column)];
+}
+
+std::vector<double> Table::col_or(const std::string& column, double fill) const {
+    return has(column) ? col(column) : std::vector<double>(rows_, fill);
+}
+
+void Table::require(const std::vector<std::string>& columns) const {
+    std::string missing;
+    for (const std::string& c : columns)
+        if (!has(c)) missing += (missing.empty() ? "'" : ", '") + c + "'";
+    if (!missing.empty()) throw InputError(source_ + ": missing column(s) " + missing);
+}
+
+SweepTables load_sweep_tables(const std::string& dir) {
+    namespace fs = std::filesystem;
+    if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
+    SweepTables t;
+    t.dir = dir;
+    auto load = [&](std::optional<Table>& slot, const char* name) {
+        const fs::path p = fs::path(dir) / name;
+        if (fs::exists(p)) slot = Table::read(p.string());
+    };
+    load(t.replicas, "replicas.csv");
+    if (!t.replicas) load(t.replicas, "partial.csv");
+    load(t.aggregate, "aggregate.csv");
+    load(t.training, "training.csv");
+    load(t.shear, "shear.csv");
+    load(t.phij, "phij.csv");
+    load(t.np_shear, "np_shear.csv");
+    return t;
+}
+
+bool same_value(double a, double b) {
+    return a == b || std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
+}
+
+std::vector<double> distinct_values(const Table& t, const std::string& column) {
+    std::vector<double> v;
+    for (double x : t.col(column))
+        if (std::isfinite(x)) v.push_back(x);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end(), same_value), v.end());
+    return v;
+}
+
+Stat mean_and_error(const std::vector<double>& samples) {
+    Stat s;
+    double sum = 0, sum2 = 0;
+    for (double x : samples)
+        if (std::isfinite(x)) {
+            sum += x;
+            sum2 += x * x;
+            ++s.count;
+        }
+    if (s.count == 0) return s;
+    s.mean = sum / s.count;
+    if (s.count > 1) {
+        const double var = std::max(0.0, (sum2 - s.count * s.mean * s.mean) / (s.count - 1));
+        s.err = std::sqrt(var / s.count);
+    }
+    return s;
+}
+
+std::vector<StateStats> state_stats_from_replicas(const Table& r) {
+    r.require({"phi_max", "phi_j0", "dphi", "phi", "energy", "pressure", "z", "g_hessian",
+               "yield_stress"});
+    const auto &pm = r.col("phi_max"), &pj = r.col("phi_j0"), &dp = r.col("dphi");
+    const std::vector<double> gs = r.col_or("gamma_s", NAN);
+    std::vector<StateStats> out;
+    for (double phi_max : distinct_values(r, "phi_max"))
+        for (double dphi : distinct_values(r, "dphi")) {
+            std::vector<std::size_t> rows;
+            for (std::size_t k = 0; k < r.rows(); ++k)
+                if (same_value(pm[k], phi_max) && same_value(dp[k], dphi) && pj[k] > 0)
+                    rows.push_back(k);
+            if (rows.empty()) continue;
+            auto stat = [&](const std::vector<double>& c) {
+                std::vector<double> v;
+                for (std::size_t k : rows) v.push_back(c[k]);
+                return mean_and_error(v);
+            };
+            StateStats s;
+            s.phi_max = phi_max;
+            s.dphi = dphi;
+            s.count = int(rows.size());
+            s.phi_j0 = stat(pj);
+            s.phi = stat(r.col("phi"));
+            s.pressure = stat(r.col("pressure"));
+            s.g_hessian = stat(r.col("g_hessian"));
+            s.energy = stat(r.col("energy"));
+            s.z = stat(r.col("z"));
+            s.yield_stress = stat(r.col("yield_stress"));
+            s.gamma_s = stat(gs);
+            out.push_back(s);
+        }
+    return out;
+}
+
+std::vector<StateStats> state_stats_from_aggregate(const Table& a) {
+    a.require({"phi_max", "dphi", "count", "phi_j0", "phi_j0_err", "pressure", "pressure_err",
+               "g_hessian", "g_hessian_err", "energy", "energy_err", "z", "z_err", "yield_stress",
+               "yield_stress_err"});
+    const std::vector<double> gs = a.col_or("gamma_s", NAN), gse = a.col_or("gamma_s_err", 0);
+    std::vector<StateStats> out;
+    for (std::size_t k = 0; k < a.rows(); ++k) {
+        const int n = int(a.col("count")[k]);
+        auto stat = [&](const std::string& c) {
+            return Stat{a.col(c)[k], a.col(c + "_err")[k], n};
+        };
+        StateStats s;
+        s.phi_max = a.col("phi_max")[k];
+        s.dphi = a.col("dphi")[k];
+        s.count = n;
+        s.phi_j0 = stat("phi_j0");
+        s.phi = {s.phi_j0.mean + s.dphi, s.phi_j0.err, n};
+        s.pressure = stat("pressure");
+        s.g_hessian = stat("g_hessian");
+        s.energy = stat("energy");
+        s.z = stat("z");
+        s.yield_stress = stat("yield_stress");
+        s.gamma_s = {gs[k], gse[k], n};
+        out.push_back(s);
+    }
+    return out;
+}
+
+std::vector<StateStats> state_stats(const SweepTables& t) {
+    if (t.replicas) return state_stats_from_replicas(*t.replicas);
+    if (t.aggregate) return state_stats_from_aggregate(*t.aggregate);
+    return {};
+}
+
+const std::vector<Stat>& ShearCurve::at(const std::string& column) const {
+    const auto it = values.find(column);
+    if (it == values.end()) throw InputError("shear curve has no averaged column '" + column + "'");
+    return it->second;
+}
+
+namespace {
+
+// Rows of each replica in file order, for the rows that pass `keep`.
+template <class Keep>
+std::map<long, std::vector<std::size_t>> rows_by_replica(const Table& t, Keep keep) {
+    std::map<long, std::vector<std::size_t>> by;
+    const auto& rep = t.col("replica");
+    for (std::size_t k = 0; k < t.rows(); ++k)
+        if (keep(k)) by[long(rep[k])].push_back(k);
+    return by;
+}
+
+// Averages replicas' runs (each a list of row indices in step order) at equal step index.
+ShearCurve average_runs(const Table& t, const std::vector<std::vector<std::size_t>>& runs,
+                        const std::vector<std::string>& columns) {
+    ShearCurve c;
+    c.replicas = int(runs.size());
+    if (runs.empty()) return c;
+    std::size_t steps = runs.front().size();
+    for (const auto& r : runs) steps = std::min(steps, r.size());
+    const auto& gamma = t.col("gamma");
+    std::vector<double> g;
+    for (std::size_t s = 0; s < steps; ++s) {
+        g.clear();
+        for (const auto& r : runs) g.push_back(gamma[r[s]] - gamma[r.front()]);
+        c.gamma.push_back(mean_and_error(g).mean);
+    }
+    for (const std::string& name : columns) {
+        std::vector<Stat>& out = c.values[name];
+        const bool mu = name == "mu";
+        const std::vector<double>& v = t.col(mu ? "sigma_xy" : name);
+        const std::vector<double>* p = mu ? &t.col("pressure") : nullptr;
+        for (std::size_t s = 0; s < steps; ++s) {
+            g.clear();
+            for (const auto& r : runs) g.push_back(mu ? v[r[s]] / (*p)[r[s]] : v[r[s]]);
+            out.push_back(mean_and_error(g));
+        }
+    }
+    return c;
+}
+
+// Splits a replica's rows into runs at each step-0 row (one shear run per state point).
+std::vector<std::vector<std::size_t>> split_runs(const Table& t,
+                                                 const std::vector<std::size_t>& rows) {
+    std::vector<std::vector<std::size_t>> runs;
+    const auto& step = t.col("step");
+    for (std::size_t k : rows) {
+        if (runs.empty() || step[k] == 0) runs.emplace_back();
+        runs.back().push_back(k);
+    }
+    return runs;
+}
+
+}  // namespace
+
+std::vector<ShearCurve> shear_curves(const Table& t, double phi_max,
+                                     const std::vector<std::string>& columns) {
+    t.require({"replica", "phi_max", "dphi", "step", "gamma"});
+    for (const std::string& c : columns) t.require({c == "mu" ? "sigma_xy" : c});
+    const auto &pm = t.col("phi_max"), &dp = t.col("dphi");
+    std::vector<ShearCurve> out;
+    for (double dphi : distinct_values(t, "dphi")) {
+        const auto by = rows_by_replica(t, [&](std::size_t k) {
+            return same_value(pm[k], phi_max) && same_value(dp[k], dphi);
+        });
+        std::vector<std::vector<std::size_t>> runs;
+        for (const auto& [rep, rows] : by)
+            for (auto& r : split_runs(t, rows)) runs.push_back(std::move(r));
+        if (runs.empty()) continue;
+        ShearCurve c = average_runs(t, runs, columns);
+        c.phi_max = phi_max;
+        c.dphi = dphi;
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+std::vector<ShearCurve> np_shear_curves(const Table& t) {
+    t.require({"replica", "phi_max", "step", "gamma", "phi", "pressure"});
+    const auto& pm = t.col("phi_max");
+    std::vector<ShearCurve> out;
+    for (double phi_max : distinct_values(t, "phi_max")) {
+        const auto by =
+            rows_by_replica(t, [&](std::size_t k) { return same_value(pm[k], phi_max); });
+        std::vector<std::vector<std::size_t>> runs;
+        for (const auto& [rep, rows] : by)
+            for (auto& r : split_runs(t, rows)) runs.push_back(std::move(r));
+        ShearCurve c = average_runs(t, runs, {"phi", "pressure"});
+        c.phi_max = phi_max;
+        c.dphi = NAN;
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+std::vector<PhiJCurve> phi_j_curves(const Table& t) {
+    t.require({"phi_max", "gamma", "phi_j"});
+    const auto &pm = t.col("phi_max"), &g = t.col("gamma"), &pj = t.col("phi_j");
+    std::vector<PhiJCurve> out;
+    for (double phi_max : distinct_values(t, "phi_max")) {
+        PhiJCurve c;
+        c.phi_max = phi_max;
+        for (double gamma : distinct_values(t, "gamma")) {
+            std::vector<double> v;
+            for (std::size_t k = 0; k < t.rows(); ++k)
+                if (same_value(pm[k], phi_max) && same_value(g[k], gamma)) v.push_back(pj[k]);
+            const Stat s = mean_and_error(v);
+            if (s.count == 0) continue;
+            c.gamma.push_back(gamma);
+            c.phi_j.push_back(s);
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq) {
+    for (std::size_t k = 0; k + 1 < std::min(x.size(), y.size()); ++k) {
+        const double a = x[k], b = x[k + 1];
+        if (!((xq >= a && xq <= b) || (xq <= a && xq >= b))) continue;
+        if (a == b) return y[k];
+        const bool lg = a > 0 && b > 0 && xq > 0;
+        const double t = lg ? std::log(xq / a) / std::log(b / a) : (xq - a) / (b - a);
+        return y[k] + t * (y[k + 1] - y[k]);
+    }
+    return NAN;
+}
+
+}  // namespace jam::viz

@@ -1,0 +1,111 @@
+// The CSV tables an ensemble sweep writes (engine/protocols/ensemble.cpp, write_*_csv), read by
+// column name, and the reductions the paper's figures need: seed averages with standard errors
+// per (phi_MAX, dphi) state point, and seed-averaged shear curves at equal step index (every
+// replica of a sweep runs the same strain schedule).
+//   SweepTables t = load_sweep_tables("/tmp/runs/small");
+//   if (t.shear) for (const ShearCurve& c : shear_curves(*t.shear, 1.2)) ...
+#pragma once
+
+#include <cmath>
+#include <istream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace jam::viz {
+
+// A CSV table: a header line of column names, then rows. Cells are kept as numbers (NaN for
+// "nan", empty or non-numeric cells) and as text. Quoted cells may hold commas.
+class Table {
+  public:
+    // Throws InputError naming the path when the file cannot be read or is malformed.
+    static Table read(const std::string& path);
+    // `source` names the stream in error messages.
+    static Table parse(std::istream& in, const std::string& source);
+
+    const std::string& source() const { return source_; }
+    const std::vector<std::string>& columns() const { return names_; }
+    std::size_t rows() const { return rows_; }
+    bool has(const std::string& column) const { return index_.count(column) != 0; }
+    // The column's values; throws InputError naming the file and the column when it is absent.
+    const std::vector<double>& col(const std::string& column) const;
+    const std::vector<std::string>& text(const std::string& column) const;
+    // The column, or `fill` in every row when the file lacks it (older sweeps lack gamma_s).
+    std::vector<double> col_or(const std::string& column, double fill) const;
+    // Throws one InputError naming the file and every absent column.
+    void require(const std::vector<std::string>& columns) const;
+
+  private:
+    std::size_t column_index(const std::string& column) const;
+    std::string source_;
+    std::vector<std::string> names_;
+    std::map<std::string, std::size_t> index_;
+    std::vector<std::vector<double>> values_;
+    std::vector<std::vector<std::string>> texts_;
+    std::size_t rows_ = 0;
+};
+
+// The tables of one sweep directory; absent files stay empty. The replica table is replicas.csv,
+// or partial.csv (written while a sweep runs) when replicas.csv is absent.
+struct SweepTables {
+    std::string dir;
+    std::optional<Table> replicas, aggregate, training, shear, phij, np_shear;
+};
+SweepTables load_sweep_tables(const std::string& dir);
+
+// Sorted distinct values of a column (values within a relative 1e-9 count as equal).
+std::vector<double> distinct_values(const Table& t, const std::string& column);
+bool same_value(double a, double b);
+
+// Mean and standard error of the mean over seeds (err = 0 for one sample).
+struct Stat {
+    double mean = NAN, err = 0;
+    int count = 0;
+};
+Stat mean_and_error(const std::vector<double>& samples);  // non-finite samples are skipped
+
+// One state point (phi_MAX, dphi) averaged over seeds.
+struct StateStats {
+    double phi_max = 0, dphi = 0;
+    int count = 0;
+    Stat phi_j0, phi, pressure, g_hessian, energy, z, yield_stress, gamma_s;
+};
+// From replicas.csv / partial.csv with the rule of jam::aggregate (replicas that found no
+// phi_J0 are skipped), so it reproduces aggregate.csv; a missing gamma_s column gives NaN.
+std::vector<StateStats> state_stats_from_replicas(const Table& replicas);
+// From aggregate.csv (phi = phi_j0 + dphi there; gamma_s when the file has it).
+std::vector<StateStats> state_stats_from_aggregate(const Table& aggregate);
+// Replicas when present (they carry phi), else the aggregate; empty when neither is.
+std::vector<StateStats> state_stats(const SweepTables& t);
+
+// A seed-averaged curve against the applied strain. gamma is gamma - gamma(step 0) (the start
+// strain of a shear-stabilised state is not zero), averaged over replicas at equal step index;
+// only steps every contributing replica reached are kept.
+struct ShearCurve {
+    double phi_max = 0, dphi = 0;
+    int replicas = 0;
+    std::vector<double> gamma;
+    std::map<std::string, std::vector<Stat>> values;  // column -> one Stat per step
+    const std::vector<Stat>& at(const std::string& column) const;
+};
+// shear.csv, grouped by dphi at one phi_MAX, in increasing dphi. `columns` are averaged
+// (a column named "mu" is sigma_xy / pressure per replica and step).
+std::vector<ShearCurve> shear_curves(const Table& shear, double phi_max,
+                                     const std::vector<std::string>& columns = {
+                                         "sigma_xy", "pressure", "energy"});
+// np_shear.csv: one curve per phi_MAX (dphi = NaN), averaging phi and pressure.
+std::vector<ShearCurve> np_shear_curves(const Table& np_shear);
+
+// phi_J(gamma) per phi_MAX averaged over replicas at each gamma of phij.csv.
+struct PhiJCurve {
+    double phi_max = 0;
+    std::vector<double> gamma;
+    std::vector<Stat> phi_j;
+};
+std::vector<PhiJCurve> phi_j_curves(const Table& phij);
+
+// Linear interpolation of y(x) at xq on a monotone x (log-log when both positive); NaN outside.
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq);
+
+}  // namespace jam::viz
