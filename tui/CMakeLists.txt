@@ -40,3 +40,18 @@ endif()
 
 add_executable(jamscope main.cpp)
 target_link_libraries(jamscope PRIVATE jam_tui jam_warnings)
+
+# Fuzz targets (tests/fuzz; the top level does not know them): clang only, opt-in.
+option(JAM_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(JAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "JAM_FUZZ needs clang: CC=clang CXX=clang++ (see tests/fuzz/run.sh)")
+  endif()
+  # Coverage instrumentation for the code under test, so libFuzzer is guided through it.
+  foreach(t jam_tui jam_io)
+    if(TARGET ${t})
+      target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+    endif()
+  endforeach()
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
+endif()

@@ -192,6 +192,7 @@ std::string help_text(const std::string& topic_in) {
     std::vector<std::string> words;
     std::istringstream is(topic);
     for (std::string w; is >> w;) words.push_back(w);
+    if (words.empty()) return help_text("");  // only whitespace (found by the fuzzer: "\r")
     std::vector<std::string> firsts, exact_group;
     for (const CommandSpec& c : command_table()) {
         const std::string f = c.first_word();

@@ -223,9 +223,9 @@ void Dashboard::draw() {
     refresh();
     if (!preview_escapes_.empty() && (changed || ++ticks_ % 10 == 0)) {
         // Re-sent once a second too, in case the terminal lost it (ncurses does not know it).
-        std::fputs("\x1b7", stdout);  // save cursor
+        std::fputs("\x1b" "7", stdout);  // save cursor
         std::fputs(preview_escapes_.c_str(), stdout);
-        std::fputs("\x1b8", stdout);  // restore cursor
+        std::fputs("\x1b" "8", stdout);  // restore cursor
         std::fflush(stdout);
     }
     preview_dirty_ = false;

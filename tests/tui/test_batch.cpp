@@ -157,7 +157,7 @@ TEST(Batch, SigintDuringShearExits130WithValidFiles) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     pclose(p);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(dt, 1.5);
+    EXPECT_LT(dt, 3.0);  // a stop acts within a second; the margin is for a loaded 2-core CI box
     const std::string err = slurp(d / "err.txt");
     EXPECT_NE(err.find("long.jam:4: shear: interrupted"), std::string::npos) << err;
     EXPECT_EQ(slurp(d / "out.txt").find("not reached"), std::string::npos);

@@ -199,6 +199,7 @@ TEST(Help, EveryCommandAndKeyIsDocumented) {
     EXPECT_NE(help_text("she").find("usage: shear"), std::string::npos);  // prefix
     EXPECT_NE(help_text("inspect").find("inspect contact"), std::string::npos);  // group
     EXPECT_THROW(help_text("sh"), ParseError);
+    EXPECT_EQ(help_text("\r"), help_text(""));  // fuzzer find: whitespace-only topic
     try {
         help_text("sheer");
         FAIL();

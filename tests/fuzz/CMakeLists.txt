@@ -1,0 +1,11 @@
+# libFuzzer targets: built only with clang and -DJAM_FUZZ=ON (tests/fuzz/run.sh does both).
+add_executable(fuzz_parser fuzz_parser.cpp)
+target_link_libraries(fuzz_parser PRIVATE jam_tui)
+target_compile_options(fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined -g)
+target_link_options(fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+if(TARGET jam_io)
+  add_executable(fuzz_importers fuzz_importers.cpp)
+  target_link_libraries(fuzz_importers PRIVATE jam_io)
+  target_compile_options(fuzz_importers PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(fuzz_importers PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
