@@ -38,6 +38,7 @@ if(JAM_BUILD_VIZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viz/CMakeLists.txt)
 endif()
 if(JAM_BUILD_TUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tui/CMakeLists.txt)
   add_subdirectory(tui)
+  target_link_libraries(jam_tui PUBLIC jam_par)  # sweeps across MPI ranks
 endif()
 add_subdirectory(bench)
 if(JAM_BUILD_TESTS)

@@ -121,8 +121,9 @@ SweepOutput run_sweep_distributed(const SweepParams& p, int threads, const RunCo
     for (size_t k = 0; k < all.size(); ++k)
         if (static_cast<int>(k % out.ranks) == out.rank) mine.push_back(all[k]);
     std::vector<ReplicaResult> own = run_sweep(p, threads, control, on_done, mine);
-    std::filesystem::create_directories(outdir);
-    if (out.ranks > 1)
+    const bool files = !outdir.empty();
+    if (files) std::filesystem::create_directories(outdir);
+    if (files && out.ranks > 1)
         write_atomically(outdir / ("rank-" + std::to_string(out.rank) + ".csv"),
                          table([&](std::ostream& o) { write_replica_csv(o, own); }));
 #ifdef JAM_HAVE_MPI
@@ -162,12 +163,12 @@ SweepOutput run_sweep_distributed(const SweepParams& p, int threads, const RunCo
             return a.replica < b.replica;
         });
         out.results = std::move(merged);
-        write_sweep_tables(outdir, p, out.results);
+        if (files) write_sweep_tables(outdir, p, out.results);
         return out;
     }
 #endif
     out.results = std::move(own);
-    write_sweep_tables(outdir, p, out.results);
+    if (files) write_sweep_tables(outdir, p, out.results);
     return out;
 }
 

@@ -40,7 +40,8 @@ struct SweepOutput {
     bool root() const { return rank == 0; }
 };
 
-// Runs the sweep (see the file comment). `on_done` sees each replica this rank finishes.
+// Runs the sweep (see the file comment); an empty outdir writes no files. `on_done` sees each
+// replica this rank finishes.
 SweepOutput run_sweep_distributed(const SweepParams& p, int threads, const RunControl* control,
                                   const std::filesystem::path& outdir,
                                   const std::function<void(const ReplicaResult&)>& on_done = {});

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "engine/protocols/ensemble.hpp"
+#include "mpi/distributed_sweep.hpp"
 #include "tui/session_internal.hpp"
 
 namespace jam::tui {
@@ -23,11 +24,6 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
     return out;
 }
 
-void write_table(const std::string& path, const std::function<void(std::ostream&)>& fn) {
-    std::ofstream os(path);
-    fn(os);
-    if (!os) throw InputError("sweep: cannot write '" + path + "'");
-}
 
 }  // namespace
 
@@ -69,17 +65,17 @@ void Session::cmd_sweep(const Command& c) {
             };
             job.ctx.report({"sweep", 0, 0.0, std::to_string(total) + " replicas on " +
                                                  std::to_string(threads) + " threads"});
-            const auto results = run_sweep(p, threads, job.ctx.control, on_done);
+            // Threads here, and replicas dealt across ranks under mpirun (jam_par); rank 0
+            // gathers and writes the merged tables (aggregate.csv, replicas.csv, training.csv,
+            // timing.csv, shear.csv, phij.csv, np_shear.csv), other ranks their rank-K.csv.
+            const par::SweepOutput so = par::run_sweep_distributed(
+                p, threads, job.ctx.control, std::filesystem::path(out_dir),
+                on_done);
+            const auto& results = so.results;
             const auto agg = aggregate(results);
             job.protocol = "sweep";
             job.stopped = job.ctx.control && job.ctx.control->stop_requested();
-            if (!out_dir.empty()) {
-                write_table(out_dir + "/summary.csv", [&](std::ostream& os) { write_aggregate_csv(os, agg); });
-                write_table(out_dir + "/replicas.csv", [&](std::ostream& os) { write_replica_csv(os, results); });
-                write_table(out_dir + "/training.csv", [&](std::ostream& os) { write_training_csv(os, results); });
-                if (p.do_shear)
-                    write_table(out_dir + "/shear.csv", [&](std::ostream& os) { write_shear_csv(os, results); });
-            }
+            if (!so.root()) return;  // rank 0 reports for everyone
             if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0;
             if (c.flag("json")) {
                 JsonWriter w(job.report);
