@@ -152,7 +152,7 @@ void Overlay::draw(const Frame& frame, const SceneLegend& legend, const RenderSt
                 r = {scene.x1 - pad - w, scene.y1 - pad - h, scene.x1 - pad, scene.y1 - pad};
             }
             if (r.h() > 6 * fpx)
-                pp.stress_strain(r, *history, frame.obs.gamma, frame.obs.sigma_xy, o.log_gamma,
+                pp.stress_strain(r, *history, frame.obs.gamma - frame.strain_origin, frame.obs.sigma_xy, o.log_gamma,
                                  o.log_sigma, !side);
         }
     });

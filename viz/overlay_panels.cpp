@@ -61,7 +61,7 @@ float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
     };
     std::vector<Row> rows = {
         {"step", std::to_string(f.step) + (f.protocol.empty() ? "" : "  (" + f.protocol + ")")},
-        {"γ", fmt("%.6g", o.gamma)},
+        {"γ", fmt("%.6g", o.gamma - f.strain_origin)},  // applied strain
         {"φ", fmt("%.5f", o.phi)},
         {"P", fmt("%.4e", o.pressure)},
         {"σ_xy", fmt("%.4e", o.sigma_xy)},

@@ -66,7 +66,7 @@ void RenderSink::run() {
                 queue_.pop_front();
                 cv_.notify_all();
             }
-            history.push_back({f->obs.gamma, f->obs.sigma_xy, f->plastic_event});
+            history.push_back({f->obs.gamma - f->strain_origin, f->obs.sigma_xy, f->plastic_event});
             if (!reference || params_.reference == ReferenceFrame::None) reference = f;
             const Frame* ref =
                 params_.reference == ReferenceFrame::None ? nullptr : reference.get();

@@ -154,7 +154,15 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     } else {
         r0.reason = StopReason::Converged;
     }
-    FramePtr prev = make_frame(c, ctx.model, name, ctx.frame_counter++, p.start_step, &r0);
+    auto first = std::const_pointer_cast<Frame>(
+        make_frame(c, ctx.model, name, ctx.frame_counter++, p.start_step, &r0));
+    // The applied strain counts from the state the (fresh) run started at; a resumed run's
+    // checkpointed state is already start_step increments past it.
+    double applied_before = 0;
+    for (long k = 0; k < p.start_step; ++k) applied_before += inc[static_cast<size_t>(k)];
+    const double origin = c.box.strain() - applied_before;
+    first->strain_origin = origin;
+    FramePtr prev = first;
     res.records.push_back(record_of(*prev, 0.0, p.start_step));
     if (p.start_step == 0) ctx.emit(prev);
     auto prev_set = contact_set(prev->contacts);
@@ -179,14 +187,16 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
             res.failure = "step " + std::to_string(step) + ": " + to_string(r.reason);
         auto fr = std::const_pointer_cast<Frame>(make_frame(c, ctx.model, name, 0, step, &r));
         fr->dgamma = inc[k];
+        fr->strain_origin = origin;
         const auto now = contact_set(fr->contacts);
         for (const auto& pr : now) fr->contacts_made += !prev_set.count(pr);
         for (const auto& pr : prev_set) fr->contacts_broken += !now.count(pr);
         // Plastic event: the stress moves against the strain increment by more than the
-        // tolerance (an elastic branch has d sigma_xy / d gamma > 0).
+        // tolerance (an elastic branch has d sigma_xy / d gamma > 0). Below p_floor the packing
+        // is unjammed and the stress is noise, not a yielding event.
         const double scale = std::max(fr->obs.pressure, std::abs(fr->obs.sigma_xy));
         const double dsig = (fr->obs.sigma_xy - prev->obs.sigma_xy) * (inc[k] > 0 ? 1 : -1);
-        fr->plastic_event = dsig < -p.plastic_drop * scale && scale > 0;
+        fr->plastic_event = scale > p.plastic_floor && dsig < -p.plastic_drop * scale;
         res.records.push_back(record_of(*fr, inc[k], step));
         const bool emit = p.frame_every > 0 && (step % p.frame_every == 0 || k + 1 == inc.size());
         if (emit) {

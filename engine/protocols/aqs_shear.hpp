@@ -38,6 +38,7 @@ struct ShearParams {
     std::optional<double> pressure;  // constant-pressure AQS at P0 (box area relaxed)
     double plastic_drop = 1e-3;      // a step is plastic if sigma_xy drops by more than this
                                      // fraction of max(P, |sigma_xy|)
+    double plastic_floor = 1e-8;     // no events while max(P, |sigma_xy|) is below this (unjammed)
     int frame_every = 1;             // emit a frame every k steps (observables always recorded)
     // Resume: continue with increment number start_step (0 = a fresh run). The configuration
     // passed in must be the one checkpointed after step start_step; the start state is then not
