@@ -136,7 +136,7 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
         const bool line = s.style != SeriesStyle::Scatter;
         const bool mark = s.style != SeriesStyle::Line;
         const float hw = 0.5f * s.line_px, dash = 4 * s.line_px, gap = 2.5f * s.line_px;
-        float phase = 0;  // distance along the dash pattern
+        double phase = 0;  // distance along the dash pattern
         bool have_prev = false;
         float px = 0, py = 0;
         for (std::size_t k = 0; k < s.x.size(); ++k) {
@@ -152,11 +152,15 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
                     segs.push_back({px, py, qx, qy, hw, c});
                 } else {
                     const float len = std::hypot(qx - px, qy - py);
-                    float t = 0;
+                    double t = 0;
                     while (t < len) {
-                        const float period = dash + gap;
-                        const float in = std::fmod(phase, period);
-                        const float step = std::min(len - t, (in < dash ? dash : period) - in);
+                        const double period = dash + gap;
+                        const double in = std::fmod(phase, period);
+                        // At least 1e-6 px: a rounded `in` just short of a dash boundary gave
+                        // steps below the precision of `phase`, which then never moved (an
+                        // endless loop filling `segs` on long dashed lines).
+                        const double step = std::max(
+                            1e-6, std::min(len - t, (in < dash ? dash : period) - in));
                         if (in < dash) {
                             const float a = t / len, b = (t + step) / len;
                             segs.push_back({px + a * (qx - px), py + a * (qy - py),
