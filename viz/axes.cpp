@@ -56,6 +56,22 @@ std::vector<Tick> make_ticks(double lo, double hi, bool log, int target) {
                     if (v >= lo && v <= hi) out.push_back({v, false, ""});
                 }
         }
+        // Less than two labelled decades in range (a narrow log axis): label the 2 and 5 (all
+        // 2..9 when even those are fewer than two) so the axis can still be read.
+        auto labelled = [&] {
+            int n = 0;
+            for (const Tick& t : out) n += !t.label.empty();
+            return n;
+        };
+        for (int pass = 0; pass < 2 && labelled() < 2; ++pass)
+            for (Tick& t : out) {
+                const double k = t.value / std::pow(10.0, std::floor(std::log10(t.value) + 1e-9));
+                const bool pick = pass == 1 || std::fabs(k - 2) < 1e-6 || std::fabs(k - 5) < 1e-6;
+                if (t.label.empty() && pick) {
+                    t.major = true;
+                    t.label = format_number(t.value, 2);
+                }
+            }
         return out;
     }
     const double raw = (hi - lo) / std::max(target, 1);
