@@ -94,32 +94,44 @@ std::vector<double> means(const std::vector<Stat>& v) {
     return m;
 }
 
-// Keeps a log axis to at most `decades` below the largest positive value of the named series
-// (so values at round-off level, e.g. the stress of an unjammed state, fall off the bottom).
-void limit_log_decades(Plot& p, bool for_x, double decades) {
+// Sets the axis to the padded range of the named series (bands and error bars may run off the
+// frame), at most `decades` below the maximum on a log axis (so values at round-off level, e.g.
+// the stress of an unjammed state, fall off the bottom). Leaves an explicit range alone.
+void fit_axis_to_named(Plot& p, bool for_x, double decades) {
     Axis& a = for_x ? p.x : p.y;
-    if (!a.log || a.max > a.min) return;
-    double lo = DBL_MAX, hi = 0;
-    for (const Series& s : p.series)
-        for (double v : for_x ? s.x : s.y)
-            if (std::isfinite(v) && v > 0) lo = std::min(lo, v), hi = std::max(hi, v);
-    if (!(hi > 0) || hi / lo <= std::pow(10.0, decades)) return;
-    lo = hi / std::pow(10.0, decades);
-    pad_range(lo, hi, true, 0.04);
+    if (a.max > a.min) return;
+    double lo = DBL_MAX, hi = -DBL_MAX;
+    for (const Series& s : p.series) {
+        if (s.name.empty()) continue;
+        for (std::size_t k = 0; k < s.x.size(); ++k) {
+            const double v = for_x ? s.x[k] : s.y[k];
+            if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
+            if ((p.x.log && !(s.x[k] > 0)) || (p.y.log && !(s.y[k] > 0))) continue;
+            lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+    }
+    if (lo > hi) return;
+    if (a.log && hi / lo > std::pow(10.0, decades)) lo = hi / std::pow(10.0, decades);
+    pad_range(lo, hi, a.log, 0.04);
     a.min = lo;
     a.max = hi;
 }
 
+void fit_axes_to_named(Plot& p, double decades) {
+    fit_axis_to_named(p, true, decades);
+    fit_axis_to_named(p, false, decades);
+}
+
 // A dashed black power-law line over the fitted x range, named by its formula.
 void add_fit(Plot& p, const std::vector<double>& x, const std::vector<double>& y,
-             const std::string& y_name, const std::string& x_name) {
+             const std::string& y_name, const std::string& x_name, const std::string& note = "") {
     const PowerFit f = fit_power_law(x, y);
     if (f.points < 2 || !(f.prefactor > 0)) return;
     double lo = DBL_MAX, hi = 0;
     for (std::size_t k = 0; k < x.size(); ++k)
         if (x[k] > 0 && y[k] > 0 && std::isfinite(x[k]) && std::isfinite(y[k]))
             lo = std::min(lo, x[k]), hi = std::max(hi, x[k]);
-    Series s = line(power_law_label(y_name, x_name, f.prefactor, f.exponent), kFitInk);
+    Series s = line(power_law_label(y_name, x_name, f.prefactor, f.exponent) + note, kFitInk);
     s.dashed = true;
     s.line_px = 2.f;
     constexpr int kPoints = 16;
@@ -201,18 +213,23 @@ Plot training_energy_plot(const Table& t) {
                &u = t.col("energy");
     int k = 0;
     for (double phi_max : distinct_values(t, "phi_max")) {
-        long first = -1;
-        Series s = line(phi_max_name(phi_max), color_of(k++));
+        // The replica with the longest curve (a failed training stops early), lowest index first.
+        std::map<long, long> rows;
+        for (std::size_t r = 0; r < t.rows(); ++r)
+            if (same_value(pm[r], phi_max)) ++rows[long(rep[r])];
+        long pick = -1, most = 0;
+        for (const auto& [replica, n] : rows)
+            if (n > most) pick = replica, most = n;
+        Series s =
+            line(phi_max_name(phi_max) + " (replica " + std::to_string(pick) + ")", color_of(k++));
         for (std::size_t r = 0; r < t.rows(); ++r) {
-            if (!same_value(pm[r], phi_max)) continue;
-            if (first < 0) first = long(rep[r]);
-            if (long(rep[r]) != first) continue;
+            if (!same_value(pm[r], phi_max) || long(rep[r]) != pick) continue;
             s.x.push_back(phi[r]);
             s.y.push_back(u[r] > 0 ? u[r] : NAN);  // U = 0 exactly: unjammed, off the log axis
         }
         p.series.push_back(std::move(s));
     }
-    limit_log_decades(p, false, 22);
+    fit_axis_to_named(p, false, 22);
     return p;
 }
 
@@ -242,12 +259,11 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
     static const char* const kColumn[] = {"sigma_xy", "pressure", "energy", "mu"};
     static const char* const kLabel[] = {"σ_xy (ε/σ_S²)", "P (ε/σ_S²)",
                                          "U (energy per particle, ε)", "μ = σ_xy / P"};
-    static const char* const kTitle[] = {"shear stress", "pressure", "energy",
-                                         "Fig. 9a  friction coefficient"};
+    static const char* const kTitle[] = {"σ_xy", "P", "U", "μ"};
     const int qi = int(q);
     Plot p;
     const double pm = curves.empty() ? NAN : curves.front().phi_max;
-    p.title = std::string(kTitle[qi]) + " vs strain, " + phi_max_name(pm);
+    p.title = std::string(kTitle[qi]) + " vs γ for several δφ = φ − φ_J0, " + phi_max_name(pm);
     p.x = {"γ (applied strain)", true};
     p.y = {kLabel[qi], true};
     p.legend = LegendPos::BottomRight;
@@ -263,8 +279,8 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
         mains.push_back(std::move(s));
     }
     for (Series& s : mains) p.series.push_back(std::move(s));
-    limit_log_decades(p, false, 9);
-    limit_log_decades(p, true, 8);
+    fit_axis_to_named(p, false, 9);
+    fit_axis_to_named(p, true, 30);
     return p;
 }
 
@@ -348,7 +364,7 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
 
 Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves) {
     Plot p;
-    p.title = "Fig. 5a  φ_J(γ) (thin dotted: γ = 0)";
+    p.title = "Fig. 5a  φ_J(γ) (thin dashed: φ_J at γ = 0)";
     p.x = {"γ (applied strain)", true};
     p.y = {"φ_J(γ) (mean ± s.e.)"};
     p.legend = LegendPos::BottomRight;
@@ -422,6 +438,7 @@ Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q
     add_state_series(
         p, stats, get, [](const StateStats& s) { return s.dphi; }, &fx, &fy);
     add_fit(p, fx, fy, kName[qi], kDphiJ0);
+    fit_axes_to_named(p, 10);
     return p;
 }
 
@@ -441,6 +458,7 @@ Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js) {
     } else {
         add_state_series(p, stats, get, [](const StateStats& s) { return s.dphi; });
     }
+    fit_axes_to_named(p, 10);
     return p;
 }
 
@@ -490,6 +508,7 @@ Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max
     std::map<double, Series> by_gamma;
     std::vector<double> fx, fy;
     for (const auto& [key, xy] : acc) {
+        if (sigma && key.first == 0) continue;  // sigma_xy = 0 at gamma = 0 (shear-stabilised)
         const double x = mean_and_error(xy.first).mean, y = mean_and_error(xy.second).mean;
         Series& s = by_gamma[key.first];
         s.x.push_back(x);
@@ -506,7 +525,8 @@ Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max
         out.marker_px = 6;
         p.series.push_back(std::move(out));
     }
-    add_fit(p, fx, fy, sigma ? "σ_xy (γ ≥ 0.01)" : "P", "φ − φ_J");
+    add_fit(p, fx, fy, sigma ? "σ_xy" : "P", "φ − φ_J", sigma ? ", γ >= 0.01" : "");
+    fit_axes_to_named(p, 10);
     return p;
 }
 
@@ -521,6 +541,7 @@ Plot gamma_s_plot(const std::vector<StateStats>& stats) {
         p, stats, [](const StateStats& s) { return s.gamma_s; },
         [](const StateStats& s) { return s.dphi; }, &fx, &fy);
     add_fit(p, fx, fy, "γ_s", kDphiJ0);
+    fit_axes_to_named(p, 10);
     return p;
 }
 
@@ -543,8 +564,8 @@ Plot friction_collapse_plot(const std::vector<ShearCurve>& curves) {
         }
         p.series.push_back(std::move(s));
     }
-    limit_log_decades(p, false, 6);
-    limit_log_decades(p, true, 8);
+    fit_axis_to_named(p, false, 6);
+    fit_axis_to_named(p, true, 30);
     return p;
 }
 
@@ -606,11 +627,20 @@ std::vector<Figure> build_figures(const SweepTables& t) {
             const std::string sfx = pm_suffix(pm);
             // The paper's Fig. 2 is well trained (phi_MAX = 1.2), Fig. 3 poorly (0.8415).
             const std::string fig = pm < 0.85 ? "fig3" : "fig2";
-            add(fig + "a_sigma_xy" + sfx, shear_response_plot(curves, ShearQuantity::SigmaXY));
-            add(fig + "b_pressure" + sfx, shear_response_plot(curves, ShearQuantity::Pressure));
-            add(fig + "c_energy" + sfx, shear_response_plot(curves, ShearQuantity::Energy));
+            auto numbered = [](const std::string& panel, Plot p) {
+                p.title = "Fig. " + panel + "  " + p.title;
+                return p;
+            };
+            add(fig + "a_sigma_xy" + sfx,
+                numbered(fig.substr(3) + "a", shear_response_plot(curves, ShearQuantity::SigmaXY)));
+            add(fig + "b_pressure" + sfx,
+                numbered(fig.substr(3) + "b",
+                         shear_response_plot(curves, ShearQuantity::Pressure)));
+            add(fig + "c_energy" + sfx,
+                numbered(fig.substr(3) + "c", shear_response_plot(curves, ShearQuantity::Energy)));
             add("fig4_sigma_map" + sfx, stress_map_plot(curves));
-            add("fig9a_mu" + sfx, shear_response_plot(curves, ShearQuantity::Friction));
+            add("fig9a_mu" + sfx,
+                numbered("9a", shear_response_plot(curves, ShearQuantity::Friction)));
             add("fig9c_mu_collapse" + sfx, friction_collapse_plot(curves));
         }
     } else {

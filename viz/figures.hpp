@@ -18,8 +18,8 @@ namespace jam::viz {
 // The jamming density of sheared configurations (paper Sec. 3.3, Figs. 5a and 7b).
 constexpr double kPhiJS = 0.8426;
 
-// Fig. 1a: U vs phi along the compression-decompression training, the first replica of each
-// phi_MAX, log U (zero energies are off the log axis).
+// Fig. 1a: U vs phi along the compression-decompression training, one replica per phi_MAX (the
+// longest curve: a failed training stops early), log U (zero energies are off the log axis).
 Plot training_energy_plot(const Table& training);
 
 // Fig. 1b: phi_J0 vs phi_MAX, mean +- s.e. over seeds.
@@ -50,8 +50,9 @@ Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q
 Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js);
 
 // Fig. 8: P (or sigma_xy) vs phi - phi_J(gamma) at the gammas of phij.csv for one phi_MAX: each
-// shear curve is read at gamma and paired with its replica's phi_J(gamma); one series per gamma,
-// power-law fit over all points.
+// shear curve is read at gamma and paired with its replica's phi_J(gamma), averaged over seeds
+// per (gamma, dphi); one series per gamma, power-law fit over all points (sigma_xy: gamma = 0 is
+// left out, shear stabilisation zeroes it, and the fit takes gamma >= 0.01 as in the paper).
 Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max, bool sigma);
 
 // Fig. 9b: gamma_s vs dphi per phi_MAX, log-log, with the power-law fit.
