@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include "engine/errors.hpp"
 #include "engine/protocols/ensemble.hpp"
 #include "viz/axes.hpp"
 #include "viz/colormap.hpp"
@@ -208,7 +209,7 @@ Plot training_energy_plot(const Table& t) {
     p.title = "Fig. 1a  training: compression to φ_MAX, decompression";
     p.x = {"φ"};
     p.y = {"U (energy per particle, ε)", true};
-    p.legend = LegendPos::TopLeft;
+    p.legend = LegendPos::BottomRight;
     const auto &rep = t.col("replica"), &pm = t.col("phi_max"), &phi = t.col("phi"),
                &u = t.col("energy");
     int k = 0;
@@ -287,7 +288,8 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
 Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
     Plot p;
     const double pm = curves.empty() ? NAN : curves.front().phi_max;
-    p.title = "Fig. 4  σ_xy(φ, γ), " + phi_max_name(pm);
+    p.title =
+        "Fig. 4  σ_xy(φ, γ), " + phi_max_name(pm) + " (darkest: σ_xy < 10⁻⁶ of max: unjammed)";
     p.legend = LegendPos::None;
     if (curves.empty()) return p;
     // Column positions on the x axis.
@@ -592,79 +594,104 @@ std::string pm_suffix(double pm) {
 
 std::vector<Figure> build_figures(const SweepTables& t) {
     std::vector<Figure> out;
-    auto add = [&](std::string name, Plot p) {
+    auto add = [&](std::string name, Plot p, std::string why_empty = "") {
+        if (why_empty.empty()) why_empty = "no data point lands on the axes";
         if (drawable_points(p) == 0)
-            out.push_back({std::move(name), std::nullopt, "no data points land on the axes"});
+            out.push_back({std::move(name), std::nullopt, why_empty});
         else
             out.push_back({std::move(name), std::move(p), ""});
     };
     auto skip = [&](std::string name, const std::string& why) {
         out.push_back({std::move(name), std::nullopt, why + " in " + t.dir});
     };
-    if (t.training)
-        add("fig1a_training_energy", training_energy_plot(*t.training));
-    else
-        skip("fig1a_training_energy", "no training.csv");
-    const std::vector<StateStats> stats = state_stats(t);
-    if (stats.empty()) {
-        for (const char* n :
-             {"fig1b_phi_j0", "fig6a_pressure", "fig6b_shear_modulus", "fig6c_energy",
-              "fig7a_yield_phi_j0", "fig7b_yield_phi_js", "fig9b_gamma_s"})
-            skip(n, "no replicas.csv, partial.csv or aggregate.csv (or no successful replica)");
-    } else {
+    // A table that lacks a column the group needs skips the group with the reader's message
+    // (which names the file and the column) instead of failing every figure.
+    auto group = [&](const std::string& name, const auto& build) {
+        const std::size_t before = out.size();
+        try {
+            build();
+        } catch (const InputError& e) {
+            out.resize(before);
+            out.push_back({name, std::nullopt, e.what()});
+        }
+    };
+    group("fig1a_training_energy", [&] {
+        if (t.training)
+            add("fig1a_training_energy", training_energy_plot(*t.training));
+        else
+            skip("fig1a_training_energy", "no training.csv");
+    });
+    group("fig1b_6_7_9b_state_points", [&] {
+        const std::vector<StateStats> stats = state_stats(t);
+        if (stats.empty()) {
+            for (const char* n :
+                 {"fig1b_phi_j0", "fig6a_pressure", "fig6b_shear_modulus", "fig6c_energy",
+                  "fig7a_yield_phi_j0", "fig7b_yield_phi_js", "fig9b_gamma_s"})
+                skip(n, "no replicas.csv, partial.csv or aggregate.csv (or no replica jammed)");
+            return;
+        }
         add("fig1b_phi_j0", phi_j0_plot(stats));
         add("fig6a_pressure", critical_scaling_plot(stats, StateQuantity::Pressure));
         add("fig6b_shear_modulus", critical_scaling_plot(stats, StateQuantity::ShearModulus));
         add("fig6c_energy", critical_scaling_plot(stats, StateQuantity::Energy));
-        add("fig7a_yield_phi_j0", yield_stress_plot(stats, false));
-        add("fig7b_yield_phi_js", yield_stress_plot(stats, true));
-        add("fig9b_gamma_s", gamma_s_plot(stats));
-    }
-    if (t.shear) {
+        const std::string no_yield = "no positive yield_stress (a sweep without shear?)";
+        add("fig7a_yield_phi_j0", yield_stress_plot(stats, false), no_yield);
+        add("fig7b_yield_phi_js", yield_stress_plot(stats, true), no_yield + " or no φ > φ_JS");
+        add("fig9b_gamma_s", gamma_s_plot(stats),
+            "no finite gamma_s (an older sweep without the column, or no shear)");
+    });
+    group("fig2_3_4_9_shear", [&] {
+        if (!t.shear) {
+            for (const char* n :
+                 {"fig2_3_shear_response", "fig4_sigma_map", "fig9a_mu", "fig9c_mu_collapse"})
+                skip(n, "no shear.csv");
+            return;
+        }
+        auto numbered = [](const std::string& panel, Plot p) {
+            p.title = "Fig. " + panel + "  " + p.title;
+            return p;
+        };
         for (double pm : distinct_values(*t.shear, "phi_max")) {
             const auto curves =
                 shear_curves(*t.shear, pm, {"sigma_xy", "pressure", "energy", "phi", "mu"});
             const std::string sfx = pm_suffix(pm);
             // The paper's Fig. 2 is well trained (phi_MAX = 1.2), Fig. 3 poorly (0.8415).
-            const std::string fig = pm < 0.85 ? "fig3" : "fig2";
-            auto numbered = [](const std::string& panel, Plot p) {
-                p.title = "Fig. " + panel + "  " + p.title;
-                return p;
-            };
-            add(fig + "a_sigma_xy" + sfx,
-                numbered(fig.substr(3) + "a", shear_response_plot(curves, ShearQuantity::SigmaXY)));
-            add(fig + "b_pressure" + sfx,
-                numbered(fig.substr(3) + "b",
-                         shear_response_plot(curves, ShearQuantity::Pressure)));
-            add(fig + "c_energy" + sfx,
-                numbered(fig.substr(3) + "c", shear_response_plot(curves, ShearQuantity::Energy)));
+            const std::string n = pm < 0.85 ? "3" : "2";
+            add("fig" + n + "a_sigma_xy" + sfx,
+                numbered(n + "a", shear_response_plot(curves, ShearQuantity::SigmaXY)));
+            add("fig" + n + "b_pressure" + sfx,
+                numbered(n + "b", shear_response_plot(curves, ShearQuantity::Pressure)));
+            add("fig" + n + "c_energy" + sfx,
+                numbered(n + "c", shear_response_plot(curves, ShearQuantity::Energy)));
             add("fig4_sigma_map" + sfx, stress_map_plot(curves));
             add("fig9a_mu" + sfx,
                 numbered("9a", shear_response_plot(curves, ShearQuantity::Friction)));
             add("fig9c_mu_collapse" + sfx, friction_collapse_plot(curves));
         }
-    } else {
-        for (const char* n :
-             {"fig2_3_shear_response", "fig4_sigma_map", "fig9a_mu", "fig9c_mu_collapse"})
-            skip(n, "no shear.csv");
-    }
-    if (t.phij)
-        add("fig5a_phi_j_gamma", phi_j_gamma_plot(phi_j_curves(*t.phij)));
-    else
-        skip("fig5a_phi_j_gamma", "no phij.csv");
-    if (t.np_shear)
-        add("fig5b_np_phi_gamma", np_phi_gamma_plot(np_shear_curves(*t.np_shear)));
-    else
-        skip("fig5b_np_phi_gamma", "no np_shear.csv");
-    if (t.shear && t.phij) {
+    });
+    group("fig5a_phi_j_gamma", [&] {
+        if (t.phij)
+            add("fig5a_phi_j_gamma", phi_j_gamma_plot(phi_j_curves(*t.phij)));
+        else
+            skip("fig5a_phi_j_gamma", "no phij.csv");
+    });
+    group("fig5b_np_phi_gamma", [&] {
+        if (t.np_shear)
+            add("fig5b_np_phi_gamma", np_phi_gamma_plot(np_shear_curves(*t.np_shear)));
+        else
+            skip("fig5b_np_phi_gamma", "no np_shear.csv");
+    });
+    group("fig8_phi_j_distance", [&] {
+        if (!t.shear || !t.phij) {
+            skip("fig8_phi_j_distance", "needs shear.csv and phij.csv: one is missing");
+            return;
+        }
         for (double pm : distinct_values(*t.phij, "phi_max")) {
             const std::string sfx = pm_suffix(pm);
             add("fig8a_pressure_phi_j" + sfx, jamming_distance_plot(*t.shear, *t.phij, pm, false));
             add("fig8b_sigma_phi_j" + sfx, jamming_distance_plot(*t.shear, *t.phij, pm, true));
         }
-    } else {
-        skip("fig8_phi_j_distance", "needs shear.csv and phij.csv: one is missing");
-    }
+    });
     return out;
 }
 

@@ -64,8 +64,9 @@ Plot friction_collapse_plot(const std::vector<ShearCurve>& curves);
 std::string power_law_label(const std::string& y, const std::string& x, double prefactor,
                             double exponent);
 
-// Every figure the tables have data for, in paper order; a figure without its table carries
-// the reason in `skipped` instead of a plot. Names are file stems ("fig2a_sigma_xy_phimax1.2").
+// Every figure the tables have data for, in paper order; a figure without its table (or whose
+// table lacks a column: the InputError's message) carries the reason in `skipped` instead of
+// a plot. Names are file stems ("fig2a_sigma_xy_phimax1.2").
 struct Figure {
     std::string name;
     std::optional<Plot> plot;

@@ -302,5 +302,22 @@ TEST(Figures, MissingTablesAreSkippedWithAReason) {
     EXPECT_GE(skipped, 5);  // shear, phi_J, constant-pressure figures and gamma_s
 }
 
+TEST(Figures, ATableWithoutAColumnSkipsItsFiguresOnly) {
+    // broken/shear.csv lacks sigma_xy; the state-point figures still build.
+    const std::vector<Figure> figs = build_figures(load_sweep_tables(kData + "/broken"));
+    bool shear_skipped = false, fig6 = false;
+    for (const Figure& f : figs) {
+        if (f.name.rfind("fig2_3_4_9", 0) == 0) {
+            EXPECT_FALSE(f.plot);
+            EXPECT_NE(f.skipped.find("shear.csv"), std::string::npos) << f.skipped;
+            EXPECT_NE(f.skipped.find("'sigma_xy'"), std::string::npos) << f.skipped;
+            shear_skipped = true;
+        }
+        fig6 = fig6 || (f.name == "fig6a_pressure" && f.plot);
+    }
+    EXPECT_TRUE(shear_skipped);
+    EXPECT_TRUE(fig6);
+}
+
 }  // namespace
 }  // namespace jam::viz
