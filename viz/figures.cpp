@@ -18,6 +18,7 @@ namespace {
 const Rgba kWhite{255, 255, 255, 255};
 const Rgba kFitInk{30, 30, 30, 255};
 const char* const kDphiJ0 = "φ − φ_J0";
+constexpr double kJammedFloor = 1e-9;  // stress below which a state counts as unjammed (Fig. 8)
 
 // "1.2", "0.8415", "10⁻³", "2×10⁻³", "−10⁻³": powers of ten as superscripts (the overlay font
 // carries U+2070..U+209F and Latin-1's ¹²³).
@@ -515,7 +516,9 @@ Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max
         Series& s = by_gamma[key.first];
         s.x.push_back(x);
         s.y.push_back(y);
-        if (!sigma || key.first >= 0.01) fx.push_back(x), fy.push_back(y);
+        // The fit takes jammed states only: P or sigma_xy at round-off level (< 1e-9) means
+        // this replica's state is unjammed at gamma although phi > its phi_J(gamma).
+        if ((!sigma || key.first >= 0.01) && y > kJammedFloor) fx.push_back(x), fy.push_back(y);
     }
     int ci = 0;
     for (auto& [g, s] : by_gamma) {

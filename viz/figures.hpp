@@ -53,6 +53,7 @@ Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js);
 // shear curve is read at gamma and paired with its replica's phi_J(gamma), averaged over seeds
 // per (gamma, dphi); one series per gamma, power-law fit over all points (sigma_xy: gamma = 0 is
 // left out, shear stabilisation zeroes it, and the fit takes gamma >= 0.01 as in the paper).
+// Points whose stress is below 1e-9 (unjammed at that gamma) are drawn but not fitted.
 Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max, bool sigma);
 
 // Fig. 9b: gamma_s vs dphi per phi_MAX, log-log, with the power-law fit.
