@@ -232,6 +232,12 @@ Plot training_energy_plot(const Table& t) {
         p.series.push_back(std::move(s));
     }
     fit_axis_to_named(p, false, 22);
+    // phi_J0 is where U first drops below 1e-16 on decompression (paper Sec. 3.1).
+    double x0 = DBL_MAX, x1 = -DBL_MAX;
+    for (const Series& s : p.series)
+        for (double v : s.x)
+            if (std::isfinite(v)) x0 = std::min(x0, v), x1 = std::max(x1, v);
+    if (x1 > x0) p.series.push_back(hline(1e-16, x0, x1, "U = 10⁻¹⁶ (defines φ_J0)", kFitInk));
     return p;
 }
 

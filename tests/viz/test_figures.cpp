@@ -171,7 +171,7 @@ TEST(Figures, BuildersGiveOneSeriesPerGroupAndAxesHoldTheData) {
     const std::size_t n_pm = distinct_values(*t.training, "phi_max").size();
 
     const Plot f1a = training_energy_plot(*t.training);
-    EXPECT_EQ(f1a.series.size(), n_pm);
+    EXPECT_EQ(f1a.series.size(), n_pm + 1);  // + the U = 1e-16 line
     EXPECT_TRUE(f1a.y.log);
     expect_axes_hold_data(f1a, "fig1a");
 
