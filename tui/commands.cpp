@@ -158,9 +158,10 @@ std::vector<CommandSpec> build_commands() {
         CommandSpec s{.name = "train",
                       .summary = "mechanical training: compress to phimax, decompress to phi_J0",
                       .long_running = true,
-                      .details = "Starts from the current state (usually `packing random` at "
-                                 "phi = 0.8395) and ends at phi_J0,\nthe first phi on the way "
-                                 "down with U < u_jam.",
+                      .details =
+                          "Starts from the current state (usually `packing random` at "
+                          "phi = 0.8395) and ends at phi_J0,\nthe first phi on the way "
+                          "down with U < u_jam.",
                       .example = "train phimax=1.2"};
         s.keys = training_keys();
         s.keys.insert(s.keys.begin(), num("phimax", "1.2", "training depth phi_MAX", 0, 4, true));
@@ -192,12 +193,19 @@ std::vector<CommandSpec> build_commands() {
                       .summary = "athermal quasi-static simple shear",
                       .args = {word("MODE", T::Enum, "", "cyclic: oscillatory shear", {"cyclic"})},
                       .long_running = true,
-                      .details = "Default schedule (paper): strain points log-spaced from "
-                                 "dgamma_first up to gamma_switch,\nthen steps of dgamma_max. "
-                                 "`to` is the strain added to the current one.",
-                      .example = "shear to=1"};
+                      .details =
+                          "Default schedule (paper): strain points log-spaced from "
+                          "dgamma_first up to gamma_switch,\nthen steps of dgamma_max. "
+                          "`to` is the strain added to the current one.",
+                      .example = "shear to=1 checkpoint=run.ckpt"};
         s.keys = schedule_keys();
         s.keys.insert(s.keys.begin(), pos("to", "", "strain to add (required unless cyclic)"));
+        s.keys.push_back(word("checkpoint", T::Path, "",
+                              "write a checkpoint here every checkpoint_every steps"));
+        s.keys.push_back(integer("checkpoint_every", "100", "steps between checkpoints", 1));
+        s.keys.push_back(word("continue", T::Path, "",
+                              "resume the shear run saved in this checkpoint (exactly; the open "
+                              "run file is cut back to the checkpoint and continued)"));
         s.flags = {json_flag(), {"cyclic", "same as the MODE word cyclic"}};
         add(std::move(s));
     }
@@ -272,11 +280,11 @@ std::vector<CommandSpec> build_commands() {
          .flags = {force_flag()},
          .example = "render state.png color=pressure"});
     {
-        CommandSpec s{.name = "record",
-                      .summary = "record a movie of every following run; `record stop` ends it",
-                      .args = {file_arg("movie file (.mp4, .webm, .gif) or the word stop",
-                                        {"stop"})},
-                      .example = "record shear.mp4 fps=25"};
+        CommandSpec s{
+            .name = "record",
+            .summary = "record a movie of every following run; `record stop` ends it",
+            .args = {file_arg("movie file (.mp4, .webm, .gif) or the word stop", {"stop"})},
+            .example = "record shear.mp4 fps=25"};
         s.keys = style;
         s.keys.push_back(integer("fps", "25", "frames per second", 1, 240));
         s.keys.push_back(integer("every", "1", "use every k-th frame", 1));
@@ -305,13 +313,13 @@ std::vector<CommandSpec> build_commands() {
     add({.name = "resume", .summary = "resume a paused command"});
     add({.name = "stop", .summary = "stop the running command (files stay valid)"});
     add({.name = "wait", .summary = "wait until the running command ends"});
-    add({.name = "status", .summary = "what is running, progress and ETA",
-         .flags = {json_flag()}});
+    add({.name = "status", .summary = "what is running, progress and ETA", .flags = {json_flag()}});
 
     // ---- language ----
     add({.name = "set var",
          .summary = "define a variable, used as ${NAME} (also: NAME = VALUE)",
-         .args = {required(word("NAME", T::String, "", "variable name")), [] {
+         .args = {required(word("NAME", T::String, "", "variable name")),
+                  [] {
                       ValueSpec v = required(word("VALUE", T::String, "", "text (rest of line)"));
                       v.rest = true;
                       return v;

@@ -40,18 +40,19 @@ std::string trim(std::string s) {
 ScriptError::ScriptError(const std::string& msg, SourceLocation where, std::string statement)
     : std::runtime_error(location_prefix(where) + msg +
                          (statement.empty() ? "" : "\n    " + trim(statement))),
-      where_(std::move(where)), reason_(msg) {}
+      where_(std::move(where)),
+      reason_(msg) {}
 
 const std::vector<std::string>& result_variable_names() {
     static const std::vector<std::string> names = {
-        "phi_j0", "train_steps", "g_slope", "yield_stress", "sigma_xy",
-        "pressure", "gamma", "phi_j_gamma", "g", "bulk"};
+        "phi_j0", "train_steps", "g_slope", "yield_stress", "sigma_xy", "pressure",
+        "gamma",  "phi_j_gamma", "g",       "bulk"};
     return names;
 }
 
 std::vector<std::string> static_problems(const Command& c) {
     std::vector<std::string> p;
-    if (c.name == "shear") {
+    if (c.name == "shear" && !c.has("continue")) {  // a continued run takes all from its checkpoint
         const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
         if (cyclic && !c.has("amplitude")) p.push_back("shear cyclic: needs amplitude=A");
         if (cyclic && c.has("to")) p.push_back("shear cyclic: `to` does not apply (use cycles=)");
@@ -114,16 +115,16 @@ void Interpreter::run_statement(const Statement& st, const SourceLocation& where
     session_.set_script_text(script_log_);
     const auto problems = static_problems(c);
     throw_if_problems(problems, c.name);
-    static const std::vector<std::string> builtins = {"set var", "include", "check", "echo",
+    static const std::vector<std::string> builtins = {"set var", "include", "check",     "echo",
                                                       "help",    "demo",    "dashboard", "quit"};
     const bool builtin = std::find(builtins.begin(), builtins.end(), c.name) != builtins.end() ||
                          (c.name == "show" && !c.args.empty() && c.args[0].text == "vars");
     if (builtin) return run_builtin(c, where);
     session_.execute(c);
     // A foreground job stopped by Ctrl-C ends a script (the REPL, line 0, carries on).
-    if (c.spec->long_running && !session_.async() && session_.last_job_stopped() &&
-        where.line > 0)
-        throw InputError(c.name + ": interrupted; the script stops here (open files were kept "
+    if (c.spec->long_running && !session_.async() && session_.last_job_stopped() && where.line > 0)
+        throw InputError(c.name +
+                         ": interrupted; the script stops here (open files were kept "
                          "valid)");
 }
 
@@ -174,7 +175,8 @@ void Interpreter::run_builtin(const Command& c, const SourceLocation& where) {
     }
 }
 
-std::string Interpreter::resolve_include(const std::string& path, const SourceLocation& where) const {
+std::string Interpreter::resolve_include(const std::string& path,
+                                         const SourceLocation& where) const {
     if (fs::path(path).is_absolute() || where.line == 0) return path;
     // Relative to the including script first, then to the working directory.
     const fs::path beside = fs::path(where.file).parent_path() / path;
@@ -244,7 +246,8 @@ void Interpreter::check_lines(const std::string& text, const std::string& name, 
                 }
                 const Command& c = st.command;
                 if (c.name == "set var") vars[c.args[0].text] = c.args[1].text;
-                for (const auto& p : static_problems(c)) out.push_back(ScriptError(p, where, s).what());
+                for (const auto& p : static_problems(c))
+                    out.push_back(ScriptError(p, where, s).what());
                 if (c.name == "include") {
                     const std::string path = resolve_include(c.args[0].text, where);
                     if (depth >= kMaxIncludeDepth) throw InputError("include: nested too deep");

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,8 @@ std::string format_from_path(const std::string& path, const std::string& format,
                              const std::string& what);
 
 struct Metadata {
-    std::string script;                        // the command script so far
-    std::map<std::string, double> numbers;     // session parameters
+    std::string script;                     // the command script so far
+    std::map<std::string, double> numbers;  // session parameters
     std::map<std::string, std::string> texts;
 };
 
@@ -69,12 +70,22 @@ void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::
 
 // Sinks that stay open across commands. finish() is called when they are closed.
 class Outputs {
-public:
+  public:
     Outputs();
     ~Outputs();
     std::vector<FrameSink*> sinks() const;
     FrameSink* sink(const std::string& which) const;  // "dump" or "record"; null if closed
     void open_run(const std::string& path, long every, bool overwrite, const Metadata& meta);
+    // Re-open a run file to continue it after its first keep_frames observable rows (resume
+    // from a checkpoint); later rows are dropped.
+    void append_run(const std::string& path, long keep_frames, long every);
+    // The open run file and how many observable rows it holds (for checkpoints).
+    struct RunPosition {
+        std::string path;
+        long frames = 0;
+        long every = 1;
+    };
+    std::optional<RunPosition> run_position() const;
     void open_movie(const std::string& path, const PictureOptions& o, int fps, long every,
                     bool overwrite);
     // Close one ("dump" or "record"); returns a line describing what was written.
@@ -82,7 +93,7 @@ public:
     void close_all();
     std::string describe() const;
 
-private:
+  private:
     struct Slot;
     std::vector<std::unique_ptr<Slot>> slots_;
 };

@@ -55,13 +55,15 @@ void save_state(const Frame&, const FrameSource*, const std::string&, const std:
     no_io("save");
 }
 void Outputs::open_run(const std::string&, long, bool, const Metadata&) { no_io("dump"); }
+void Outputs::append_run(const std::string&, long, long) { no_io("shear continue"); }
+std::optional<Outputs::RunPosition> Outputs::run_position() const { return std::nullopt; }
 
 #else
 
 namespace {
 
 class RunFileFrames : public FrameSource {
-public:
+  public:
     explicit RunFileFrames(std::shared_ptr<io::RunReader> r) : reader_(std::move(r)) {}
     long count() const override { return static_cast<long>(reader_->particle_rows().size()); }
     FramePtr get(long i) const override {
@@ -74,7 +76,7 @@ public:
                std::to_string(reader_->frame_count()) + " observable rows";
     }
 
-private:
+  private:
     std::shared_ptr<io::RunReader> reader_;
 };
 
@@ -88,8 +90,9 @@ std::map<int, double> parse_type_map(const std::string& s) {
             if (colon == std::string::npos) throw std::invalid_argument("no colon");
             m[std::stoi(item.substr(0, colon))] = std::stod(item.substr(colon + 1));
         } catch (const std::exception&) {
-            throw InputError("load: diameters= expects TYPE:DIAMETER pairs like 1:1.0,2:1.4, got '" +
-                             item + "'");
+            throw InputError(
+                "load: diameters= expects TYPE:DIAMETER pairs like 1:1.0,2:1.4, got '" + item +
+                "'");
         }
     }
     return m;
@@ -126,7 +129,7 @@ LoadedState load_run(const std::string& path, long frame) {
     const auto names = reader->observable_names();
     auto series = [&](const char* n) {
         return std::find(names.begin(), names.end(), n) != names.end() ? reader->series(n)
-                                                                        : std::vector<double>{};
+                                                                       : std::vector<double>{};
     };
     const auto g = series("gamma"), sxy = series("sigma_xy"), p = series("pressure"),
                u = series("energy"), z = series("z"), phi = series("phi");
@@ -208,8 +211,8 @@ void save_state(const Frame& frame, const FrameSource* run, const std::string& p
         // file beside it that OVITO reads as bonds.
         std::string contacts = path;
         const auto dot = contacts.rfind('.');
-        contacts = (dot == std::string::npos ? contacts : contacts.substr(0, dot)) +
-                   ".contacts.dump";
+        contacts =
+            (dot == std::string::npos ? contacts : contacts.substr(0, dot)) + ".contacts.dump";
         io::LammpsDumpWriter w(path, contacts, overwrite);
         if (run && run->count() > 0)
             for (long i = 0; i < run->count(); ++i) w.write(*run->get(i));
@@ -241,8 +244,35 @@ void Outputs::open_run(const std::string& path, long every, bool overwrite, cons
         return std::to_string(w->frames_written()) + " observable rows, " +
                std::to_string(w->particle_frames_written()) + " particle frames";
     };
+    slot->every = every;
+    slot->frames = [w] { return w->frames_written(); };
     close("dump");
     slots_.push_back(std::move(slot));
+}
+
+void Outputs::append_run(const std::string& path, long keep_frames, long every) {
+    io::RunWriterOptions o;
+    o.schedule = every <= 1 ? io::Schedule::every_frame() : io::Schedule::every_kth(every);
+    close("dump");
+    auto slot = std::make_unique<Slot>();
+    slot->kind = "dump";
+    slot->path = path;
+    std::unique_ptr<io::RunWriter> w = io::RunWriter::append(path, keep_frames, o);
+    io::RunWriter* raw = w.get();
+    slot->sink = std::move(w);
+    slot->every = every;
+    slot->frames = [raw] { return raw->frames_written(); };
+    slot->summary = [raw] {
+        return std::to_string(raw->frames_written()) + " observable rows, " +
+               std::to_string(raw->particle_frames_written()) + " particle frames";
+    };
+    slots_.push_back(std::move(slot));
+}
+
+std::optional<Outputs::RunPosition> Outputs::run_position() const {
+    for (const auto& s : slots_)
+        if (s->kind == "dump" && s->frames) return RunPosition{s->path, s->frames(), s->every};
+    return std::nullopt;
 }
 
 #endif

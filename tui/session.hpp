@@ -22,6 +22,7 @@
 #include "engine/configuration.hpp"
 #include "engine/fire.hpp"
 #include "engine/frame.hpp"
+#include "engine/protocols/aqs_shear.hpp"
 #include "tui/command.hpp"
 #include "tui/worker.hpp"
 
@@ -117,6 +118,8 @@ private:
     void cmd_train(const Command& c, bool jam_only);
     void cmd_prepare(const Command& c);
     void cmd_shear(const Command& c);
+    void shear_continue(const Command& c);
+    void run_shear(const Command& c, const ShearParams& p, bool cyclic);
     void cmd_phij(const Command& c);
     void cmd_modulus(const Command& c);
     void cmd_sweep(const Command& c);

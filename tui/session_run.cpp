@@ -7,11 +7,62 @@
 #include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/phi_j_gamma.hpp"
 #include "engine/protocols/training.hpp"
+#include "tui/outputs.hpp"
 #include "tui/session_internal.hpp"
+#if JAM_TUI_HAVE_IO
+#include "engine/io/checkpoint.hpp"
+#endif
 
 namespace jam::tui {
 
 namespace {
+
+#if JAM_TUI_HAVE_IO
+// The shear parameters a checkpoint needs to continue the same run (the schedule fixes every
+// increment, so the step number says where the run is).
+void put_shear_params(const ShearParams& p, io::Checkpoint& ck) {
+    const ShearSchedule& s = p.schedule;
+    ck.numbers["gamma_max"] = s.gamma_max;
+    ck.numbers["dgamma_first"] = s.dgamma_first;
+    ck.numbers["gamma_switch"] = s.gamma_switch;
+    ck.numbers["dgamma_max"] = s.dgamma_max;
+    ck.integers["per_decade"] = s.per_decade;
+    if (s.fixed_dgamma) ck.numbers["fixed_dgamma"] = *s.fixed_dgamma;
+    ck.numbers["amplitude"] = s.amplitude;
+    ck.integers["cycles"] = s.cycles;
+    if (p.pressure) ck.numbers["pressure"] = *p.pressure;
+    ck.integers["frame_every"] = p.frame_every;
+}
+
+ShearParams get_shear_params(const io::Checkpoint& ck, const std::string& path) {
+    auto number = [&](const char* k) {
+        auto it = ck.numbers.find(k);
+        if (it == ck.numbers.end())
+            throw InputError("shear continue: checkpoint " + path + " lacks '" + k + "'");
+        return it->second;
+    };
+    auto integer = [&](const char* k) {
+        auto it = ck.integers.find(k);
+        if (it == ck.integers.end())
+            throw InputError("shear continue: checkpoint " + path + " lacks '" + k + "'");
+        return it->second;
+    };
+    ShearParams p;
+    ShearSchedule& s = p.schedule;
+    s.gamma_max = number("gamma_max");
+    s.dgamma_first = number("dgamma_first");
+    s.gamma_switch = number("gamma_switch");
+    s.dgamma_max = number("dgamma_max");
+    s.per_decade = static_cast<int>(integer("per_decade"));
+    if (ck.numbers.count("fixed_dgamma")) s.fixed_dgamma = number("fixed_dgamma");
+    s.amplitude = number("amplitude");
+    s.cycles = static_cast<int>(integer("cycles"));
+    if (ck.numbers.count("pressure")) p.pressure = number("pressure");
+    p.frame_every = static_cast<int>(integer("frame_every"));
+    p.start_step = integer("step");
+    return p;
+}
+#endif
 
 std::string num(double v) { return format_number(v); }
 
@@ -36,9 +87,8 @@ void report_fire(Session::Job& job, const Command& c, const FireResult& r) {
         job.report << "\n";
     } else {
         job.report << c.name << ": " << to_string(r.reason) << " after " << r.iterations
-                   << " iterations; mean |f| = " << num(r.mean_force) << ", U/N = "
-                   << num(o.energy) << ", P = " << num(o.pressure) << ", phi = " << num(o.phi)
-                   << "\n";
+                   << " iterations; mean |f| = " << num(r.mean_force) << ", U/N = " << num(o.energy)
+                   << ", P = " << num(o.pressure) << ", phi = " << num(o.phi) << "\n";
     }
 }
 
@@ -78,8 +128,8 @@ void Session::cmd_minimize(const Command& c) {
         const FireObserver obs = [prog, ctx, fp](long it, double f, double u) {
             return (*prog)(*ctx, it, f, u / 1.0, fp.ftol);
         };
-        const FireResult r = minimize_fire(job.config, job.ctx.model, fp, dofs, job.ctx.control,
-                                           obs, 2000);
+        const FireResult r =
+            minimize_fire(job.config, job.ctx.model, fp, dofs, job.ctx.control, obs, 2000);
         if (r.reason == StopReason::NonFinite)
             throw InputError("minimize: non-finite forces (is the packing valid?)");
         finish_relaxation(job, r, "minimize");
@@ -127,8 +177,8 @@ void Session::cmd_train(const Command& c, bool jam_only) {
             job.results["phi_j0"] = r.phi_j0;
         }
         job.results["train_steps"] = static_cast<double>(r.steps);
-        job.ctx.emit(make_frame(job.config, job.ctx.model, job.protocol,
-                                job.ctx.frame_counter++, r.steps));
+        job.ctx.emit(
+            make_frame(job.config, job.ctx.model, job.protocol, job.ctx.frame_counter++, r.steps));
         if (c.flag("json")) {
             JsonWriter w(job.report);
             w.begin_object().field("command", c.name).field("phi_j0", r.phi_j0);
@@ -166,6 +216,7 @@ void Session::cmd_prepare(const Command& c) {
 }
 
 void Session::cmd_shear(const Command& c) {
+    if (c.has("continue")) return shear_continue(c);
     ShearParams p;
     const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
     auto& s = p.schedule;
@@ -188,6 +239,93 @@ void Session::cmd_shear(const Command& c) {
     if (c.has("pressure")) p.pressure = c.number("pressure");
     p.frame_every = static_cast<int>(c.integer("frame_every"));
     throw_if_problems(p.problems(), c.name);
+    const std::string ckpt_path = c.has("checkpoint") ? c.str("checkpoint") : "";
+    if (!ckpt_path.empty()) {
+#if JAM_TUI_HAVE_IO
+        p.checkpoint_every = c.integer("checkpoint_every");
+        Outputs* outputs = outputs_.get();
+        // Runs on the worker, right after the step's frame went to the sinks: the run file's
+        // row count matches the checkpointed state.
+        p.on_checkpoint = [p, ckpt_path, outputs](const Configuration& conf, long steps,
+                                                  long next_frame) {
+            io::Checkpoint ck;
+            ck.config = conf;
+            ck.protocol = "shear";
+            put_shear_params(p, ck);
+            ck.integers["step"] = steps;
+            ck.integers["frame_counter"] = next_frame;
+            if (const auto pos = outputs->run_position()) {
+                ck.texts["run_path"] = pos->path;
+                ck.integers["run_every"] = pos->every;
+                ck.run_frames = pos->frames;
+            }
+            io::write_checkpoint(ckpt_path, ck);
+        };
+#else
+        throw InputError("shear: checkpoint= needs the storage library (built without HDF5)");
+#endif
+    }
+    run_shear(c, p, cyclic);
+}
+
+void Session::shear_continue(const Command& c) {
+#if JAM_TUI_HAVE_IO
+    const std::string path = c.str("continue");
+    for (const char* k : {"to", "dgamma", "amplitude", "pressure"})
+        if (c.has(k))
+            throw InputError(std::string("shear continue: ") + k +
+                             "= comes from the checkpoint; drop it");
+    const io::Checkpoint ck = io::read_checkpoint(path);
+    if (ck.protocol != "shear")
+        throw InputError("shear continue: " + path + " is a checkpoint of '" + ck.protocol +
+                         "', not of a shear run");
+    ShearParams p = get_shear_params(ck, path);
+    throw_if_problems(p.problems(), "shear continue (" + path + ")");
+    auto run = ck.texts.find("run_path");
+    if (run != ck.texts.end()) {
+        const auto every = ck.integers.find("run_every");
+        outputs_->append_run(run->second, ck.run_frames,
+                             every == ck.integers.end() ? 1 : every->second);
+        print("shear continue: " + run->second + " cut back to " + std::to_string(ck.run_frames) +
+              " rows and continued");
+    }
+    {
+        std::lock_guard lock(state_mutex_);
+        config_ = ck.config;
+        current_.reset();
+        const auto fc = ck.integers.find("frame_counter");
+        if (fc != ck.integers.end()) frame_counter_ = fc->second;
+    }
+    if (c.has("checkpoint")) {
+        const std::string ckpt_path = c.str("checkpoint");
+        p.checkpoint_every = c.integer("checkpoint_every");
+        Outputs* outputs = outputs_.get();
+        const ShearParams base = p;
+        p.on_checkpoint = [base, ckpt_path, outputs](const Configuration& conf, long steps,
+                                                     long next_frame) {
+            io::Checkpoint k;
+            k.config = conf;
+            k.protocol = "shear";
+            put_shear_params(base, k);
+            k.integers["step"] = steps;
+            k.integers["frame_counter"] = next_frame;
+            if (const auto pos = outputs->run_position()) {
+                k.texts["run_path"] = pos->path;
+                k.integers["run_every"] = pos->every;
+                k.run_frames = pos->frames;
+            }
+            io::write_checkpoint(ckpt_path, k);
+        };
+    }
+    print("shear continue: from step " + std::to_string(p.start_step) + " of " + path);
+    run_shear(c, p, p.schedule.amplitude > 0);
+#else
+    (void)c;
+    throw InputError("shear continue: needs the storage library (built without HDF5)");
+#endif
+}
+
+void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
     launch(c, [c, p, cyclic](Job& job) {
         const ShearResult r = shear(job.config, p, job.ctx);
         job.protocol = cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear");
@@ -236,10 +374,10 @@ void Session::cmd_shear(const Command& c) {
             w.field("stopped", r.stopped).field("failure", r.failure).end_object();
             job.report << "\n";
         } else if (last) {
-            job.report << job.protocol << ": " << r.records.size() - 1 << " steps to gamma = "
-                       << num(last->gamma) << "; sigma_xy = " << num(last->sigma_xy)
-                       << ", P = " << num(last->pressure) << ", z = " << num(last->z) << ", "
-                       << plastic << " plastic events";
+            job.report << job.protocol << ": " << r.records.size() - 1
+                       << " steps to gamma = " << num(last->gamma)
+                       << "; sigma_xy = " << num(last->sigma_xy) << ", P = " << num(last->pressure)
+                       << ", z = " << num(last->z) << ", " << plastic << " plastic events";
             if (has_g) job.report << "; G(slope) = " << num(r.g_slope());
             if (has_y) job.report << "; sigma_Y = " << num(r.yield_stress());
             job.report << "\n";
@@ -260,8 +398,8 @@ void Session::cmd_phij(const Command& c) {
         job.protocol = "phij";
         job.stopped = r.stopped;
         if (r.found) job.results["phi_j_gamma"] = r.phi_j;
-        job.ctx.emit(make_frame(job.config, job.ctx.model, "phij", job.ctx.frame_counter++,
-                                r.steps));
+        job.ctx.emit(
+            make_frame(job.config, job.ctx.model, "phij", job.ctx.frame_counter++, r.steps));
         if (c.flag("json")) {
             JsonWriter w(job.report);
             w.begin_object().field("command", c.name).field("found", r.found);

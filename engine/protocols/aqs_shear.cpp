@@ -207,7 +207,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         prev = fr;
         if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0) {
             ctx.model.neighbor_list().build(c);  // wraps c: the checkpoint holds the exact state
-            p.on_checkpoint(c, step);
+            p.on_checkpoint(c, step, ctx.frame_counter);
         }
         if (step % 10 == 0 || k + 1 == inc.size()) {
             char buf[200];

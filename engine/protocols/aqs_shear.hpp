@@ -44,10 +44,11 @@ struct ShearParams {
     // passed in must be the one checkpointed after step start_step; the start state is then not
     // re-relaxed and record 0 is that state.
     long start_step = 0;
-    // Called after every `checkpoint_every` steps (0 = never) with the configuration and the
-    // number of steps done; the console writes a checkpoint file from it.
+    // Called after every `checkpoint_every` steps (0 = never) with the configuration, the
+    // number of steps done and the index the next emitted frame will get (run files need
+    // increasing indices across a resume); the console writes a checkpoint file from it.
     long checkpoint_every = 0;
-    std::function<void(const Configuration&, long steps_done)> on_checkpoint;
+    std::function<void(const Configuration&, long steps_done, long next_frame)> on_checkpoint;
     std::vector<std::string> problems() const;
 };
 

@@ -203,7 +203,7 @@ TEST(ShearResume, EndsBitForBitWhereUninterruptedRunEnds) {
     long saved_step = -1;
     ShearParams pb = p;
     pb.checkpoint_every = 9;
-    pb.on_checkpoint = [&](const Configuration& c, long k) {
+    pb.on_checkpoint = [&](const Configuration& c, long k, long) {
         if (saved_step < 0) saved = c, saved_step = k;
     };
     ProtocolContext cb;

@@ -140,8 +140,8 @@ TEST(Batch, SigintDuringShearExits130WithValidFiles) {
     const fs::path d = temp_dir("sigint");
     std::ofstream(d / "long.jam") << "packing random n=200 seed=1\nset phi 0.86\n"
                                      "dump run.h5\nshear to=10 dgamma=1e-3\necho not reached\n";
-    const std::string cmd = "cd '" + d.string() + "' && exec " JAMSCOPE_EXE
-                            " long.jam > out.txt 2> err.txt";
+    const std::string cmd =
+        "cd '" + d.string() + "' && exec " JAMSCOPE_EXE " long.jam > out.txt 2> err.txt";
     FILE* p = popen(("sh -c \"" + cmd + "\" & echo $!").c_str(), "r");
     ASSERT_NE(p, nullptr);
     int pid = 0;
@@ -164,6 +164,40 @@ TEST(Batch, SigintDuringShearExits130WithValidFiles) {
     io::RunReader r((d / "run.h5").string());
     EXPECT_GT(r.frame_count(), 1);
     EXPECT_EQ(r.particle_count(), 200);
+}
+
+TEST(Batch, ShearKilledAndContinuedFromCheckpointEqualsUninterrupted) {
+    const fs::path d = temp_dir("resume");
+    const std::string head = "packing random n=300 seed=2\nset phi 0.87\n";
+    std::ofstream(d / "a.jam") << head << "dump a.h5\nshear to=0.3 dgamma=1e-3\nshow --json\n";
+    const Result a = jamscope("a.jam", d);
+    ASSERT_EQ(a.code, 0) << a.err;
+    std::ofstream(d / "b.jam") << head
+                               << "dump b.h5\nshear to=0.3 dgamma=1e-3 checkpoint=b.ckpt "
+                                  "checkpoint_every=25\n";
+    const std::string cmd =
+        "cd '" + d.string() + "' && exec " JAMSCOPE_EXE " b.jam > bout.txt 2> berr.txt";
+    FILE* p = popen(("sh -c \"" + cmd + "\" & echo $!").c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    int pid = 0;
+    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+    for (int i = 0; i < 400 && !fs::exists(d / "b.ckpt"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kill(pid, SIGKILL);  // no chance to close anything
+    for (int i = 0; i < 300 && kill(pid, 0) == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    pclose(p);
+    ASSERT_TRUE(fs::exists(d / "b.ckpt"));
+    std::ofstream(d / "c.jam") << "shear continue=b.ckpt\nshow --json\n";
+    const Result c = jamscope("c.jam", d);
+    ASSERT_EQ(c.code, 0) << c.err << c.out;
+    const test::Json ja = last_json(a.out), jc = last_json(c.out);
+    for (const char* k : {"gamma", "energy", "sigma_xy", "pressure", "n_contacts"})
+        EXPECT_EQ(ja[k].number, jc[k].number) << k << " differs after the resume";
+    io::RunReader ra((d / "a.h5").string()), rb((d / "b.h5").string());
+    EXPECT_EQ(ra.frame_count(), rb.frame_count());
+    EXPECT_EQ(ra.series("sigma_xy"), rb.series("sigma_xy"));  // every row, bit for bit
 }
 #endif
 
@@ -195,7 +229,9 @@ struct TmuxSession {
                      home.string() + "' COLORTERM=truecolor " + command + "\"")
                         .c_str());
     }
-    void keys(const std::string& k) { std::system(("tmux send-keys -t " + name + " " + k).c_str()); }
+    void keys(const std::string& k) {
+        std::system(("tmux send-keys -t " + name + " " + k).c_str());
+    }
     ~TmuxSession() { std::system(("tmux kill-session -t " + name + " 2>/dev/null").c_str()); }
 };
 
