@@ -159,8 +159,8 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
                         // At least 1e-6 px: a rounded `in` just short of a dash boundary gave
                         // steps below the precision of `phase`, which then never moved (an
                         // endless loop filling `segs` on long dashed lines).
-                        const double step = std::max(
-                            1e-6, std::min(len - t, (in < dash ? dash : period) - in));
+                        const double step =
+                            std::max(1e-6, std::min(len - t, (in < dash ? dash : period) - in));
                         if (in < dash) {
                             const float a = t / len, b = (t + step) / len;
                             segs.push_back({px + a * (qx - px), py + a * (qy - py),
