@@ -21,6 +21,12 @@ option(JAM_MPI "Build MPI ensemble support (OpenMPI)" ON)
 add_library(jam_warnings INTERFACE)
 target_compile_options(jam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                        -ffp-contract=off -fno-math-errno $<$<BOOL:${JAM_WERROR}>:-Werror>)
+# GCC 12 at -O3 reports -Wrestrict inside std::string (GCC bug 105329) and -Warray-bounds on
+# Eigen's fixed-size integer vectors (bug 106199): false positives that -Werror would turn into
+# build failures.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(jam_warnings INTERFACE -Wno-restrict -Wno-array-bounds)
+endif()
 if(JAM_SANITIZE)
   target_compile_options(jam_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)

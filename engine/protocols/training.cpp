@@ -154,7 +154,7 @@ TrainingResult find_phi_j(Configuration& c, const TrainingParams& p, ProtocolCon
     throw_if_problems(p.problems(), "jam");
     c.validate();
     TrainingResult res;
-    Stepper st{p, ctx, res};
+    Stepper st{p, ctx, res, {}};
     const double phi = c.packing_fraction();
     if (!st.go(c, phi, false, 0.0)) {
         res.stopped = true;

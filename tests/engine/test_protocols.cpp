@@ -106,7 +106,7 @@ TEST(Training, NotJammedAtDepthIsReported) {
 TEST(LinearResponse, SlopeEqualsHessian) {
     Configuration c = random_packing({.n = 128, .phi = 0.87, .seed = 8});
     ProtocolContext ctx;
-    minimize_fire(c, ctx.model, ctx.fire, {.shear = true});
+    minimize_fire(c, ctx.model, ctx.fire, {.shear = true, .pressure = std::nullopt});
     const LinearResponse lr = linear_response(c, ctx.model);
     ShearParams sp;
     sp.schedule.gamma_max = 1e-6;
@@ -190,7 +190,7 @@ namespace {
 TEST(ShearResume, EndsBitForBitWhereUninterruptedRunEnds) {
     Configuration start = random_packing({.n = 96, .phi = 0.87, .seed = 21});
     ProtocolContext c0;
-    minimize_fire(start, c0.model, c0.fire, {.shear = true});
+    minimize_fire(start, c0.model, c0.fire, {.shear = true, .pressure = std::nullopt});
     ShearParams p;
     p.schedule.fixed_dgamma = 2e-3;
     p.schedule.gamma_max = 0.04;  // 20 steps

@@ -85,22 +85,22 @@ TEST(ParserErrors, Keys) {
     EXPECT_EQ(error_of("shear to=1 dgama=1e-3"),
               "shear: unknown key 'dgama' (did you mean 'dgamma'?) (keys: to, dgamma, "
               "dgamma_first, gamma_switch, dgamma_max, per_decade, amplitude, cycles, pressure, "
-              "frame_every)");
+              "frame_every, checkpoint, checkpoint_every, continue)");
     EXPECT_EQ(error_of("shear dgamma_=1"),
               "shear: ambiguous key 'dgamma_': could be dgamma_first, dgamma_max");
     EXPECT_EQ(error_of("pause x=1"), "pause: unknown key 'x' (this command takes no keys)");
     EXPECT_EQ(error_of("shear to=1 to=2"), "shear: key 'to' given twice");
     EXPECT_EQ(error_of("shear to="), "shear: key 'to' needs a value");
-    EXPECT_EQ(error_of("prepare"), "prepare: missing key dphi= (usage: prepare dphi=X "
-                                   "[stabilize=shear|none] [--json])");
+    EXPECT_EQ(error_of("prepare"),
+              "prepare: missing key dphi= (usage: prepare dphi=X "
+              "[stabilize=shear|none] [--json])");
 }
 
 TEST(ParserErrors, Values) {
     EXPECT_EQ(error_of("shear to=abc"), "shear: key 'to' expects a number, got 'abc'");
     EXPECT_EQ(error_of("shear to=nan"), "shear: key 'to' expects a number, got 'nan'");
     EXPECT_EQ(error_of("shear to=-1"), "shear: key 'to' must be > 0, got -1");
-    EXPECT_EQ(error_of("packing random n=1"),
-              "packing random: key 'n' must be [2, 1e+07], got 1");
+    EXPECT_EQ(error_of("packing random n=1"), "packing random: key 'n' must be [2, 1e+07], got 1");
     EXPECT_EQ(error_of("packing random n=2.5"),
               "packing random: key 'n' expects an integer, got '2.5'");
     EXPECT_EQ(error_of("minimize algorithm=fire3"),
@@ -123,11 +123,11 @@ TEST(ParserErrors, ArgumentsAndFlags) {
               "frame: argument WHICH expects an integer or next|prev|first|last, got 'nope'");
     EXPECT_EQ(error_of("frame 1.5"),
               "frame: argument WHICH expects an integer or next|prev|first|last, got '1.5'");
-    EXPECT_EQ(error_of("inspect particle -1"),
-              "inspect particle: argument I must be >= 0, got -1");
+    EXPECT_EQ(error_of("inspect particle -1"), "inspect particle: argument I must be >= 0, got -1");
     EXPECT_EQ(error_of("show --jsn"),
               "show: unknown flag '--jsn' (did you mean '--json'?) (flags: --json)");
-    EXPECT_EQ(error_of("pause --json"), "pause: unknown flag '--json' (this command takes no flags)");
+    EXPECT_EQ(error_of("pause --json"),
+              "pause: unknown flag '--json' (this command takes no flags)");
     EXPECT_EQ(error_of("show nothing"),
               "show: argument WHAT must be one of state, params, vars, progress, run, history, "
               "got 'nothing'");
@@ -196,7 +196,7 @@ TEST(Help, EveryCommandAndKeyIsDocumented) {
     }
     for (const ValueSpec& p : parameter_table())
         EXPECT_NE(help_text(p.name).find(p.doc), std::string::npos) << p.name;
-    EXPECT_NE(help_text("she").find("usage: shear"), std::string::npos);  // prefix
+    EXPECT_NE(help_text("she").find("usage: shear"), std::string::npos);         // prefix
     EXPECT_NE(help_text("inspect").find("inspect contact"), std::string::npos);  // group
     EXPECT_THROW(help_text("sh"), ParseError);
     EXPECT_EQ(help_text("\r"), help_text(""));  // fuzzer find: whitespace-only topic
@@ -212,8 +212,10 @@ TEST(Help, DefaultsParseUnderTheirOwnSpec) {
     // A default that does not satisfy its own type or range would make every command fail.
     for (const CommandSpec& c : command_table())
         for (const ValueSpec& k : c.keys)
-            if (!k.default_text.empty())
-                EXPECT_NO_THROW(convert_value(k, k.default_text, c.name)) << c.name << " " << k.name;
+            if (!k.default_text.empty()) {
+                EXPECT_NO_THROW(convert_value(k, k.default_text, c.name))
+                    << c.name << " " << k.name;
+            }
     for (const ValueSpec& p : parameter_table())
         EXPECT_NO_THROW(convert_value(p, p.default_text, p.name)) << p.name;
 }
@@ -256,8 +258,9 @@ TEST(Json, WriterEscapesAndNumbers) {
     JsonWriter w(os);
     w.begin_object().field("s", "a\"b\\c\n").field("x", 0.1).field("n", 3);
     w.key("a").begin_array().value(1.0 / 0.0).value(true).end_array().end_object();
-    EXPECT_EQ(os.str(), "{\"s\":\"a\\\"b\\\\c\\n\",\"x\":0.10000000000000001,\"n\":3,"
-                        "\"a\":[null,true]}");
+    EXPECT_EQ(os.str(),
+              "{\"s\":\"a\\\"b\\\\c\\n\",\"x\":0.10000000000000001,\"n\":3,"
+              "\"a\":[null,true]}");
 }
 
 TEST(Braille, LineFromCornerToCorner) {
@@ -266,8 +269,10 @@ TEST(Braille, LineFromCornerToCorner) {
     // Bottom-left dot (0,3) is bit 0x40 of cell 0, top-right (3,0) bit 0x08 of cell 1.
     const std::string r = cv.row(0);
     ASSERT_EQ(r.size(), 6u);
-    const unsigned c0 = (static_cast<unsigned char>(r[1]) & 0x3F) << 6 | (static_cast<unsigned char>(r[2]) & 0x3F);
-    const unsigned c1 = (static_cast<unsigned char>(r[4]) & 0x3F) << 6 | (static_cast<unsigned char>(r[5]) & 0x3F);
+    const unsigned c0 =
+        (static_cast<unsigned char>(r[1]) & 0x3F) << 6 | (static_cast<unsigned char>(r[2]) & 0x3F);
+    const unsigned c1 =
+        (static_cast<unsigned char>(r[4]) & 0x3F) << 6 | (static_cast<unsigned char>(r[5]) & 0x3F);
     EXPECT_TRUE((c0 - 0x2800) & 0x40);
     EXPECT_TRUE((c1 - 0x2800) & 0x08);
     EXPECT_EQ(braille_plot({}, {}, {}).front(), "(no data)");
