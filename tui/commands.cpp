@@ -234,7 +234,12 @@ std::vector<CommandSpec> build_commands() {
                   num("to", "0", "AQS shear of each state to this strain (0: no shear)", 0),
                   pos("dgamma", "", "sweep shear: constant step (default: paper schedule)"),
                   integer("threads", "0", "worker threads (0: all cores)", 0, 1024),
-                  word("out", T::Path, "", "directory for summary.csv, replicas.csv, ...")},
+                  word("phij", T::String, "",
+                       "phi_J(gamma) at these comma-separated strains (Fig. 5a)"),
+                  pos("phij_phi", "0.843", "the state phi_J(gamma) starts from"),
+                  pos("np", "", "shear at constant pressure P0 (to strain `to`) instead of volume (Fig. 5b)"),
+                  word("out", T::Path, "",
+                       "directory for aggregate.csv, replicas.csv, shear.csv, phij.csv, ...")},
          .flags = {json_flag()},
          .long_running = true,
          .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256 out=sweep1"});

@@ -41,6 +41,13 @@ void Session::cmd_sweep(const Command& c) {
     p.do_shear = c.number("to") > 0;
     p.shear.schedule.gamma_max = p.do_shear ? c.number("to") : 1.0;
     if (c.has("dgamma")) p.shear.schedule.fixed_dgamma = c.number("dgamma");
+    if (c.has("phij") && !c.str("phij").empty()) p.phij_gammas = parse_list(c.str("phij"), "phij");
+    p.phij_phi = c.number("phij_phi");
+    if (c.has("np")) {
+        p.np_pressure = c.number("np");
+        if (!p.do_shear) throw InputError("sweep: np= shears at constant pressure: give to=GAMMA");
+        p.do_shear = false;  // np= replaces the constant-volume shear of each state
+    }
     throw_if_problems(p.problems(), "sweep");
     const std::string out_dir = c.has("out") ? c.str("out") : "";
     if (!out_dir.empty()) {
