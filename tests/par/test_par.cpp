@@ -49,6 +49,9 @@ TEST(MpiSweep, TwoRanksEqualSerial) {
     const std::string probe = JAM_SWEEP_PROBE;
     ASSERT_EQ(std::system((probe + " " + (base / "serial").string() + " > /dev/null").c_str()), 0);
     const std::string mpirun =
+        // OpenMPI's dlopen'ed components leak by design; under the sanitizer build the ranks
+        // run without leak detection (the serial probe above keeps it).
+        "ASAN_OPTIONS=detect_leaks=0 "
         "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp "
         "OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo "
         "mpirun --oversubscribe -np 2 " +
