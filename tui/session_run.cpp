@@ -34,6 +34,28 @@ void put_shear_params(const ShearParams& p, io::Checkpoint& ck) {
     ck.integers["frame_every"] = p.frame_every;
 }
 
+// The shear protocol's checkpoint hook. It runs on the worker right after the step's frame went
+// to the sinks, so the open run file's row count matches the checkpointed state.
+std::function<void(const Configuration&, long, long)> checkpoint_writer(ShearParams p,
+                                                                        std::string path,
+                                                                        Outputs* outputs) {
+    p.on_checkpoint = nullptr;
+    return [p, path, outputs](const Configuration& conf, long steps, long next_frame) {
+        io::Checkpoint ck;
+        ck.config = conf;
+        ck.protocol = "shear";
+        put_shear_params(p, ck);
+        ck.integers["step"] = steps;
+        ck.integers["frame_counter"] = next_frame;
+        if (const auto pos = outputs->run_position()) {
+            ck.texts["run_path"] = pos->path;
+            ck.integers["run_every"] = pos->every;
+            ck.run_frames = pos->frames;
+        }
+        io::write_checkpoint(path, ck);
+    };
+}
+
 ShearParams get_shear_params(const io::Checkpoint& ck, const std::string& path) {
     auto number = [&](const char* k) {
         auto it = ck.numbers.find(k);
@@ -243,24 +265,7 @@ void Session::cmd_shear(const Command& c) {
     if (!ckpt_path.empty()) {
 #if JAM_TUI_HAVE_IO
         p.checkpoint_every = c.integer("checkpoint_every");
-        Outputs* outputs = outputs_.get();
-        // Runs on the worker, right after the step's frame went to the sinks: the run file's
-        // row count matches the checkpointed state.
-        p.on_checkpoint = [p, ckpt_path, outputs](const Configuration& conf, long steps,
-                                                  long next_frame) {
-            io::Checkpoint ck;
-            ck.config = conf;
-            ck.protocol = "shear";
-            put_shear_params(p, ck);
-            ck.integers["step"] = steps;
-            ck.integers["frame_counter"] = next_frame;
-            if (const auto pos = outputs->run_position()) {
-                ck.texts["run_path"] = pos->path;
-                ck.integers["run_every"] = pos->every;
-                ck.run_frames = pos->frames;
-            }
-            io::write_checkpoint(ckpt_path, ck);
-        };
+        p.on_checkpoint = checkpoint_writer(p, ckpt_path, outputs_.get());
 #else
         throw InputError("shear: checkpoint= needs the storage library (built without HDF5)");
 #endif
@@ -297,25 +302,8 @@ void Session::shear_continue(const Command& c) {
         if (fc != ck.integers.end()) frame_counter_ = fc->second;
     }
     if (c.has("checkpoint")) {
-        const std::string ckpt_path = c.str("checkpoint");
         p.checkpoint_every = c.integer("checkpoint_every");
-        Outputs* outputs = outputs_.get();
-        const ShearParams base = p;
-        p.on_checkpoint = [base, ckpt_path, outputs](const Configuration& conf, long steps,
-                                                     long next_frame) {
-            io::Checkpoint k;
-            k.config = conf;
-            k.protocol = "shear";
-            put_shear_params(base, k);
-            k.integers["step"] = steps;
-            k.integers["frame_counter"] = next_frame;
-            if (const auto pos = outputs->run_position()) {
-                k.texts["run_path"] = pos->path;
-                k.integers["run_every"] = pos->every;
-                k.run_frames = pos->frames;
-            }
-            io::write_checkpoint(ckpt_path, k);
-        };
+        p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), outputs_.get());
     }
     print("shear continue: from step " + std::to_string(p.start_step) + " of " + path);
     run_shear(c, p, p.schedule.amplitude > 0);
