@@ -237,7 +237,8 @@ std::vector<CommandSpec> build_commands() {
                   word("phij", T::String, "",
                        "phi_J(gamma) at these comma-separated strains (Fig. 5a)"),
                   pos("phij_phi", "0.843", "the state phi_J(gamma) starts from"),
-                  pos("np", "", "shear at constant pressure P0 (to strain `to`) instead of volume (Fig. 5b)"),
+                  pos("np", "",
+                      "shear at constant pressure P0 (to strain `to`) instead of volume (Fig. 5b)"),
                   word("out", T::Path, "",
                        "directory for aggregate.csv, replicas.csv, shear.csv, phij.csv, ...")},
          .flags = {json_flag()},
@@ -277,7 +278,9 @@ std::vector<CommandSpec> build_commands() {
         word("forces", T::Bool, "on", "draw force chains (width ~ f/<f>)"),
         word("rattlers", T::Bool, "on", "draw rattlers (grey)"),
         word("overlay", T::Bool, "on", "HUD and stress-strain panel"),
-        word("images", T::Bool, "on", "periodic images (seamless picture)")};
+        word("images", T::Bool, "on", "periodic images (seamless picture)"),
+        integer("zoom", "-1", "centre on this particle (-1: the whole box)", -1, 1e9),
+        pos("zoom_width", "6", "half-width of the zoomed view (sigma_S)")};
     add({.name = "render",
          .summary = "render the current state (or frame) to a PNG",
          .args = {file_arg("PNG file")},

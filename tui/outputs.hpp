@@ -57,6 +57,8 @@ struct PictureOptions {
     std::string color = "species";
     bool contacts = false, forces = true, rattlers = true, overlay = true, images = true;
     bool log_axes = false;
+    int zoom = -1;            // particle to centre on (-1: whole box)
+    double zoom_width = 6.0;  // half-width of the zoomed view (sigma_S)
 };
 PictureOptions picture_options(const Command& c);
 

@@ -26,6 +26,8 @@ PictureOptions picture_options(const Command& c) {
     o.rattlers = c.boolean("rattlers");
     o.overlay = c.boolean("overlay");
     o.images = c.boolean("images");
+    o.zoom = static_cast<int>(c.integer("zoom"));
+    o.zoom_width = c.number("zoom_width");
     return o;
 }
 
@@ -56,13 +58,13 @@ void Outputs::open_movie(const std::string&, const PictureOptions&, int, long, b
 
 // The GL context is made on first use, on the thread that renders (the console's).
 class Renderer {
-public:
+  public:
     viz::Renderer& get() {
         if (!r_) r_ = std::make_unique<viz::Renderer>();
         return *r_;
     }
 
-private:
+  private:
     std::unique_ptr<viz::Renderer> r_;
 };
 
@@ -72,11 +74,16 @@ viz::RenderStyle to_style(const PictureOptions& o) {
     viz::RenderStyle s;
     s.width = o.width;
     s.height = o.height;
-    if (o.color == "pressure") s.color_by = viz::ColorBy::Pressure;
-    else if (o.color == "z") s.color_by = viz::ColorBy::Coordination;
-    else if (o.color == "nonaffine") s.color_by = viz::ColorBy::NonAffine;
-    else if (o.color == "fixed") s.color_by = viz::ColorBy::Fixed;
-    else s.color_by = viz::ColorBy::Species;
+    if (o.color == "pressure")
+        s.color_by = viz::ColorBy::Pressure;
+    else if (o.color == "z")
+        s.color_by = viz::ColorBy::Coordination;
+    else if (o.color == "nonaffine")
+        s.color_by = viz::ColorBy::NonAffine;
+    else if (o.color == "fixed")
+        s.color_by = viz::ColorBy::Fixed;
+    else
+        s.color_by = viz::ColorBy::Species;
     s.contacts = o.forces     ? viz::ContactMode::ForceChains
                  : o.contacts ? viz::ContactMode::Network
                               : viz::ContactMode::None;
@@ -84,6 +91,8 @@ viz::RenderStyle to_style(const PictureOptions& o) {
     s.overlay.enabled = o.overlay;
     s.periodic_images = o.images;
     s.overlay.log_gamma = o.log_axes;
+    s.zoom_particle = o.zoom;
+    s.zoom_half_width = o.zoom_width;
     return s;
 }
 
@@ -135,8 +144,8 @@ void Outputs::open_movie(const std::string& path, const PictureOptions& o, int f
     rp.style.force_range = {0, 0};
     std::unique_ptr<FrameSink> sink;
     std::function<std::string()> summary;
-    const bool sequence = path.find('%') != std::string::npos ||
-                          format_from_path(path, "auto", "record") == "png";
+    const bool sequence =
+        path.find('%') != std::string::npos || format_from_path(path, "auto", "record") == "png";
     if (sequence) {
         auto* s = new viz::PngSequenceSink(path, rp);
         sink.reset(s);
