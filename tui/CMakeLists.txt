@@ -6,6 +6,8 @@ find_path(JAM_READLINE_INCLUDE readline/readline.h REQUIRED)
 
 # Demo scripts compiled in (one source of truth: assets/demos/*.jam).
 file(GLOB JAM_DEMO_SCRIPTS CONFIGURE_DEPENDS ${JAM_ASSETS_DIR}/demos/*.jam)
+# Their text is read here, so editing one must re-run the configure step.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${JAM_DEMO_SCRIPTS})
 set(demo_header "// Generated from assets/demos by tui/CMakeLists.txt. Do not edit.\n#pragma once\n")
 string(APPEND demo_header "namespace jam::tui {\nstruct DemoScript { const char* name; const char* text; };\n")
 string(APPEND demo_header "inline constexpr DemoScript kDemoScripts[] = {\n")
