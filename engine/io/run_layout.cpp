@@ -39,6 +39,9 @@ const std::vector<Scalar>& scalars() {
          [](Frame& f, double v) { f.plastic_event = v != 0; }},
         {"protocol_step", Scalar::I64, [](const Frame& f) { return double(f.step); },
          [](Frame& f, double v) { f.step = long(v); }},
+        // Box strain where the frame's protocol started: applied strain = gamma - this.
+        {"strain_origin", Scalar::F64, [](const Frame& f) { return f.strain_origin; },
+         [](Frame& f, double v) { f.strain_origin = v; }},
     };
     return table;
 }
