@@ -205,8 +205,10 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
     if (st.contacts != ContactMode::None && !frame.contacts.empty()) {
         const ContactList& cl = frame.contacts;
         double fmean = 0;
-        for (const Contact& c : cl) fmean += c.force;
-        fmean /= double(cl.size());
+        long drawn = 0;
+        for (const Contact& c : cl)
+            if (c.force >= st.min_contact_force) fmean += c.force, ++drawn;
+        fmean /= double(std::max(1L, drawn));
         const double fref = st.chain_reference_force > 0 ? st.chain_reference_force : fmean;
         ColorRange fr = st.force_range;
         if (!(fr.hi > fr.lo)) fr = {0, 3 * fmean, false};
@@ -222,6 +224,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
         }
         for (int k : order) {
             const Contact& c = cl[k];
+            if (c.force < st.min_contact_force) continue;
             SegmentInstance s;
             if (chains) {
                 const double rel = fref > 0 ? c.force / fref : 0.0;

@@ -78,6 +78,9 @@ struct RenderStyle {
     WeakForces weak = WeakForces::Show;
     double weak_threshold = 1.0;  // in units of <f>
     double weak_alpha = 0.25;     // opacity of dimmed weak bonds
+    // Contacts carrying less force than this are not drawn: in an unjammed (fluid) state the
+    // minimiser leaves overlaps of ~1e-13, which a per-frame colour range would show as chains.
+    double min_contact_force = 1e-10;
 
     // Non-affine displacement arrows (drawn when a reference frame is given).
     bool arrows = true;
