@@ -4,21 +4,23 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <string>
 
+#include "engine/errors.hpp"
 #include "engine/frame.hpp"
 
 namespace jam::test {
 
 // A fresh directory under /tmp, removed (recursively) on destruction.
 class TempDir {
-public:
+  public:
     TempDir();
     ~TempDir();
     std::string file(const std::string& name) const { return path_ + "/" + name; }
     const std::string& path() const { return path_; }
 
-private:
+  private:
     std::string path_;
 };
 
@@ -34,5 +36,18 @@ std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);
 // Runs a shell command, returns its stdout ("" and a test failure if it cannot run).
 std::string run_command(const std::string& cmd);
+
+// Asserts that f throws InputError whose message contains every fragment.
+template <class F>
+void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
+    try {
+        f();
+        ADD_FAILURE() << "expected InputError";
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        for (const auto& s : fragments)
+            EXPECT_NE(msg.find(s), std::string::npos) << "'" << s << "' not in: " << msg;
+    }
+}
 
 }  // namespace jam::test

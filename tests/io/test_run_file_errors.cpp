@@ -21,18 +21,7 @@ namespace {
 using test::make_frame;
 using test::TempDir;
 
-// Asserts that f throws InputError whose message contains every fragment.
-template <class F>
-void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
-    try {
-        f();
-        ADD_FAILURE() << "expected InputError";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        for (const auto& s : fragments)
-            EXPECT_NE(msg.find(s), std::string::npos) << "'" << s << "' not in: " << msg;
-    }
-}
+using test::expect_input_error;
 
 void small_run(const std::string& path, int frames = 3) {
     RunWriter w(path, {}, {});
@@ -120,11 +109,11 @@ TEST(RunFileErrors, WrongSchemaVersion) {
 
 TEST(RunFileErrors, MissingDatasets) {
     TempDir dir;
-    for (const char* victim :
-         {"observables/energy/value", "particles/disks/diameter/value", "h5md",
-          "connectivity/contacts/force"}) {
+    for (const char* victim : {"observables/energy/value", "particles/disks/diameter/value", "h5md",
+                               "connectivity/contacts/force"}) {
         SCOPED_TRACE(victim);
-        const std::string p = dir.file(std::string("m") + std::to_string(std::hash<std::string>{}(victim)) + ".h5");
+        const std::string p =
+            dir.file(std::string("m") + std::to_string(std::hash<std::string>{}(victim)) + ".h5");
         small_run(p);
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
         const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
@@ -200,8 +189,10 @@ TEST(RunFileErrors, SigkilledWriterLeavesReadableFile) {
         for (long row = 0; row < r.frame_count(); ++row) {
             SCOPED_TRACE(row);
             const Frame want = make_frame(row, 0.001 * row);
-            if (row % 2 == 0) test::expect_same_frame(r.read_frame(row), want);
-            else test::expect_same_observables(r.read_observables(row), want);
+            if (row % 2 == 0)
+                test::expect_same_frame(r.read_frame(row), want);
+            else
+                test::expect_same_observables(r.read_observables(row), want);
         }
     }
     // And the resumed writer can continue it.

@@ -19,17 +19,7 @@ using test::TempDir;
 
 const std::string kData = JAM_IO_DATA_DIR;
 
-template <class F>
-void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
-    try {
-        f();
-        ADD_FAILURE() << "expected InputError";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        for (const auto& s : fragments)
-            EXPECT_NE(msg.find(s), std::string::npos) << "'" << s << "' not in: " << msg;
-    }
-}
+using test::expect_input_error;
 
 // A sheared packing with a large accumulated strain (beyond one box length of shift).
 Configuration sheared(double gamma = 1.37) {
@@ -189,7 +179,8 @@ TEST(Xyz, MalformedInput) {
     } cases[] = {
         {"2\nProperties=species:S:1:pos:R:3:radius:R:1\nS 1 1 0 0.5\nS 2 2 0 0.5\n",
          ":2: no Lattice"},
-        {"2\nLattice=\"8 0 0 0 8 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1\nS 1 1 0 0.5\n",
+        {"2\nLattice=\"8 0 0 0 8 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1\nS 1 1 0 "
+         "0.5\n",
          "truncated"},
         {"x\n", ":1: bad integer"},
         {"1\nLattice=\"8 1 0 0 8 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1\n",
