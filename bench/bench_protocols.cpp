@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/training.hpp"
 
 using namespace jam;
@@ -92,6 +93,8 @@ int main(int argc, char** argv) {
     if (skip_run) return 0;
     Configuration s = tr.at_phi_j0;
     prepare_at_phi(s, tr.phi_j0 + 1e-3, true, ctx);
+    Configuration h = s;
+    const LinearResponse lr = linear_response(h, ctx.model);
     ShearParams sp;
     sp.schedule.gamma_max = 1.0;
     const auto t1 = Clock::now();
@@ -100,8 +103,8 @@ int main(int argc, char** argv) {
     for (const auto& r : sr.records) its += r.iterations;
     std::printf(
         "AQS to gamma=1 at phi_J0+1e-3 (paper schedule, %zu steps): %.1f s, %ld FIRE iterations, "
-        "G(slope) = %.4f, sigma_Y = %.3e%s%s\n",
-        sr.records.size() - 1, seconds_since(t1), its, sr.g_slope(), sr.yield_stress(),
+        "G(slope at gamma = 1e-7) = %.5f, G(Hessian) = %.5f, sigma_Y = %.3e%s%s\n",
+        sr.records.size() - 1, seconds_since(t1), its, sr.g_slope(), lr.g, sr.yield_stress(),
         sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
     return 0;
 }

@@ -60,13 +60,14 @@ int main(int argc, char** argv) {
     std::string file = dir + "/replicas.csv";
     if (!std::ifstream(file)) file = dir + "/partial.csv";
     const auto rows = read_csv(file);
-    // phi_J0 per phi_MAX (one value per replica).
+    // phi_J0 per phi_MAX (one value per seed; keyed by seed index, so the rows of several runs
+    // of the same sweep can be concatenated).
     std::map<double, std::map<int, double>> pj;
     std::map<double, std::map<double, std::vector<const std::map<std::string, std::string>*>>> pts;
     for (const auto& r : rows) {
         const double pm = num(r, "phi_max"), p0 = num(r, "phi_j0");
         if (!(p0 > 0)) continue;
-        pj[pm][static_cast<int>(num(r, "replica"))] = p0;
+        pj[pm][static_cast<int>(num(r, "seed_index"))] = p0;
         pts[pm][num(r, "dphi")].push_back(&r);
     }
     std::printf("Source: %s (%zu rows)\n\n", file.c_str(), rows.size());

@@ -4,12 +4,17 @@
 // shear.csv (AQS records, with --shear), phij.csv (phi_J(gamma), with --phij).
 //   repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax a,b,c] [--dphi a,b,c]
 //                      [--threads T] [--shear GAMMA] [--phij g1,g2,...] [--no-hessian]
+//                      [--skip CSV]
+// --skip CSV leaves out every (seed_index, phi_max) that already has a row in CSV (a replicas.csv
+// or partial.csv of an earlier run), so a sweep cut short can be completed into a new directory.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,18 +31,53 @@ static std::vector<double> parse_list(const char* s) {
     return v;
 }
 
+// (seed_index, phi_max) pairs with a row in a replica CSV; exits with a message if unreadable.
+static std::set<std::pair<int, double>> done_replicas(const std::string& path) {
+    std::ifstream f(path);
+    std::string line;
+    if (!f || !std::getline(f, line)) {
+        std::fprintf(stderr, "--skip: cannot read a header from %s\n", path.c_str());
+        std::exit(2);
+    }
+    std::vector<std::string> cols;
+    std::stringstream hs(line);
+    for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+    const auto col = [&](const char* name) {
+        const auto it = std::find(cols.begin(), cols.end(), name);
+        if (it == cols.end()) {
+            std::fprintf(stderr, "--skip: %s has no column %s\n", path.c_str(), name);
+            std::exit(2);
+        }
+        return static_cast<std::size_t>(it - cols.begin());
+    };
+    const std::size_t si = col("seed_index"), pm = col("phi_max");
+    std::set<std::pair<int, double>> done;
+    for (int row = 2; std::getline(f, line); ++row) {
+        std::vector<std::string> v;
+        std::stringstream ls(line);
+        for (std::string c; std::getline(ls, c, ',');) v.push_back(c);
+        if (v.size() <= std::max(si, pm)) {
+            std::fprintf(stderr, "--skip: %s line %d is short\n", path.c_str(), row);
+            std::exit(2);
+        }
+        done.insert({std::stoi(v[si]), std::stod(v[pm])});
+    }
+    return done;
+}
+
 int main(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(
             stderr,
             "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
-            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0]\n");
+            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] [--skip CSV]\n");
         return 2;
     }
     const std::filesystem::path out = argv[1];
     SweepParams p;
     p.packing.n = 1156;
     int threads = 2;
+    std::string skip_file;
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> const char* {
@@ -66,6 +106,8 @@ int main(int argc, char** argv) {
             p.phij_gammas = parse_list(next());
         else if (a == "--no-hessian")
             p.linear_response = false;
+        else if (a == "--skip")
+            skip_file = next();
         else if (a == "--np")
             p.np_pressure = std::atof(next());
         else {
@@ -81,6 +123,18 @@ int main(int argc, char** argv) {
     std::stable_sort(specs.begin(), specs.end(), [](const ReplicaSpec& a, const ReplicaSpec& b) {
         return a.seed_index < b.seed_index;
     });
+    if (!skip_file.empty()) {
+        const auto done = done_replicas(skip_file);
+        std::erase_if(specs, [&](const ReplicaSpec& s) {
+            for (const auto& [si, pm] : done)
+                if (si == s.seed_index && std::abs(pm - s.phi_max) < 1e-12) return true;
+            return false;
+        });
+        if (specs.empty()) {
+            std::printf("every replica is already in %s\n", skip_file.c_str());
+            return 0;
+        }
+    }
     std::printf("%zu replicas, N = %d, %d threads\n", specs.size(), p.packing.n, threads);
     std::fflush(stdout);
     std::ofstream partial(out / "partial.csv");

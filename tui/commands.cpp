@@ -165,6 +165,12 @@ std::vector<CommandSpec> build_commands() {
                       .example = "train phimax=1.2"};
         s.keys = training_keys();
         s.keys.insert(s.keys.begin(), num("phimax", "1.2", "training depth phi_MAX", 0, 4, true));
+        s.keys.push_back(word("checkpoint", T::Path, "",
+                              "write a checkpoint here every checkpoint_every steps"));
+        s.keys.push_back(integer("checkpoint_every", "200", "steps between checkpoints", 1));
+        s.keys.push_back(word("continue", T::Path, "",
+                              "resume the training saved in this checkpoint (exactly; the open "
+                              "run file is cut back to the checkpoint and continued)"));
         s.flags = {json_flag()};
         add(std::move(s));
     }

@@ -84,6 +84,113 @@ ShearParams get_shear_params(const io::Checkpoint& ck, const std::string& path) 
     p.start_step = integer("step");
     return p;
 }
+
+// Training checkpoints: the parameters, the protocol's TrainingState (with its U(phi) curve as
+// arrays) and the configuration, so `train continue=` ends bit for bit where the uninterrupted
+// run ends.
+void put_training(const TrainingParams& p, const TrainingState& st, io::Checkpoint& ck) {
+    ck.protocol = "train";
+    ck.numbers["phi_max"] = p.phi_max;
+    ck.numbers["dphi_up"] = p.dphi_up;
+    ck.numbers["dphi_down"] = p.dphi_down;
+    ck.numbers["dphi_fine"] = p.dphi_fine;
+    ck.numbers["u_fine"] = p.u_fine;
+    ck.numbers["u_jam"] = p.u_jam;
+    ck.integers["stabilize"] = p.stabilize;
+    ck.integers["frame_every"] = p.frame_every;
+    ck.integers["step"] = st.step;
+    ck.integers["compressing"] = st.compressing;
+    ck.integers["k"] = st.k;
+    ck.numbers["phi0"] = st.phi0;
+    ck.numbers["phi"] = st.phi;
+    ck.numbers["phi_top"] = st.phi_top;
+    ck.integers["iterations"] = st.iterations;
+    auto& a = ck.arrays;
+    for (const char* k : {"curve_phi", "curve_energy", "curve_pressure", "curve_sigma_xy",
+                          "curve_iterations", "curve_compressing"})
+        a[k].clear();
+    for (const TrainingPoint& q : st.curve) {
+        a["curve_phi"].push_back(q.phi);
+        a["curve_energy"].push_back(q.energy);
+        a["curve_pressure"].push_back(q.pressure);
+        a["curve_sigma_xy"].push_back(q.sigma_xy);
+        a["curve_iterations"].push_back(static_cast<double>(q.iterations));
+        a["curve_compressing"].push_back(q.compressing ? 1.0 : 0.0);
+    }
+}
+
+TrainingParams get_training(const io::Checkpoint& ck, const std::string& path) {
+    const std::string where = "train continue: checkpoint " + path;
+    auto number = [&](const char* k) {
+        auto it = ck.numbers.find(k);
+        if (it == ck.numbers.end()) throw InputError(where + " lacks '" + k + "'");
+        return it->second;
+    };
+    auto integer = [&](const char* k) {
+        auto it = ck.integers.find(k);
+        if (it == ck.integers.end()) throw InputError(where + " lacks '" + k + "'");
+        return it->second;
+    };
+    auto array = [&](const char* k) -> const std::vector<double>& {
+        auto it = ck.arrays.find(k);
+        if (it == ck.arrays.end()) throw InputError(where + " lacks '" + k + "'");
+        return it->second;
+    };
+    TrainingParams p;
+    p.phi_max = number("phi_max");
+    p.dphi_up = number("dphi_up");
+    p.dphi_down = number("dphi_down");
+    p.dphi_fine = number("dphi_fine");
+    p.u_fine = number("u_fine");
+    p.u_jam = number("u_jam");
+    p.stabilize = integer("stabilize") != 0;
+    p.frame_every = static_cast<int>(integer("frame_every"));
+    TrainingState st;
+    st.step = integer("step");
+    st.compressing = integer("compressing") != 0;
+    st.k = integer("k");
+    st.phi0 = number("phi0");
+    st.phi = number("phi");
+    st.phi_top = number("phi_top");
+    st.iterations = integer("iterations");
+    const auto& phi = array("curve_phi");
+    const auto& e = array("curve_energy");
+    const auto& pr = array("curve_pressure");
+    const auto& sxy = array("curve_sigma_xy");
+    const auto& its = array("curve_iterations");
+    const auto& comp = array("curve_compressing");
+    const std::size_t n = phi.size();
+    if (e.size() != n || pr.size() != n || sxy.size() != n || its.size() != n ||
+        comp.size() != n)
+        throw InputError(where + ": the curve arrays differ in length");
+    if (n == 0 || static_cast<long>(n) != st.step)
+        throw InputError(where + ": the curve has " + std::to_string(n) + " points for " +
+                         std::to_string(st.step) + " steps");
+    for (std::size_t i = 0; i < n; ++i)
+        st.curve.push_back(
+            {phi[i], e[i], pr[i], sxy[i], static_cast<long>(its[i]), comp[i] != 0.0});
+    p.resume = std::move(st);
+    return p;
+}
+
+// The training's checkpoint hook (runs on the worker between relaxations).
+std::function<void(const Configuration&, const TrainingState&)> training_checkpoint_writer(
+    TrainingParams p, std::string path, Outputs* outputs, const ProtocolContext* ctx) {
+    p.on_checkpoint = nullptr;
+    p.resume.reset();
+    return [p, path, outputs, ctx](const Configuration& conf, const TrainingState& st) {
+        io::Checkpoint ck;
+        ck.config = conf;
+        put_training(p, st, ck);
+        ck.integers["frame_counter"] = ctx->frame_counter;
+        if (const auto pos = outputs->run_position()) {
+            ck.texts["run_path"] = pos->path;
+            ck.integers["run_every"] = pos->every;
+            ck.run_frames = pos->frames;
+        }
+        io::write_checkpoint(path, ck);
+    };
+}
 #endif
 
 std::string num(double v) { return format_number(v); }
@@ -172,22 +279,74 @@ void Session::cmd_set_phi(const Command& c) {
 
 void Session::cmd_train(const Command& c, bool jam_only) {
     TrainingParams p;
-    if (!jam_only) p.phi_max = c.number("phimax");
-    if (!jam_only) p.dphi_up = c.number("dphi_up");
-    p.dphi_down = c.number("dphi_down");
-    p.dphi_fine = c.number("dphi_fine");
-    p.u_fine = c.number("u_fine");
-    p.u_jam = c.number("u_jam");
-    p.stabilize = c.str("stabilize") == "shear";
-    p.frame_every = static_cast<int>(c.integer("frame_every"));
-    throw_if_problems(p.problems(), c.name);
-    if (!jam_only) {
-        const double phi0 = require_config(c.name).packing_fraction();
-        if (p.phi_max <= phi0)
-            throw InputError("train: phimax = " + num(p.phi_max) +
-                             " must be above the current phi = " + num(phi0));
+    if (!jam_only && c.has("continue")) {
+#if JAM_TUI_HAVE_IO
+        const std::string path = c.str("continue");
+        for (const char* k : {"phimax", "dphi_up", "dphi_down", "dphi_fine", "u_fine", "u_jam",
+                              "stabilize", "frame_every"})
+            if (c.given(k))
+                throw InputError(std::string("train continue: ") + k +
+                                 "= comes from the checkpoint; drop it");
+        const io::Checkpoint ck = io::read_checkpoint(path);
+        if (ck.protocol != "train")
+            throw InputError("train continue: " + path + " is a checkpoint of '" + ck.protocol +
+                             "', not of a training run");
+        p = get_training(ck, path);
+        throw_if_problems(p.problems(), "train continue (" + path + ")");
+        auto run = ck.texts.find("run_path");
+        if (run != ck.texts.end()) {
+            const auto every = ck.integers.find("run_every");
+            outputs_->append_run(run->second, ck.run_frames,
+                                 every == ck.integers.end() ? 1 : every->second);
+            print("train continue: " + run->second + " cut back to " +
+                  std::to_string(ck.run_frames) + " rows and continued");
+        }
+        {
+            std::lock_guard lock(state_mutex_);
+            config_ = ck.config;
+            current_.reset();
+            const auto fc = ck.integers.find("frame_counter");
+            if (fc != ck.integers.end()) frame_counter_ = fc->second;
+        }
+        print("train continue: from step " + std::to_string(p.resume->step) + " of " + path +
+              " (phi = " + num(p.resume->phi) + ", " +
+              (p.resume->compressing ? "compressing" : "decompressing") + ")");
+#else
+        throw InputError("train continue: needs the storage library (built without HDF5)");
+#endif
+    } else {
+        if (!jam_only) p.phi_max = c.number("phimax");
+        if (!jam_only) p.dphi_up = c.number("dphi_up");
+        p.dphi_down = c.number("dphi_down");
+        p.dphi_fine = c.number("dphi_fine");
+        p.u_fine = c.number("u_fine");
+        p.u_jam = c.number("u_jam");
+        p.stabilize = c.str("stabilize") == "shear";
+        p.frame_every = static_cast<int>(c.integer("frame_every"));
+        throw_if_problems(p.problems(), c.name);
+        if (!jam_only) {
+            const double phi0 = require_config(c.name).packing_fraction();
+            if (p.phi_max <= phi0)
+                throw InputError("train: phimax = " + num(p.phi_max) +
+                                 " must be above the current phi = " + num(phi0));
+        }
     }
-    launch(c, [c, p, jam_only](Job& job) {
+    const std::string ckpt_path = !jam_only && c.has("checkpoint") ? c.str("checkpoint") : "";
+#if !JAM_TUI_HAVE_IO
+    if (!ckpt_path.empty())
+        throw InputError("train: checkpoint= needs the storage library (built without HDF5)");
+#endif
+    const long ckpt_every = ckpt_path.empty() ? 0 : c.integer("checkpoint_every");
+    Outputs* outputs = outputs_.get();
+    launch(c, [c, p, jam_only, ckpt_path, ckpt_every, outputs](Job& job) mutable {
+#if JAM_TUI_HAVE_IO
+        if (!ckpt_path.empty()) {
+            p.checkpoint_every = ckpt_every;
+            p.on_checkpoint = training_checkpoint_writer(p, ckpt_path, outputs, &job.ctx);
+        }
+#else
+        (void)outputs, (void)ckpt_every;
+#endif
         const TrainingResult r =
             jam_only ? find_phi_j(job.config, p, job.ctx) : train(job.config, p, job.ctx);
         job.protocol = jam_only ? "jam" : "train";

@@ -199,6 +199,50 @@ TEST(Batch, ShearKilledAndContinuedFromCheckpointEqualsUninterrupted) {
     EXPECT_EQ(ra.frame_count(), rb.frame_count());
     EXPECT_EQ(ra.series("sigma_xy"), rb.series("sigma_xy"));  // every row, bit for bit
 }
+
+TEST(Batch, TrainingKilledAndContinuedFromCheckpointEqualsUninterrupted) {
+    const fs::path d = temp_dir("train_resume");
+    const std::string head = "packing random n=200 phi=0.8395 seed=3\n";
+    std::ofstream(d / "a.jam") << head << "dump a.h5\ntrain phimax=0.86 frame_every=50\n"
+                               << "show --json\n";
+    const Result a = jamscope("a.jam", d);
+    ASSERT_EQ(a.code, 0) << a.err;
+    std::ofstream(d / "b.jam") << head
+                               << "dump b.h5\ntrain phimax=0.86 frame_every=50 checkpoint=b.ckpt "
+                                  "checkpoint_every=40\n";
+    const std::string cmd =
+        "cd '" + d.string() + "' && exec " JAMSCOPE_EXE " b.jam > bout.txt 2> berr.txt";
+    FILE* p = popen(("sh -c \"" + cmd + "\" & echo $!").c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    int pid = 0;
+    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+    for (int i = 0; i < 400 && !fs::exists(d / "b.ckpt"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    kill(pid, SIGKILL);  // mid-training (or, on a fast machine, after it: a late checkpoint)
+    for (int i = 0; i < 300 && kill(pid, 0) == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    pclose(p);
+    ASSERT_TRUE(fs::exists(d / "b.ckpt"));
+    std::ofstream(d / "c.jam") << "train continue=b.ckpt\nshow --json\n";
+    const Result c = jamscope("c.jam", d);
+    ASSERT_EQ(c.code, 0) << c.err << c.out;
+    EXPECT_NE(c.out.find("train continue: from step "), std::string::npos) << c.out;
+    const test::Json ja = last_json(a.out), jc = last_json(c.out);
+    for (const char* k : {"phi_j0", "phi", "energy", "pressure", "sigma_xy", "n_contacts",
+                          "iterations"})
+        EXPECT_EQ(ja[k].number, jc[k].number) << k << " differs after the resume";
+    io::RunReader ra((d / "a.h5").string()), rb((d / "b.h5").string());
+    EXPECT_EQ(ra.frame_count(), rb.frame_count());
+    EXPECT_EQ(ra.series("energy"), rb.series("energy"));  // every row, bit for bit
+
+    // What comes from the checkpoint can't be given again; a shear checkpoint is not a training.
+    std::ofstream(d / "e.jam") << "train continue=b.ckpt phimax=0.9\n";
+    const Result e = jamscope("e.jam", d);
+    EXPECT_NE(e.code, 0);
+    EXPECT_NE(e.err.find("e.jam:1: train continue: phimax= comes from the checkpoint"),
+              std::string::npos)
+        << e.err;
+}
 #endif
 
 // ---- tmux ----
