@@ -137,8 +137,27 @@ int main(int argc, char** argv) {
     }
     std::printf("%zu replicas, N = %d, %d threads\n", specs.size(), p.packing.n, threads);
     std::fflush(stdout);
-    std::ofstream partial(out / "partial.csv");
-    bool header = true;
+    // Every finished replica is appended at once to partial*.csv (same columns as the final
+    // tables), so a sweep cut short keeps all it computed.
+    struct Partial {
+        std::ofstream file;
+        bool header = true;
+        void add(const std::string& text) {
+            if (text.empty()) return;
+            file << (header ? text : text.substr(text.find('\n') + 1)) << std::flush;
+            header = false;
+        }
+    };
+    Partial partial{std::ofstream(out / "partial.csv")};
+    Partial partial_shear, partial_phij, partial_np;
+    if (p.do_shear) partial_shear.file.open(out / "partial_shear.csv");
+    if (!p.phij_gammas.empty()) partial_phij.file.open(out / "partial_phij.csv");
+    if (p.np_pressure) partial_np.file.open(out / "partial_np_shear.csv");
+    const auto text_of = [](auto writer, const ReplicaResult& r) {
+        std::ostringstream os;
+        writer(os, std::vector<ReplicaResult>{r});
+        return os.str();
+    };
     const auto results = run_sweep(
         p, threads, nullptr,
         [&](const ReplicaResult& r) {
@@ -146,12 +165,10 @@ int main(int argc, char** argv) {
                         r.replica, r.phi_max, r.seed_index, r.phi_j0, r.seconds,
                         r.failure.empty() ? "" : "  ", r.failure.c_str());
             std::fflush(stdout);
-            std::ostringstream os;
-            write_replica_csv(os, {r});
-            std::string text = os.str();
-            if (!header) text = text.substr(text.find('\n') + 1);
-            header = false;
-            partial << text << std::flush;
+            partial.add(text_of(write_replica_csv, r));
+            if (p.do_shear) partial_shear.add(text_of(write_shear_csv, r));
+            if (!p.phij_gammas.empty()) partial_phij.add(text_of(write_phij_csv, r));
+            if (p.np_pressure) partial_np.add(text_of(write_np_shear_csv, r));
         },
         specs);
     auto write = [&](const char* name, auto fn) {
