@@ -44,6 +44,11 @@ std::vector<std::string> FireParams::problems() const {
 
 namespace {
 
+constexpr int kLanes = 4;
+
+// Sum of the partial sums in a fixed order.
+double lane_sum(const double (&s)[kLanes]) { return (s[0] + s[1]) + (s[2] + s[3]); }
+
 // The minimised system: particle coordinates plus optional box coordinates, as one flat vector
 // of 2N + k degrees of freedom.
 class System {
@@ -129,12 +134,25 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
     double* const vp = v.data();
     double* const fpp = f.data();
     for (;; ++it) {
-        // One pass for every reduction this iteration needs.
+        // One pass for every reduction this iteration needs, in kLanes interleaved partial sums
+        // added in a fixed order: the same bits on every run, and no single chain of dependent
+        // additions (which made these sums cost as much as a third of the force evaluation).
         double fp2 = 0, power = 0, v2 = 0;
-        for (Eigen::Index j = 0; j < n2; ++j) {
-            fp2 += fpp[j] * fpp[j];
-            power += fpp[j] * vp[j];
-            v2 += vp[j] * vp[j];
+        {
+            double sf[kLanes] = {}, sp[kLanes] = {}, sv[kLanes] = {};
+            Eigen::Index j = 0;
+            for (; j + kLanes <= n2; j += kLanes)
+                for (int l = 0; l < kLanes; ++l) {
+                    sf[l] += fpp[j + l] * fpp[j + l];
+                    sp[l] += fpp[j + l] * vp[j + l];
+                    sv[l] += vp[j + l] * vp[j + l];
+                }
+            for (; j < n2; ++j) {
+                sf[0] += fpp[j] * fpp[j];
+                sp[0] += fpp[j] * vp[j];
+                sv[0] += vp[j] * vp[j];
+            }
+            fp2 = lane_sum(sf), power = lane_sum(sp), v2 = lane_sum(sv);
         }
         double fb2 = 0;
         for (Eigen::Index j = n2; j < ndof; ++j) {
@@ -219,14 +237,26 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
             b = mixf + dt;
         }
         // Fused: new velocity, its displacement dt v, and the largest particle step.
-        double max2 = 0;
+        double* const dxp = dx.data();
         for (Eigen::Index j = 0; j < ndof; ++j) {
             vp[j] = a * vp[j] + b * fpp[j];
-            dx[j] = dt * vp[j];
+            dxp[j] = dt * vp[j];
         }
-        for (Eigen::Index j = 0; j < n2; j += 2)
-            max2 = std::max(max2, dx[j] * dx[j] + dx[j + 1] * dx[j + 1]);
-        for (Eigen::Index j = n2; j < ndof; ++j) max2 = std::max(max2, dx[j] * dx[j]);
+        double max2 = 0;
+        {
+            double m[kLanes] = {};  // a maximum is exact in any order
+            Eigen::Index j = 0;
+            for (; j + 2 * kLanes <= n2; j += 2 * kLanes)
+                for (int l = 0; l < kLanes; ++l) {
+                    const double d2 = dxp[j + 2 * l] * dxp[j + 2 * l] +
+                                      dxp[j + 2 * l + 1] * dxp[j + 2 * l + 1];
+                    m[l] = m[l] > d2 ? m[l] : d2;
+                }
+            for (; j < n2; j += 2)
+                m[0] = std::max(m[0], dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1]);
+            for (j = n2; j < ndof; ++j) m[0] = std::max(m[0], dxp[j] * dxp[j]);
+            for (int l = 0; l < kLanes; ++l) max2 = std::max(max2, m[l]);
+        }
         // Displacement cap: the largest particle (or box) step is at most max_step.
         if (max2 > prm.max_step * prm.max_step) dx *= prm.max_step / std::sqrt(max2);
         sys.displace(dx);

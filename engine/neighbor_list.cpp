@@ -25,14 +25,29 @@ bool NeighborList::needs_rebuild(const Configuration& c) const {
     const double dg = b.strain() - ref_box_.strain();
     const double affine = (std::abs(s - 1.0) + std::abs(dg) * s) * (max_s_ + skin_);
     if (affine >= skin_) return true;
-    double max_d2 = 0;
+    // Largest squared non-affine displacement, in four independent maxima (exact in any order)
+    // so no chain of dependent comparisons runs through all particles.
+    constexpr int kLanes = 4;
+    double m[kLanes] = {};
     const auto n = c.positions.cols();
-    for (Eigen::Index j = 0; j < n; ++j) {
-        const double x0 = ref_positions_(0, j), y0 = ref_positions_(1, j);
-        const double dx = c.positions(0, j) - (s * x0 + dg * s * y0);
-        const double dy = c.positions(1, j) - s * y0;
-        max_d2 = std::max(max_d2, dx * dx + dy * dy);
+    const double* __restrict r0 = ref_positions_.data();
+    const double* __restrict r = c.positions.data();
+    const double sdg = dg * s;
+    Eigen::Index j = 0;
+    for (; j + kLanes <= n; j += kLanes)
+        for (int l = 0; l < kLanes; ++l) {
+            const Eigen::Index q = 2 * (j + l);
+            const double dx = r[q] - (s * r0[q] + sdg * r0[q + 1]);
+            const double dy = r[q + 1] - s * r0[q + 1];
+            const double d2 = dx * dx + dy * dy;
+            m[l] = m[l] > d2 ? m[l] : d2;
+        }
+    for (; j < n; ++j) {
+        const double dx = r[2 * j] - (s * r0[2 * j] + sdg * r0[2 * j + 1]);
+        const double dy = r[2 * j + 1] - s * r0[2 * j + 1];
+        m[0] = std::max(m[0], dx * dx + dy * dy);
     }
+    const double max_d2 = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
     return 2.0 * std::sqrt(max_d2) + affine >= skin_;
 }
 
