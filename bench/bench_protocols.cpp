@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_clock.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/training.hpp"
@@ -61,20 +62,23 @@ int main(int argc, char** argv) {
         ProtocolContext ctx;
         ctx.fire = fire;
         minimize_fire(c, ctx.model, ctx.fire);
-        std::vector<double> ms;
+        std::vector<double> ms, cpu_ms;
         long its = 0;
         for (int k = 0; k < 21; ++k) {
             const auto t0 = Clock::now();
+            const double c0 = bench::thread_cpu_seconds();
             c.box.shear_affine(c.positions, 1e-3);
             const FireResult r = minimize_fire(c, ctx.model, ctx.fire);
+            cpu_ms.push_back(1e3 * (bench::thread_cpu_seconds() - c0));
             ms.push_back(1e3 * seconds_since(t0));
             its += r.iterations;
         }
         std::sort(ms.begin(), ms.end());
+        std::sort(cpu_ms.begin(), cpu_ms.end());
         std::printf(
-            "AQS step dgamma=1e-3 at phi=0.90, N=%d: median %.2f ms (%.0f FIRE iterations per "
-            "step)\n",
-            n, ms[ms.size() / 2], its / 21.0);
+            "AQS step dgamma=1e-3 at phi=0.90, N=%d: median %.2f ms CPU time (%.2f ms wall), "
+            "%.0f FIRE iterations per step\n",
+            n, cpu_ms[cpu_ms.size() / 2], ms[ms.size() / 2], its / 21.0);
     }
     if (skip_train) return 0;
     rp.phi = 0.8395;
@@ -84,11 +88,14 @@ int main(int argc, char** argv) {
     TrainingParams tp;
     tp.phi_max = phimax;
     const auto t0 = Clock::now();
+    const double c0 = bench::thread_cpu_seconds();
     const TrainingResult tr = train(c, tp, ctx);
+    const double train_cpu = bench::thread_cpu_seconds() - c0;
     std::printf(
         "training to phi_MAX=%.4f, N=%d, seed %llu: phi_J0 = %.6f, %ld steps, %ld FIRE iterations, "
-        "%.1f s%s%s\n",
-        phimax, n, (unsigned long long)seed, tr.phi_j0, tr.steps, tr.iterations, seconds_since(t0),
+        "%.1f s CPU time (%.1f s wall)%s%s\n",
+        phimax, n, (unsigned long long)seed, tr.phi_j0, tr.steps, tr.iterations, train_cpu,
+        seconds_since(t0),
         tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
     if (skip_run) return 0;
     Configuration s = tr.at_phi_j0;
@@ -98,13 +105,16 @@ int main(int argc, char** argv) {
     ShearParams sp;
     sp.schedule.gamma_max = 1.0;
     const auto t1 = Clock::now();
+    const double c1 = bench::thread_cpu_seconds();
     const ShearResult sr = shear(s, sp, ctx);
+    const double shear_cpu = bench::thread_cpu_seconds() - c1;
     long its = 0;
     for (const auto& r : sr.records) its += r.iterations;
     std::printf(
-        "AQS to gamma=1 at phi_J0+1e-3 (paper schedule, %zu steps): %.1f s, %ld FIRE iterations, "
+        "AQS to gamma=1 at phi_J0+1e-3 (paper schedule, %zu steps): %.1f s CPU time (%.1f s wall), "
+        "%ld FIRE iterations, "
         "G(slope at gamma = 1e-7) = %.5f, G(Hessian) = %.5f, sigma_Y = %.3e%s%s\n",
-        sr.records.size() - 1, seconds_since(t1), its, sr.g_slope(), lr.g, sr.yield_stress(),
+        sr.records.size() - 1, shear_cpu, seconds_since(t1), its, sr.g_slope(), lr.g, sr.yield_stress(),
         sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
     return 0;
 }

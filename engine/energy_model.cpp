@@ -30,70 +30,90 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     // Three passes, so that the expensive part vectorises: (1) gather the pairs in contact and
     // their separations, (2) evaluate the potential on those arrays (sqrt and division, SIMD),
     // (3) reduce energy and virial and scatter forces in pair order (deterministic sums).
-    const double* x = c.positions.data();
+    // The list is sorted by i, so pass (1) leaves each particle's contacts in one segment and
+    // pass (3) keeps the force on i in registers over it. Raw restrict pointers keep the
+    // compiler from reloading the scratch arrays' addresses after every store.
+    const double* __restrict x = c.positions.data();
     double ox[NeighborList::kImages], oy[NeighborList::kImages];
     NeighborList::image_offsets(c.box, ox, oy);
     const std::vector<NeighborPair>& pairs = list_.pairs();
-    const std::vector<int>& starts = list_.starts();
+    const NeighborPair* __restrict pp = pairs.data();
+    const int* __restrict starts = list_.starts().data();
     const int n = c.size();
     Scratch& b = scratch_;
-    b.resize(pairs.size());
+    b.resize(pairs.size(), static_cast<size_t>(n));
+    double* __restrict bdx = b.dx.data();
+    double* __restrict bdy = b.dy.data();
+    double* __restrict br2 = b.r2.data();
+    double* __restrict binv = b.inv_s.data();
+    int* __restrict bj = b.j.data();
+    int* __restrict seg = b.seg.data();
     int m = 0;
+    seg[0] = 0;
     for (int i = 0; i < n; ++i) {
         const double xi = x[2 * i], yi = x[2 * i + 1];
-        for (int k = starts[i]; k < starts[i + 1]; ++k) {
-            const NeighborPair& p = pairs[k];
+        const int k1 = starts[i + 1];
+        for (int k = starts[i]; k < k1; ++k) {
+            const NeighborPair& p = pp[k];
             const double dx = x[2 * p.j] - xi + ox[p.image];
             const double dy = x[2 * p.j + 1] - yi + oy[p.image];
             const double r2 = dx * dx + dy * dy;
-            if (r2 < p.s * p.s) {
-                b.dx[m] = dx;
-                b.dy[m] = dy;
-                b.r2[m] = r2;
-                b.inv_s[m] = p.inv_s;
-                b.i[m] = i;
-                b.j[m] = p.j;
+            if (r2 < p.s * p.s) {  // (a branch-free gather measured slower)
+                bdx[m] = dx;
+                bdy[m] = dy;
+                br2[m] = r2;
+                binv[m] = p.inv_s;
+                bj[m] = p.j;
                 ++m;
             }
         }
+        seg[i + 1] = m;
     }
     double* __restrict en = b.energy.data();
     double* __restrict fr = b.fr.data();
-    const double* __restrict r2 = b.r2.data();
-    const double* __restrict inv_s = b.inv_s.data();
     if constexpr (std::is_same_v<Pot, Harmonic>) {
-        evaluate_harmonic(r2, inv_s, pot.eps, en, fr, m);
+        evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
     } else {
         const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
         for (int q = 0; q < m; ++q) {
-            const double r = std::sqrt(r2[q]);
-            const PairTerm t = local_pot.evaluate_inv(r, inv_s[q]);
+            const double r = std::sqrt(br2[q]);
+            const PairTerm t = local_pot.evaluate_inv(r, binv[q]);
             en[q] = t.energy;
             fr[q] = t.dudr / r;  // U'(r)/r
         }
     }
     double e = 0, vxx = 0, vxy = 0, vyy = 0;
-    for (int q = 0; q < m; ++q) {
-        const double dx = b.dx[q], dy = b.dy[q], g = fr[q];
-        e += en[q];
-        vxx += dx * dx * g;
-        vxy += dx * dy * g;
-        vyy += dy * dy * g;
+    double* __restrict fo = f;
+    for (int i = 0; i < n; ++i) {
+        double fxi = 0, fyi = 0;
+        const int q1 = seg[i + 1];
+        for (int q = seg[i]; q < q1; ++q) {
+            const double dx = bdx[q], dy = bdy[q], g = fr[q];
+            e += en[q];
+            vxx += dx * dx * g;
+            vxy += dx * dy * g;
+            vyy += dy * dy * g;
+            if constexpr (kForces) {
+                // Force on j is -U'(r) r_ij/r, on i the opposite.
+                const double gx = g * dx, gy = g * dy;
+                fo[2 * bj[q]] -= gx;
+                fo[2 * bj[q] + 1] -= gy;
+                fxi += gx;
+                fyi += gy;
+            }
+        }
         if constexpr (kForces) {
-            // Force on j is -U'(r) r_ij/r, on i the opposite.
-            f[2 * b.j[q]] -= g * dx;
-            f[2 * b.j[q] + 1] -= g * dy;
-            f[2 * b.i[q]] += g * dx;
-            f[2 * b.i[q] + 1] += g * dy;
+            fo[2 * i] += fxi;
+            fo[2 * i + 1] += fyi;
         }
     }
     if (out) {
         out->reserve(out->size() + m);
-        for (int q = 0; q < m; ++q) {
-            const double r = std::sqrt(r2[q]);
-            out->push_back(
-                {b.i[q], b.j[q], Vec2(b.dx[q], b.dy[q]), 1.0 - r * inv_s[q], -fr[q] * r});
-        }
+        for (int i = 0; i < n; ++i)
+            for (int q = seg[i]; q < seg[i + 1]; ++q) {
+                const double r = std::sqrt(br2[q]);
+                out->push_back({i, bj[q], Vec2(bdx[q], bdy[q]), 1.0 - r * binv[q], -fr[q] * r});
+            }
     }
     ForceResult res;
     res.energy = e;

@@ -40,12 +40,14 @@ class EnergyModel {
     // Per-call work arrays of the pair loop (kept to avoid reallocation; not state).
     struct Scratch {
         std::vector<double> dx, dy, r2, inv_s, energy, fr;
-        std::vector<int> i, j;
-        void resize(size_t k) {
-            if (dx.size() >= k) return;
-            for (auto* v : {&dx, &dy, &r2, &inv_s, &energy, &fr}) v->resize(k);
-            i.resize(k);
-            j.resize(k);
+        std::vector<int> j;
+        std::vector<int> seg;  // contacts of particle i: [seg[i], seg[i + 1])
+        void resize(size_t k, size_t n) {
+            if (dx.size() < k) {
+                for (auto* v : {&dx, &dy, &r2, &inv_s, &energy, &fr}) v->resize(k);
+                j.resize(k);
+            }
+            if (seg.size() < n + 1) seg.resize(n + 1);
         }
     };
 
