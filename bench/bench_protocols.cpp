@@ -3,7 +3,11 @@
 //   - one AQS step of dgamma = 1e-3 at phi = 0.90 (FIRE to mean |f| < 1e-14), median of 20
 //     (target <= 25 ms);
 //   - an AQS run to gamma = 1 with the paper's schedule at phi_J0 + 1e-3 (wall time reported).
+//   - with --ensemble R: R replicas of the sweep pipeline (training to --ensemble-phimax, default
+//     0.8415, then the state at phi_J0 + 1e-3 with its Hessian G) on one thread and on two,
+//     and the throughput ratio (target >= 1.9 on the 2 cores). Run it on an idle machine.
 //   bench_protocols [--n N] [--phimax X] [--seed S] [--skip-train] [--skip-run]
+//                   [--ensemble R] [--ensemble-n N] [--ensemble-phimax X]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +17,7 @@
 
 #include "bench/bench_clock.hpp"
 #include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/ensemble.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/training.hpp"
 
@@ -28,6 +33,8 @@ int main(int argc, char** argv) {
     double phimax = 1.2;
     std::uint64_t seed = 1;
     bool skip_train = false, skip_run = false;
+    int ensemble = 0, ensemble_n = 1156;
+    double ensemble_phimax = 0.8415;
     FireParams fire;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--n") && i + 1 < argc)
@@ -44,12 +51,42 @@ int main(int argc, char** argv) {
             fire.dt_max_factor = std::atof(argv[++i]);
         else if (!std::strcmp(argv[i], "--skip-run"))
             skip_run = true;
+        else if (!std::strcmp(argv[i], "--ensemble") && i + 1 < argc)
+            ensemble = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--ensemble-n") && i + 1 < argc)
+            ensemble_n = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--ensemble-phimax") && i + 1 < argc)
+            ensemble_phimax = std::atof(argv[++i]);
         else {
             std::fprintf(stderr,
                          "usage: bench_protocols [--n N] [--phimax X] [--seed S] [--skip-train] "
-                         "[--skip-run]\n");
+                         "[--skip-run] [--ensemble R] [--ensemble-n N] [--ensemble-phimax X]\n");
             return 2;
         }
+    }
+    if (ensemble > 0) {
+        SweepParams sp;
+        sp.packing.n = ensemble_n;
+        sp.packing.seed = seed;
+        sp.phi_maxes = {ensemble_phimax};
+        sp.dphis = {1e-3};
+        sp.seeds = ensemble;
+        double wall[2] = {0, 0};
+        std::vector<ReplicaResult> res[2];
+        for (int t = 1; t <= 2; ++t) {
+            const auto t0 = Clock::now();
+            res[t - 1] = run_sweep(sp, t, nullptr, {});
+            wall[t - 1] = seconds_since(t0);
+            std::printf("ensemble of %d replicas (N = %d, phi_MAX = %.4f) on %d thread%s: %.1f s\n",
+                        ensemble, ensemble_n, ensemble_phimax, t, t > 1 ? "s" : "", wall[t - 1]);
+            std::fflush(stdout);
+        }
+        bool same = res[0].size() == res[1].size();
+        for (size_t k = 0; same && k < res[0].size(); ++k)
+            same = std::memcmp(&res[0][k].phi_j0, &res[1][k].phi_j0, sizeof(double)) == 0;
+        std::printf("throughput, 2 threads over 1: %.2fx (target >= 1.9); replicas %s\n",
+                    wall[0] / wall[1], same ? "bit-identical" : "DIFFER");
+        return same ? 0 : 1;
     }
     RandomPackingParams rp;
     rp.n = n;
