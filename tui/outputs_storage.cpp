@@ -132,10 +132,11 @@ LoadedState load_run(const std::string& path, long frame) {
                                                                        : std::vector<double>{};
     };
     const auto g = series("gamma"), sxy = series("sigma_xy"), p = series("pressure"),
-               u = series("energy"), z = series("z"), phi = series("phi");
+               u = series("energy"), z = series("z"), phi = series("phi"),
+               origin = series("strain_origin");  // absent in files written before it existed
     for (size_t i = 0; i < g.size(); ++i) {
         HistoryPoint h;
-        h.gamma = g[i];
+        h.gamma = g[i] - (i < origin.size() ? origin[i] : 0.0);  // applied strain
         if (i < sxy.size()) h.sigma_xy = sxy[i];
         if (i < p.size()) h.pressure = p[i];
         if (i < u.size()) h.energy = u[i];

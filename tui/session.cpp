@@ -19,7 +19,7 @@ bool is_shear_protocol(const std::string& p) {
 
 HistoryPoint history_point(const Frame& f) {
     HistoryPoint h;
-    h.gamma = f.obs.gamma;
+    h.gamma = f.obs.gamma - f.strain_origin;  // applied strain, what plots put on the x axis
     h.sigma_xy = f.obs.sigma_xy;
     h.pressure = f.obs.pressure;
     h.energy = f.obs.energy;

@@ -30,6 +30,7 @@ namespace jam::tui {
 
 // One point of the live stress-strain history (dashboard plots, `plot`, the movie panel).
 struct HistoryPoint {
+    // gamma: the applied strain (box strain minus the protocol's origin), as in the paper.
     double gamma = 0, sigma_xy = 0, pressure = 0, energy = 0, z = 0, phi = 0;
     int n_contacts = 0;
     bool plastic = false;

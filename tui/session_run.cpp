@@ -477,9 +477,10 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
         const ShearResult r = shear(job.config, p, job.ctx);
         job.protocol = cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear");
         job.stopped = r.stopped;
+        const double origin = r.strain_origin;
         for (const ShearRecord& rec : r.records) {
             HistoryPoint h;
-            h.gamma = rec.gamma;
+            h.gamma = rec.gamma - origin;  // applied strain
             h.sigma_xy = rec.sigma_xy;
             h.pressure = rec.pressure;
             h.energy = rec.energy;

@@ -162,6 +162,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     for (long k = 0; k < p.start_step; ++k) applied_before += inc[static_cast<size_t>(k)];
     const double origin = c.box.strain() - applied_before;
     first->strain_origin = origin;
+    res.strain_origin = origin;
     FramePtr prev = first;
     res.records.push_back(record_of(*prev, 0.0, p.start_step));
     if (p.start_step == 0) ctx.emit(prev);

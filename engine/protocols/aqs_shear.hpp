@@ -66,6 +66,7 @@ struct ShearResult {
     std::vector<ShearRecord> records;  // record 0 is the start state (gamma = gamma0)
     bool stopped = false;
     std::string failure;     // first non-converged step, if any
+    double strain_origin = 0;  // box strain the run started from: applied = gamma - origin
     double g_slope() const;  // sigma_xy(first point) - sigma_xy(0) over dgamma_first
     double yield_stress(double gamma_from = 0.2) const;  // mean sigma_xy over gamma - gamma0 > from
 };

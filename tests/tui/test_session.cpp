@@ -140,7 +140,14 @@ TEST(Session, TrainPrepareShearAndFrames) {
     const auto s = c.json("shear to=0.005 dgamma=1e-3 --json");
     EXPECT_EQ(s["steps"].number, 5);
     EXPECT_GT(s["pressure"].number, 0);
-    EXPECT_EQ(c.session.history().size(), 6u);
+    const auto h = c.session.history();
+    ASSERT_EQ(h.size(), 6u);
+    // The history (plots, the movie panel) holds the applied strain, not the box strain that
+    // the shear-stabilised relaxations left behind.
+    const double box_gamma = c.json("show --json")["gamma"].number;
+    EXPECT_EQ(h.front().gamma, 0.0);
+    EXPECT_NEAR(h.back().gamma, 0.005, 1e-12);
+    EXPECT_GT(std::abs(box_gamma - 0.005), 1e-9);  // the check means something: they differ
     // Frames of the last run: 6 (start + 5 steps).
     EXPECT_EQ(c.json("frame first --json")["frame"].number, 0);
     EXPECT_EQ(c.json("frame next --json")["frame"].number, 1);
