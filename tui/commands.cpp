@@ -122,6 +122,8 @@ std::vector<CommandSpec> build_commands() {
                   integer("frame", "-1", "run files: frame index (-1: the last)", -1e12, 1e12),
                   word("diameters", T::String, "",
                        "LAMMPS: type-to-diameter map, e.g. 1:1.0,2:1.4")},
+         .details = "A file saved right after `train` or `jam` holds the phi_J0 state:\n"
+                    "loading it lets `prepare` start from it without training again.",
          .example = "load run.h5 frame=10"});
     add({.name = "save",
          .summary = "write the current state (run file, checkpoint, LAMMPS data, XYZ, CSV)",

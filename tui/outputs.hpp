@@ -42,6 +42,7 @@ struct LoadedState {
     long position = -1;                   // index into frames
     std::vector<HistoryPoint> history;    // run files: observables of every row
     std::string description;
+    std::optional<double> phi_j0;         // phi_J0 the file records (saved after train/jam)
 };
 
 // load FILE [format=] [frame=] [diameters=]

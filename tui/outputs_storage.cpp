@@ -110,6 +110,11 @@ io::RunMetadata run_metadata(const Metadata& meta) {
 LoadedState load_run(const std::string& path, long frame) {
     auto reader = std::make_shared<io::RunReader>(path);
     LoadedState s;
+    {
+        const io::RunMetadata meta = reader->metadata();
+        const auto it = meta.numbers.find("phi_j0");
+        if (it != meta.numbers.end()) s.phi_j0 = it->second;
+    }
     const auto& rows = reader->particle_rows();
     if (rows.empty()) throw InputError("load: " + path + " has no frame with particle data");
     long pos = frame < 0 ? static_cast<long>(rows.size()) - 1 : -1;
@@ -163,8 +168,11 @@ LoadedState load_state(const std::string& path, const std::string& format_in, lo
             // A checkpoint is also HDF5: accept it under .h5 too, but report the run-file
             // problem if it is neither.
             try {
-                s.config = io::read_checkpoint(path).config;
+                const io::Checkpoint ck = io::read_checkpoint(path);
+                s.config = ck.config;
                 s.description = path + " (checkpoint)";
+                if (const auto it = ck.numbers.find("phi_j0"); it != ck.numbers.end())
+                    s.phi_j0 = it->second;
                 return s;
             } catch (const InputError&) {
                 throw InputError(std::string("load: ") + run_error.what());
@@ -175,6 +183,8 @@ LoadedState load_state(const std::string& path, const std::string& format_in, lo
         const io::Checkpoint ck = io::read_checkpoint(path);
         s.config = ck.config;
         s.description = path + " (checkpoint of " + ck.protocol + ")";
+        if (const auto it = ck.numbers.find("phi_j0"); it != ck.numbers.end())
+            s.phi_j0 = it->second;
     } else if (format == "lammps") {
         io::LammpsReadOptions o;
         if (!diameters.empty()) o.type_diameters = parse_type_map(diameters);
@@ -202,6 +212,8 @@ void save_state(const Frame& frame, const FrameSource* run, const std::string& p
         io::Checkpoint ck;
         ck.config = frame.config;
         ck.protocol = frame.protocol;
+        if (const auto it = meta.numbers.find("phi_j0"); it != meta.numbers.end())
+            ck.numbers["phi_j0"] = it->second;
         io::write_checkpoint(path, ck);
     } else if (format == "lammps") {
         io::write_lammps_data(path, frame.config, overwrite);

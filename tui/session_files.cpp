@@ -1,5 +1,6 @@
 // Executors that read and write files or pictures: load, save, export, dump, record, render,
 // plot. The formats themselves live in jam_io and jam_viz (outputs_*.cpp).
+#include <cmath>
 #include <filesystem>
 
 #include "tui/braille.hpp"
@@ -35,6 +36,12 @@ void Session::cmd_load(const Command& c) {
         history_ = std::move(s.history);
         phi_j0_.reset();
         at_phi_j0_.reset();
+        // A state saved right after train/jam is the phi_J0 state itself: `prepare` can start
+        // from it exactly. Any other state only tells what phi_J0 was.
+        if (s.phi_j0 && std::abs(s.config.packing_fraction() - *s.phi_j0) <= 1e-12) {
+            phi_j0_ = s.phi_j0;
+            at_phi_j0_ = s.config;
+        }
         if (s.frames) {
             frames_ = std::move(s.frames);
             frame_pos_ = s.position;
@@ -45,6 +52,15 @@ void Session::cmd_load(const Command& c) {
     const FramePtr f = current_frame();
     print("load: " + s.description + "; " + std::to_string(f->obs.n) + " disks, phi = " +
           format_number(f->obs.phi) + ", gamma = " + format_number(f->obs.gamma));
+    if (s.phi_j0) {
+        if (std::abs(s.config.packing_fraction() - *s.phi_j0) <= 1e-12)
+            print("load: this is the phi_J0 state (phi_J0 = " + format_number(*s.phi_j0) +
+                  "): `prepare dphi=...` starts from it");
+        else
+            print("load: the file records phi_J0 = " + format_number(*s.phi_j0) +
+                  ", but this state is at another phi; `prepare` needs the phi_J0 state (save "
+                  "right after train or jam) or a new `jam`");
+    }
 }
 
 void Session::cmd_save(const Command& c, bool export_form) {

@@ -192,6 +192,34 @@ TEST(Session, StopAndPauseActWithinASecond) {
 }
 
 #if JAM_TUI_TEST_IO
+TEST(Session, SavedPhiJ0StateIsReusedByPrepareInANewSession) {
+    const fs::path d = temp_dir("phi_j0_reuse");
+    const std::string ck = (d / "pj.ckpt").string(), h5 = (d / "pj.h5").string(),
+                      other = (d / "prep.h5").string();
+    test::Json direct;
+    {
+        Console c;
+        c.run("packing random n=64 seed=3");
+        c.run("train phimax=0.86");
+        c.run("save " + ck);
+        c.run("save " + h5);
+        c.run("prepare dphi=1e-3");
+        direct = c.json("show --json");
+        c.run("save " + other);
+    }
+    for (const std::string& file : {ck, h5}) {
+        Console c;
+        EXPECT_NE(c.run("load " + file).find("this is the phi_J0 state"), std::string::npos);
+        c.run("prepare dphi=1e-3");
+        const auto j = c.json("show --json");
+        for (const char* k : {"phi", "energy", "pressure", "sigma_xy", "n_contacts"})
+            EXPECT_EQ(j[k].number, direct[k].number) << k << " after loading " << file;
+    }
+    Console c;  // a state away from phi_J0 only reports the recorded value
+    EXPECT_NE(c.run("load " + other).find("records phi_J0"), std::string::npos);
+    EXPECT_THROW(c.run("prepare dphi=1e-3"), ScriptError);
+}
+
 TEST(Session, StopDuringShearLeavesAValidRunFile) {
     const fs::path d = temp_dir("stop_shear");
     const std::string run = (d / "run.h5").string();
