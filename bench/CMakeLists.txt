@@ -5,3 +5,8 @@ foreach(src ${JAM_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE jam_engine jam_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
+# repro_sweep --states writes each replica's phi_J0 state as a checkpoint (needs jam_io).
+if(TARGET jam_io)
+  target_link_libraries(repro_sweep PRIVATE jam_io)
+  target_compile_definitions(repro_sweep PRIVATE JAM_BENCH_HAVE_IO=1)
+endif()

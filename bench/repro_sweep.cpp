@@ -4,7 +4,9 @@
 // shear.csv (AQS records, with --shear), phij.csv (phi_J(gamma), with --phij).
 //   repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax a,b,c] [--dphi a,b,c]
 //                      [--threads T] [--shear GAMMA] [--phij g1,g2,...] [--no-hessian]
-//                      [--skip CSV]
+//                      [--skip CSV] [--states]
+// --states saves each replica's phi_J0 state to OUTDIR/states/phimax-X_seed-K.ckpt (the
+// console's `load` restores phi_J0 from it, so `prepare` and `shear` can reuse the training).
 // --skip CSV leaves out every (seed_index, phi_max) that already has a row in CSV (a replicas.csv
 // or partial.csv of an earlier run), so a sweep cut short can be completed into a new directory.
 #include <algorithm>
@@ -20,6 +22,9 @@
 #include <vector>
 
 #include "engine/protocols/ensemble.hpp"
+#if JAM_BENCH_HAVE_IO
+#include "engine/io/checkpoint.hpp"
+#endif
 
 using namespace jam;
 
@@ -70,7 +75,7 @@ int main(int argc, char** argv) {
         std::fprintf(
             stderr,
             "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
-            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] [--skip CSV]\n");
+            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] [--skip CSV] [--states]\n");
         return 2;
     }
     const std::filesystem::path out = argv[1];
@@ -108,6 +113,18 @@ int main(int argc, char** argv) {
             p.linear_response = false;
         else if (a == "--skip")
             skip_file = next();
+        else if (a == "--states") {
+#if JAM_BENCH_HAVE_IO
+            const std::string dir = (out / "states").string();
+            std::filesystem::create_directories(dir);
+            p.on_trained = [dir](const ReplicaSpec& r, const Configuration& c, double phi_j0) {
+                io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, c, phi_j0);
+            };
+#else
+            std::fprintf(stderr, "--states needs the storage library (built without HDF5)\n");
+            return 2;
+#endif
+        }
         else if (a == "--np")
             p.np_pressure = std::atof(next());
         else {

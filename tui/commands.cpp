@@ -248,7 +248,10 @@ std::vector<CommandSpec> build_commands() {
                   pos("np", "",
                       "shear at constant pressure P0 (to strain `to`) instead of volume (Fig. 5b)"),
                   word("out", T::Path, "",
-                       "directory for aggregate.csv, replicas.csv, shear.csv, phij.csv, ...")},
+                       "directory for aggregate.csv, replicas.csv, shear.csv, phij.csv, ..."),
+                  word("states", T::Bool, "off",
+                       "save each replica's phi_J0 state to OUT/states/phimax-X_seed-K.ckpt "
+                       "(`load` it, then `prepare`)")},
          .flags = {json_flag()},
          .long_running = true,
          .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256 out=sweep1"});

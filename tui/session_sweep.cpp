@@ -7,6 +7,9 @@
 #include "engine/protocols/ensemble.hpp"
 #include "mpi/distributed_sweep.hpp"
 #include "tui/session_internal.hpp"
+#if JAM_TUI_HAVE_IO
+#include "engine/io/checkpoint.hpp"
+#endif
 
 namespace jam::tui {
 
@@ -54,6 +57,21 @@ void Session::cmd_sweep(const Command& c) {
         std::error_code ec;
         std::filesystem::create_directories(out_dir, ec);
         if (ec) throw InputError("sweep: cannot create '" + out_dir + "': " + ec.message());
+    }
+    if (c.boolean("states")) {
+        if (out_dir.empty())
+            throw InputError("sweep: states=on saves into OUT/states: give out=DIR as well");
+#if JAM_TUI_HAVE_IO
+        const std::string dir = (std::filesystem::path(out_dir) / "states").string();
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (ec) throw InputError("sweep: cannot create '" + dir + "': " + ec.message());
+        p.on_trained = [dir](const ReplicaSpec& r, const Configuration& conf, double phi_j0) {
+            io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, conf, phi_j0);
+        };
+#else
+        throw InputError("sweep: states=on needs the storage library (built without HDF5)");
+#endif
     }
     int threads = static_cast<int>(c.integer("threads"));
     if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 
 #include "engine/errors.hpp"
 #include "engine/io/hdf5_handles.hpp"
@@ -204,6 +205,25 @@ Checkpoint read_checkpoint(const std::string& path) {
         }
     }
     return c;
+}
+
+std::string write_trained_state(const std::string& dir, double phi_max, int seed_index,
+                                std::uint64_t seed, const Configuration& at_phi_j0,
+                                double phi_j0) {
+    static std::mutex mu;  // the HDF5 library may be built without thread safety
+    char name[96];
+    std::snprintf(name, sizeof name, "phimax-%.6g_seed-%d.ckpt", phi_max, seed_index);
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    Checkpoint ck;
+    ck.config = at_phi_j0;
+    ck.protocol = "phi_j0_state";
+    ck.numbers["phi_j0"] = phi_j0;
+    ck.numbers["phi_max"] = phi_max;
+    ck.integers["seed_index"] = seed_index;
+    ck.integers["seed"] = static_cast<std::int64_t>(seed);
+    std::lock_guard lock(mu);
+    write_checkpoint(path, ck);
+    return path;
 }
 
 }  // namespace jam::io

@@ -33,4 +33,12 @@ struct Checkpoint {
 void write_checkpoint(const std::string& path, const Checkpoint& ckpt);
 Checkpoint read_checkpoint(const std::string& path);
 
+// A trained replica's phi_J0 state, DIR/phimax-<phi_max>_seed-<index>.ckpt (protocol
+// "phi_j0_state"; numbers phi_j0 and phi_max, integers seed_index and seed). The console's
+// `load` restores phi_J0 from it, so `prepare` starts from the trained state. Serialised by a
+// lock: replicas call it from their worker threads. Returns the path.
+std::string write_trained_state(const std::string& dir, double phi_max, int seed_index,
+                                std::uint64_t seed, const Configuration& at_phi_j0,
+                                double phi_j0);
+
 }  // namespace jam::io

@@ -99,6 +99,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         if (!tr.failure.empty()) res.failure = "training: " + tr.failure;
         res.phi_j0 = tr.phi_j0;
         if (!std::isfinite(tr.phi_j0)) return finish();
+        if (p.on_trained) p.on_trained(spec, tr.at_phi_j0, tr.phi_j0);
         for (double dphi : p.dphis) {
             Configuration s = tr.at_phi_j0;
             const FireResult fr = prepare_at_phi(s, tr.phi_j0 + dphi, true, ctx);

@@ -19,6 +19,8 @@
 
 namespace jam {
 
+struct ReplicaSpec;
+
 struct SweepParams {
     RandomPackingParams packing;  // n, start phi (0.8395), composition; seed = base seed
     TrainingParams training;      // phi_max is overwritten per point
@@ -38,6 +40,10 @@ struct SweepParams {
     // Constant-pressure AQS (paper Fig. 5b): the trained state relaxed at pressure np_pressure,
     // then sheared at that pressure with the `shear` schedule, recording phi(gamma, P).
     std::optional<double> np_pressure;
+    // Called with each replica's phi_J0 state right after its training (on the replica's worker
+    // thread, so it must be thread-safe), e.g. to save the trained states for later runs.
+    std::function<void(const ReplicaSpec&, const Configuration& at_phi_j0, double phi_j0)>
+        on_trained;
     std::vector<std::string> problems() const;
 };
 

@@ -220,6 +220,35 @@ TEST(Session, SavedPhiJ0StateIsReusedByPrepareInANewSession) {
     EXPECT_THROW(c.run("prepare dphi=1e-3"), ScriptError);
 }
 
+TEST(Session, SweepSavesTrainedStatesThatPrepareReproduces) {
+    const fs::path d = temp_dir("sweep_states");
+    Console c;
+    c.run("sweep seeds=1 n=64 phimax=0.86 dphi=1e-3 threads=1 states=on out=" + d.string());
+    const fs::path state = d / "states" / "phimax-0.86_seed-0.ckpt";
+    ASSERT_TRUE(fs::exists(state));
+    // replicas.csv: the state at phi_J0 + 1e-3 that the sweep measured.
+    std::ifstream f(d / "replicas.csv");
+    std::string header, row;
+    ASSERT_TRUE(std::getline(f, header) && std::getline(f, row));
+    auto column = [&](const std::string& name) {
+        std::stringstream hs(header), rs(row);
+        std::string h, v;
+        while (std::getline(hs, h, ',') && std::getline(rs, v, ','))
+            if (h == name) return std::stod(v);
+        ADD_FAILURE() << "no column " << name;
+        return 0.0;
+    };
+    Console fresh;
+    EXPECT_NE(fresh.run("load " + state.string()).find("this is the phi_J0 state"),
+              std::string::npos);
+    fresh.run("prepare dphi=1e-3");
+    const auto j = fresh.json("show --json");
+    EXPECT_EQ(j["phi"].number, column("phi"));
+    EXPECT_EQ(j["energy"].number, column("energy"));
+    EXPECT_EQ(j["pressure"].number, column("pressure"));
+    EXPECT_THROW(c.run("sweep seeds=1 n=64 states=on"), ScriptError);  // needs out=
+}
+
 TEST(Session, StopDuringShearLeavesAValidRunFile) {
     const fs::path d = temp_dir("stop_shear");
     const std::string run = (d / "run.h5").string();
