@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 #include "engine/errors.hpp"
@@ -176,15 +177,30 @@ std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const Ru
                                      const std::function<void(const ReplicaResult&)>& on_done,
                                      std::vector<ReplicaSpec> which) {
     throw_if_problems(p.problems(), "sweep");
-    if (which.empty()) which = sweep_replicas(p);
+    // Execution order: the caller's, or for the whole sweep the deepest training first (a
+    // longest-job-first schedule, so no long replica starts last while the other threads
+    // idle). Results stay in `which` order either way.
+    std::vector<size_t> order;
+    if (which.empty()) {
+        which = sweep_replicas(p);
+        order.resize(which.size());
+        std::iota(order.begin(), order.end(), size_t{0});
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+            return which[a].phi_max > which[b].phi_max;
+        });
+    } else {
+        order.resize(which.size());
+        std::iota(order.begin(), order.end(), size_t{0});
+    }
     threads = std::max(1, std::min<int>(threads, static_cast<int>(which.size())));
     std::vector<ReplicaResult> out(which.size());
     std::atomic<size_t> next{0};
     std::mutex mu;
     auto worker = [&] {
         for (;;) {
-            const size_t k = next.fetch_add(1);
-            if (k >= which.size()) return;
+            const size_t slot = next.fetch_add(1);
+            if (slot >= which.size()) return;
+            const size_t k = order[slot];
             if (control && control->stop_requested()) {
                 out[k].replica = which[k].replica;
                 out[k].stopped = true;

@@ -84,8 +84,8 @@ std::vector<ReplicaSpec> sweep_replicas(const SweepParams& p);
 ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const RunControl* control,
                           const std::function<void(const Progress&)>& progress = {});
 
-// Runs the given replicas (default: all) on `threads` workers; on_done is called (serialised)
-// as each finishes. Results come back in replica order.
+// Runs the given replicas (default: all, deepest training first) on `threads` workers; on_done
+// is called (serialised) as each finishes. Results come back in replica order.
 std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const RunControl* control,
                                      const std::function<void(const ReplicaResult&)>& on_done = {},
                                      std::vector<ReplicaSpec> which = {});
