@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -81,9 +82,11 @@ int main(int argc, char** argv) {
                         ensemble, ensemble_n, ensemble_phimax, t, t > 1 ? "s" : "", wall[t - 1]);
             std::fflush(stdout);
         }
-        bool same = res[0].size() == res[1].size();
-        for (size_t k = 0; same && k < res[0].size(); ++k)
-            same = std::memcmp(&res[0][k].phi_j0, &res[1][k].phi_j0, sizeof(double)) == 0;
+        // Every replica's table rows (phi_J0 and each state point, 17 digits) must agree.
+        std::ostringstream one, two;
+        write_replica_csv(one, res[0]);
+        write_replica_csv(two, res[1]);
+        const bool same = one.str() == two.str();
         std::printf("throughput, 2 threads over 1: %.2fx (target >= 1.9); replicas %s\n",
                     wall[0] / wall[1], same ? "bit-identical" : "DIFFER");
         return same ? 0 : 1;
@@ -132,8 +135,7 @@ int main(int argc, char** argv) {
         "training to phi_MAX=%.4f, N=%d, seed %llu: phi_J0 = %.6f, %ld steps, %ld FIRE iterations, "
         "%.1f s CPU time (%.1f s wall)%s%s\n",
         phimax, n, (unsigned long long)seed, tr.phi_j0, tr.steps, tr.iterations, train_cpu,
-        seconds_since(t0),
-        tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
+        seconds_since(t0), tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
     if (skip_run) return 0;
     Configuration s = tr.at_phi_j0;
     prepare_at_phi(s, tr.phi_j0 + 1e-3, true, ctx);
@@ -151,7 +153,7 @@ int main(int argc, char** argv) {
         "AQS to gamma=1 at phi_J0+1e-3 (paper schedule, %zu steps): %.1f s CPU time (%.1f s wall), "
         "%ld FIRE iterations, "
         "G(slope at gamma = 1e-7) = %.5f, G(Hessian) = %.5f, sigma_Y = %.3e%s%s\n",
-        sr.records.size() - 1, shear_cpu, seconds_since(t1), its, sr.g_slope(), lr.g, sr.yield_stress(),
-        sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
+        sr.records.size() - 1, shear_cpu, seconds_since(t1), its, sr.g_slope(), lr.g,
+        sr.yield_stress(), sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
     return 0;
 }

@@ -13,40 +13,15 @@
 #include <string>
 #include <vector>
 
+#include "bench/csv_rows.hpp"
 #include "engine/protocols/ensemble.hpp"
 
 using namespace jam;
 
 namespace {
 
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-    std::ifstream f(path);
-    if (!f) {
-        std::fprintf(stderr, "cannot read %s\n", path.c_str());
-        std::exit(1);
-    }
-    std::string line;
-    std::getline(f, line);
-    std::vector<std::string> head;
-    std::stringstream hs(line);
-    for (std::string h; std::getline(hs, h, ',');) head.push_back(h);
-    std::vector<std::map<std::string, std::string>> rows;
-    while (std::getline(f, line)) {
-        if (line.empty()) continue;
-        std::map<std::string, std::string> row;
-        std::stringstream ls(line);
-        size_t k = 0;
-        for (std::string v; k < head.size() && std::getline(ls, v, ','); ++k) row[head[k]] = v;
-        rows.push_back(row);
-    }
-    return rows;
-}
-
-double num(const std::map<std::string, std::string>& r, const std::string& k) {
-    auto it = r.find(k);
-    return it == r.end() || it->second.empty() ? NAN : std::stod(it->second);
-}
-
+using bench::num;
+using bench::read_csv;
 
 struct MeanSe {
     double mean = NAN, se = NAN;
@@ -76,10 +51,12 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         if (num(r, "yield_stress") != 0) sheared = true;
     }
     if (!sheared) return;
-    std::printf("\nSheared states (yield stress: mean sigma_xy over applied gamma > 0.2; gamma_s: "
-                "elastic-to-softening crossover):\n\n");
-    std::printf("| phi_MAX | dphi | seeds | phi | sigma^Y | gamma_s (seeds with one) |\n"
-                "|---|---|---|---|---|---|\n");
+    std::printf(
+        "\nSheared states (yield stress: mean sigma_xy over applied gamma > 0.2; gamma_s: "
+        "elastic-to-softening crossover):\n\n");
+    std::printf(
+        "| phi_MAX | dphi | seeds | phi | sigma^Y | gamma_s (seeds with one) |\n"
+        "|---|---|---|---|---|---|\n");
     std::vector<double> xs, ys;  // sigma^Y against phi - phi_JS, all phi_MAX
     std::string gamma_fits;
     for (const auto& [pm, byd] : pts) {
@@ -92,7 +69,8 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
             const MeanSe mp = mean_se(phi), ms = mean_se(sy), mg = mean_se(gs);
             std::printf("| %.4f | %g | %zu | %.5f | %.3e +- %.1e | %.2e +- %.1e (%d) |\n", pm, d,
                         list.size(), mp.mean, ms.mean, ms.se, mg.mean, mg.se, mg.n);
-            if (mp.mean > phi_js && ms.mean > 1e-8) xs.push_back(mp.mean - phi_js), ys.push_back(ms.mean);
+            if (mp.mean > phi_js && ms.mean > 1e-8)
+                xs.push_back(mp.mean - phi_js), ys.push_back(ms.mean);
             if (d > 0 && mg.n > 0 && mg.mean > 0) gx.push_back(d), gy.push_back(mg.mean);
         }
         if (gx.size() >= 2) {
@@ -108,18 +86,21 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
     std::printf("\n%s", gamma_fits.c_str());
     if (xs.size() >= 2) {
         const PowerFit f = fit_power_law(xs, ys);
-        std::printf("- sigma^Y = %.4g (phi - phi_JS)^(%.2f +- %.2f), phi_JS = %.4f, over %d "
-                    "(phi_MAX, dphi) points with phi > phi_JS (paper, Fig. 7b: exponent 1.01)\n",
-                    f.prefactor, f.exponent, f.exponent_err, phi_js, f.points);
+        std::printf(
+            "- sigma^Y = %.4g (phi - phi_JS)^(%.2f +- %.2f), phi_JS = %.4f, over %d "
+            "(phi_MAX, dphi) points with phi > phi_JS (paper, Fig. 7b: exponent 1.01)\n",
+            f.prefactor, f.exponent, f.exponent_err, phi_js, f.points);
     }
     // phi_J(gamma), if measured.
     std::string file = dir + "/phij.csv";
     if (!std::ifstream(file)) file = dir + "/partial_phij.csv";
     if (!std::ifstream(file)) return;
     std::map<double, std::map<double, std::vector<double>>> pj;  // phi_max -> gamma -> phi_J
-    for (const auto& r : read_csv(file)) pj[num(r, "phi_max")][num(r, "gamma")].push_back(num(r, "phi_j"));
-    std::printf("\nphi_J(gamma) from the state at phi = 0.843 (paper, Fig. 5a: converges to "
-                "phi_JS ~ 0.8426):\n\n| phi_MAX | gamma | seeds | phi_J(gamma) |\n|---|---|---|---|\n");
+    for (const auto& r : read_csv(file))
+        pj[num(r, "phi_max")][num(r, "gamma")].push_back(num(r, "phi_j"));
+    std::printf(
+        "\nphi_J(gamma) from the state at phi = 0.843 (paper, Fig. 5a: converges to "
+        "phi_JS ~ 0.8426):\n\n| phi_MAX | gamma | seeds | phi_J(gamma) |\n|---|---|---|---|\n");
     for (const auto& [pm, byg] : pj)
         for (const auto& [g, v] : byg) {
             const MeanSe m = mean_se(v);

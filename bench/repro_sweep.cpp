@@ -10,8 +10,8 @@
 // --skip CSV leaves out every (seed_index, phi_max) that already has a row in CSV (a replicas.csv
 // or partial.csv of an earlier run), so a sweep cut short can be completed into a new directory.
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/csv_rows.hpp"
 #include "engine/protocols/ensemble.hpp"
 #if JAM_BENCH_HAVE_IO
 #include "engine/io/checkpoint.hpp"
@@ -38,34 +39,17 @@ static std::vector<double> parse_list(const char* s) {
 
 // (seed_index, phi_max) pairs with a row in a replica CSV; exits with a message if unreadable.
 static std::set<std::pair<int, double>> done_replicas(const std::string& path) {
-    std::ifstream f(path);
-    std::string line;
-    if (!f || !std::getline(f, line)) {
-        std::fprintf(stderr, "--skip: cannot read a header from %s\n", path.c_str());
-        std::exit(2);
-    }
-    std::vector<std::string> cols;
-    std::stringstream hs(line);
-    for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-    const auto col = [&](const char* name) {
-        const auto it = std::find(cols.begin(), cols.end(), name);
-        if (it == cols.end()) {
-            std::fprintf(stderr, "--skip: %s has no column %s\n", path.c_str(), name);
-            std::exit(2);
-        }
-        return static_cast<std::size_t>(it - cols.begin());
-    };
-    const std::size_t si = col("seed_index"), pm = col("phi_max");
     std::set<std::pair<int, double>> done;
-    for (int row = 2; std::getline(f, line); ++row) {
-        std::vector<std::string> v;
-        std::stringstream ls(line);
-        for (std::string c; std::getline(ls, c, ',');) v.push_back(c);
-        if (v.size() <= std::max(si, pm)) {
-            std::fprintf(stderr, "--skip: %s line %d is short\n", path.c_str(), row);
+    int line = 1;
+    for (const bench::CsvRow& r : bench::read_csv(path)) {
+        ++line;
+        const double si = bench::num(r, "seed_index"), pm = bench::num(r, "phi_max");
+        if (std::isnan(si) || std::isnan(pm)) {
+            std::fprintf(stderr, "--skip: %s line %d has no seed_index or phi_max\n", path.c_str(),
+                         line);
             std::exit(2);
         }
-        done.insert({std::stoi(v[si]), std::stod(v[pm])});
+        done.insert({static_cast<int>(si), pm});
     }
     return done;
 }
@@ -75,7 +59,8 @@ int main(int argc, char** argv) {
         std::fprintf(
             stderr,
             "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
-            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] [--skip CSV] [--states]\n");
+            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] "
+            "[--skip CSV] [--states]\n");
         return 2;
     }
     const std::filesystem::path out = argv[1];
@@ -124,8 +109,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "--states needs the storage library (built without HDF5)\n");
             return 2;
 #endif
-        }
-        else if (a == "--np")
+        } else if (a == "--np")
             p.np_pressure = std::atof(next());
         else {
             std::fprintf(stderr, "unknown option %s\n", a.c_str());

@@ -248,12 +248,11 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
             Eigen::Index j = 0;
             for (; j + 2 * kLanes <= n2; j += 2 * kLanes)
                 for (int l = 0; l < kLanes; ++l) {
-                    const double d2 = dxp[j + 2 * l] * dxp[j + 2 * l] +
-                                      dxp[j + 2 * l + 1] * dxp[j + 2 * l + 1];
+                    const double d2 =
+                        dxp[j + 2 * l] * dxp[j + 2 * l] + dxp[j + 2 * l + 1] * dxp[j + 2 * l + 1];
                     m[l] = m[l] > d2 ? m[l] : d2;
                 }
-            for (; j < n2; j += 2)
-                m[0] = std::max(m[0], dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1]);
+            for (; j < n2; j += 2) m[0] = std::max(m[0], dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1]);
             for (j = n2; j < ndof; ++j) m[0] = std::max(m[0], dxp[j] * dxp[j]);
             for (int l = 0; l < kLanes; ++l) max2 = std::max(max2, m[l]);
         }

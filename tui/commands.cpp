@@ -86,6 +86,18 @@ std::vector<ValueSpec> training_keys() {
     };
 }
 
+// checkpoint=, checkpoint_every= and continue= of a long protocol (train, shear).
+std::vector<ValueSpec> checkpoint_keys(const char* every_default, const std::string& run) {
+    return {
+        word("checkpoint", T::Path, "", "write a checkpoint here every checkpoint_every steps"),
+        integer("checkpoint_every", every_default, "steps between checkpoints", 1),
+        word("continue", T::Path, "",
+             "resume the " + run +
+                 " saved in this checkpoint (exactly; the open run file is cut back to the "
+                 "checkpoint and continued)"),
+    };
+}
+
 std::vector<ValueSpec> schedule_keys() {
     return {
         pos("dgamma", "", "constant strain step (default: the paper's log-spaced schedule)"),
@@ -167,12 +179,7 @@ std::vector<CommandSpec> build_commands() {
                       .example = "train phimax=1.2"};
         s.keys = training_keys();
         s.keys.insert(s.keys.begin(), num("phimax", "1.2", "training depth phi_MAX", 0, 4, true));
-        s.keys.push_back(word("checkpoint", T::Path, "",
-                              "write a checkpoint here every checkpoint_every steps"));
-        s.keys.push_back(integer("checkpoint_every", "200", "steps between checkpoints", 1));
-        s.keys.push_back(word("continue", T::Path, "",
-                              "resume the training saved in this checkpoint (exactly; the open "
-                              "run file is cut back to the checkpoint and continued)"));
+        for (ValueSpec& k : checkpoint_keys("200", "training")) s.keys.push_back(std::move(k));
         s.flags = {json_flag()};
         add(std::move(s));
     }
@@ -208,12 +215,7 @@ std::vector<CommandSpec> build_commands() {
                       .example = "shear to=1 checkpoint=run.ckpt"};
         s.keys = schedule_keys();
         s.keys.insert(s.keys.begin(), pos("to", "", "strain to add (required unless cyclic)"));
-        s.keys.push_back(word("checkpoint", T::Path, "",
-                              "write a checkpoint here every checkpoint_every steps"));
-        s.keys.push_back(integer("checkpoint_every", "100", "steps between checkpoints", 1));
-        s.keys.push_back(word("continue", T::Path, "",
-                              "resume the shear run saved in this checkpoint (exactly; the open "
-                              "run file is cut back to the checkpoint and continued)"));
+        for (ValueSpec& k : checkpoint_keys("100", "shear run")) s.keys.push_back(std::move(k));
         s.flags = {json_flag(), {"cyclic", "same as the MODE word cyclic"}};
         add(std::move(s));
     }

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -25,6 +26,10 @@
 #include "engine/protocols/aqs_shear.hpp"
 #include "tui/command.hpp"
 #include "tui/worker.hpp"
+
+namespace jam::io {
+struct Checkpoint;
+}
 
 namespace jam::tui {
 
@@ -120,6 +125,13 @@ private:
     void cmd_prepare(const Command& c);
     void cmd_shear(const Command& c);
     void shear_continue(const Command& c);
+    // `train|shear continue=FILE`: the checkpoint, after refusing the keys that come from it
+    // and checking it is one of `protocol`; then the state, frame counter and run file it
+    // recorded are restored.
+    io::Checkpoint read_continue_checkpoint(const Command& c, const std::string& protocol,
+                                            const std::string& run_kind,
+                                            std::initializer_list<const char*> from_file);
+    void restore_checkpoint(const io::Checkpoint& ck, const std::string& protocol);
     void run_shear(const Command& c, const ShearParams& p, bool cyclic);
     void cmd_phij(const Command& c);
     void cmd_modulus(const Command& c);

@@ -27,6 +27,8 @@ void Session::cmd_load(const Command& c) {
     const std::string& path = c.args[0].text;
     LoadedState s = load_state(path, c.str("format"), static_cast<long>(c.integer("frame")),
                                c.has("diameters") ? c.str("diameters") : "");
+    const bool is_phi_j0_state =
+        s.phi_j0 && std::abs(s.config.packing_fraction() - *s.phi_j0) <= 1e-12;
     {
         std::lock_guard lock(state_mutex_);
         config_ = s.config;
@@ -38,7 +40,7 @@ void Session::cmd_load(const Command& c) {
         at_phi_j0_.reset();
         // A state saved right after train/jam is the phi_J0 state itself: `prepare` can start
         // from it exactly. Any other state only tells what phi_J0 was.
-        if (s.phi_j0 && std::abs(s.config.packing_fraction() - *s.phi_j0) <= 1e-12) {
+        if (is_phi_j0_state) {
             phi_j0_ = s.phi_j0;
             at_phi_j0_ = s.config;
         }
@@ -53,7 +55,7 @@ void Session::cmd_load(const Command& c) {
     print("load: " + s.description + "; " + std::to_string(f->obs.n) + " disks, phi = " +
           format_number(f->obs.phi) + ", gamma = " + format_number(f->obs.gamma));
     if (s.phi_j0) {
-        if (std::abs(s.config.packing_fraction() - *s.phi_j0) <= 1e-12)
+        if (is_phi_j0_state)
             print("load: this is the phi_J0 state (phi_J0 = " + format_number(*s.phi_j0) +
                   "): `prepare dphi=...` starts from it");
         else

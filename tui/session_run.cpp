@@ -34,6 +34,33 @@ void put_shear_params(const ShearParams& p, io::Checkpoint& ck) {
     ck.integers["frame_every"] = p.frame_every;
 }
 
+// Where the open run file is (path, cadence, rows written), so a continue can cut it back to
+// the checkpoint and append to it.
+void stamp_run_position(const Outputs* outputs, io::Checkpoint& ck) {
+    if (const auto pos = outputs->run_position()) {
+        ck.texts["run_path"] = pos->path;
+        ck.integers["run_every"] = pos->every;
+        ck.run_frames = pos->frames;
+    }
+}
+
+// Typed reads of a checkpoint's fields; a missing one is an InputError naming the file.
+struct CheckpointFields {
+    const io::Checkpoint& ck;
+    std::string where;  // "shear continue: checkpoint FILE"
+    double number(const char* k) const { return get(ck.numbers, k); }
+    std::int64_t integer(const char* k) const { return get(ck.integers, k); }
+    const std::vector<double>& array(const char* k) const { return get(ck.arrays, k); }
+
+  private:
+    template <class Map>
+    const typename Map::mapped_type& get(const Map& m, const char* k) const {
+        const auto it = m.find(k);
+        if (it == m.end()) throw InputError(where + " lacks '" + k + "'");
+        return it->second;
+    }
+};
+
 // The shear protocol's checkpoint hook. It runs on the worker right after the step's frame went
 // to the sinks, so the open run file's row count matches the checkpointed state.
 std::function<void(const Configuration&, long, long)> checkpoint_writer(ShearParams p,
@@ -47,41 +74,26 @@ std::function<void(const Configuration&, long, long)> checkpoint_writer(ShearPar
         put_shear_params(p, ck);
         ck.integers["step"] = steps;
         ck.integers["frame_counter"] = next_frame;
-        if (const auto pos = outputs->run_position()) {
-            ck.texts["run_path"] = pos->path;
-            ck.integers["run_every"] = pos->every;
-            ck.run_frames = pos->frames;
-        }
+        stamp_run_position(outputs, ck);
         io::write_checkpoint(path, ck);
     };
 }
 
 ShearParams get_shear_params(const io::Checkpoint& ck, const std::string& path) {
-    auto number = [&](const char* k) {
-        auto it = ck.numbers.find(k);
-        if (it == ck.numbers.end())
-            throw InputError("shear continue: checkpoint " + path + " lacks '" + k + "'");
-        return it->second;
-    };
-    auto integer = [&](const char* k) {
-        auto it = ck.integers.find(k);
-        if (it == ck.integers.end())
-            throw InputError("shear continue: checkpoint " + path + " lacks '" + k + "'");
-        return it->second;
-    };
+    const CheckpointFields f{ck, "shear continue: checkpoint " + path};
     ShearParams p;
     ShearSchedule& s = p.schedule;
-    s.gamma_max = number("gamma_max");
-    s.dgamma_first = number("dgamma_first");
-    s.gamma_switch = number("gamma_switch");
-    s.dgamma_max = number("dgamma_max");
-    s.per_decade = static_cast<int>(integer("per_decade"));
-    if (ck.numbers.count("fixed_dgamma")) s.fixed_dgamma = number("fixed_dgamma");
-    s.amplitude = number("amplitude");
-    s.cycles = static_cast<int>(integer("cycles"));
-    if (ck.numbers.count("pressure")) p.pressure = number("pressure");
-    p.frame_every = static_cast<int>(integer("frame_every"));
-    p.start_step = integer("step");
+    s.gamma_max = f.number("gamma_max");
+    s.dgamma_first = f.number("dgamma_first");
+    s.gamma_switch = f.number("gamma_switch");
+    s.dgamma_max = f.number("dgamma_max");
+    s.per_decade = static_cast<int>(f.integer("per_decade"));
+    if (ck.numbers.count("fixed_dgamma")) s.fixed_dgamma = f.number("fixed_dgamma");
+    s.amplitude = f.number("amplitude");
+    s.cycles = static_cast<int>(f.integer("cycles"));
+    if (ck.numbers.count("pressure")) p.pressure = f.number("pressure");
+    p.frame_every = static_cast<int>(f.integer("frame_every"));
+    p.start_step = f.integer("step");
     return p;
 }
 
@@ -120,45 +132,31 @@ void put_training(const TrainingParams& p, const TrainingState& st, io::Checkpoi
 }
 
 TrainingParams get_training(const io::Checkpoint& ck, const std::string& path) {
-    const std::string where = "train continue: checkpoint " + path;
-    auto number = [&](const char* k) {
-        auto it = ck.numbers.find(k);
-        if (it == ck.numbers.end()) throw InputError(where + " lacks '" + k + "'");
-        return it->second;
-    };
-    auto integer = [&](const char* k) {
-        auto it = ck.integers.find(k);
-        if (it == ck.integers.end()) throw InputError(where + " lacks '" + k + "'");
-        return it->second;
-    };
-    auto array = [&](const char* k) -> const std::vector<double>& {
-        auto it = ck.arrays.find(k);
-        if (it == ck.arrays.end()) throw InputError(where + " lacks '" + k + "'");
-        return it->second;
-    };
+    const CheckpointFields f{ck, "train continue: checkpoint " + path};
+    const std::string& where = f.where;
     TrainingParams p;
-    p.phi_max = number("phi_max");
-    p.dphi_up = number("dphi_up");
-    p.dphi_down = number("dphi_down");
-    p.dphi_fine = number("dphi_fine");
-    p.u_fine = number("u_fine");
-    p.u_jam = number("u_jam");
-    p.stabilize = integer("stabilize") != 0;
-    p.frame_every = static_cast<int>(integer("frame_every"));
+    p.phi_max = f.number("phi_max");
+    p.dphi_up = f.number("dphi_up");
+    p.dphi_down = f.number("dphi_down");
+    p.dphi_fine = f.number("dphi_fine");
+    p.u_fine = f.number("u_fine");
+    p.u_jam = f.number("u_jam");
+    p.stabilize = f.integer("stabilize") != 0;
+    p.frame_every = static_cast<int>(f.integer("frame_every"));
     TrainingState st;
-    st.step = integer("step");
-    st.compressing = integer("compressing") != 0;
-    st.k = integer("k");
-    st.phi0 = number("phi0");
-    st.phi = number("phi");
-    st.phi_top = number("phi_top");
-    st.iterations = integer("iterations");
-    const auto& phi = array("curve_phi");
-    const auto& e = array("curve_energy");
-    const auto& pr = array("curve_pressure");
-    const auto& sxy = array("curve_sigma_xy");
-    const auto& its = array("curve_iterations");
-    const auto& comp = array("curve_compressing");
+    st.step = f.integer("step");
+    st.compressing = f.integer("compressing") != 0;
+    st.k = f.integer("k");
+    st.phi0 = f.number("phi0");
+    st.phi = f.number("phi");
+    st.phi_top = f.number("phi_top");
+    st.iterations = f.integer("iterations");
+    const auto& phi = f.array("curve_phi");
+    const auto& e = f.array("curve_energy");
+    const auto& pr = f.array("curve_pressure");
+    const auto& sxy = f.array("curve_sigma_xy");
+    const auto& its = f.array("curve_iterations");
+    const auto& comp = f.array("curve_compressing");
     const std::size_t n = phi.size();
     if (e.size() != n || pr.size() != n || sxy.size() != n || its.size() != n ||
         comp.size() != n)
@@ -183,11 +181,7 @@ std::function<void(const Configuration&, const TrainingState&)> training_checkpo
         ck.config = conf;
         put_training(p, st, ck);
         ck.integers["frame_counter"] = ctx->frame_counter;
-        if (const auto pos = outputs->run_position()) {
-            ck.texts["run_path"] = pos->path;
-            ck.integers["run_every"] = pos->every;
-            ck.run_frames = pos->frames;
-        }
+        stamp_run_position(outputs, ck);
         io::write_checkpoint(path, ck);
     };
 }
@@ -277,37 +271,51 @@ void Session::cmd_set_phi(const Command& c) {
     });
 }
 
+#if JAM_TUI_HAVE_IO
+io::Checkpoint Session::read_continue_checkpoint(const Command& c, const std::string& protocol,
+                                                 const std::string& run_kind,
+                                                 std::initializer_list<const char*> from_file) {
+    const std::string path = c.str("continue");
+    for (const char* k : from_file)
+        if (c.given(k))
+            throw InputError(protocol + " continue: " + k +
+                             "= comes from the checkpoint; drop it");
+    io::Checkpoint ck = io::read_checkpoint(path);
+    if (ck.protocol != protocol)
+        throw InputError(protocol + " continue: " + path + " is a checkpoint of '" +
+                         ck.protocol + "', not of " + run_kind);
+    return ck;
+}
+
+void Session::restore_checkpoint(const io::Checkpoint& ck, const std::string& protocol) {
+    const auto run = ck.texts.find("run_path");
+    if (run != ck.texts.end()) {
+        const auto every = ck.integers.find("run_every");
+        outputs_->append_run(run->second, ck.run_frames,
+                             every == ck.integers.end() ? 1 : every->second);
+        print(protocol + " continue: " + run->second + " cut back to " +
+              std::to_string(ck.run_frames) + " rows and continued");
+    }
+    std::lock_guard lock(state_mutex_);
+    config_ = ck.config;
+    current_.reset();
+    const auto fc = ck.integers.find("frame_counter");
+    if (fc != ck.integers.end()) frame_counter_ = fc->second;
+}
+#endif
+
 void Session::cmd_train(const Command& c, bool jam_only) {
     TrainingParams p;
     if (!jam_only && c.has("continue")) {
 #if JAM_TUI_HAVE_IO
         const std::string path = c.str("continue");
-        for (const char* k : {"phimax", "dphi_up", "dphi_down", "dphi_fine", "u_fine", "u_jam",
-                              "stabilize", "frame_every"})
-            if (c.given(k))
-                throw InputError(std::string("train continue: ") + k +
-                                 "= comes from the checkpoint; drop it");
-        const io::Checkpoint ck = io::read_checkpoint(path);
-        if (ck.protocol != "train")
-            throw InputError("train continue: " + path + " is a checkpoint of '" + ck.protocol +
-                             "', not of a training run");
+        const io::Checkpoint ck = read_continue_checkpoint(
+            c, "train", "a training run",
+            {"phimax", "dphi_up", "dphi_down", "dphi_fine", "u_fine", "u_jam", "stabilize",
+             "frame_every"});
         p = get_training(ck, path);
         throw_if_problems(p.problems(), "train continue (" + path + ")");
-        auto run = ck.texts.find("run_path");
-        if (run != ck.texts.end()) {
-            const auto every = ck.integers.find("run_every");
-            outputs_->append_run(run->second, ck.run_frames,
-                                 every == ck.integers.end() ? 1 : every->second);
-            print("train continue: " + run->second + " cut back to " +
-                  std::to_string(ck.run_frames) + " rows and continued");
-        }
-        {
-            std::lock_guard lock(state_mutex_);
-            config_ = ck.config;
-            current_.reset();
-            const auto fc = ck.integers.find("frame_counter");
-            if (fc != ck.integers.end()) frame_counter_ = fc->second;
-        }
+        restore_checkpoint(ck, "train");
         print("train continue: from step " + std::to_string(p.resume->step) + " of " + path +
               " (phi = " + num(p.resume->phi) + ", " +
               (p.resume->compressing ? "compressing" : "decompressing") + ")");
@@ -435,31 +443,11 @@ void Session::cmd_shear(const Command& c) {
 void Session::shear_continue(const Command& c) {
 #if JAM_TUI_HAVE_IO
     const std::string path = c.str("continue");
-    for (const char* k : {"to", "dgamma", "amplitude", "pressure"})
-        if (c.has(k))
-            throw InputError(std::string("shear continue: ") + k +
-                             "= comes from the checkpoint; drop it");
-    const io::Checkpoint ck = io::read_checkpoint(path);
-    if (ck.protocol != "shear")
-        throw InputError("shear continue: " + path + " is a checkpoint of '" + ck.protocol +
-                         "', not of a shear run");
+    const io::Checkpoint ck = read_continue_checkpoint(c, "shear", "a shear run",
+                                                       {"to", "dgamma", "amplitude", "pressure"});
     ShearParams p = get_shear_params(ck, path);
     throw_if_problems(p.problems(), "shear continue (" + path + ")");
-    auto run = ck.texts.find("run_path");
-    if (run != ck.texts.end()) {
-        const auto every = ck.integers.find("run_every");
-        outputs_->append_run(run->second, ck.run_frames,
-                             every == ck.integers.end() ? 1 : every->second);
-        print("shear continue: " + run->second + " cut back to " + std::to_string(ck.run_frames) +
-              " rows and continued");
-    }
-    {
-        std::lock_guard lock(state_mutex_);
-        config_ = ck.config;
-        current_.reset();
-        const auto fc = ck.integers.find("frame_counter");
-        if (fc != ck.integers.end()) frame_counter_ = fc->second;
-    }
+    restore_checkpoint(ck, "shear");
     if (c.has("checkpoint")) {
         p.checkpoint_every = c.integer("checkpoint_every");
         p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), outputs_.get());

@@ -180,18 +180,13 @@ std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const Ru
     // Execution order: the caller's, or for the whole sweep the deepest training first (a
     // longest-job-first schedule, so no long replica starts last while the other threads
     // idle). Results stay in `which` order either way.
-    std::vector<size_t> order;
-    if (which.empty()) {
-        which = sweep_replicas(p);
-        order.resize(which.size());
-        std::iota(order.begin(), order.end(), size_t{0});
-        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-            return which[a].phi_max > which[b].phi_max;
-        });
-    } else {
-        order.resize(which.size());
-        std::iota(order.begin(), order.end(), size_t{0});
-    }
+    const bool whole_sweep = which.empty();
+    if (whole_sweep) which = sweep_replicas(p);
+    std::vector<size_t> order(which.size());
+    std::iota(order.begin(), order.end(), size_t{0});
+    if (whole_sweep)
+        std::stable_sort(order.begin(), order.end(),
+                         [&](size_t a, size_t b) { return which[a].phi_max > which[b].phi_max; });
     threads = std::max(1, std::min<int>(threads, static_cast<int>(which.size())));
     std::vector<ReplicaResult> out(which.size());
     std::atomic<size_t> next{0};

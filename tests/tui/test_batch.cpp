@@ -136,27 +136,42 @@ TEST(Batch, QuickDemoWritesARunFile) {
     EXPECT_NE(run.metadata().script.find("packing random"), std::string::npos);
 }
 
-TEST(Batch, SigintDuringShearExits130WithValidFiles) {
-    const fs::path d = temp_dir("sigint");
-    std::ofstream(d / "long.jam") << "packing random n=200 seed=1\nset phi 0.86\n"
-                                     "dump run.h5\nshear to=10 dgamma=1e-3\necho not reached\n";
-    const std::string cmd =
-        "cd '" + d.string() + "' && exec " JAMSCOPE_EXE " long.jam > out.txt 2> err.txt";
+// Runs `jamscope SCRIPT > OUT 2> ERR` in d in the background, waits until `appears` exists
+// (at most `wait_s` seconds) and `settle_ms` more, sends `sig`, and waits for the process to
+// end. Returns the seconds from the signal to the exit, or -1 (and a test failure) if it could
+// not start.
+double signal_when_file_appears(const fs::path& d, const std::string& script,
+                                const std::string& out, const std::string& err,
+                                const fs::path& appears, double wait_s, int settle_ms, int sig) {
+    const std::string cmd = "cd '" + d.string() + "' && exec " JAMSCOPE_EXE " " + script +
+                            " > " + out + " 2> " + err;
     FILE* p = popen(("sh -c \"" + cmd + "\" & echo $!").c_str(), "r");
-    ASSERT_NE(p, nullptr);
     int pid = 0;
-    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
-    // Wait until the shear is running (the run file has rows), then interrupt.
-    for (int i = 0; i < 100 && !fs::exists(d / "run.h5"); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    if (!p || fscanf(p, "%d", &pid) != 1) {
+        ADD_FAILURE() << "cannot start " << cmd;
+        if (p) pclose(p);
+        return -1;
+    }
+    for (int i = 0; i < wait_s * 40 && !fs::exists(appears); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    std::this_thread::sleep_for(std::chrono::milliseconds(settle_ms));
     const auto t0 = std::chrono::steady_clock::now();
-    kill(pid, SIGINT);
+    kill(pid, sig);
     // Not our child (the shell's), so poll for its disappearance.
     for (int i = 0; i < 300 && kill(pid, 0) == 0; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     pclose(p);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+TEST(Batch, SigintDuringShearExits130WithValidFiles) {
+    const fs::path d = temp_dir("sigint");
+    std::ofstream(d / "long.jam") << "packing random n=200 seed=1\nset phi 0.86\n"
+                                     "dump run.h5\nshear to=10 dgamma=1e-3\necho not reached\n";
+    // Wait until the shear is running (the run file has rows), then interrupt.
+    const double dt = signal_when_file_appears(d, "long.jam", "out.txt", "err.txt", d / "run.h5",
+                                               5.0, 800, SIGINT);
+    ASSERT_GE(dt, 0);
     EXPECT_LT(dt, 3.0);  // a stop acts within a second; the margin is for a loaded 2-core CI box
     const std::string err = slurp(d / "err.txt");
     EXPECT_NE(err.find("long.jam:4: shear: interrupted"), std::string::npos) << err;
@@ -175,19 +190,10 @@ TEST(Batch, ShearKilledAndContinuedFromCheckpointEqualsUninterrupted) {
     std::ofstream(d / "b.jam") << head
                                << "dump b.h5\nshear to=0.3 dgamma=1e-3 checkpoint=b.ckpt "
                                   "checkpoint_every=25\n";
-    const std::string cmd =
-        "cd '" + d.string() + "' && exec " JAMSCOPE_EXE " b.jam > bout.txt 2> berr.txt";
-    FILE* p = popen(("sh -c \"" + cmd + "\" & echo $!").c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    int pid = 0;
-    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
-    for (int i = 0; i < 400 && !fs::exists(d / "b.ckpt"); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    kill(pid, SIGKILL);  // no chance to close anything
-    for (int i = 0; i < 300 && kill(pid, 0) == 0; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    pclose(p);
+    // SIGKILL: no chance to close anything.
+    ASSERT_GE(signal_when_file_appears(d, "b.jam", "bout.txt", "berr.txt", d / "b.ckpt", 10.0,
+                                       300, SIGKILL),
+              0);
     ASSERT_TRUE(fs::exists(d / "b.ckpt"));
     std::ofstream(d / "c.jam") << "shear continue=b.ckpt\nshow --json\n";
     const Result c = jamscope("c.jam", d);
@@ -210,18 +216,10 @@ TEST(Batch, TrainingKilledAndContinuedFromCheckpointEqualsUninterrupted) {
     std::ofstream(d / "b.jam") << head
                                << "dump b.h5\ntrain phimax=0.86 frame_every=50 checkpoint=b.ckpt "
                                   "checkpoint_every=40\n";
-    const std::string cmd =
-        "cd '" + d.string() + "' && exec " JAMSCOPE_EXE " b.jam > bout.txt 2> berr.txt";
-    FILE* p = popen(("sh -c \"" + cmd + "\" & echo $!").c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    int pid = 0;
-    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
-    for (int i = 0; i < 400 && !fs::exists(d / "b.ckpt"); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    kill(pid, SIGKILL);  // mid-training (or, on a fast machine, after it: a late checkpoint)
-    for (int i = 0; i < 300 && kill(pid, 0) == 0; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    pclose(p);
+    // SIGKILL mid-training (or, on a fast machine, after it: a late checkpoint).
+    ASSERT_GE(signal_when_file_appears(d, "b.jam", "bout.txt", "berr.txt", d / "b.ckpt", 10.0, 0,
+                                       SIGKILL),
+              0);
     ASSERT_TRUE(fs::exists(d / "b.ckpt"));
     std::ofstream(d / "c.jam") << "train continue=b.ckpt\nshow --json\n";
     const Result c = jamscope("c.jam", d);
