@@ -31,6 +31,9 @@ if(JAM_SANITIZE)
   target_compile_options(jam_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(jam_warnings INTERFACE -fsanitize=address,undefined)
+  # Every executable (not the static libraries) gets the runtime's default options.
+  target_sources(jam_warnings INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizer_default_options.cpp>)
 endif()
 
 set(JAM_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
