@@ -32,6 +32,8 @@ FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& pro
         fr->obs.stop_reason = to_string(fire->reason);
     }
     fr->config = c.wrapped();
+    // Not part of a shear run: applied strain 0. shear() sets its run's origin on its frames.
+    fr->strain_origin = fr->obs.gamma;
     return fr;
 }
 

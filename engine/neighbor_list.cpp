@@ -71,6 +71,23 @@ void NeighborList::add_if_close(const Configuration& c, int i, int j, double ski
                       image_code(static_cast<int>(nx), static_cast<int>(ny)), s, 1.0 / s});
 }
 
+std::vector<std::pair<int, int>> coincident_pairs(const Configuration& c, double rel_tol,
+                                                  size_t limit) {
+    std::vector<std::pair<int, int>> out;
+    if (c.size() < 2 || !c.problems().empty()) return out;
+    Configuration w = c;
+    NeighborList list(0.01);
+    list.build(w);
+    for (const NeighborPair& p : list.pairs()) {
+        const Vec2 d = w.box.minimum_image(Vec2(w.positions.col(p.j) - w.positions.col(p.i)));
+        if (d.norm() < rel_tol * p.s) {
+            out.emplace_back(p.i, p.j);
+            if (out.size() >= limit) break;
+        }
+    }
+    return out;
+}
+
 std::vector<NeighborPair> NeighborList::brute_force(const Configuration& c, double skin) {
     NeighborList tmp(skin);
     const int n = c.size();

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/configuration.hpp"
@@ -24,6 +25,12 @@ struct NeighborPair {
     double s;             // contact distance (s_i + s_j) / 2
     double inv_s;         // 1 / s
 };
+
+// Pairs (i < j) whose minimum-image distance is below rel_tol * s_ij: disks at (nearly) the
+// same position, where the pair force has no direction (a copied line in an input file). At
+// most `limit` pairs. Uses a cell list: O(N).
+std::vector<std::pair<int, int>> coincident_pairs(const Configuration& c, double rel_tol = 1e-10,
+                                                  size_t limit = 10);
 
 class NeighborList {
   public:

@@ -137,7 +137,15 @@ int run_app(int argc, char** argv, std::ostream& out, std::ostream& err) {
             for (const auto& w : demo_words) line += (line.empty() ? "" : " ") + w;
             interp.run_line(line, {"<command line>", 1});
         } else if (have_c) {
-            interp.run_line(command_string, {"-c", 1});
+            // Each statement is a "line" of the -c script, so an error names it: -c:3.
+            std::vector<std::string> stmts;
+            try {
+                stmts = split_statements(command_string);
+            } catch (const std::exception& e) {
+                throw ScriptError(e.what(), {"-c", 1}, command_string);
+            }
+            for (size_t k = 0; k < stmts.size() && !interp.quit_requested(); ++k)
+                interp.run_line(stmts[k], {"-c", static_cast<int>(k + 1)});
         } else if (!script.empty() && script != "-") {
             interp.run_file(script);
         } else if (dashboard) {

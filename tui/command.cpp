@@ -214,11 +214,28 @@ Value convert_value(const ValueSpec& spec, const std::string& text, const std::s
             check_range(v.number);
             break;
         case ValueType::Int: {
+            // Digits are read exactly (seeds beyond 2^53 keep every bit); 1e6 is accepted for
+            // an integer key (it is one); 2.5 is not.
+            long long exact = 0;
+            const auto r = std::from_chars(text.data(), text.data() + text.size(), exact);
+            const bool whole = r.ptr == text.data() + text.size();
+            if (whole && r.ec == std::errc::result_out_of_range)
+                throw ParseError(what + " must be " +
+                                 (spec.range_text().empty() ? "a 64-bit integer"
+                                                            : spec.range_text()) +
+                                 ", got " + text + " (out of range)");
+            if (whole && r.ec == std::errc()) {
+                check_range(static_cast<double>(exact));
+                v.integer = exact;
+                v.number = static_cast<double>(exact);
+                break;
+            }
             double x = 0;
-            // 1e6 is accepted for an integer key (it is one); 2.5 is not.
-            if (!parse_double(text, x) || x != std::floor(x) || std::fabs(x) > 9.2e18)
+            if (!parse_double(text, x) || x != std::floor(x))
                 throw ParseError(what + " expects an integer, got '" + text + "'");
             check_range(x);
+            if (std::fabs(x) > 9.2e18)
+                throw ParseError(what + " must be a 64-bit integer, got " + text + " (out of range)");
             v.integer = static_cast<long long>(x);
             v.number = x;
             break;

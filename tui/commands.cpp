@@ -119,7 +119,10 @@ std::vector<CommandSpec> build_commands() {
     // ---- state ----
     add({.name = "packing random",
          .summary = "a random binary packing (overlaps allowed; minimise or train next)",
-         .keys = {integer("n", "1156", "number of disks", 2, 1e7),
+         .keys = {integer("n", "1156",
+                          "number of disks (the box side must be at least twice the largest "
+                          "diameter: n >= 6 at phi = 0.84)",
+                          6, 1e7),
                   num("phi", "0.8395", "packing fraction", 0, 4, true),
                   integer("seed", "1", "random seed (same seed, same packing)", 0, 9.0e18),
                   num("ratio", "1.4", "diameter ratio sigma_L / sigma_S", 1, 100),
@@ -127,11 +130,13 @@ std::vector<CommandSpec> build_commands() {
                   pos("aspect", "1", "box aspect ratio L_y / L_x")},
          .example = "packing random n=400 phi=0.84 seed=7"});
     add({.name = "load",
-         .summary = "read a configuration (run file frame, checkpoint, LAMMPS data, XYZ)",
+         .summary = "read a configuration (run file frame, checkpoint, LAMMPS data or dump, XYZ)",
          .args = {file_arg("file to read")},
          .keys = {enumeration("format", "auto", "file format (auto: from the extension)",
-                              {"auto", "h5", "checkpoint", "lammps", "xyz"}),
-                  integer("frame", "-1", "run files: frame index (-1: the last)", -1e12, 1e12),
+                              {"auto", "h5", "checkpoint", "lammps", "dump", "xyz"}),
+                  integer("frame", "-1",
+                          "run files and LAMMPS dumps: frame index (0, 1, ...; -1: the last)", -1,
+                          1e12),
                   word("diameters", T::String, "",
                        "LAMMPS: type-to-diameter map, e.g. 1:1.0,2:1.4")},
          .details = "A file saved right after `train` or `jam` holds the phi_J0 state:\n"
@@ -211,10 +216,14 @@ std::vector<CommandSpec> build_commands() {
                       .details =
                           "Default schedule (paper): strain points log-spaced from "
                           "dgamma_first up to gamma_switch,\nthen steps of dgamma_max. "
-                          "`to` is the strain added to the current one.",
+                          "`to` is the applied strain of the run (the paper's gamma), counted\n"
+                          "from the state the run starts at; reports, plots and the HUD call "
+                          "it `strain`.\n`gamma` is the box strain (the Lees-Edwards offset "
+                          "over L_y), which shear-stabilised\nrelaxations also move.",
                       .example = "shear to=1 checkpoint=run.ckpt"};
         s.keys = schedule_keys();
-        s.keys.insert(s.keys.begin(), pos("to", "", "strain to add (required unless cyclic)"));
+        s.keys.insert(s.keys.begin(),
+                      pos("to", "", "applied strain of the run (required unless cyclic)"));
         for (ValueSpec& k : checkpoint_keys("100", "shear run")) s.keys.push_back(std::move(k));
         s.flags = {json_flag(), {"cyclic", "same as the MODE word cyclic"}};
         add(std::move(s));
@@ -283,8 +292,8 @@ std::vector<CommandSpec> build_commands() {
 
     // ---- pictures and files ----
     const std::vector<ValueSpec> style = {
-        integer("width", "800", "image width in pixels", 16, 7680),
-        integer("height", "800", "image height in pixels", 16, 4320),
+        integer("width", "800", "image width in pixels", 16, 4096),
+        integer("height", "800", "image height in pixels", 16, 4096),
         enumeration("color", "species", "disk colouring",
                     {"species", "pressure", "z", "nonaffine", "fixed"}),
         word("contacts", T::Bool, "off", "draw the contact network"),
@@ -295,8 +304,8 @@ std::vector<CommandSpec> build_commands() {
         integer("zoom", "-1", "centre on this particle (-1: the whole box)", -1, 1e9),
         pos("zoom_width", "6", "half-width of the zoomed view (sigma_S)")};
     add({.name = "render",
-         .summary = "render the current state (or frame) to a PNG",
-         .args = {file_arg("PNG file")},
+         .summary = "render the current state (or frame) to a PNG or JPEG",
+         .args = {file_arg("picture file (.png, .jpg)")},
          .keys = style,
          .flags = {force_flag()},
          .example = "render state.png color=pressure"});
@@ -319,10 +328,11 @@ std::vector<CommandSpec> build_commands() {
          .flags = {force_flag()},
          .example = "dump shear.h5"});
     add({.name = "plot",
-         .summary = "plot a recorded quantity against gamma (terminal, or PNG with FILE)",
+         .summary = "plot a recorded quantity against the applied strain (terminal, or PNG)",
          .args = {word("Y", T::Enum, "sigma_xy", "quantity",
                        {"sigma_xy", "pressure", "energy", "z", "phi", "contacts"}),
-                  word("FILE", T::Path, "", "PNG file (default: draw in the terminal)")},
+                  word("FILE", T::Path, "",
+                       "picture file, .png or .jpg (default: draw in the terminal)")},
          .keys = {enumeration("log", "none", "logarithmic axes", {"none", "x", "y", "xy"}),
                   integer("width", "72", "terminal: columns", 10, 1000),
                   integer("height", "16", "terminal: rows", 4, 500)},

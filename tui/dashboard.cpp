@@ -49,7 +49,7 @@ void draw_plot(int r0, int c0, int rows, int cols, const std::vector<HistoryPoin
     if (rows < 4 || cols < 16) return;
     std::vector<double> x, y;
     for (const auto& p : h) {
-        x.push_back(p.gamma);
+        x.push_back(p.strain);
         y.push_back(pressure ? p.pressure : p.sigma_xy);
     }
     BrailleOptions o;

@@ -7,6 +7,7 @@
 
 #include "engine/errors.hpp"
 #include "tui/demos.hpp"
+#include "tui/outputs.hpp"
 
 namespace jam::tui {
 
@@ -35,33 +36,84 @@ std::string trim(std::string s) {
     return s.substr(b);
 }
 
+// A message or an echoed statement is cut to a readable length: a 100 kB line is not printed
+// back in full (twice).
+std::string shorten(const std::string& s, size_t keep = 240) {
+    if (s.size() <= keep + 40) return s;
+    return s.substr(0, keep) + "... (" + std::to_string(s.size()) + " characters in all)";
+}
+
 }  // namespace
 
 ScriptError::ScriptError(const std::string& msg, SourceLocation where, std::string statement)
-    : std::runtime_error(location_prefix(where) + msg +
-                         (statement.empty() ? "" : "\n    " + trim(statement))),
+    : std::runtime_error(location_prefix(where) + shorten(msg, 400) +
+                         (statement.empty() ? "" : "\n    " + shorten(trim(statement)))),
       where_(std::move(where)),
       reason_(msg) {}
 
 const std::vector<std::string>& result_variable_names() {
     static const std::vector<std::string> names = {
         "phi_j0", "train_steps", "g_slope", "yield_stress", "sigma_xy", "pressure",
-        "gamma",  "phi_j_gamma", "g",       "bulk"};
+        "gamma",  "strain", "phi_j_gamma", "g", "bulk"};
     return names;
 }
 
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return ext;
+}
+
+// File names a command can write, checked before anything runs (and by --check).
+void file_name_problems(const Command& c, std::vector<std::string>& p) {
+    if (c.args.empty()) return;
+    const std::string& path = c.args[0].text;
+    const std::string ext = lower_extension(path);
+    if (c.name == "render" || (c.name == "plot" && c.args.size() > 1)) {
+        const std::string& file = c.name == "plot" ? c.args[1].text : path;
+        const std::string e = lower_extension(file);
+        if (e != ".png" && e != ".jpg" && e != ".jpeg")
+            p.push_back("'" + file + "' is not a picture file name (.png, or .jpg / .jpeg)");
+    } else if (c.name == "record" && path != "stop") {
+        static const std::vector<std::string> movies = {".mp4", ".webm", ".gif", ".mkv", ".apng",
+                                                        ".png"};
+        if (path.find('%') == std::string::npos &&
+            std::find(movies.begin(), movies.end(), ext) == movies.end())
+            p.push_back("'" + path +
+                        "' is not a movie file name (.mp4, .webm, .gif, .mkv, .apng) or a PNG "
+                        "frame pattern (frames/f_%04d.png)");
+    } else if (c.name == "dump" && path != "stop") {
+        if (ext != ".h5" && ext != ".h5md" && ext != ".hdf5")
+            p.push_back("'" + path + "' is not a run file name (.h5, .h5md or .hdf5)");
+    } else if ((c.name == "save" || c.name == "export" || c.name == "load") &&
+               (!c.has("format") || c.str("format") == "auto")) {
+        try {
+            (void)format_from_path(path, "auto", c.name);
+        } catch (const std::exception& e) {
+            std::string m = e.what();
+            const std::string prefix = c.name + ": ";
+            p.push_back(m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
+        }
+    }
+}
+
+}  // namespace
+
 std::vector<std::string> static_problems(const Command& c) {
     std::vector<std::string> p;
+    file_name_problems(c, p);
     if (c.name == "shear" && !c.has("continue")) {  // a continued run takes all from its checkpoint
         const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
-        if (cyclic && !c.has("amplitude")) p.push_back("shear cyclic: needs amplitude=A");
-        if (cyclic && c.has("to")) p.push_back("shear cyclic: `to` does not apply (use cycles=)");
+        if (cyclic && !c.has("amplitude")) p.push_back("cyclic shear needs amplitude=A");
+        if (cyclic && c.has("to")) p.push_back("cyclic: `to` does not apply (use cycles=)");
         if (!cyclic && !c.has("to"))
-            p.push_back("shear: needs to=GAMMA (the strain to add), or `cyclic amplitude=A`");
-        if (!cyclic && c.has("amplitude")) p.push_back("shear: amplitude= needs the word cyclic");
+            p.push_back("needs to=STRAIN (the applied strain of the run), or `cyclic amplitude=A`");
+        if (!cyclic && c.has("amplitude")) p.push_back("amplitude= needs the word cyclic");
     }
     if (c.name == "inspect contact" && c.args.size() == 2 && c.args[0].integer == c.args[1].integer)
-        p.push_back("inspect contact: I and J must differ");
+        p.push_back("I and J must differ");
     return p;
 }
 
@@ -247,7 +299,7 @@ void Interpreter::check_lines(const std::string& text, const std::string& name, 
                 const Command& c = st.command;
                 if (c.name == "set var") vars[c.args[0].text] = c.args[1].text;
                 for (const auto& p : static_problems(c))
-                    out.push_back(ScriptError(p, where, s).what());
+                    out.push_back(ScriptError(c.name + ": " + p, where, s).what());
                 if (c.name == "include") {
                     const std::string path = resolve_include(c.args[0].text, where);
                     if (depth >= kMaxIncludeDepth) throw InputError("include: nested too deep");

@@ -49,8 +49,10 @@ struct LoadedState {
 LoadedState load_state(const std::string& path, const std::string& format, long frame,
                        const std::string& diameters);
 // save / export of one frame (or, for run-wide forms, every frame of `run`).
-void save_state(const Frame& frame, const FrameSource* run, const std::string& path,
-                const std::string& format, bool overwrite, const Metadata& meta);
+// Returns a description of every file written.
+std::vector<std::string> save_state(const Frame& frame, const FrameSource* run,
+                                    const std::string& path, const std::string& format,
+                                    bool overwrite, const Metadata& meta);
 
 // Picture keys shared by render and record.
 struct PictureOptions {

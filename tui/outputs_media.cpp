@@ -99,7 +99,7 @@ viz::RenderStyle to_style(const PictureOptions& o) {
 viz::StressStrainHistory to_history(const std::vector<HistoryPoint>& h) {
     viz::StressStrainHistory out;
     out.reserve(h.size());
-    for (const auto& p : h) out.push_back({p.gamma, p.sigma_xy, p.plastic});
+    for (const auto& p : h) out.push_back({p.strain, p.sigma_xy, p.plastic});
     return out;
 }
 
@@ -111,19 +111,19 @@ void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>
                 const PictureOptions& o, const std::string& path) {
     const auto h = to_history(history);
     const viz::Image img = r.get().render(frame, to_style(o), h.empty() ? nullptr : &h);
-    viz::write_png(img, path);
+    viz::write_image(img, path);
 }
 
 void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::string& y,
               const std::string& log, const std::string& path) {
     viz::Plot p;
-    p.title = y + " vs gamma";
-    p.x = {"gamma", log == "x" || log == "xy"};
+    p.title = y + " vs applied strain";
+    p.x = {"strain (applied, since the run's start)", log == "x" || log == "xy"};
     p.y = {y, log == "y" || log == "xy"};
     viz::Series s;
     s.name = y;
     for (const auto& h : history) {
-        s.x.push_back(h.gamma);
+        s.x.push_back(h.strain);
         s.y.push_back(y == "sigma_xy"   ? h.sigma_xy
                       : y == "pressure" ? h.pressure
                       : y == "energy"   ? h.energy
@@ -133,7 +133,7 @@ void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::
     }
     p.series.push_back(std::move(s));
     p.legend = viz::LegendPos::None;
-    viz::write_png(viz::render_plot(p, r.get()), path);
+    viz::write_image(viz::render_plot(p, r.get()), path);
 }
 
 void Outputs::open_movie(const std::string& path, const PictureOptions& o, int fps, long every,

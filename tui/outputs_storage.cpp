@@ -1,5 +1,6 @@
 // Files through jam_io: load, save/export, and the run file kept open by `dump`.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -36,7 +37,10 @@ std::string format_from_path(const std::string& path, const std::string& format,
     if (ext == ".mp4" || ext == ".webm" || ext == ".gif" || ext == ".apng" || ext == ".mkv")
         return ext.substr(1);
     throw InputError(what + ": cannot tell the format of '" + path + "' from its extension" +
-                     (ext.empty() ? "" : " '" + ext + "'") + "; give format=");
+                     (ext.empty() ? "" : " '" + ext + "'") +
+                     (what == "load" || what == "save" || what == "export"
+                          ? "; give format= (see `help " + what + "`)"
+                          : ""));
 }
 
 #if !JAM_TUI_HAVE_IO
@@ -50,8 +54,8 @@ namespace {
 LoadedState load_state(const std::string&, const std::string&, long, const std::string&) {
     no_io("load");
 }
-void save_state(const Frame&, const FrameSource*, const std::string&, const std::string&, bool,
-                const Metadata&) {
+std::vector<std::string> save_state(const Frame&, const FrameSource*, const std::string&,
+                                    const std::string&, bool, const Metadata&) {
     no_io("save");
 }
 void Outputs::open_run(const std::string&, long, bool, const Metadata&) { no_io("dump"); }
@@ -79,6 +83,26 @@ class RunFileFrames : public FrameSource {
   private:
     std::shared_ptr<io::RunReader> reader_;
 };
+
+// Every number a file would hold is finite: jamscope never writes a file it cannot read back.
+void refuse_non_finite(const Frame& f, const std::string& path) {
+    std::string bad;
+    const Observables& o = f.obs;
+    if (!f.config.positions.allFinite()) bad = "positions";
+    else if (!std::isfinite(o.gamma)) bad = "the box strain";
+    else if (!std::isfinite(o.energy) || !std::isfinite(o.pressure) || !o.stress.allFinite())
+        bad = "energy or stress";
+    else
+        for (const Contact& k : f.contacts)
+            if (!std::isfinite(k.force) || !k.rij.allFinite()) {
+                bad = "the contact " + std::to_string(k.i) + "-" + std::to_string(k.j);
+                break;
+            }
+    if (!bad.empty())
+        throw InputError("save: not writing " + path + ": " + bad +
+                         " of this state is not finite (NaN or infinity), and the file could "
+                         "not be read back; fix the state first (e.g. disks at one position)");
+}
 
 // "1:1.0,2:1.4" -> {1: 1.0, 2: 1.4}
 std::map<int, double> parse_type_map(const std::string& s) {
@@ -117,6 +141,9 @@ LoadedState load_run(const std::string& path, long frame) {
     }
     const auto& rows = reader->particle_rows();
     if (rows.empty()) throw InputError("load: " + path + " has no frame with particle data");
+    if (frame < -1)
+        throw InputError("load: frame=" + std::to_string(frame) + " is not a frame index (0.." +
+                         std::to_string(rows.size() - 1) + ", or -1 for the last)");
     long pos = frame < 0 ? static_cast<long>(rows.size()) - 1 : -1;
     if (frame >= 0) {  // frame= counts particle frames, like `frame N`
         if (frame >= static_cast<long>(rows.size()))
@@ -129,8 +156,9 @@ LoadedState load_run(const std::string& path, long frame) {
     s.frame = frames->get(pos);
     s.config = s.frame->config;
     s.position = pos;
-    // The whole observable series for plots (shear-like rows only would be stricter; a run file
-    // holds one run, so take every row).
+    // The history (plots, `show history`) is the file's last run, as the session that wrote it
+    // had it: the trailing rows of one shear-like protocol with one strain origin. Files
+    // without shear rows give every row.
     const auto names = reader->observable_names();
     auto series = [&](const char* n) {
         return std::find(names.begin(), names.end(), n) != names.end() ? reader->series(n)
@@ -139,9 +167,24 @@ LoadedState load_run(const std::string& path, long frame) {
     const auto g = series("gamma"), sxy = series("sigma_xy"), p = series("pressure"),
                u = series("energy"), z = series("z"), phi = series("phi"),
                origin = series("strain_origin");  // absent in files written before it existed
-    for (size_t i = 0; i < g.size(); ++i) {
+    size_t first = 0;
+    {
+        const auto protocols = reader->text_series("protocol");
+        auto shear_like = [&](size_t i) {
+            return i < protocols.size() && is_shear_protocol(protocols[i]);
+        };
+        if (!g.empty() && shear_like(g.size() - 1)) {
+            first = g.size() - 1;
+            const double o = first < origin.size() ? origin[first] : 0.0;
+            while (first > 0 && shear_like(first - 1) &&
+                   (first - 1 < origin.size() ? origin[first - 1] : 0.0) == o)
+                --first;
+        }
+    }
+    for (size_t i = first; i < g.size(); ++i) {
         HistoryPoint h;
-        h.gamma = g[i] - (i < origin.size() ? origin[i] : 0.0);  // applied strain
+        h.strain = g[i] - (i < origin.size() ? origin[i] : 0.0);  // applied strain
+        h.gamma = g[i];
         if (i < sxy.size()) h.sigma_xy = sxy[i];
         if (i < p.size()) h.pressure = p[i];
         if (i < u.size()) h.energy = u[i];
@@ -193,15 +236,24 @@ LoadedState load_state(const std::string& path, const std::string& format_in, lo
     } else if (format == "xyz") {
         s.config = io::read_xyz(path);
         s.description = path + " (extended XYZ)";
+    } else if (format == "dump") {
+        long frames = 0;
+        s.config = io::read_lammps_dump(path, frame, &frames);
+        s.description = path + " (LAMMPS dump, frame " +
+                        std::to_string(frame < 0 ? frames - 1 : frame) + " of 0.." +
+                        std::to_string(frames - 1) + "; contacts recomputed from the positions)";
     } else {
         throw InputError("load: cannot read format '" + format + "'");
     }
     return s;
 }
 
-void save_state(const Frame& frame, const FrameSource* run, const std::string& path,
-                const std::string& format_in, bool overwrite, const Metadata& meta) {
+std::vector<std::string> save_state(const Frame& frame, const FrameSource* run,
+                                    const std::string& path, const std::string& format_in,
+                                    bool overwrite, const Metadata& meta) {
+    std::vector<std::string> written = {path};
     const std::string format = format_from_path(path, format_in, "save");
+    refuse_non_finite(frame, path);
     if (format == "h5") {
         io::RunWriterOptions o;
         o.overwrite = overwrite;
@@ -227,11 +279,16 @@ void save_state(const Frame& frame, const FrameSource* run, const std::string& p
         contacts =
             (dot == std::string::npos ? contacts : contacts.substr(0, dot)) + ".contacts.dump";
         io::LammpsDumpWriter w(path, contacts, overwrite);
+        long frames = 0;
         if (run && run->count() > 0)
-            for (long i = 0; i < run->count(); ++i) w.write(*run->get(i));
+            for (long i = 0; i < run->count(); ++i, ++frames) w.write(*run->get(i));
         else
-            w.write(frame);
+            w.write(frame), frames = 1;
         w.finish();
+        const std::string n = std::to_string(frames) + (frames == 1 ? " frame" : " frames");
+        written = {path + " (LAMMPS dump of the disks, " + n + ")",
+                   contacts + " (LAMMPS `dump local` of the contacts with forces, " + n +
+                       "; OVITO reads it as bonds)"};
     } else if (format == "csv") {
         std::vector<Frame> frames;
         if (run && run->count() > 0)
@@ -242,6 +299,7 @@ void save_state(const Frame& frame, const FrameSource* run, const std::string& p
     } else {
         throw InputError("save: cannot write format '" + format + "' here");
     }
+    return written;
 }
 
 void Outputs::open_run(const std::string& path, long every, bool overwrite, const Metadata& meta) {

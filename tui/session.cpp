@@ -19,7 +19,8 @@ bool is_shear_protocol(const std::string& p) {
 
 HistoryPoint history_point(const Frame& f) {
     HistoryPoint h;
-    h.gamma = f.obs.gamma - f.strain_origin;  // applied strain, what plots put on the x axis
+    h.strain = f.obs.gamma - f.strain_origin;  // applied strain, what plots put on the x axis
+    h.gamma = f.obs.gamma;
     h.sigma_xy = f.obs.sigma_xy;
     h.pressure = f.obs.pressure;
     h.energy = f.obs.energy;
@@ -109,6 +110,11 @@ void Session::print(const std::string& text) {
         printer_(text);
         return;
     }
+    if (progress_shown_) {  // the live progress line goes first; the next update redraws it
+        err_ << "\r\x1b[K";
+        err_.flush();
+        progress_shown_ = false;
+    }
     out_ << text;
     if (text.back() != '\n') out_ << '\n';
     out_.flush();
@@ -141,6 +147,9 @@ bool Session::has_configuration() const {
 
 void Session::set_config(Configuration c, const std::string& protocol) {
     std::lock_guard lock(state_mutex_);
+    strain_origin_ = c.box.strain();
+    last_step_ = 0;
+    last_protocol_ = "state";
     config_ = std::move(c);
     current_.reset();
     last_iterations_ = 0;
@@ -153,7 +162,9 @@ FramePtr Session::current_frame() {
     if (!current_) {
         EnergyModel model(make_potential(params_.alpha, params_.eps), params_.skin);
         Configuration c = *config_;
-        auto fr = std::const_pointer_cast<Frame>(make_frame(c, model, "state", frame_counter_, 0));
+        auto fr = std::const_pointer_cast<Frame>(
+            make_frame(c, model, last_protocol_, frame_counter_, last_step_));
+        fr->strain_origin = strain_origin_;
         fr->obs.iterations = last_iterations_;
         fr->obs.stop_reason = last_stop_reason_;
         current_ = fr;
@@ -248,6 +259,7 @@ void Session::launch(const Command& c, std::function<void(Job&)> body, bool need
         if (needs_config) require_config(c.name);
         std::lock_guard lock(state_mutex_);
         if (config_) job->config = *config_;
+        job->start_gamma = job->config.box.strain();
         job->ctx.model = EnergyModel(make_potential(params_.alpha, params_.eps), params_.skin);
         job->ctx.frame_counter = frame_counter_;
     }
@@ -293,8 +305,12 @@ void Session::commit(Job& job) {
         }
         if (job.at_phi_j0) at_phi_j0_ = job.at_phi_j0;
         if (job.phi_j0) phi_j0_ = job.phi_j0;
+        if (job.strain_origin) strain_origin_ = *job.strain_origin;
         for (const auto& [k, v] : job.results) results_[k] = format_number(v);
         if (frames && !frames->empty()) {
+            const FramePtr last = frames->get(frames->count() - 1);
+            last_step_ = last->step;
+            last_protocol_ = last->protocol;
             frames_ = std::move(frames);
             frame_pos_ = frames_->count() - 1;
         }
@@ -307,7 +323,6 @@ void Session::commit(Job& job) {
 void Session::wait_foreground() {
     using namespace std::chrono;
     auto last_print = steady_clock::now();
-    bool printed = false;
     while (!worker_.wait_for(milliseconds(100))) {
         if (foreground_poll_) foreground_poll_();
         if (!params_.progress) continue;
@@ -321,12 +336,15 @@ void Session::wait_foreground() {
         if (progress_tty_) err_ << "\r" << line << "\x1b[K";
         else err_ << line << "\n";
         err_.flush();
-        printed = true;
+        progress_shown_ = progress_tty_;
     }
-    if (printed && progress_tty_) {
+    {
         std::lock_guard lock(print_mutex_);
-        err_ << "\r\x1b[K";
-        err_.flush();
+        if (progress_shown_) {
+            err_ << "\r\x1b[K";
+            err_.flush();
+            progress_shown_ = false;
+        }
     }
     worker_.wait();
 }

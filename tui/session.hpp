@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -35,8 +36,10 @@ namespace jam::tui {
 
 // One point of the live stress-strain history (dashboard plots, `plot`, the movie panel).
 struct HistoryPoint {
-    // gamma: the applied strain (box strain minus the protocol's origin), as in the paper.
-    double gamma = 0, sigma_xy = 0, pressure = 0, energy = 0, z = 0, phi = 0;
+    // strain: the applied strain of the run (box strain minus the run's origin), the paper's
+    // gamma and the x axis of every plot; gamma: the box strain (Lees-Edwards offset / L_y).
+    double strain = 0, gamma = 0;
+    double sigma_xy = 0, pressure = 0, energy = 0, z = 0, phi = 0;
     int n_contacts = 0;
     bool plastic = false;
 };
@@ -163,9 +166,11 @@ private:
     std::atomic<bool> async_{false};
     std::function<void()> foreground_poll_;
     bool progress_tty_ = false;
+    bool progress_shown_ = false;  // a '\r' progress line is on the terminal (print_mutex_)
     bool last_stopped_ = false;
 
     SessionParams params_;
+    std::set<std::string> explicit_params_;  // parameters the user `set` in this session
     mutable std::mutex state_mutex_;  // guards everything below that a job or display touches
     std::optional<Configuration> config_;
     FramePtr current_;                 // measured current state (null: recompute)
@@ -177,6 +182,12 @@ private:
     std::optional<Configuration> at_phi_j0_;  // the state train / jam found at phi_J0
     std::string script_text_;
     long frame_counter_ = 0;           // run-wide frame index (run files need it increasing)
+    // What the current state reports as its run position: the applied strain counts from
+    // strain_origin_ (the last shear run's origin, or the state's own box strain after a
+    // protocol that makes a new state), and step / protocol are those of the last frame.
+    double strain_origin_ = 0;
+    long last_step_ = 0;
+    std::string last_protocol_ = "state";
 
     std::unique_ptr<FrameSource> frames_;
     long frame_pos_ = -1;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "engine/neighbor_list.hpp"
 #include "tui/braille.hpp"
 #include "tui/outputs.hpp"
 #include "tui/session_internal.hpp"
@@ -27,12 +28,26 @@ void Session::cmd_load(const Command& c) {
     const std::string& path = c.args[0].text;
     LoadedState s = load_state(path, c.str("format"), static_cast<long>(c.integer("frame")),
                                c.has("diameters") ? c.str("diameters") : "");
+    if (const auto same = coincident_pairs(s.config); !same.empty()) {
+        std::string list;
+        for (const auto& [i, j] : same)
+            list += (list.empty() ? "" : ", ") + std::to_string(i) + " and " + std::to_string(j);
+        const bool lammps = s.description.find("LAMMPS") != std::string::npos;
+        throw InputError("load: " + path + ": particles " + list + " (0-based" +
+                         (lammps ? "; LAMMPS atom id = index + 1" : "") +
+                         ") sit at the same position, where the pair force has no direction (a "
+                         "copied line?); give every disk its own position");
+    }
     const bool is_phi_j0_state =
         s.phi_j0 && std::abs(s.config.packing_fraction() - *s.phi_j0) <= 1e-12;
     {
         std::lock_guard lock(state_mutex_);
         config_ = s.config;
         current_ = s.frame;
+        // The loaded frame reports what the session that wrote it reported.
+        strain_origin_ = s.frame ? s.frame->strain_origin : s.config.box.strain();
+        last_step_ = s.frame ? s.frame->step : 0;
+        last_protocol_ = s.frame ? s.frame->protocol : "state";
         last_iterations_ = s.frame ? s.frame->obs.iterations : 0;
         last_stop_reason_ = s.frame ? s.frame->obs.stop_reason : "loaded";
         history_ = std::move(s.history);
@@ -76,8 +91,14 @@ void Session::cmd_save(const Command& c, bool export_form) {
     // Checkpoints replace the previous one by design (written to a temporary, renamed).
     const bool force = c.flag("force") || params_.overwrite;
     if (format != "checkpoint") check_writable(path, force, what);
-    save_state(*f, frames_.get(), path, format, force, metadata());
-    print(what + ": wrote " + path + " (" + format + ")");
+    const auto files = save_state(*f, frames_.get(), path, format, force, metadata());
+    if (files.size() == 1) {
+        print(what + ": wrote " + path + " (" + format + ")");
+    } else {
+        std::string text = what + ": wrote " + std::to_string(files.size()) + " files:";
+        for (const auto& w : files) text += "\n  " + w;
+        print(text);
+    }
 }
 
 void Session::cmd_dump(const Command& c) {
@@ -146,7 +167,7 @@ void Session::cmd_plot(const Command& c) {
     }
     std::vector<double> xs, ys;
     for (const auto& p : h) {
-        xs.push_back(p.gamma);
+        xs.push_back(p.strain);
         ys.push_back(y == "sigma_xy"   ? p.sigma_xy
                      : y == "pressure" ? p.pressure
                      : y == "energy"   ? p.energy
@@ -159,7 +180,7 @@ void Session::cmd_plot(const Command& c) {
     o.rows = static_cast<int>(c.integer("height"));
     o.log_x = log == "x" || log == "xy";
     o.log_y = log == "y" || log == "xy";
-    o.title = y + " vs gamma (" + std::to_string(h.size()) + " points)";
+    o.title = y + " vs applied strain (" + std::to_string(h.size()) + " points)";
     std::string text;
     for (const auto& line : braille_plot(xs, ys, o)) text += line + "\n";
     print(text);

@@ -18,6 +18,7 @@ namespace jam::tui {
 // What a job sees: a private copy of the configuration and its protocol context.
 struct Session::Job {
     Configuration config;
+    double start_gamma = 0;  // box strain of `config` when the job started
     ProtocolContext ctx;
     std::string protocol = "minimize";   // protocol name of the committed state
     long iterations = 0;                  // minimiser iterations of the last relaxation
@@ -28,6 +29,9 @@ struct Session::Job {
     std::vector<HistoryPoint> history;    // replaces the frames' points when non-empty
     std::optional<Configuration> at_phi_j0;  // train / jam results
     std::optional<double> phi_j0;
+    // Box strain the committed state's applied strain counts from: a shear run's origin, or the
+    // final box strain of a protocol that makes a new state (strain 0). Unset: unchanged.
+    std::optional<double> strain_origin;
     std::map<std::string, double> results;
 };
 
@@ -68,8 +72,9 @@ HistoryPoint history_point(const Frame& f);
 bool is_shear_protocol(const std::string& protocol);
 
 // Text and JSON renderings of reports (session_report.cpp).
-void write_observables_text(std::ostream& os, const Observables& o, const Configuration& c);
-void write_observables_json(JsonWriter& w, const Observables& o, const Configuration& c);
+// `show`: every observable, the applied strain (`strain`) beside the box strain (`gamma`).
+void write_observables_text(std::ostream& os, const Frame& f);
+void write_observables_json(JsonWriter& w, const Frame& f);
 std::string format_number(double v);
 
 }  // namespace jam::tui

@@ -6,27 +6,30 @@
 namespace jam::tui {
 
 std::string format_number(double v) {
+    if (v == 0) v = 0;  // -0 (a sum of tiny negative terms) prints as 0
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.10g", v);
     return buf;
 }
 
-void write_observables_text(std::ostream& os, const Observables& o, const Configuration& c) {
+void write_observables_text(std::ostream& os, const Frame& f) {
+    const Observables& o = f.obs;
+    const Configuration& c = f.config;
     auto row = [&](const char* name, const std::string& value, const char* unit = "") {
         char buf[160];
         std::snprintf(buf, sizeof buf, "  %-12s %s%s%s\n", name, value.c_str(), *unit ? "  " : "",
                       unit);
         os << buf;
     };
-    auto num = [](double v) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.10g", v);
-        return std::string(buf);
-    };
+    auto num = [](double v) { return format_number(v); };
     row("n", std::to_string(o.n));
     row("phi", num(o.phi));
     row("box", num(c.box.lx()) + " x " + num(c.box.ly()), "sigma_S");
-    row("gamma", num(o.gamma));
+    row("strain", num(o.gamma - f.strain_origin),
+        ("applied, since the start of the last run (step " + std::to_string(f.step) + ", " +
+         f.protocol + ")")
+            .c_str());
+    row("gamma", num(o.gamma), "box strain (Lees-Edwards offset / L_y)");
     row("energy", num(o.energy), "eps per particle");
     row("pressure", num(o.pressure), "eps/sigma_S^2");
     row("sigma_xy", num(o.sigma_xy), "eps/sigma_S^2");
@@ -41,8 +44,12 @@ void write_observables_text(std::ostream& os, const Observables& o, const Config
     row("stop_reason", o.stop_reason.empty() ? "-" : o.stop_reason);
 }
 
-void write_observables_json(JsonWriter& w, const Observables& o, const Configuration& c) {
-    w.field("n", o.n).field("phi", o.phi).field("gamma", o.gamma).field("energy", o.energy);
+void write_observables_json(JsonWriter& w, const Frame& f) {
+    const Observables& o = f.obs;
+    const Configuration& c = f.config;
+    w.field("n", o.n).field("phi", o.phi).field("strain", o.gamma - f.strain_origin);
+    w.field("gamma", o.gamma).field("strain_origin", f.strain_origin);
+    w.field("step", f.step).field("protocol", f.protocol).field("energy", o.energy);
     w.field("pressure", o.pressure).field("sigma_xy", o.sigma_xy);
     w.key("stress").begin_array();
     for (int a = 0; a < 2; ++a) {

@@ -44,6 +44,49 @@ void stamp_run_position(const Outputs* outputs, io::Checkpoint& ck) {
     }
 }
 
+// The session parameters that change a protocol's result (pair potential, minimiser). A
+// checkpoint carries them ("setting.NAME"), so a continued run has the physics it started with.
+struct PhysicsSetting {
+    const char* name;
+    double (*get)(const SessionParams&);
+    void (*set)(SessionParams&, double);
+    std::string (*text)(double);  // as `set NAME VALUE` takes it
+};
+
+std::string plain(double v) { return format_number(v); }
+std::string algorithm_name(double v) { return v == 0 ? "fire2" : "bitzek"; }
+
+const std::vector<PhysicsSetting>& physics_settings() {
+    static const std::vector<PhysicsSetting> table = {
+        {"alpha", [](const SessionParams& s) { return s.alpha; },
+         [](SessionParams& s, double v) { s.alpha = v; }, plain},
+        {"eps", [](const SessionParams& s) { return s.eps; },
+         [](SessionParams& s, double v) { s.eps = v; }, plain},
+        {"skin", [](const SessionParams& s) { return s.skin; },
+         [](SessionParams& s, double v) { s.skin = v; }, plain},
+        {"ftol", [](const SessionParams& s) { return s.fire.ftol; },
+         [](SessionParams& s, double v) { s.fire.ftol = v; }, plain},
+        {"box_tol", [](const SessionParams& s) { return s.fire.box_tol; },
+         [](SessionParams& s, double v) { s.fire.box_tol = v; }, plain},
+        {"max_iterations",
+         [](const SessionParams& s) { return static_cast<double>(s.fire.max_iterations); },
+         [](SessionParams& s, double v) { s.fire.max_iterations = static_cast<long>(v); },
+         plain},
+        {"algorithm",
+         [](const SessionParams& s) { return s.fire.variant == FireVariant::Fire2 ? 0.0 : 1.0; },
+         [](SessionParams& s, double v) {
+             s.fire.variant = v == 0 ? FireVariant::Fire2 : FireVariant::Bitzek;
+         },
+         algorithm_name},
+    };
+    return table;
+}
+
+void put_physics_settings(const SessionParams& s, io::Checkpoint& ck) {
+    for (const PhysicsSetting& p : physics_settings())
+        ck.numbers[std::string("setting.") + p.name] = p.get(s);
+}
+
 // Typed reads of a checkpoint's fields; a missing one is an InputError naming the file.
 struct CheckpointFields {
     const io::Checkpoint& ck;
@@ -63,15 +106,15 @@ struct CheckpointFields {
 
 // The shear protocol's checkpoint hook. It runs on the worker right after the step's frame went
 // to the sinks, so the open run file's row count matches the checkpointed state.
-std::function<void(const Configuration&, long, long)> checkpoint_writer(ShearParams p,
-                                                                        std::string path,
-                                                                        Outputs* outputs) {
+std::function<void(const Configuration&, long, long)> checkpoint_writer(
+    ShearParams p, std::string path, Outputs* outputs, const SessionParams& settings) {
     p.on_checkpoint = nullptr;
-    return [p, path, outputs](const Configuration& conf, long steps, long next_frame) {
+    return [p, path, outputs, settings](const Configuration& conf, long steps, long next_frame) {
         io::Checkpoint ck;
         ck.config = conf;
         ck.protocol = "shear";
         put_shear_params(p, ck);
+        put_physics_settings(settings, ck);
         ck.integers["step"] = steps;
         ck.integers["frame_counter"] = next_frame;
         stamp_run_position(outputs, ck);
@@ -173,13 +216,15 @@ TrainingParams get_training(const io::Checkpoint& ck, const std::string& path) {
 
 // The training's checkpoint hook (runs on the worker between relaxations).
 std::function<void(const Configuration&, const TrainingState&)> training_checkpoint_writer(
-    TrainingParams p, std::string path, Outputs* outputs, const ProtocolContext* ctx) {
+    TrainingParams p, std::string path, Outputs* outputs, const ProtocolContext* ctx,
+    const SessionParams& settings) {
     p.on_checkpoint = nullptr;
     p.resume.reset();
-    return [p, path, outputs, ctx](const Configuration& conf, const TrainingState& st) {
+    return [p, path, outputs, ctx, settings](const Configuration& conf, const TrainingState& st) {
         io::Checkpoint ck;
         ck.config = conf;
         put_training(p, st, ck);
+        put_physics_settings(settings, ck);
         ck.integers["frame_counter"] = ctx->frame_counter;
         stamp_run_position(outputs, ck);
         io::write_checkpoint(path, ck);
@@ -196,6 +241,9 @@ void finish_relaxation(Session::Job& job, const FireResult& r, const std::string
     job.iterations = r.iterations;
     job.stop_reason = to_string(r.reason);
     job.stopped = r.reason == StopReason::Stopped;
+    // A relaxation that may move the box strain makes a new state: its applied strain is 0.
+    if (protocol != "minimize" || job.config.box.strain() != job.start_gamma)
+        job.strain_origin = job.config.box.strain();
     job.ctx.emit(make_frame(job.config, job.ctx.model, protocol, job.ctx.frame_counter++, 0, &r));
 }
 
@@ -284,6 +332,34 @@ io::Checkpoint Session::read_continue_checkpoint(const Command& c, const std::st
     if (ck.protocol != protocol)
         throw InputError(protocol + " continue: " + path + " is a checkpoint of '" +
                          ck.protocol + "', not of " + run_kind);
+    // The continued run uses the settings it started with. One the user set explicitly in this
+    // session to something else is a conflict, not something to override silently.
+    SessionParams adopted = params_;
+    std::string changed;
+    bool recorded = false;
+    for (const PhysicsSetting& s : physics_settings()) {
+        const auto it = ck.numbers.find(std::string("setting.") + s.name);
+        if (it == ck.numbers.end()) continue;
+        recorded = true;
+        if (it->second == s.get(params_)) continue;
+        if (explicit_params_.count(s.name))
+            throw InputError(protocol + " continue: " + path + " was run with " + s.name + " = " +
+                             s.text(it->second) + ", but `set " + s.name + " " +
+                             s.text(s.get(params_)) + "` is in force; `set " + s.name + " " +
+                             s.text(it->second) + "` to continue it, or start a new run");
+        s.set(adopted, it->second);
+        changed += std::string(changed.empty() ? "" : ", ") + s.name + " = " + s.text(it->second);
+    }
+    if (!recorded)
+        print(protocol + " continue: " + path +
+              " does not record its pair potential and minimiser settings (an older "
+              "jamscope wrote it); continuing with this session's");
+    if (!changed.empty()) {
+        params_ = adopted;
+        std::lock_guard lock(state_mutex_);
+        current_.reset();
+        print(protocol + " continue: using the checkpoint's settings: " + changed);
+    }
     return ck;
 }
 
@@ -346,11 +422,12 @@ void Session::cmd_train(const Command& c, bool jam_only) {
 #endif
     const long ckpt_every = ckpt_path.empty() ? 0 : c.integer("checkpoint_every");
     Outputs* outputs = outputs_.get();
-    launch(c, [c, p, jam_only, ckpt_path, ckpt_every, outputs](Job& job) mutable {
+    launch(c, [c, p, jam_only, ckpt_path, ckpt_every, outputs, settings = params_](Job& job) mutable {
 #if JAM_TUI_HAVE_IO
         if (!ckpt_path.empty()) {
             p.checkpoint_every = ckpt_every;
-            p.on_checkpoint = training_checkpoint_writer(p, ckpt_path, outputs, &job.ctx);
+            p.on_checkpoint =
+                training_checkpoint_writer(p, ckpt_path, outputs, &job.ctx, settings);
         }
 #else
         (void)outputs, (void)ckpt_every;
@@ -360,6 +437,7 @@ void Session::cmd_train(const Command& c, bool jam_only) {
         job.protocol = jam_only ? "jam" : "train";
         job.stopped = r.stopped;
         job.iterations = r.iterations;
+        job.strain_origin = job.config.box.strain();  // a new state: applied strain 0
         if (!r.stopped && r.phi_j0 > 0) {
             job.phi_j0 = r.phi_j0;
             job.at_phi_j0 = r.at_phi_j0;
@@ -432,7 +510,7 @@ void Session::cmd_shear(const Command& c) {
     if (!ckpt_path.empty()) {
 #if JAM_TUI_HAVE_IO
         p.checkpoint_every = c.integer("checkpoint_every");
-        p.on_checkpoint = checkpoint_writer(p, ckpt_path, outputs_.get());
+        p.on_checkpoint = checkpoint_writer(p, ckpt_path, outputs_.get(), params_);
 #else
         throw InputError("shear: checkpoint= needs the storage library (built without HDF5)");
 #endif
@@ -450,7 +528,7 @@ void Session::shear_continue(const Command& c) {
     restore_checkpoint(ck, "shear");
     if (c.has("checkpoint")) {
         p.checkpoint_every = c.integer("checkpoint_every");
-        p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), outputs_.get());
+        p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), outputs_.get(), params_);
     }
     print("shear continue: from step " + std::to_string(p.start_step) + " of " + path);
     run_shear(c, p, p.schedule.amplitude > 0);
@@ -466,9 +544,11 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
         job.protocol = cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear");
         job.stopped = r.stopped;
         const double origin = r.strain_origin;
+        job.strain_origin = origin;
         for (const ShearRecord& rec : r.records) {
             HistoryPoint h;
-            h.gamma = rec.gamma - origin;  // applied strain
+            h.strain = rec.gamma - origin;  // applied strain
+            h.gamma = rec.gamma;
             h.sigma_xy = rec.sigma_xy;
             h.pressure = rec.pressure;
             h.energy = rec.energy;
@@ -494,13 +574,15 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
             job.results["sigma_xy"] = last->sigma_xy;
             job.results["pressure"] = last->pressure;
             job.results["gamma"] = last->gamma;
+            job.results["strain"] = last->gamma - origin;
         }
         if (c.flag("json")) {
             JsonWriter w(job.report);
             w.begin_object().field("command", c.name).field("mode", job.protocol);
             w.field("steps", static_cast<long>(r.records.empty() ? 0 : r.records.size() - 1));
             if (last) {
-                w.field("gamma", last->gamma).field("sigma_xy", last->sigma_xy);
+                w.field("strain", last->gamma - origin).field("gamma", last->gamma);
+                w.field("sigma_xy", last->sigma_xy);
                 w.field("pressure", last->pressure).field("energy", last->energy);
                 w.field("z", last->z).field("phi", last->phi);
             }
@@ -511,7 +593,8 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
             job.report << "\n";
         } else if (last) {
             job.report << job.protocol << ": " << r.records.size() - 1
-                       << " steps to gamma = " << num(last->gamma)
+                       << " steps to strain = " << num(last->gamma - origin)
+                       << " (box gamma = " << num(last->gamma) << ")"
                        << "; sigma_xy = " << num(last->sigma_xy) << ", P = " << num(last->pressure)
                        << ", z = " << num(last->z) << ", " << plastic << " plastic events";
             if (has_g) job.report << "; G(slope) = " << num(r.g_slope());

@@ -97,18 +97,21 @@ void Session::cmd_show(const Command& c) {
         if (json) {
             w.begin_object().key("history").begin_array();
             for (const auto& p : h) {
-                w.begin_object().field("gamma", p.gamma).field("sigma_xy", p.sigma_xy);
+                w.begin_object().field("strain", p.strain).field("gamma", p.gamma);
+                w.field("sigma_xy", p.sigma_xy);
                 w.field("pressure", p.pressure).field("energy", p.energy).field("z", p.z);
                 w.field("phi", p.phi).field("n_contacts", p.n_contacts);
                 w.field("plastic", p.plastic).end_object();
             }
             w.end_array().end_object();
         } else {
-            os << "  gamma             sigma_xy          pressure          energy            z\n";
-            char buf[160];
+            os << "  strain            gamma (box)       sigma_xy          pressure          "
+                  "energy            z\n";
+            char buf[200];
             for (const auto& p : h) {
-                std::snprintf(buf, sizeof buf, "  %-17.10g %-17.10g %-17.10g %-17.10g %.6g%s\n",
-                              p.gamma, p.sigma_xy, p.pressure, p.energy, p.z,
+                std::snprintf(buf, sizeof buf,
+                              "  %-17.10g %-17.10g %-17.10g %-17.10g %-17.10g %.6g%s\n",
+                              p.strain, p.gamma, p.sigma_xy, p.pressure, p.energy, p.z,
                               p.plastic ? "  plastic" : "");
                 os << buf;
             }
@@ -126,7 +129,7 @@ void Session::cmd_show(const Command& c) {
     }
     if (json) {
         w.begin_object();
-        write_observables_json(w, f->obs, f->config);
+        write_observables_json(w, *f);
         {
             std::lock_guard lock(state_mutex_);
             if (phi_j0_) w.field("phi_j0", *phi_j0_);
@@ -135,7 +138,7 @@ void Session::cmd_show(const Command& c) {
         w.end_object();
     } else {
         if (worker_.running()) os << "  (live: latest frame of the running command)\n";
-        write_observables_text(os, f->obs, f->config);
+        write_observables_text(os, *f);
         std::lock_guard lock(state_mutex_);
         if (phi_j0_) os << "  phi_j0       " << num(*phi_j0_) << "\n";
     }
@@ -232,6 +235,7 @@ void Session::cmd_set_param(const Command& c) {
     else if (p == "color") params_.color = v.text;
     else if (p == "plot_log") params_.plot_log = v.text;
     else throw InputError("set: parameter '" + p + "' is not handled");  // table out of sync
+    explicit_params_.insert(p);
     if (p == "alpha" || p == "eps" || p == "skin") {
         std::lock_guard lock(state_mutex_);
         current_.reset();  // the energy model changed: re-measure
@@ -275,6 +279,9 @@ void Session::cmd_frame(const Command& c) {
     frame_pos_ = target;
     config_ = f->config;
     current_ = f;
+    strain_origin_ = f->strain_origin;
+    last_step_ = f->step;
+    last_protocol_ = f->protocol;
     last_iterations_ = f->obs.iterations;
     last_stop_reason_ = f->obs.stop_reason;
     lock.unlock();
@@ -282,11 +289,12 @@ void Session::cmd_frame(const Command& c) {
     if (c.flag("json")) {
         JsonWriter jw(os);
         jw.begin_object().field("frame", target).field("frames", n).field("index", f->index);
-        write_observables_json(jw, f->obs, f->config);
+        write_observables_json(jw, *f);
         jw.end_object();
     } else {
         os << "frame " << target << "/" << n - 1 << " (index " << f->index << ", " << f->protocol
-           << "): gamma = " << num(f->obs.gamma) << ", phi = " << num(f->obs.phi)
+           << ", step " << f->step << "): strain = " << num(f->obs.gamma - f->strain_origin)
+           << " (box gamma = " << num(f->obs.gamma) << "), phi = " << num(f->obs.phi)
            << ", sigma_xy = " << num(f->obs.sigma_xy) << ", P = " << num(f->obs.pressure)
            << ", z = " << num(f->obs.z);
     }

@@ -1,6 +1,7 @@
 #include "viz/image.hpp"
 
 #include <png.h>
+#include <stb/stb_image_write.h>
 
 #include <cctype>
 #include <cstdio>
@@ -64,6 +65,33 @@ void write_png(const Image& img, const std::string& path) {
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     if (std::fflush(f.get()) != 0) throw InputError("error writing '" + path + "'");
+}
+
+void write_jpeg(const Image& img, const std::string& path, int quality) {
+    if (img.width <= 0 || img.height <= 0 || img.rgba.size() != 4u * img.width * img.height)
+        throw InputError("write_jpeg: empty or inconsistent image for '" + path + "'");
+    std::vector<std::uint8_t> rgb(3 * std::size_t(img.width) * img.height);
+    for (std::size_t i = 0, o = 0; i < img.rgba.size(); i += 4, o += 3) {
+        const unsigned a = img.rgba[i + 3];
+        for (int k = 0; k < 3; ++k)
+            rgb[o + k] = static_cast<std::uint8_t>((img.rgba[i + k] * a + 255u * (255u - a)) / 255u);
+    }
+    if (!stbi_write_jpg(path.c_str(), img.width, img.height, 3, rgb.data(), quality))
+        throw InputError("cannot write JPEG '" + path + "'");
+}
+
+std::string image_format_from_path(const std::string& path, const std::string& what) {
+    const auto dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext == "png") return "png";
+    if (ext == "jpg" || ext == "jpeg") return "jpeg";
+    throw InputError(what + ": '" + path + "' is not a picture file name (.png, or .jpg / .jpeg)");
+}
+
+void write_image(const Image& img, const std::string& path) {
+    if (image_format_from_path(path, "write") == "jpeg") write_jpeg(img, path);
+    else write_png(img, path);
 }
 
 Image read_png(const std::string& path) {

@@ -32,6 +32,13 @@ constexpr int kMaxImageSide = 4096;
 
 // Writes an 8-bit RGBA PNG (libpng). Throws InputError naming the path on failure.
 void write_png(const Image& img, const std::string& path);
+// Writes a baseline JPEG (stb_image_write, quality 0-100), alpha composited onto white.
+void write_jpeg(const Image& img, const std::string& path, int quality = 92);
+// The picture format a file name asks for: "png" (.png) or "jpeg" (.jpg, .jpeg), any case.
+// Throws InputError naming the extensions it takes for anything else.
+std::string image_format_from_path(const std::string& path, const std::string& what);
+// write_png or write_jpeg, by image_format_from_path.
+void write_image(const Image& img, const std::string& path);
 // Reads any PNG libpng understands, converted to RGBA8.
 Image read_png(const std::string& path);
 

@@ -27,7 +27,7 @@ struct ImFont;
 namespace jam::viz {
 
 struct StressStrainPoint {
-    double gamma = 0;      // accumulated strain
+    double strain = 0;     // applied strain of the run (box strain minus the run's origin)
     double sigma_xy = 0;   // shear stress as the engine reports it
     bool plastic = false;  // a plastic event (stress drop) happened at this step
 };

@@ -61,7 +61,8 @@ float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
     };
     std::vector<Row> rows = {
         {"step", std::to_string(f.step) + (f.protocol.empty() ? "" : "  (" + f.protocol + ")")},
-        {"γ", fmt("%.6g", o.gamma - f.strain_origin)},  // applied strain
+        {"strain", fmt("%.6g", o.gamma - f.strain_origin)},  // applied, since the run's start
+        {"γ box", fmt("%.6g", o.gamma)},                       // Lees-Edwards offset / L_y
         {"φ", fmt("%.5f", o.phi)},
         {"P", fmt("%.4e", o.pressure)},
         {"σ_xy", fmt("%.4e", o.sigma_xy)},
@@ -137,7 +138,7 @@ void PanelPainter::scale_bar(const View& view, PixelRect scene) const {
     text(x0 + 0.5f * px, y - 1.45f * fpx, label, kInk, 0.5f);
 }
 
-void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, double gamma,
+void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, double strain,
                                  double sigma, bool log_g, bool log_s, bool backing) const {
     if (backing) dl->AddRectFilled({r.x0, r.y0}, {r.x1, r.y1}, kBacking, 0.3f * fpx);
     auto yv = [&](double s) { return log_s ? std::fabs(s) : s; };
@@ -149,8 +150,8 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
         s0 = std::min(s0, yv(s));
         s1 = std::max(s1, yv(s));
     };
-    for (const StressStrainPoint& p : h) grow(p.gamma, p.sigma_xy);
-    grow(gamma, sigma);
+    for (const StressStrainPoint& p : h) grow(p.strain, p.sigma_xy);
+    grow(strain, sigma);
     if (g0 > g1) {  // nothing plottable yet
         g0 = log_g ? 1e-7 : 0;
         g1 = log_g ? 1 : 1;
@@ -167,7 +168,7 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
     const float top = r.y0 + 1.6f * fpx, bottom = r.y1 - 2.6f * fpx;
     AxisMap ax{g0, g1, log_g, left, right}, ay{s0, s1, log_s, bottom, top};
     text(r.x0 + 0.5f * fpx, r.y0 + 0.3f * fpx, log_s ? "|σ_xy|" : "σ_xy", kInk);
-    text(0.5f * (left + right), bottom + 1.3f * fpx, "γ", kInk, 0.5f);
+    text(0.5f * (left + right), bottom + 1.3f * fpx, "applied strain", kInk, 0.5f);
     for (const Tick& t : make_ticks(g0, g1, log_g, 4)) {
         const float x = float(ax(t.value));
         if (t.major) dl->AddLine({x, top}, {x, bottom}, kGrid);
@@ -185,8 +186,8 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
     std::vector<ImVec2> pts;
     std::vector<ImVec2> marks;
     for (const StressStrainPoint& p : h) {
-        if (!ax.valid(p.gamma) || !ay.valid(yv(p.sigma_xy))) continue;
-        const ImVec2 q(float(ax(p.gamma)), float(ay(yv(p.sigma_xy))));
+        if (!ax.valid(p.strain) || !ay.valid(yv(p.sigma_xy))) continue;
+        const ImVec2 q(float(ax(p.strain)), float(ay(yv(p.sigma_xy))));
         if (pts.empty() || std::fabs(q.x - pts.back().x) + std::fabs(q.y - pts.back().y) >= 1.f)
             pts.push_back(q);
         if (p.plastic &&
@@ -199,8 +200,8 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
                         std::max(1.5f, 0.12f * fpx));
     for (const ImVec2& m : marks)
         dl->AddCircleFilled(m, 0.22f * fpx, IM_COL32(215, 40, 30, 255), 10);
-    if (ax.valid(gamma)) {
-        const float x = float(ax(gamma));
+    if (ax.valid(strain)) {
+        const float x = float(ax(strain));
         dl->AddLine({x, top}, {x, bottom}, IM_COL32(230, 120, 0, 255), 1.5f);
         if (ay.valid(yv(sigma)))
             dl->AddCircleFilled({x, float(ay(yv(sigma)))}, 0.3f * fpx, IM_COL32(230, 120, 0, 255),

@@ -31,7 +31,7 @@ struct PanelPainter {
     float color_bar(PixelRect at, ColorMap map, const ColorRange& range, const std::string& label,
                     bool backing) const;
     void scale_bar(const View& view, PixelRect scene) const;
-    void stress_strain(PixelRect r, const StressStrainHistory& h, double gamma, double sigma,
+    void stress_strain(PixelRect r, const StressStrainHistory& h, double strain, double sigma,
                        bool log_gamma, bool log_sigma, bool backing) const;
 };
 

@@ -7,7 +7,9 @@
 namespace jam::io {
 
 std::vector<std::string> observables_csv_columns() {
-    std::vector<std::string> c = {"step", "time"};
+    // time and gamma: the box strain; strain: the applied strain of the frame's run (gamma -
+    // strain_origin, the paper's gamma).
+    std::vector<std::string> c = {"step", "time", "strain"};
     for (const auto& s : layout::scalars()) c.emplace_back(s.name);
     for (const char* s : {"stress_xx", "stress_xy", "stress_yx", "stress_yy", "stop_reason",
                           "protocol"})
@@ -32,7 +34,8 @@ void header(text::TextOut& out) {
 }
 
 void row(text::TextOut& out, const Frame& f) {
-    out.printf("%ld,%s", f.index, text::fmt17(f.config.box.strain()).c_str());
+    out.printf("%ld,%s,%s", f.index, text::fmt17(f.config.box.strain()).c_str(),
+               text::fmt17(f.obs.gamma - f.strain_origin).c_str());
     for (const auto& s : layout::scalars()) {
         const double v = s.get(f);
         if (s.kind == layout::Scalar::F64) out.printf(",%s", text::fmt17(v).c_str());

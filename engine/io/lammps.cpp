@@ -1,5 +1,6 @@
 #include "engine/io/lammps.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <optional>
@@ -201,6 +202,143 @@ Configuration read_lammps_data(const std::string& path, const LammpsReadOptions&
     c.species.resize(n);
     for (Eigen::Index j = 0; j < n; ++j) {
         const Atom& a = atoms[static_cast<size_t>(j)];
+        c.positions(0, j) = a.x;
+        c.positions(1, j) = a.y;
+        c.images(0, j) = a.ix;
+        c.images(1, j) = a.iy;
+        c.diameters[j] = a.diameter;
+        c.species[j] = a.type - 1;
+    }
+    c.wrap();
+    throw_if_problems(c.problems(), path);
+    return c;
+}
+
+namespace {
+
+// One frame of a dump: the box and the atoms in file order.
+struct DumpFrame {
+    double lx = 0, ly = 0, xy = 0, xlo = 0, ylo = 0;
+    std::vector<Atom> atoms;
+};
+
+// Reads the frame whose "ITEM: TIMESTEP" line was just read. Returns the line after it (the next
+// ITEM line, or "" at the end).
+std::string read_dump_frame(LineReader& in, DumpFrame& f) {
+    std::string line;
+    auto need = [&](const char* what) {
+        if (!in.next(line)) in.fail(std::string("file ends before ") + what);
+        return text::split(line);
+    };
+    auto tok = need("the timestep value");
+    text::parse_long(tok.at(0), in, "timestep");
+    tok = need("ITEM: NUMBER OF ATOMS");
+    if (line.rfind("ITEM: NUMBER OF ATOMS", 0) != 0) in.fail("expected ITEM: NUMBER OF ATOMS");
+    tok = need("the number of atoms");
+    const long n = text::parse_long(tok.at(0), in, "number of atoms");
+    if (n < 2 || n > 100'000'000) in.fail("number of atoms " + tok[0] + " outside 2..1e8");
+    tok = need("ITEM: BOX BOUNDS");
+    if (line.rfind("ITEM: BOX BOUNDS", 0) != 0) in.fail("expected ITEM: BOX BOUNDS");
+    const bool triclinic = line.find("xy") != std::string::npos;
+    double lo[3], hi[3], tilt[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+        tok = need("the box bounds");
+        if (tok.size() < (triclinic ? 3u : 2u))
+            in.fail(std::string("box bounds line needs ") + (triclinic ? "3" : "2") + " numbers");
+        lo[d] = text::parse_double(tok[0], in, "box bound");
+        hi[d] = text::parse_double(tok[1], in, "box bound");
+        if (triclinic) tilt[d] = text::parse_double(tok[2], in, "tilt factor");
+    }
+    // Triclinic bounds enclose the tilted cell: xlo_bound = xlo + min(0, xy, xz, xy + xz), ...
+    const double xy = tilt[0], xz = tilt[1];
+    f.xlo = lo[0] - std::min({0.0, xy, xz, xy + xz});
+    const double xhi = hi[0] - std::max({0.0, xy, xz, xy + xz});
+    f.ylo = lo[1] - std::min(0.0, tilt[2]);
+    const double yhi = hi[1] - std::max(0.0, tilt[2]);
+    f.lx = xhi - f.xlo;
+    f.ly = yhi - f.ylo;
+    f.xy = xy;
+    if (!(f.lx > 0 && f.ly > 0)) in.fail("box bounds give a non-positive box length");
+    tok = need("ITEM: ATOMS");
+    if (line.rfind("ITEM: ATOMS", 0) != 0) in.fail("expected ITEM: ATOMS");
+    tok = text::split(line.substr(std::string("ITEM: ATOMS").size()));
+    auto col = [&](std::initializer_list<const char*> names) -> long {
+        for (const char* nm : names)
+            for (size_t k = 0; k < tok.size(); ++k)
+                if (tok[k] == nm) return static_cast<long>(k);
+        return -1;
+    };
+    const long c_id = col({"id"}), c_type = col({"type"}), c_x = col({"x", "xu"}),
+               c_y = col({"y", "yu"}), c_d = col({"diameter"}), c_r = col({"radius"}),
+               c_ix = col({"ix"}), c_iy = col({"iy"});
+    if (c_id < 0 || c_type < 0 || c_x < 0 || c_y < 0 || (c_d < 0 && c_r < 0))
+        in.fail("ITEM: ATOMS needs the columns id, type, x, y and diameter (or radius)");
+    const size_t ncol = tok.size();
+    f.atoms.assign(static_cast<size_t>(n), Atom{});
+    for (long k = 0; k < n; ++k) {
+        const auto t = need("all atoms of the frame (truncated file?)");
+        if (t.size() != ncol)
+            in.fail("atom line has " + std::to_string(t.size()) + " columns, ITEM: ATOMS names " +
+                    std::to_string(ncol));
+        const long id = text::parse_long(t[c_id], in, "atom id");
+        if (id < 1 || id > n) in.fail("atom id " + t[c_id] + " outside 1.." + std::to_string(n));
+        Atom& a = f.atoms[static_cast<size_t>(id - 1)];
+        if (a.seen) in.fail("duplicate atom id " + t[c_id]);
+        a.seen = true;
+        const long type = text::parse_long(t[c_type], in, "atom type");
+        if (type < 1 || type > 1000) in.fail("atom type " + t[c_type] + " outside 1..1000");
+        a.type = static_cast<int>(type);
+        a.x = text::parse_double(t[c_x], in, "x") - f.xlo;
+        a.y = text::parse_double(t[c_y], in, "y") - f.ylo;
+        a.diameter = c_d >= 0 ? text::parse_double(t[c_d], in, "diameter")
+                              : 2 * text::parse_double(t[c_r], in, "radius");
+        if (!(a.diameter > 0))
+            in.fail("diameter must be positive (got " + text::fmt17(a.diameter) + ")");
+        if (c_ix >= 0) a.ix = static_cast<int>(text::parse_long(t[c_ix], in, "image flag"));
+        if (c_iy >= 0) a.iy = static_cast<int>(text::parse_long(t[c_iy], in, "image flag"));
+    }
+    while (in.next(line))
+        if (!text::split(line).empty()) return line;
+    return "";
+}
+
+}  // namespace
+
+Configuration read_lammps_dump(const std::string& path, long frame, long* frames) {
+    LineReader in(path);
+    std::string line;
+    while (in.next(line) && text::split(line).empty()) {
+    }
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0)
+        throw InputError(path + ": not a LAMMPS dump (it does not start with ITEM: TIMESTEP)");
+    DumpFrame chosen, f;
+    long count = 0;
+    while (true) {
+        const std::string next = read_dump_frame(in, f);
+        if (frame < 0 || count == frame) chosen = f;
+        ++count;
+        if (next.empty()) break;
+        if (next.rfind("ITEM: TIMESTEP", 0) != 0)
+            in.fail("expected ITEM: TIMESTEP (the next frame), got '" + next.substr(0, 40) + "'");
+        if (frame >= 0 && count > frame) break;  // the frame asked for is read
+    }
+    if (frames) *frames = count;
+    if (frame >= count)
+        throw InputError(path + ": frame " + std::to_string(frame) + " does not exist (the dump has " +
+                         std::to_string(count) + " frames)");
+    Configuration c;
+    try {
+        c.box = Box(chosen.lx, chosen.ly, chosen.xy / chosen.ly);
+    } catch (const InputError& e) {
+        throw InputError(path + ": " + e.what());
+    }
+    const auto n = static_cast<Eigen::Index>(chosen.atoms.size());
+    c.positions.resize(2, n);
+    c.images = Images::Zero(2, n);
+    c.diameters.resize(n);
+    c.species.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const Atom& a = chosen.atoms[static_cast<size_t>(j)];
         c.positions(0, j) = a.x;
         c.positions(1, j) = a.y;
         c.images(0, j) = a.ix;

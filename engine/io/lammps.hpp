@@ -31,6 +31,14 @@ struct LammpsReadOptions {
 // flags, if present, are kept and updated).
 Configuration read_lammps_data(const std::string& path, const LammpsReadOptions& options = {});
 
+// Reads frame `frame` (0-based; -1: the last) of a LAMMPS text dump: the one LammpsDumpWriter
+// writes (ITEM: ATOMS id type x y z radius diameter ix iy, triclinic bounds), or any dump with
+// columns id, type, x y (or xu yu), diameter (or radius) and optional ix iy, with orthogonal or
+// triclinic bounds. The box strain is xy / L_y (dumps keep only the reduced tilt). Contacts are
+// not read: they follow from the positions. Errors name file:line. `frames` gets the number of
+// frames in the file when non-null.
+Configuration read_lammps_dump(const std::string& path, long frame = -1, long* frames = nullptr);
+
 // Writes a LAMMPS data file (atom_style sphere: id type diameter density x y z ix iy iz,
 // density 1). Refuses an existing file unless overwrite.
 void write_lammps_data(const std::string& path, const Configuration& c, bool overwrite = false);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "engine/errors.hpp"
@@ -167,6 +168,19 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     res.records.push_back(record_of(*prev, 0.0, p.start_step));
     if (p.start_step == 0) ctx.emit(prev);
     auto prev_set = contact_set(prev->contacts);
+    // The last completed step, for the checkpoint written when the run ends or is stopped (a
+    // stop lands mid-relaxation: the live configuration is not a resumable state). A fresh run
+    // counts its relaxed start state as step 0.
+    std::optional<Configuration> done;
+    long done_step = p.start_step, done_frames = ctx.frame_counter;
+    long checkpointed = p.start_step > 0 ? p.start_step : -1;
+    if (p.on_checkpoint && p.start_step == 0) done = c;
+    auto write_checkpoint = [&] {
+        if (!done || done_step == checkpointed) return;
+        ctx.model.neighbor_list().build(*done);  // wraps: the checkpoint holds the exact state
+        p.on_checkpoint(*done, done_step, done_frames);
+        checkpointed = done_step;
+    };
 
     for (size_t k = static_cast<size_t>(p.start_step); k < inc.size(); ++k) {
         if (ctx.stop_requested()) {
@@ -206,10 +220,13 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         }
         prev_set = now;
         prev = fr;
-        if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0) {
-            ctx.model.neighbor_list().build(c);  // wraps c: the checkpoint holds the exact state
-            p.on_checkpoint(c, step, ctx.frame_counter);
+        if (p.on_checkpoint) {
+            done = c;
+            done_step = step;
+            done_frames = ctx.frame_counter;
         }
+        if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0)
+            write_checkpoint();
         if (step % 10 == 0 || k + 1 == inc.size()) {
             char buf[200];
             std::snprintf(buf, sizeof buf, "gamma = %.4e  sigma_xy = %.3e  P = %.3e  Z = %.2f",
@@ -217,6 +234,9 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
             ctx.report({name, step, double(step) / inc.size(), buf});
         }
     }
+    // However the run ended (finished or stopped), its last completed step is checkpointed, so
+    // a run shorter than checkpoint_every, or one stopped by `stop` or Ctrl-C, can be continued.
+    write_checkpoint();
     return res;
 }
 

@@ -25,6 +25,15 @@ std::vector<std::string> SweepParams::problems() const {
     if (seeds < 1) out.push_back("seeds must be >= 1");
     if (first_seed < 0) out.push_back("first seed must be >= 0");
     if (phi_maxes.empty()) out.push_back("at least one phimax is needed");
+    // The same ranges as the single commands: train compresses from the start density, and
+    // prepare takes |dphi| < 0.5.
+    for (double m : phi_maxes)
+        if (!(m > packing.phi))
+            out.push_back("phimax " + std::to_string(m) + " must be above the start density phi = " +
+                          std::to_string(packing.phi) + " (training compresses from there)");
+    for (double d : dphis)
+        if (!(std::abs(d) < 0.5))
+            out.push_back("dphi " + std::to_string(d) + " must be in (-0.5, 0.5), as for prepare");
     if (do_shear)
         for (auto& s : shear.problems()) out.push_back(s);
     for (double g : phij_gammas)

@@ -1,6 +1,9 @@
 #include "engine/protocols/training.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
+#include <optional>
 
 #include "engine/errors.hpp"
 #include "engine/measure.hpp"
@@ -40,6 +43,12 @@ struct Stepper {
     ProtocolContext& ctx;
     TrainingResult& res;
     TrainingState state;
+    // The last completed step, kept for the checkpoint written when the run ends or is stopped
+    // (a stop lands mid-relaxation, so the live configuration is not a resumable state).
+    std::optional<Configuration> done_config{};
+    TrainingState done_state{};
+    long done_iterations = 0;
+    long checkpointed_step = -1;
 
     // Returns false when stopped.
     bool go(Configuration& c, double phi, bool compressing, double planned_fraction) {
@@ -56,12 +65,13 @@ struct Stepper {
         res.curve.push_back({phi, e, pressure_from_stress(s), s(0, 1), r.iterations, compressing});
         state.phi = phi;
         state.compressing = compressing;
-        if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0) {
-            state.iterations = res.iterations;
-            state.curve = res.curve;
-            ctx.model.neighbor_list().build(c);  // wraps c: the checkpoint holds the exact state
-            p.on_checkpoint(c, state);
+        if (p.on_checkpoint) {
+            done_config = c;
+            done_state = state;
+            done_iterations = res.iterations;
         }
+        if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0)
+            write_checkpoint();
         if (p.frame_every > 0 && step % p.frame_every == 0)
             ctx.emit(make_frame(c, ctx.model, "train", ctx.frame_counter++, step, &r));
         if (step % 20 == 0) {
@@ -72,7 +82,18 @@ struct Stepper {
         }
         return !ctx.stop_requested();
     }
+
+    void write_checkpoint() {
+        if (!done_config || done_state.step == checkpointed_step) return;
+        TrainingState s = done_state;
+        s.iterations = done_iterations;
+        s.curve = res.curve;  // one point per completed step (a stopped step adds none)
+        ctx.model.neighbor_list().build(*done_config);  // wraps: the checkpoint holds the state
+        p.on_checkpoint(*done_config, s);
+        checkpointed_step = s.step;
+    }
 };
+
 
 // Decompression leg shared by train() and find_phi_j(): from c (jammed) down until U < u_jam.
 void decompress(Configuration& c, const TrainingParams& p, Stepper& st, double phi_top,
@@ -99,13 +120,8 @@ void decompress(Configuration& c, const TrainingParams& p, Stepper& st, double p
     res.at_phi_j0 = c;
 }
 
-}  // namespace
-
-TrainingResult train(Configuration& c, const TrainingParams& p, ProtocolContext& ctx) {
-    throw_if_problems(p.problems(), "train");
-    c.validate();
-    TrainingResult res;
-    Stepper st{p, ctx, res, p.resume.value_or(TrainingState{})};
+void run_training(Configuration& c, const TrainingParams& p, ProtocolContext& ctx, Stepper& st,
+                  TrainingResult& res) {
     double phi = c.packing_fraction();
     if (p.resume) {
         res.curve = p.resume->curve;
@@ -117,7 +133,7 @@ TrainingResult train(Configuration& c, const TrainingParams& p, ProtocolContext&
         st.state.phi0 = phi;
         if (!st.go(c, phi, true, 0.0)) {
             res.stopped = true;
-            return res;
+            return;
         }
     }
     const double phi0 = st.state.phi0;
@@ -128,25 +144,42 @@ TrainingResult train(Configuration& c, const TrainingParams& p, ProtocolContext&
             st.state.k = k;
             if (!st.go(c, phi, true, 0.5 * k / double(n_up))) {
                 res.stopped = true;
-                return res;
+                return;
             }
         }
     } else {
         phi = st.state.phi_top;
     }
-    if (res.curve.back().energy < p.u_jam) {
+    // (A run continued in its decompression leg has passed this check; a finished training's
+    // final checkpoint is below u_jam by construction.)
+    if (st.state.compressing && res.curve.back().energy < p.u_jam) {
         // Never jammed: phi_J0 lies above phi_max and the decompression rule cannot find it.
         res.phi_j0 = NAN;
         res.at_phi_j0 = c;
         res.failure = "not jammed at phi_max = " + std::to_string(p.phi_max) +
                       " (U < u_jam): phi_J0 is above the training depth; train deeper";
         res.steps = st.state.step;
-        return res;
+        return;
     }
     decompress(c, p, st, phi, res);
     res.steps = st.state.step;
     if (!res.stopped)
         ctx.emit(make_frame(c, ctx.model, "train", ctx.frame_counter++, st.state.step));
+}
+
+}  // namespace
+
+TrainingResult train(Configuration& c, const TrainingParams& p, ProtocolContext& ctx) {
+    throw_if_problems(p.problems(), "train");
+    c.validate();
+    TrainingResult res;
+    Stepper st{p, ctx, res, p.resume.value_or(TrainingState{})};
+    if (p.resume) st.checkpointed_step = p.resume->step;  // it is the checkpoint already
+    run_training(c, p, ctx, st, res);
+    // However the training ended (finished, stopped, never jammed), the last completed step is
+    // checkpointed: a run shorter than checkpoint_every, or one stopped by `stop` or Ctrl-C,
+    // still leaves a checkpoint to continue from.
+    st.write_checkpoint();
     return res;
 }
 

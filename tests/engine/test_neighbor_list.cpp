@@ -54,3 +54,19 @@ TEST(NeighborList, StaysCompleteUnderShearUntilRebuild) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CoincidentPairs, FindsDisksAtOnePositionAcrossTheEdgeAndNothingElse) {
+    jam::Configuration c = jam::random_packing({.n = 64, .phi = 0.84, .seed = 3});
+    EXPECT_TRUE(jam::coincident_pairs(c).empty());
+    c.positions.col(9) = c.positions.col(4);  // a copied line
+    // 17 one box length away from 30: the same point of the periodic box.
+    c.positions.col(30) = c.positions.col(17) + jam::Vec2(c.box.lx(), 0);
+    const auto same = jam::coincident_pairs(c);
+    ASSERT_EQ(same.size(), 2u);
+    EXPECT_EQ(same[0], std::make_pair(4, 9));
+    EXPECT_EQ(same[1], std::make_pair(17, 30));
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "engine/measure.hpp"
 #include "engine/protocols/aqs_shear.hpp"
@@ -322,6 +323,99 @@ TEST(TrainingResume, EndsBitForBitWhereUninterruptedRunEnds) {
         Configuration x = ra.at_phi_j0.wrapped(), y = rr.at_phi_j0.wrapped();
         EXPECT_EQ(x.positions, y.positions);
     }
+}
+
+}  // namespace
+
+namespace {
+
+// Stops the run it watches once `at` frames of its protocol's steps arrived.
+struct StopAfter : FrameSink {
+    RunControl& control;
+    long at;
+    long seen = 0;
+    StopAfter(RunControl& c, long k) : control(c), at(k) {}
+    void consume(const FramePtr& f) override {
+        if (f->step > 0 && ++seen == at) control.request_stop();
+    }
+};
+
+TEST(ShearCheckpoint, WrittenWhenTheRunEndsOrIsStoppedAndResumesExactly) {
+    Configuration start = random_packing({.n = 96, .phi = 0.87, .seed = 21});
+    ProtocolContext c0;
+    minimize_fire(start, c0.model, c0.fire, {.shear = true, .pressure = std::nullopt});
+    ShearParams p;
+    p.schedule.fixed_dgamma = 2e-3;
+    p.schedule.gamma_max = 0.04;  // 20 steps
+    Configuration a = start;
+    ProtocolContext ca;
+    shear(a, p, ca);
+    // Shorter than checkpoint_every: one checkpoint, of the last step.
+    {
+        std::vector<long> steps;
+        ShearParams pb = p;
+        pb.checkpoint_every = 1000;
+        pb.on_checkpoint = [&](const Configuration&, long k, long) { steps.push_back(k); };
+        Configuration b = start;
+        ProtocolContext cb;
+        shear(b, pb, cb);
+        EXPECT_EQ(steps, std::vector<long>{20});
+    }
+    // Stopped after 7 steps: the checkpoint holds step 7, and resuming it ends where the
+    // uninterrupted run ends, bit for bit.
+    RunControl control;
+    StopAfter stopper(control, 7);
+    std::optional<std::pair<Configuration, long>> saved;
+    ShearParams pb = p;
+    pb.checkpoint_every = 1000;
+    pb.on_checkpoint = [&](const Configuration& c, long k, long) { saved.emplace(c, k); };
+    Configuration b = start;
+    ProtocolContext cb;
+    cb.control = &control;
+    cb.sinks.push_back(&stopper);
+    const ShearResult rb = shear(b, pb, cb);
+    EXPECT_TRUE(rb.stopped);
+    ASSERT_TRUE(saved);
+    EXPECT_EQ(saved->second, 7);
+    ShearParams pr = p;
+    pr.start_step = saved->second;
+    Configuration resumed = saved->first;
+    ProtocolContext cr;
+    shear(resumed, pr, cr);
+    a.wrap();
+    resumed.wrap();
+    EXPECT_EQ(a.positions, resumed.positions);
+    EXPECT_EQ(a.box.strain(), resumed.box.strain());
+}
+
+TEST(TrainingCheckpoint, WrittenWhenTheTrainingEndsAndContinuesToTheSamePhiJ0) {
+    const Configuration start = random_packing({.n = 64, .phi = 0.8395, .seed = 2});
+    TrainingParams tp;
+    tp.phi_max = 0.865;
+    std::optional<std::pair<Configuration, TrainingState>> saved;
+    long calls = 0;
+    tp.checkpoint_every = 100000;  // longer than the training
+    tp.on_checkpoint = [&](const Configuration& c, const TrainingState& s) {
+        saved.emplace(c, s);
+        ++calls;
+    };
+    Configuration a = start;
+    ProtocolContext ca;
+    const TrainingResult ra = train(a, tp, ca);
+    ASSERT_TRUE(std::isfinite(ra.phi_j0));
+    ASSERT_EQ(calls, 1);
+    EXPECT_EQ(saved->second.step, ra.steps);
+    EXPECT_EQ(saved->second.curve.size(), ra.curve.size());
+    // Continuing a finished training finds the same phi_J0 at once.
+    TrainingParams tr = tp;
+    tr.on_checkpoint = nullptr;
+    tr.resume = saved->second;
+    Configuration r = saved->first;
+    ProtocolContext cr;
+    const TrainingResult rr = train(r, tr, cr);
+    EXPECT_EQ(rr.phi_j0, ra.phi_j0);
+    EXPECT_EQ(rr.steps, ra.steps);
+    EXPECT_FALSE(rr.stopped);
 }
 
 }  // namespace

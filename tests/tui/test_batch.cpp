@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "batch_util.hpp"
 #include "json_reader.hpp"
 
 #if JAM_TUI_TEST_IO
@@ -21,47 +22,11 @@ namespace jam::tui {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-    int code = -1;
-    std::string out, err;
-};
-
-fs::path temp_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("jamscope_batch_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-// Runs `args` (a shell fragment) after the jamscope path, in `dir`.
-Result jamscope(const std::string& args, const fs::path& dir, const std::string& stdin_text = "") {
-    const fs::path in = dir / "stdin.txt", out = dir / "stdout.txt", err = dir / "stderr.txt";
-    std::ofstream(in) << stdin_text;
-    const std::string cmd = "cd '" + dir.string() + "' && " JAMSCOPE_EXE " " + args + " < '" +
-                            in.string() + "' > '" + out.string() + "' 2> '" + err.string() + "'";
-    const int st = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-}
-
-test::Json last_json(const std::string& text) {
-    std::istringstream is(text);
-    std::string l, last;
-    while (std::getline(is, l))
-        if (!l.empty() && l[0] == '{') last = l;
-    return test::parse_json(last);
-}
+using test::jamscope;
+using test::last_json;
+using test::Result;
+using test::slurp;
+using test::temp_dir;
 
 TEST(Batch, ScriptRunsAndWritesJson) {
     const fs::path d = temp_dir("script");

@@ -1,0 +1,26 @@
+// Running the jamscope executable from tests: a scratch directory, the command's exit code and
+// output, and the JSON reports it printed.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "json_reader.hpp"
+
+namespace jam::tui::test {
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+// A fresh, empty directory under the system's temporary directory.
+std::filesystem::path temp_dir(const std::string& name);
+std::string slurp(const std::filesystem::path& p);
+// Runs `args` (a shell fragment) after the jamscope path, in `dir`, with stdin_text as input.
+Result jamscope(const std::string& args, const std::filesystem::path& dir,
+                const std::string& stdin_text = "");
+// The last line of `text` that starts with '{', parsed.
+Json last_json(const std::string& text);
+
+}  // namespace jam::tui::test
