@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "engine/frame.hpp"
-#include "tui/session.hpp"
+#include "tui/command.hpp"
+#include "tui/history.hpp"
 
 #ifndef JAM_TUI_HAVE_IO
 #define JAM_TUI_HAVE_IO 0

@@ -26,6 +26,7 @@
 #include "engine/frame.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "tui/command.hpp"
+#include "tui/history.hpp"
 #include "tui/worker.hpp"
 
 namespace jam::io {
@@ -33,16 +34,6 @@ struct Checkpoint;
 }
 
 namespace jam::tui {
-
-// One point of the live stress-strain history (dashboard plots, `plot`, the movie panel).
-struct HistoryPoint {
-    // strain: the applied strain of the run (box strain minus the run's origin), the paper's
-    // gamma and the x axis of every plot; gamma: the box strain (Lees-Edwards offset / L_y).
-    double strain = 0, gamma = 0;
-    double sigma_xy = 0, pressure = 0, energy = 0, z = 0, phi = 0;
-    int n_contacts = 0;
-    bool plastic = false;
-};
 
 // Session parameters (`set NAME VALUE`); defaults are parameter_table()'s.
 struct SessionParams {
@@ -52,15 +43,6 @@ struct SessionParams {
     bool overwrite = false;
     std::string color = "auto";
     std::string plot_log = "none";
-};
-
-// Frames that `frame N` moves through: the loaded run file, or the frames of the last run.
-class FrameSource {
-public:
-    virtual ~FrameSource() = default;
-    virtual long count() const = 0;
-    virtual FramePtr get(long i) const = 0;  // throws InputError if i has no particle data
-    virtual std::string describe() const = 0;
 };
 
 class LiveSink;

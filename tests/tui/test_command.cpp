@@ -100,7 +100,7 @@ TEST(ParserErrors, Values) {
     EXPECT_EQ(error_of("shear to=abc"), "shear: key 'to' expects a number, got 'abc'");
     EXPECT_EQ(error_of("shear to=nan"), "shear: key 'to' expects a number, got 'nan'");
     EXPECT_EQ(error_of("shear to=-1"), "shear: key 'to' must be > 0, got -1");
-    EXPECT_EQ(error_of("packing random n=1"), "packing random: key 'n' must be [2, 1e+07], got 1");
+    EXPECT_EQ(error_of("packing random n=1"), "packing random: key 'n' must be [6, 1e+07], got 1");
     EXPECT_EQ(error_of("packing random n=2.5"),
               "packing random: key 'n' expects an integer, got '2.5'");
     EXPECT_EQ(error_of("minimize algorithm=fire3"),

@@ -106,7 +106,7 @@ TEST(Session, CheckReportsEveryMistakeOnce) {
     EXPECT_EQ(msgs[0].rfind("bad.jam:2: unknown command 'shaer'", 0), 0u) << msgs[0];
     EXPECT_EQ(msgs[1].rfind("bad.jam:3: shear: unknown key 'dgama'", 0), 0u) << msgs[1];
     EXPECT_EQ(msgs[2].rfind("bad.jam:6: undefined variable 'phimx'", 0), 0u) << msgs[2];
-    EXPECT_EQ(msgs[3].rfind("bad.jam:7: shear: needs to=GAMMA", 0), 0u) << msgs[3];
+    EXPECT_EQ(msgs[3].rfind("bad.jam:7: shear: needs to=STRAIN", 0), 0u) << msgs[3];
     EXPECT_EQ(msgs[4].rfind("bad.jam:9: inspect particle: argument I expects an integer", 0), 0u)
         << msgs[4];
     EXPECT_TRUE(c.interp.check_text("packing random n=64\nshow --json\n", "ok.jam").empty());
@@ -145,9 +145,10 @@ TEST(Session, TrainPrepareShearAndFrames) {
     // The history (plots, the movie panel) holds the applied strain, not the box strain that
     // the shear-stabilised relaxations left behind.
     const double box_gamma = c.json("show --json")["gamma"].number;
-    EXPECT_EQ(h.front().gamma, 0.0);
-    EXPECT_NEAR(h.back().gamma, 0.005, 1e-12);
+    EXPECT_EQ(h.front().strain, 0.0);
+    EXPECT_NEAR(h.back().strain, 0.005, 1e-12);
     EXPECT_GT(std::abs(box_gamma - 0.005), 1e-9);  // the check means something: they differ
+    EXPECT_EQ(h.back().gamma, box_gamma);  // and the box strain beside it
     // Frames of the last run: 6 (start + 5 steps).
     EXPECT_EQ(c.json("frame first --json")["frame"].number, 0);
     EXPECT_EQ(c.json("frame next --json")["frame"].number, 1);
