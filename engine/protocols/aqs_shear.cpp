@@ -175,6 +175,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     long done_step = p.start_step, done_frames = ctx.frame_counter;
     long checkpointed = p.start_step > 0 ? p.start_step : -1;
     if (p.on_checkpoint && p.start_step == 0) done = c;
+    if (p.on_step && p.start_step == 0) p.on_step(c, 0, 0.0);
     auto write_checkpoint = [&] {
         if (!done || done_step == checkpointed) return;
         ctx.model.neighbor_list().build(*done);  // wraps: the checkpoint holds the exact state
@@ -225,6 +226,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
             done_step = step;
             done_frames = ctx.frame_counter;
         }
+        if (p.on_step) p.on_step(c, step, fr->obs.gamma - origin);
         if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0)
             write_checkpoint();
         if (step % 10 == 0 || k + 1 == inc.size()) {

@@ -49,6 +49,10 @@ struct ShearParams {
     // increasing indices across a resume); the console writes a checkpoint file from it.
     long checkpoint_every = 0;
     std::function<void(const Configuration&, long steps_done, long next_frame)> on_checkpoint;
+    // Called after every completed step (and, for a fresh run, on the relaxed start state as
+    // step 0) with the relaxed configuration and the applied strain of the run (what
+    // phi_J(gamma) probes). May be empty.
+    std::function<void(const Configuration&, long step, double strain)> on_step;
     std::vector<std::string> problems() const;
 };
 

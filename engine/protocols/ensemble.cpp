@@ -144,37 +144,26 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         }
         if (!p.phij_gammas.empty()) {
             Configuration s = tr.at_phi_j0;
-            prepare_at_phi(s, p.phij_phi, true, ctx);
-            std::vector<double> targets = p.phij_gammas;
-            std::sort(targets.begin(), targets.end());
-            ShearSchedule sch = p.shear.schedule;
-            sch.amplitude = 0;
-            sch.gamma_max = std::max(targets.back(), 1e-12);
-            const std::vector<double> inc =
-                targets.back() > 0 ? sch.increments() : std::vector<double>{};
-            double g = 0;
-            size_t next = 0, k = 0;
-            while (next < targets.size()) {
-                if (g >= targets[next] * (1 - 1e-9)) {
-                    Configuration probe = s;
-                    const PhiJResult pj = find_phi_j_fixed_strain(probe, p.phij, ctx);
-                    if (pj.stopped) {
-                        res.stopped = true;
-                        return finish();
-                    }
-                    res.phij_gamma.push_back({g, pj.found ? pj.phi_j : NAN});
-                    ++next;
-                    continue;
-                }
-                if (k >= inc.size()) break;
-                s.box.shear_affine(s.positions, inc[k]);
-                g += inc[k++];
-                const FireResult fr = minimize_fire(s, ctx.model, ctx.fire, {}, control);
-                if (fr.reason == StopReason::Stopped) {
-                    res.stopped = true;
-                    return finish();
-                }
+            const FireResult fr = prepare_at_phi(s, p.phij_phi, true, ctx);
+            if (fr.reason == StopReason::Stopped) {
+                res.stopped = true;
+                return finish();
             }
+            if (!fr.converged() && res.failure.empty())
+                res.failure = "phi_J(gamma): the state at phi = " + std::to_string(p.phij_phi) +
+                              " did not converge (" + to_string(fr.reason) + ")";
+            PhiJGammaParams pg;
+            pg.strains = p.phij_gammas;
+            pg.schedule = p.shear.schedule;
+            pg.probe = p.phij;
+            const PhiJGammaResult pr = phi_j_along_shear(s, pg, ctx);
+            if (pr.stopped) {
+                res.stopped = true;
+                return finish();
+            }
+            if (!pr.failure.empty() && res.failure.empty())
+                res.failure = "phi_J(gamma) shear: " + pr.failure;
+            for (const PhiJGammaPoint& q : pr.points) res.phij_gamma.push_back({q.strain, q.phi_j});
         }
     } catch (const std::exception& e) {
         res.failure = e.what();

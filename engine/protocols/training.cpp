@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <optional>
 
 #include "engine/errors.hpp"
 #include "engine/measure.hpp"
+#include "engine/protocols/decompression.hpp"
 
 namespace jam {
 
@@ -94,27 +94,36 @@ struct Stepper {
     }
 };
 
+// For the progress fraction only: a typical phi_J0, where the decompression is expected to end.
+constexpr double kExpectedPhiJ0 = 0.84;
 
-// Decompression leg shared by train() and find_phi_j(): from c (jammed) down until U < u_jam.
+// Decompression leg of train() and find_phi_j(): from c (jammed) down until U < u_jam, by the
+// rule phi_J(gamma) uses too (decompression.hpp).
 void decompress(Configuration& c, const TrainingParams& p, Stepper& st, double phi_top,
                 TrainingResult& res) {
-    double phi = st.state.phi > 0 ? st.state.phi : c.packing_fraction();
-    double energy = res.curve.empty() ? INFINITY : res.curve.back().energy;
+    const double phi = st.state.phi > 0 ? st.state.phi : c.packing_fraction();
+    const double energy = res.curve.empty() ? INFINITY : res.curve.back().energy;
     st.state.phi_top = phi_top;
-    const double total = phi_top - 0.84;
-    while (true) {
-        if (energy < p.u_jam) break;
-        res.last_jammed = c;
-        const double dphi = energy > p.u_fine ? p.dphi_down : p.dphi_fine;
-        phi -= dphi;
-        if (phi <= 0.05) throw ProtocolError("decompression reached phi = 0.05 without unjamming");
-        const double frac =
-            total > 0 ? std::clamp(0.5 + 0.5 * (phi_top - phi) / total, 0.0, 1.0) : -1;
-        if (!st.go(c, phi, false, frac)) {
-            res.stopped = true;
-            return;
-        }
-        energy = res.curve.back().energy;
+    const double total = phi_top - kExpectedPhiJ0;
+    DecompressionRule rule;
+    rule.dphi = p.dphi_down;
+    rule.dphi_fine = p.dphi_fine;
+    rule.u_fine = p.u_fine;
+    rule.u_jam = p.u_jam;
+    const DecompressionEnd end =
+        decompress_until_unjammed(phi, energy, rule, [&](double to) -> std::optional<double> {
+            res.last_jammed = c;
+            const double frac =
+                total > 0 ? std::clamp(0.5 + 0.5 * (phi_top - to) / total, 0.0, 1.0) : -1;
+            if (!st.go(c, to, false, frac)) return std::nullopt;
+            return res.curve.back().energy;
+        });
+    if (end.how == Decompression::BelowFloor)
+        throw ProtocolError("decompression reached phi = " + std::to_string(rule.phi_floor) +
+                            " without unjamming");
+    if (end.how == Decompression::Stopped) {
+        res.stopped = true;
+        return;
     }
     res.phi_j0 = c.packing_fraction();
     res.at_phi_j0 = c;

@@ -419,3 +419,80 @@ TEST(TrainingCheckpoint, WrittenWhenTheTrainingEndsAndContinuesToTheSamePhiJ0) {
 }
 
 }  // namespace
+
+#include "engine/protocols/phi_j_gamma.hpp"
+
+namespace {
+
+TEST(PhiJ, TriangularLatticeUnjamsAtTheCloseContactDensity) {
+    // Equal unit disks on a triangular lattice touch at spacing 1: phi_c = pi / (2 sqrt 3). Above
+    // it U/N = 3 (1 - a)^2 / 2 with a = sqrt(phi_c / phi), so U/N < u_jam = 1e-16 first within
+    // ~2e-8 above phi_c; the fine steps (1e-6) stop at the first one below that.
+    const double a = 0.99, phi_c = kPi / (2 * std::sqrt(3.0));
+    const int nx = 8, ny = 8, n = nx * ny;
+    Configuration c;
+    c.box = Box(nx * a, ny * a * std::sqrt(3.0) / 2);
+    c.positions.resize(2, n);
+    c.diameters = VecX::Ones(n);
+    c.species = Eigen::VectorXi::Zero(n);
+    c.images = Images::Zero(2, n);
+    for (int r = 0; r < ny; ++r)
+        for (int q = 0; q < nx; ++q)
+            c.positions.col(r * nx + q) << (q + 0.5 * (r % 2)) * a, r * a * std::sqrt(3.0) / 2;
+    PhiJParams p;
+    p.phi_max = 0.95;
+    ProtocolContext ctx;
+    const PhiJResult r = find_phi_j_fixed_strain(c, p, ctx);
+    ASSERT_TRUE(r.found);
+    EXPECT_LE(r.phi_j, phi_c + 3e-8);
+    EXPECT_GT(r.phi_j, phi_c - p.dphi_fine);
+    // From below (unjammed: compress, then the same decompression rule) it lands on the same.
+    c.set_packing_fraction(0.9);
+    ProtocolContext ctx2;
+    const PhiJResult up = find_phi_j_fixed_strain(c, p, ctx2);
+    ASSERT_TRUE(up.found);
+    EXPECT_NEAR(up.phi_j, r.phi_j, p.dphi_fine);
+}
+
+TEST(PhiJ, SweepReplicaEqualsTheProtocolsRunOneByOne) {
+    SweepParams sp;
+    sp.packing.n = 48;
+    sp.training.phi_max = 0.86;
+    sp.phi_maxes = {0.86};
+    sp.dphis = {};
+    sp.linear_response = false;
+    sp.phij_gammas = {0.01, 0.0};
+    sp.shear.schedule.fixed_dgamma = 2e-3;
+    const ReplicaSpec spec = sweep_replicas(sp).front();
+    const ReplicaResult rr = run_replica(sp, spec, nullptr);
+    ASSERT_TRUE(rr.failure.empty()) << rr.failure;
+    ASSERT_EQ(rr.phij_gamma.size(), 2u);
+    // The same by hand: train, the state at phij_phi, probe; shear to 0.01, probe.
+    RandomPackingParams rp = sp.packing;
+    rp.seed = spec.seed;
+    Configuration c = random_packing(rp);
+    ProtocolContext ctx;
+    TrainingParams tp = sp.training;
+    const TrainingResult tr = train(c, tp, ctx);
+    Configuration s = tr.at_phi_j0;
+    prepare_at_phi(s, sp.phij_phi, true, ctx);
+    ShearParams shp;
+    shp.schedule.fixed_dgamma = 2e-3;
+    shp.schedule.gamma_max = 0.01;
+    std::vector<double> by_hand;
+    shp.on_step = [&](const Configuration& at, long step, double) {
+        if (step != 0 && step != 5) return;
+        Configuration probe = at;
+        ProtocolContext pc;
+        by_hand.push_back(find_phi_j_fixed_strain(probe, sp.phij, pc).phi_j);
+    };
+    shear(s, shp, ctx);
+    ASSERT_EQ(by_hand.size(), 2u);
+    EXPECT_EQ(rr.phij_gamma[0].first, 0.0);
+    EXPECT_NEAR(rr.phij_gamma[1].first, 0.01, 1e-12);
+    EXPECT_EQ(rr.phij_gamma[0].second, by_hand[0]);
+    EXPECT_EQ(rr.phij_gamma[1].second, by_hand[1]);
+    EXPECT_GT(rr.phij_gamma[0].second, 0.8);
+}
+
+}  // namespace
