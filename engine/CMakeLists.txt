@@ -5,6 +5,8 @@ add_library(jam_engine STATIC
   measure.cpp)
 file(GLOB JAM_PROTOCOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp)
 target_sources(jam_engine PRIVATE ${JAM_PROTOCOL_SOURCES})
+file(GLOB JAM_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+target_sources(jam_engine PRIVATE ${JAM_ANALYSIS_SOURCES})
 target_include_directories(jam_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(jam_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE jam_warnings)
 target_compile_definitions(jam_engine PUBLIC EIGEN_MPL2_ONLY JAM_VERSION="${PROJECT_VERSION}")
