@@ -274,6 +274,34 @@ std::vector<CommandSpec> build_commands() {
          .args = {required(integer("I", "", "first particle", 0)),
                   required(integer("J", "", "second particle", 0))},
          .flags = {json_flag()}});
+    // ---- contact-network analyses (engine/analysis; tui/session_analysis.cpp) ----
+    add({.name = "analyze rigidity",
+         .summary = "rigid clusters (pebble game): largest cluster, percolation, floppy modes",
+         .keys = {num("min_force", "0", "leave out contacts with force <= this (eps/sigma_S)", 0)},
+         .flags = {json_flag()},
+         .details = "The current state or frame. Rattlers removed; counted on the fixed periodic box\n"
+                    "(Ross matroid): floppy_modes excludes the 2 global translations; clusters of\n"
+                    ">= 3 disks count, and percolate when they wrap the box.",
+         .example = "analyze rigidity --json"});
+    add({.name = "analyze d2min",
+         .summary = "D2_min (Falk & Langer) and non-affine displacements between two frames",
+         .keys = {integer("from", "", "reference frame (default: the one before `to`)", 0, 1e12),
+                  integer("to", "", "deformed frame (default: the current frame)", 0, 1e12),
+                  pos("radius", "2.5", "neighbourhood radius (sigma_S)"),
+                  integer("top", "10", "list the disks with the largest D2_min", 0, 1e6)},
+         .flags = {json_flag()},
+         .details = "Frames are those `frame N` moves through (a loaded run file, or the last run).",
+         .example = "analyze d2min from=10 to=11 radius=2.5"});
+    add({.name = "analyze forces",
+         .summary = "contact forces: P(f/<f>), tail, strong/weak network, fabric anisotropy",
+         .keys = {integer("bins", "20", "histogram bins", 1, 10000),
+                  num("max_ratio", "0", "histogram range in f/<f> (0: up to the largest)", 0),
+                  word("plot", T::Path, "", "also write the histogram as a PNG"),
+                  enumeration("log", "y", "terminal and PNG plot axes", {"none", "y"}),
+                  integer("width", "60", "terminal: columns", 10, 1000),
+                  integer("height", "12", "terminal: rows", 4, 500)},
+         .flags = {json_flag(), force_flag()},
+         .example = "analyze forces plot=forces.png"});
     add({.name = "frame",
          .summary = "move through the frames of the loaded or last run",
          .args = {required(word("WHICH", T::Int, "", "frame index or next|prev|first|last",
@@ -285,8 +313,10 @@ std::vector<CommandSpec> build_commands() {
     const std::vector<ValueSpec> style = {
         integer("width", "800", "image width in pixels", 16, 7680),
         integer("height", "800", "image height in pixels", 16, 4320),
-        enumeration("color", "species", "disk colouring",
-                    {"species", "pressure", "z", "nonaffine", "fixed"}),
+        enumeration("color", "species",
+                    "disk colouring (rigid: rigid clusters; d2min, nonaffine: against the "
+                    "previous frame)",
+                    {"species", "pressure", "z", "nonaffine", "fixed", "rigid", "d2min"}),
         word("contacts", T::Bool, "off", "draw the contact network"),
         word("forces", T::Bool, "on", "draw force chains (width ~ f/<f>)"),
         word("rattlers", T::Bool, "on", "draw rattlers (grey)"),
@@ -315,7 +345,10 @@ std::vector<CommandSpec> build_commands() {
     add({.name = "dump",
          .summary = "write a run file (H5MD) of every following run; `dump stop` closes it",
          .args = {file_arg("run file (.h5) or the word stop", {"stop"})},
-         .keys = {integer("every", "1", "keep every k-th frame (observables always)", 1)},
+         .keys = {integer("every", "1", "keep every k-th frame (observables always)", 1),
+                  word("rigidity", T::Bool, "off",
+                       "also a per-frame rigidity series (largest cluster fraction, percolates, "
+                       "floppy modes)")},
          .flags = {force_flag()},
          .example = "dump shear.h5"});
     add({.name = "plot",
@@ -400,6 +433,9 @@ std::vector<ValueSpec> build_parameters() {
         enumeration("color", "auto", "colour in the terminal", {"auto", "on", "off"}),
         enumeration("plot_log", "none", "dashboard plots: logarithmic axes",
                     {"none", "x", "y", "xy"}),
+        enumeration("follow", "none",
+                    "analysis printed again after every `frame` move (frame next|prev walks)",
+                    {"none", "rigidity", "d2min", "forces"}),
     };
 }
 

@@ -65,11 +65,23 @@ PictureOptions picture_options(const Command& c);
 
 class Renderer;  // the console's renderer (lazy GL context), defined in outputs_media.cpp
 std::shared_ptr<Renderer> make_renderer();  // shared_ptr: the deleter is bound where complete
+// `reference`: the earlier frame for color=d2min|nonaffine and the non-affine arrows.
 void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
-                const PictureOptions& o, const std::string& path);
+                const PictureOptions& o, const std::string& path,
+                const Frame* reference = nullptr);
 // A plot of y against gamma as a PNG (viz plots).
 void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::string& y,
               const std::string& log, const std::string& path);
+
+// A generic x-y plot as a PNG (the analyses' histograms).
+struct XYSeries {
+    std::string name;
+    std::vector<double> x, y;
+    bool markers = false;  // line and markers (else a dashed line)
+};
+void plot_xy_png(Renderer& r, const std::string& title, const std::string& xlabel,
+                 const std::string& ylabel, bool log_y, const std::vector<XYSeries>& series,
+                 const std::string& path);
 
 // Sinks that stay open across commands. finish() is called when they are closed.
 class Outputs {
@@ -78,7 +90,9 @@ class Outputs {
     ~Outputs();
     std::vector<FrameSink*> sinks() const;
     FrameSink* sink(const std::string& which) const;  // "dump" or "record"; null if closed
-    void open_run(const std::string& path, long every, bool overwrite, const Metadata& meta);
+    // rigidity: also write the per-frame rigidity series (engine/io/run_writer.hpp).
+    void open_run(const std::string& path, long every, bool overwrite, const Metadata& meta,
+                  bool rigidity = false);
     // Re-open a run file to continue it after its first keep_frames observable rows (resume
     // from a checkpoint); later rows are dropped.
     void append_run(const std::string& path, long keep_frames, long every);

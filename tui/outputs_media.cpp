@@ -43,8 +43,12 @@ namespace {
 
 std::shared_ptr<Renderer> make_renderer() { return std::make_shared<Renderer>(); }
 void render_png(Renderer&, const Frame&, const std::vector<HistoryPoint>&, const PictureOptions&,
-                const std::string&) {
+                const std::string&, const Frame*) {
     no_viz("render");
+}
+void plot_xy_png(Renderer&, const std::string&, const std::string&, const std::string&, bool,
+                 const std::vector<XYSeries>&, const std::string&) {
+    no_viz("plot");
 }
 void plot_png(Renderer&, const std::vector<HistoryPoint>&, const std::string&, const std::string&,
               const std::string&) {
@@ -82,6 +86,10 @@ viz::RenderStyle to_style(const PictureOptions& o) {
         s.color_by = viz::ColorBy::NonAffine;
     else if (o.color == "fixed")
         s.color_by = viz::ColorBy::Fixed;
+    else if (o.color == "rigid")
+        s.color_by = viz::ColorBy::Rigid;
+    else if (o.color == "d2min")
+        s.color_by = viz::ColorBy::D2min;
     else
         s.color_by = viz::ColorBy::Species;
     s.contacts = o.forces     ? viz::ContactMode::ForceChains
@@ -108,10 +116,30 @@ viz::StressStrainHistory to_history(const std::vector<HistoryPoint>& h) {
 std::shared_ptr<Renderer> make_renderer() { return std::make_shared<Renderer>(); }
 
 void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
-                const PictureOptions& o, const std::string& path) {
+                const PictureOptions& o, const std::string& path, const Frame* reference) {
     const auto h = to_history(history);
-    const viz::Image img = r.get().render(frame, to_style(o), h.empty() ? nullptr : &h);
+    const viz::Image img =
+        r.get().render(frame, to_style(o), h.empty() ? nullptr : &h, reference);
     viz::write_png(img, path);
+}
+
+void plot_xy_png(Renderer& r, const std::string& title, const std::string& xlabel,
+                 const std::string& ylabel, bool log_y, const std::vector<XYSeries>& series,
+                 const std::string& path) {
+    viz::Plot p;
+    p.title = title;
+    p.x = {xlabel, false};
+    p.y = {ylabel, log_y};
+    for (const XYSeries& in : series) {
+        viz::Series s;
+        s.name = in.name;
+        s.x = in.x;
+        s.y = in.y;
+        s.style = in.markers ? viz::SeriesStyle::LineAndMarkers : viz::SeriesStyle::Line;
+        s.dashed = !in.markers;
+        p.series.push_back(std::move(s));
+    }
+    viz::write_png(viz::render_plot(p, r.get()), path);
 }
 
 void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::string& y,
@@ -142,6 +170,8 @@ void Outputs::open_movie(const std::string& path, const PictureOptions& o, int f
     viz::RenderSinkParams rp;
     rp.style = to_style(o);
     rp.style.force_range = {0, 0};
+    // Colourings against an earlier frame follow the run frame by frame.
+    if (o.color == "d2min" || o.color == "nonaffine") rp.reference = viz::ReferenceFrame::Previous;
     std::unique_ptr<FrameSink> sink;
     std::function<std::string()> summary;
     const bool sequence =

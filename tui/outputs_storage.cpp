@@ -54,7 +54,7 @@ void save_state(const Frame&, const FrameSource*, const std::string&, const std:
                 const Metadata&) {
     no_io("save");
 }
-void Outputs::open_run(const std::string&, long, bool, const Metadata&) { no_io("dump"); }
+void Outputs::open_run(const std::string&, long, bool, const Metadata&, bool) { no_io("dump"); }
 void Outputs::append_run(const std::string&, long, long) { no_io("shear continue"); }
 std::optional<Outputs::RunPosition> Outputs::run_position() const { return std::nullopt; }
 
@@ -244,9 +244,11 @@ void save_state(const Frame& frame, const FrameSource* run, const std::string& p
     }
 }
 
-void Outputs::open_run(const std::string& path, long every, bool overwrite, const Metadata& meta) {
+void Outputs::open_run(const std::string& path, long every, bool overwrite, const Metadata& meta,
+                       bool rigidity) {
     io::RunWriterOptions o;
     o.overwrite = overwrite;
+    o.rigidity = rigidity;
     o.schedule = every <= 1 ? io::Schedule::every_frame() : io::Schedule::every_kth(every);
     auto slot = std::make_unique<Slot>();
     slot->kind = "dump";

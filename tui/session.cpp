@@ -221,6 +221,7 @@ void Session::execute(const Command& c) {
     if (n == "inspect particle" || n == "inspect contact") return cmd_inspect(c);
     if (n == "set") return cmd_set_param(c);
     if (n == "frame") return cmd_frame(c);
+    if (n.rfind("analyze ", 0) == 0) return cmd_analyze(c);
     if (n == "minimize") return cmd_minimize(c);
     if (n == "set phi") return cmd_set_phi(c);
     if (n == "train") return cmd_train(c, false);

@@ -49,6 +49,7 @@ struct SessionParams {
     bool overwrite = false;
     std::string color = "auto";
     std::string plot_log = "none";
+    std::string follow = "none";  // analyze rigidity|d2min|forces after every `frame` move
 };
 
 // Frames that `frame N` moves through: the loaded run file, or the frames of the last run.
@@ -119,6 +120,7 @@ private:
     void cmd_set_param(const Command& c);
     void cmd_status(const Command& c);
     void cmd_frame(const Command& c);
+    void cmd_analyze(const Command& c);  // analyze rigidity|d2min|forces (session_analysis.cpp)
     void cmd_minimize(const Command& c);
     void cmd_set_phi(const Command& c);
     void cmd_train(const Command& c, bool jam_only);

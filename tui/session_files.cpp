@@ -91,7 +91,8 @@ void Session::cmd_dump(const Command& c) {
         throw InputError("dump: run files are HDF5 (.h5); use export for other forms");
     const bool force = c.flag("force") || params_.overwrite;
     check_writable(path, force, "dump");
-    outputs_->open_run(path, static_cast<long>(c.integer("every")), force, metadata());
+    outputs_->open_run(path, static_cast<long>(c.integer("every")), force, metadata(),
+                       c.boolean("rigidity"));
     // The current state is the run's first frame, so the file starts where the run starts.
     if (const FramePtr f = current_frame()) {
         auto first = std::make_shared<Frame>(*f);
@@ -125,8 +126,19 @@ void Session::cmd_render(const Command& c) {
     const FramePtr f = current_frame();
     if (!f) require_config("render");
     check_writable(path, c.flag("force"), "render");
+    const PictureOptions o = picture_options(c);
+    // color=d2min|nonaffine compare with the frame before the current one of the run.
+    FramePtr reference;
+    if (o.color == "d2min" || o.color == "nonaffine") {
+        std::lock_guard lock(state_mutex_);
+        if (!frames_ || frame_pos_ < 1)
+            throw InputError("render: color=" + o.color +
+                             " compares with the previous frame of a run: load a run file (or "
+                             "run shear) and pick a frame after the first with `frame N`");
+        reference = frames_->get(frame_pos_ - 1);
+    }
     if (!renderer_) renderer_ = make_renderer();
-    render_png(*renderer_, *f, history(), picture_options(c), path);
+    render_png(*renderer_, *f, history(), o, path, reference.get());
     print("render: wrote " + path);
 }
 

@@ -67,7 +67,8 @@ void Session::cmd_show(const Command& c) {
             {"progress", params_.progress ? "on" : "off"},
             {"overwrite", params_.overwrite ? "on" : "off"},
             {"color", params_.color},
-            {"plot_log", params_.plot_log}};
+            {"plot_log", params_.plot_log},
+            {"follow", params_.follow}};
         if (json) w.begin_object();
         for (const auto& [k, v] : rows) {
             if (json) w.field(k, v);
@@ -231,6 +232,7 @@ void Session::cmd_set_param(const Command& c) {
     else if (p == "overwrite") params_.overwrite = v.boolean;
     else if (p == "color") params_.color = v.text;
     else if (p == "plot_log") params_.plot_log = v.text;
+    else if (p == "follow") params_.follow = v.text;
     else throw InputError("set: parameter '" + p + "' is not handled");  // table out of sync
     if (p == "alpha" || p == "eps" || p == "skin") {
         std::lock_guard lock(state_mutex_);
@@ -291,6 +293,12 @@ void Session::cmd_frame(const Command& c) {
            << ", z = " << num(f->obs.z);
     }
     print(os.str());
+    // `set follow ANALYSIS`: the analysis follows the frame walk, with its default keys.
+    if (params_.follow == "d2min" && target == 0)
+        print("  (follow d2min: frame 0 has no frame before it)");
+    else if (params_.follow != "none")
+        cmd_analyze(parse_statement("analyze " + params_.follow + (c.flag("json") ? " --json" : ""))
+                        .command);
 }
 
 }  // namespace jam::tui

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "engine/analysis/d2min.hpp"
+#include "engine/analysis/rigidity.hpp"
 #include "engine/errors.hpp"
 #include "engine/observables.hpp"
 
@@ -144,7 +146,13 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
         value.resize(n);
         for (int i = 0; i < n; ++i) value[i] = na.col(i).norm();
         legend.label = "|non-affine displacement| / σ_S";
+    } else if (st.color_by == ColorBy::D2min) {
+        if (!reference) throw InputError("colour by D2_min needs a reference frame");
+        value = d2min(*reference, frame, {.radius = st.d2min_radius}).d2min;
+        legend.label = "D²_min / σ_S²";
     }
+    std::vector<int> cluster;  // ColorBy::Rigid: cluster index per disk, -1 floppy
+    if (st.color_by == ColorBy::Rigid) cluster = rigid_clusters(frame).cluster_of;
     if (!value.empty()) {
         legend.has_color_bar = true;
         legend.map = st.color_map;
@@ -174,6 +182,8 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
             d.fill = sample(legend.map, legend.range.normalize(value[i]));
         else if (st.color_by == ColorBy::Species)
             d.fill = st.species_colors[cfg.species[i] > 0 ? 1 : 0];
+        else if (st.color_by == ColorBy::Rigid)
+            d.fill = cluster[i] >= 0 ? categorical(cluster[i] % 7) : st.floppy_color;  // no black
         else
             d.fill = st.fixed_color;
         if (rat && st.rattlers == RattlerStyle::Grey) d.fill = st.rattler_color;

@@ -16,7 +16,10 @@ enum class ColorBy {
     Pressure,      // per-particle pressure p_i (engine/observables.hpp), colour_map over range
     Coordination,  // contact number z_i, colour_map over [0, 8] unless range is set
     NonAffine,     // |non-affine displacement| since the reference frame (needs one)
-    Fixed          // fixed_color
+    Fixed,         // fixed_color
+    Rigid,         // rigid cluster (pebble game, engine/analysis/rigidity.hpp): each cluster of
+                   // >= 3 disks its categorical colour, largest first; floppy disks floppy_color
+    D2min          // D2_min since the reference frame (Falk & Langer; needs one), colour_map
 };
 enum class RattlerStyle { AsOthers, Grey, Hollow, Hide };
 enum class BoxFrame {
@@ -50,6 +53,8 @@ struct RenderStyle {
     ColorRange color_range{0, 0};  // hi <= lo: automatic from the frame (fix it for movies)
     std::array<Rgba, 2> species_colors{Rgba{86, 180, 233, 255}, Rgba{0, 114, 178, 255}};
     Rgba fixed_color{120, 160, 210, 255};
+    Rgba floppy_color{150, 150, 150, 255};  // ColorBy::Rigid: disks in no rigid cluster
+    double d2min_radius = 2.5;              // ColorBy::D2min neighbourhood (sigma_S)
     double disk_alpha = 1.0;
     double outline_width = 0.04;  // 0: no outline
     Rgba outline_color{25, 25, 25, 255};

@@ -10,10 +10,9 @@
 // Counting on the torus. On a fixed periodic cell the trivial motions are the 2 uniform
 // translations; a rotation is not a motion of a network that wraps the box. The generic
 // rigidity matroid is then the one of Ross (Discrete Comput. Geom. 54, 78 (2015), frameworks
-// on the fixed torus): an
-// edge set is independent iff every subset E' spanning V' has |E'| <= 2|V'| - 2, and
-// |E'| <= 2|V'| - 3 when E' is balanced (every cycle of E' has zero net winding, i.e. it does
-// not wrap the box). It is played as the (2,2) pebble game plus a balance test on the set a
+// on the fixed torus): an edge set is independent iff every subset E' spanning V' has
+// |E'| <= 2|V'| - 2, and |E'| <= 2|V'| - 3 when E' is balanced (every cycle of E' has zero net
+// winding, i.e. it does not wrap the box). It is played as the (2,2) pebble game plus a balance test on the set a
 // failed fourth-pebble search reaches (Berardi, Heeringa, Malestein & Theran, CCCG 2011); on
 // networks that do not wrap it is exactly the (2,3) game of Jacobs & Hendrickson. So:
 //   free_dof     = 2 N' - independent_bonds   (N' = non-rattlers; zero modes of the network)

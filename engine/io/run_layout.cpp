@@ -46,4 +46,18 @@ const std::vector<Scalar>& scalars() {
     return table;
 }
 
+const std::vector<RigidityScalar>& rigidity_scalars() {
+    using R = RigidityResult;
+    static const std::vector<RigidityScalar> table = {
+        {"rigid_largest_cluster_fraction", Scalar::F64,
+         [](const R& r) { return r.largest_cluster_fraction; }},
+        {"rigid_largest_cluster", Scalar::I32, [](const R& r) { return double(r.largest_cluster); }},
+        {"rigid_clusters", Scalar::I32, [](const R& r) { return double(r.n_clusters); }},
+        {"rigid_percolates", Scalar::I32, [](const R& r) { return r.percolates ? 1.0 : 0.0; }},
+        {"floppy_modes", Scalar::I32, [](const R& r) { return double(r.floppy_modes); }},
+        {"redundant_bonds", Scalar::I32, [](const R& r) { return double(r.redundant_bonds); }},
+    };
+    return table;
+}
+
 }  // namespace jam::io::layout

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/rigidity.hpp"
 #include "engine/frame.hpp"
 
 namespace jam::io::layout {
@@ -25,6 +26,16 @@ struct Scalar {
 };
 
 const std::vector<Scalar>& scalars();
+
+// Optional per-frame series of the rigidity analysis (RunWriterOptions::rigidity), beside the
+// scalars in /observables with the same step/time. The writer computes them from each frame's
+// contacts (engine/analysis/rigidity.hpp); a file has all of them or none.
+struct RigidityScalar {
+    const char* name;
+    Scalar::Kind kind;
+    double (*get)(const RigidityResult&);
+};
+const std::vector<RigidityScalar>& rigidity_scalars();
 // The two text observables.
 inline constexpr const char* kStopReason = "stop_reason";
 inline constexpr const char* kProtocol = "protocol";

@@ -20,6 +20,7 @@ struct RunReader::Impl {
     std::map<long, long> particle_index;  // observable row -> particle frame index
     int n_particles = 0;
     std::int64_t contact_rows = 0;
+    bool rigidity = false;  // the optional rigidity series are present
 
     std::string obs_path(const std::string& name, const char* leaf) const {
         return std::string(layout::kObservables) + "/" + name + "/" + leaf;
@@ -54,6 +55,11 @@ void RunReader::Impl::load() {
     for (const auto& s : layout::scalars()) n = std::min(n, rows(obs_path(s.name, "value")));
     for (const char* s : {layout::kStress, layout::kStopReason, layout::kProtocol})
         n = std::min(n, rows(obs_path(s, "value")));
+    for (const auto& s : layout::rigidity_scalars())
+        if (h5::exists(root, obs_path(s.name, "value"))) {
+            n = std::min(n, rows(obs_path(s.name, "value")));
+            rigidity = true;
+        }
     if (h5::has_attr(root, layout::kCommitted)) {
         const auto c = h5::read_attr_ints(root, layout::kCommitted, p);
         if (c.size() == 1 && c[0] >= 0) n = std::min<hsize_t>(n, static_cast<hsize_t>(c[0]));
@@ -247,6 +253,8 @@ Configuration RunReader::last_configuration() const {
 std::vector<std::string> RunReader::observable_names() const {
     std::vector<std::string> out;
     for (const auto& s : layout::scalars()) out.emplace_back(s.name);
+    if (impl_->rigidity)
+        for (const auto& s : layout::rigidity_scalars()) out.emplace_back(s.name);
     return out;
 }
 
@@ -258,8 +266,16 @@ std::vector<double> RunReader::series(const std::string& name) const {
         rel = m.obs_path(layout::scalars()[0].name, "time");
     } else {
         const auto& t = layout::scalars();
-        if (std::none_of(t.begin(), t.end(), [&](const auto& s) { return name == s.name; }))
-            throw InputError(m.path + ": no scalar observable named '" + name + "'");
+        const auto& rt = layout::rigidity_scalars();
+        const bool optional =
+            m.rigidity &&
+            std::any_of(rt.begin(), rt.end(), [&](const auto& s) { return name == s.name; });
+        if (!optional &&
+            std::none_of(t.begin(), t.end(), [&](const auto& s) { return name == s.name; }))
+            throw InputError(m.path + ": no scalar observable named '" + name + "'" +
+                             (!m.rigidity && name.rfind("rigid", 0) == 0
+                                  ? " (the rigidity series is written by `dump ... rigidity=on`)"
+                                  : ""));
         rel = m.obs_path(name, "value");
     }
     h5::Dataset d = m.open(rel);

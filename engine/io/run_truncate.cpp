@@ -21,6 +21,8 @@ void truncate_run_file(const std::string& path, long n_frames) {
     for (const auto& s : layout::scalars()) obs_sets.push_back(obs + s.name + "/value");
     for (const char* s : {layout::kStress, layout::kStopReason, layout::kProtocol})
         obs_sets.push_back(obs + s + "/value");
+    for (const auto& s : layout::rigidity_scalars())
+        if (h5::exists(root, obs + s.name + "/value")) obs_sets.push_back(obs + s.name + "/value");
     std::vector<h5::Dataset> sets;
     hsize_t have = h5::shape(h5::open_dataset(root, obs_sets[0], path).get(), path).at(0);
     for (const auto& rel : obs_sets) {

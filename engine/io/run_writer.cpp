@@ -46,6 +46,7 @@ struct RunWriter::Impl {
     h5::File file;
     h5::Dataset obs_step, obs_time, stress, stop_reason, protocol;
     std::vector<h5::Dataset> scalar;  // layout::scalars() order
+    std::vector<h5::Dataset> rigidity;  // layout::rigidity_scalars() order, if written
     bool have_particles = false;
     long n_particles = 0;
     h5::Dataset p_step, p_time, edges, position, image, species, diameter;
@@ -119,6 +120,13 @@ void RunWriter::Impl::create_layout(const RunMetadata& meta) {
                                                                : h5::Type::I64;
             scalar.push_back(h5::create_rows(g.get(), "value", t, {}, chunk, kInPlace, p));
         }
+        if (opt.rigidity)
+            for (const auto& s : layout::rigidity_scalars()) {
+                h5::Group g = make_group(s.name);
+                rigidity.push_back(h5::create_rows(
+                    g.get(), "value", s.kind == layout::Scalar::F64 ? h5::Type::F64 : h5::Type::I32,
+                    {}, chunk, kInPlace, p));
+            }
         h5::Group gs = make_group(layout::kStress);
         stress = h5::create_rows(gs.get(), "value", h5::Type::F64, {2, 2}, chunk, kInPlace, p);
         h5::Group gr = make_group(layout::kStopReason);
@@ -202,6 +210,10 @@ void RunWriter::Impl::open_existing() {
     obs_time = h5::open_dataset(obs.get(), first + "/time", p, true);
     for (const auto& s : layout::scalars())
         scalar.push_back(h5::open_dataset(obs.get(), std::string(s.name) + "/value", p, true));
+    // A file that has the rigidity series keeps getting it, whatever the options say.
+    if (h5::exists(obs.get(), std::string(layout::rigidity_scalars()[0].name) + "/value"))
+        for (const auto& s : layout::rigidity_scalars())
+            rigidity.push_back(h5::open_dataset(obs.get(), std::string(s.name) + "/value", p, true));
     stress = h5::open_dataset(obs.get(), std::string(layout::kStress) + "/value", p, true);
     stop_reason =
         h5::open_dataset(obs.get(), std::string(layout::kStopReason) + "/value", p, true);
@@ -382,6 +394,19 @@ void RunWriter::Impl::write(const Frame& f) {
             h5::append_rows(m.scalar[k].get(), h5::Type::I64, &lv, 1, p);
         }
     }
+    if (!m.rigidity.empty()) {
+        const RigidityResult rr = rigid_clusters(f);
+        const auto& rt = layout::rigidity_scalars();
+        for (size_t k = 0; k < rt.size(); ++k) {
+            const double v = rt[k].get(rr);
+            if (rt[k].kind == layout::Scalar::F64) {
+                h5::append_rows(m.rigidity[k].get(), h5::Type::F64, &v, 1, p);
+            } else {
+                const int iv = static_cast<int>(v);
+                h5::append_rows(m.rigidity[k].get(), h5::Type::I32, &iv, 1, p);
+            }
+        }
+    }
     const Mat2& s = f.obs.stress;
     const double sv[4] = {s(0, 0), s(0, 1), s(1, 0), s(1, 1)};
     h5::append_rows(m.stress.get(), h5::Type::F64, sv, 1, p);
@@ -414,6 +439,7 @@ void RunWriter::Impl::close_all() {
                            &m.c_overlap, &m.c_rij})
         d->reset();
     m.scalar.clear();
+    m.rigidity.clear();
 }
 
 long RunWriter::frames_written() const { return impl_->frames; }

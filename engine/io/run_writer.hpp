@@ -46,6 +46,9 @@ struct RunWriterOptions {
     int deflate = 4;              // gzip level 0-9 (0 = uncompressed)
     long chunk_rows = 256;        // observable rows per chunk
     long contact_chunk = 1024;    // contact rows per chunk (uncompressed, see run_writer.cpp)
+    // Also write the per-frame rigidity series (run_layout.hpp: rigid_largest_cluster_fraction,
+    // rigid_percolates, floppy_modes, ...), computed here from every frame's contacts.
+    bool rigidity = false;
     std::vector<std::string> problems() const;
 };
 
