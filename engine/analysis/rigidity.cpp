@@ -41,16 +41,38 @@ class PebbleGame {
     };
 
     explicit PebbleGame(int n)
-        : pebbles_(n, 2), out_(n), adj_(n), seen_(n, 0), parent_(n, -1), potential_(n) {}
+        : pebbles_(n, 2), out_(n), adj_(n), seen_(n, 0), parent_(n, -1), potential_(n),
+          block_(n, -1), block_pot_(n), tight_(n, -1) {}
 
     // Plays one bond; true if it is independent (accepted).
     bool add(int a, int b, const Eigen::Vector2i& gain) {
-        if (!gather(a, b, 3)) return false;  // (2,2)-dependent: redundant
+        // Both ends in a set already found tight: (2,2)-tight (|E| = 2|V| - 2), or balanced
+        // and (2,3)-tight (|E| = 2|V| - 3, image cells known). Edges are only ever added, so
+        // such a set stays tight; any bond inside a (2,2)-tight set, and any bond that keeps a
+        // balanced tight set balanced, is redundant. Two (2,2)-tight sets that share a vertex
+        // make a (2,2)-tight union (|E(A u B)| >= |E(A)| + |E(B)| - |E(A n B)| and sparsity),
+        // so they are kept merged (union-find). This saves the O(N) failed searches that would
+        // find the set again, for most redundant bonds of a rigid packing.
+        if (tight_[a] >= 0 && tight_[b] >= 0 && root(a) == root(b)) return false;
+        if (block_[a] >= 0 && block_[a] == block_[b] &&
+            block_pot_[b] - block_pot_[a] == gain)
+            return false;
+        if (!gather(a, b, 3)) {  // (2,2)-dependent: redundant
+            reach(a, b);         // the tight set that refused the third pebble
+            merge_tight(visited_);
+            return false;
+        }
+        bool tightens = false;
         if (!gather(a, b, 4)) {
             reach(a, b);
             const std::vector<int> set = visited_;
             const Edge e{a, b, gain, -1};
-            if (balanced(set, &e, nullptr)) return false;  // (2,3)-dependent
+            if (balanced(set, &e, nullptr)) {  // (2,3)-dependent
+                new_block(set);                // balanced() left the image cells in potential_
+                return false;
+            }
+            tightens = true;  // the reach set, (2,3)-tight, with this bond is (2,2)-tight
+            scratch_ = set;
         }
         const int tail = pebbles_[a] > 0 ? a : b;
         --pebbles_[tail];
@@ -59,8 +81,13 @@ class PebbleGame {
         out_[tail].push_back(id);
         adj_[a].push_back(id);
         if (b != a) adj_[b].push_back(id);
+        if (tightens) merge_tight(scratch_);
         return true;
     }
+
+    // Both in one (2,2)-tight set found by the game: |E| = 2|V| - 2 independent bonds, so
+    // mutually rigid on the torus (only the translations are left).
+    bool same_tight(int x, int y) { return tight_[x] >= 0 && tight_[y] >= 0 && root(x) == root(y); }
 
     int free_pebbles() const {
         int s = 0;
@@ -202,6 +229,25 @@ class PebbleGame {
 
   private:
     void new_stamp() { ++stamp_; }
+    void new_block(const std::vector<int>& set) {
+        ++blocks_;
+        for (int v : set) {
+            block_[v] = blocks_;
+            block_pot_[v] = potential_[v];
+        }
+    }
+    int root(int v) {
+        while (tight_[v] != v) v = tight_[v] = tight_[tight_[v]];  // path halving
+        return v;
+    }
+    void merge_tight(const std::vector<int>& set) {
+        if (set.empty()) return;
+        const int r0 = tight_[set[0]] >= 0 ? root(set[0]) : (tight_[set[0]] = set[0]);
+        for (int v : set) {
+            const int rv = tight_[v] >= 0 ? root(v) : (tight_[v] = v);
+            if (rv != r0) tight_[rv] = r0;
+        }
+    }
     // Path start <- ... <- x by parent edges: x gives its pebble, every edge on the path turns.
     void move_pebble(int start, int x) {
         --pebbles_[x];
@@ -225,6 +271,13 @@ class PebbleGame {
     unsigned stamp_ = 0;
     std::vector<int> parent_, visited_, stack_;
     std::vector<Eigen::Vector2i> potential_;
+    // The last balanced (2,3)-tight set found to hold each vertex (-1: none) and the vertex's
+    // image cell in it; the union-find forest of the (2,2)-tight sets (-1: in none).
+    std::vector<int> block_;
+    std::vector<Eigen::Vector2i> block_pot_;
+    int blocks_ = 0;
+    std::vector<int> tight_;
+    std::vector<int> scratch_;
 };
 
 }  // namespace
@@ -315,6 +368,11 @@ RigidityResult rigid_clusters(const Configuration& config, const ContactList& al
                 const int w = edges[e].a == mem[q] ? edges[e].b : edges[e].a;
                 if (in_cluster[w] == cstamp || tested[w] == cstamp) continue;
                 tested[w] = cstamp;
+                if (game.same_tight(w, a) && game.same_tight(w, b)) {  // rigid, no search
+                    in_cluster[w] = cstamp;
+                    mem.push_back(w);
+                    continue;
+                }
                 if (game.pebbles(w) > 0 || game.find_pebble(w, a, b)) continue;  // floppy
                 std::vector<int> found = game.visited();
                 if (pinned >= 3) {
