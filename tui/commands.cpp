@@ -277,7 +277,9 @@ std::vector<CommandSpec> build_commands() {
     // ---- contact-network analyses (engine/analysis; tui/session_analysis.cpp) ----
     add({.name = "analyze rigidity",
          .summary = "rigid clusters (pebble game): largest cluster, percolation, floppy modes",
-         .keys = {num("min_force", "0", "leave out contacts with force <= this (eps/sigma_S)", 0)},
+         .keys = {num("min_force", "1e-10",
+                      "leave out contacts with force <= this (eps/sigma_S; 0: every overlap)",
+                      0)},
          .flags = {json_flag()},
          .details = "The current state or frame. Rattlers removed; counted on the fixed periodic box\n"
                     "(Ross matroid): floppy_modes excludes the 2 global translations; clusters of\n"

@@ -38,9 +38,12 @@
 namespace jam {
 
 struct RigidityParams {
-    // Contacts with force <= min_force (eps/sigma_S) are left out of the network. 0 keeps every
-    // overlapping pair, as z and n_rattlers do.
-    double min_force = 0.0;
+    // Contacts with force <= min_force (eps/sigma_S) are left out of the network. The default
+    // drops the residue FIRE leaves in unjammed states (overlaps ~1e-14 at mean |f| < 1e-14),
+    // which is not load-bearing and would show as spurious small clusters; it is the threshold
+    // below which the renderer draws no force chain (viz/style.hpp). 0 keeps every overlapping
+    // pair, as z and n_rattlers do.
+    double min_force = 1e-10;
     int min_contacts = 3;  // rattler threshold (d + 1 in 2D)
     std::vector<std::string> problems() const;
 };
