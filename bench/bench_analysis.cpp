@@ -80,14 +80,15 @@ int main(int argc, char** argv) {
         const Timing d2 = median_of(21, [&] { dr = d2min(*before, *after); });
         ForceStats fs;
         const Timing fo = median_of(21, [&] { fs = force_stats(*after); });
-        std::printf("N = %d, phi = %.3f: P = %.3g, Z = %.3f, %d rattlers; %ld FIRE iterations\n",
-                    n, phi, after->obs.pressure, after->obs.z, after->obs.n_rattlers, its);
+        std::printf("N = %d, phi = %.3f: P = %.3g, Z = %.3f, %d rattlers; %ld FIRE iterations\n", n,
+                    phi, after->obs.pressure, after->obs.z, after->obs.n_rattlers, its);
         std::printf("  AQS step dgamma=1e-4   %8.3f ms CPU (%8.3f ms wall)\n", aqs.cpu_ms,
                     aqs.wall_ms);
-        std::printf("  rigid_clusters         %8.3f ms CPU (%8.3f ms wall): %d clusters, largest "
-                    "%d, percolates %s, floppy %d, redundant %d\n",
-                    rig.cpu_ms, rig.wall_ms, rr.n_clusters, rr.largest_cluster,
-                    rr.percolates ? "yes" : "no", rr.floppy_modes, rr.redundant_bonds);
+        std::printf(
+            "  rigid_clusters         %8.3f ms CPU (%8.3f ms wall): %d clusters, largest "
+            "%d, percolates %s, floppy %d, redundant %d\n",
+            rig.cpu_ms, rig.wall_ms, rr.n_clusters, rr.largest_cluster,
+            rr.percolates ? "yes" : "no", rr.floppy_modes, rr.redundant_bonds);
         std::printf("  d2min (radius 2.5)     %8.3f ms CPU (%8.3f ms wall): max %.3g\n", d2.cpu_ms,
                     d2.wall_ms, dr.max);
         std::printf("  force_stats            %8.3f ms CPU (%8.3f ms wall): %d contacts\n",

@@ -278,12 +278,12 @@ std::vector<CommandSpec> build_commands() {
     add({.name = "analyze rigidity",
          .summary = "rigid clusters (pebble game): largest cluster, percolation, floppy modes",
          .keys = {num("min_force", "1e-10",
-                      "leave out contacts with force <= this (eps/sigma_S; 0: every overlap)",
-                      0)},
+                      "leave out contacts with force <= this (eps/sigma_S; 0: every overlap)", 0)},
          .flags = {json_flag()},
-         .details = "The current state or frame. Rattlers removed; counted on the fixed periodic box\n"
-                    "(Ross matroid): floppy_modes excludes the 2 global translations; clusters of\n"
-                    ">= 3 disks count, and percolate when they wrap the box.",
+         .details =
+             "The current state or frame. Rattlers removed; counted on the fixed periodic box\n"
+             "(Ross matroid): floppy_modes excludes the 2 global translations; clusters of\n"
+             ">= 3 disks count, and percolate when they wrap the box.",
          .example = "analyze rigidity --json"});
     add({.name = "analyze d2min",
          .summary = "D2_min (Falk & Langer) and non-affine displacements between two frames",
@@ -292,7 +292,8 @@ std::vector<CommandSpec> build_commands() {
                   pos("radius", "2.5", "neighbourhood radius (sigma_S)"),
                   integer("top", "10", "list the disks with the largest D2_min", 0, 1e6)},
          .flags = {json_flag()},
-         .details = "Frames are those `frame N` moves through (a loaded run file, or the last run).",
+         .details =
+             "Frames are those `frame N` moves through (a loaded run file, or the last run).",
          .example = "analyze d2min from=10 to=11 radius=2.5"});
     add({.name = "analyze forces",
          .summary = "contact forces: P(f/<f>), tail, strong/weak network, fabric anisotropy",

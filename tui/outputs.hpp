@@ -67,8 +67,7 @@ class Renderer;  // the console's renderer (lazy GL context), defined in outputs
 std::shared_ptr<Renderer> make_renderer();  // shared_ptr: the deleter is bound where complete
 // `reference`: the earlier frame for color=d2min|nonaffine and the non-affine arrows.
 void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
-                const PictureOptions& o, const std::string& path,
-                const Frame* reference = nullptr);
+                const PictureOptions& o, const std::string& path, const Frame* reference = nullptr);
 // A plot of y against gamma as a PNG (viz plots).
 void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::string& y,
               const std::string& log, const std::string& path);

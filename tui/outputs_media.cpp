@@ -118,8 +118,7 @@ std::shared_ptr<Renderer> make_renderer() { return std::make_shared<Renderer>();
 void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
                 const PictureOptions& o, const std::string& path, const Frame* reference) {
     const auto h = to_history(history);
-    const viz::Image img =
-        r.get().render(frame, to_style(o), h.empty() ? nullptr : &h, reference);
+    const viz::Image img = r.get().render(frame, to_style(o), h.empty() ? nullptr : &h, reference);
     viz::write_png(img, path);
 }
 

@@ -28,7 +28,7 @@ void rigidity_report(const Command& c, const Frame& f, std::ostream& os) {
         if (k.particles.size() >= 3) sizes.push_back(static_cast<int>(k.particles.size()));
     if (c.flag("json")) {
         JsonWriter w(os);
-        w.begin_object().field("frame", f.index).field("gamma", f.obs.gamma);
+        w.begin_object().field("index", f.index).field("gamma", f.obs.gamma);
         w.field("n", r.n).field("n_rattlers", r.n_rattlers).field("n_network", r.n_network);
         w.field("n_bonds", r.n_bonds).field("independent_bonds", r.independent_bonds);
         w.field("redundant_bonds", r.redundant_bonds).field("n_clusters", r.n_clusters);
@@ -41,7 +41,7 @@ void rigidity_report(const Command& c, const Frame& f, std::ostream& os) {
         w.end_array().end_object();
         return;
     }
-    os << "rigidity (pebble game on the fixed periodic box), frame " << f.index
+    os << "rigidity (pebble game on the fixed periodic box), frame index " << f.index
        << ", gamma = " << num(f.obs.gamma) << "\n";
     os << "  network      " << r.n_network << " of " << r.n << " disks (" << r.n_rattlers
        << " rattlers), " << r.n_bonds << " bonds: " << r.independent_bonds << " independent, "
@@ -76,7 +76,7 @@ void forces_report(const Command& c, const Frame& f, std::ostream& os) {
     const ForceStats s = force_stats(f, p);
     if (c.flag("json")) {
         JsonWriter w(os);
-        w.begin_object().field("frame", f.index).field("gamma", f.obs.gamma);
+        w.begin_object().field("index", f.index).field("gamma", f.obs.gamma);
         w.field("n_contacts", s.n_contacts).field("mean_force", s.mean);
         w.field("max_force", s.max).field("max_ratio", s.max_ratio);
         w.key("edges").begin_array();
@@ -87,8 +87,10 @@ void forces_report(const Command& c, const Frame& f, std::ostream& os) {
         for (int k : s.count) w.value(k);
         w.end_array().key("tail").begin_array();
         for (size_t k = 0; k < s.tail_thresholds.size(); ++k)
-            w.begin_object().field("above", s.tail_thresholds[k]).field("fraction",
-                                                                        s.tail_fraction[k]).end_object();
+            w.begin_object()
+                .field("above", s.tail_thresholds[k])
+                .field("fraction", s.tail_fraction[k])
+                .end_object();
         w.end_array().field("tail_beta", s.tail_beta);
         w.field("n_strong", s.n_strong).field("n_weak", s.n_weak);
         w.field("strong_force_share", s.strong_force_share);
@@ -106,9 +108,9 @@ void forces_report(const Command& c, const Frame& f, std::ostream& os) {
         w.end_object();
         return;
     }
-    os << "contact forces, frame " << f.index << ", gamma = " << num(f.obs.gamma) << ": "
-       << s.n_contacts << " contacts, <f> = " << num(s.mean) << " eps/sigma_S, max f/<f> = "
-       << num(s.max_ratio) << "\n";
+    os << "contact forces, frame index " << f.index << ", gamma = " << num(f.obs.gamma) << ": "
+       << s.n_contacts << " contacts, <f> = " << num(s.mean)
+       << " eps/sigma_S, max f/<f> = " << num(s.max_ratio) << "\n";
     if (s.n_contacts == 0) return;
     os << "  tail         ";
     for (size_t k = 0; k < s.tail_thresholds.size(); ++k)
@@ -118,10 +120,9 @@ void forces_report(const Command& c, const Frame& f, std::ostream& os) {
     os << "  strong       " << s.n_strong << " contacts (f > <f>) carry "
        << num(s.strong_force_share) << " of the force, " << num(s.strong_pressure_share)
        << " of the pressure; weak " << s.n_weak << "\n";
-    for (const auto& [name, fb] :
-         {std::pair<const char*, const Fabric*>{"fabric all  ", &s.all},
-          {"fabric strong", &s.strong},
-          {"fabric weak ", &s.weak}})
+    for (const auto& [name, fb] : {std::pair<const char*, const Fabric*>{"fabric all  ", &s.all},
+                                   {"fabric strong", &s.strong},
+                                   {"fabric weak ", &s.weak}})
         os << "  " << name << " anisotropy " << num(fb->anisotropy) << ", major axis at "
            << num(fb->angle_deg) << " deg, R = [[" << num(fb->tensor(0, 0)) << ", "
            << num(fb->tensor(0, 1)) << "], [" << num(fb->tensor(1, 0)) << ", "
@@ -160,13 +161,13 @@ void Session::cmd_analyze(const Command& c) {
             from = c.given("from") ? static_cast<long>(c.integer("from")) : to - 1;
             for (const auto& [key, v] : {std::pair<const char*, long>{"to", to}, {"from", from}})
                 if (v < 0 || v >= count)
-                    throw InputError("analyze d2min: " + std::string(key) + "=" +
-                                     std::to_string(v) + " is outside the frames 0.." +
-                                     std::to_string(count - 1) + " (" + source + ")" +
-                                     (std::string(key) == "from" && !c.given("from")
-                                          ? "; frame " + std::to_string(to) +
-                                                " has none before it: give from="
-                                          : ""));
+                    throw InputError(
+                        "analyze d2min: " + std::string(key) + "=" + std::to_string(v) +
+                        " is outside the frames 0.." + std::to_string(count - 1) + " (" + source +
+                        ")" +
+                        (std::string(key) == "from" && !c.given("from")
+                             ? "; frame " + std::to_string(to) + " has none before it: give from="
+                             : ""));
             a = frames_->get(from);
             b = frames_->get(to);
         }
@@ -196,7 +197,9 @@ void Session::cmd_analyze(const Command& c) {
             w.field("contacts_broken", static_cast<int>(r.broken.size()));
             w.key("top").begin_array();
             for (int k = 0; k < top; ++k)
-                w.begin_object().field("index", order[k]).field("d2min", r.d2min[order[k]])
+                w.begin_object()
+                    .field("index", order[k])
+                    .field("d2min", r.d2min[order[k]])
                     .end_object();
             w.end_array();
             for (const auto& [name, list] :
@@ -209,14 +212,13 @@ void Session::cmd_analyze(const Command& c) {
             w.end_object();
         } else {
             os << "d2min: frames " << from << " -> " << to << " (gamma " << num(a->obs.gamma)
-               << " -> " << num(b->obs.gamma) << "), radius " << num(p.radius) << " sigma_S, "
-               << n << " disks\n";
+               << " -> " << num(b->obs.gamma) << "), radius " << num(p.radius) << " sigma_S, " << n
+               << " disks\n";
             os << "  D2_min       mean " << num(r.mean) << ", max " << num(r.max) << " (disk "
                << r.argmax << ")  sigma_S^2\n";
             os << "  non-affine   |u| mean " << num(umean) << ", max " << num(umax)
                << "  sigma_S\n";
-            os << "  contacts     made " << r.made.size() << ", broken " << r.broken.size()
-               << "\n";
+            os << "  contacts     made " << r.made.size() << ", broken " << r.broken.size() << "\n";
             if (top > 0) {
                 os << "  largest     ";
                 for (int k = 0; k < top; ++k)
@@ -257,7 +259,7 @@ void Session::cmd_analyze(const Command& c) {
             if (!fit.x.empty()) series.push_back(fit);
             if (!renderer_) renderer_ = make_renderer();
             plot_xy_png(*renderer_,
-                        "contact forces, frame " + std::to_string(f->index) + " (" +
+                        "contact forces, frame index " + std::to_string(f->index) + " (" +
                             std::to_string(s.n_contacts) + " contacts)",
                         "f/<f>", "P(f/<f>)", c.str("log") == "y", series, c.str("plot"));
             os << "analyze forces: wrote " << c.str("plot") << "\n";

@@ -1,7 +1,7 @@
 #include "engine/analysis/d2min.hpp"
 
-#include <algorithm>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "engine/errors.hpp"
@@ -64,7 +64,8 @@ D2minResult d2min(const Frame& from, const Frame& to, const D2minParams& p) {
             const Vec2 d0 = Vec2(ref.positions.col(q.j) - ref.positions.col(q.i)) +
                             ref.box.image_offset(q.nx, q.ny);
             if (d0.squaredNorm() >= r2max) continue;
-            const Vec2 d = c1.box.minimum_image(Vec2(c1.positions.col(q.j) - c1.positions.col(q.i)));
+            const Vec2 d =
+                c1.box.minimum_image(Vec2(c1.positions.col(q.j) - c1.positions.col(q.i)));
             nb[q.i].push_back({q.j, d0});
             nb[q.j].push_back({q.i, -d0});
             xs[q.i] += d * d0.transpose();

@@ -28,12 +28,12 @@ struct D2minParams {
 };
 
 struct D2minResult {
-    std::vector<double> d2min;    // per particle (sigma_S^2); 0 where it is undefined
-    std::vector<int> neighbours;  // neighbours within the radius in `from`
-    std::vector<bool> defined;    // false: fewer than 2 neighbours not on one line
-    Positions nonaffine;          // 2 x N: r_to - F r_from, minimum image (sigma_S)
+    std::vector<double> d2min;       // per particle (sigma_S^2); 0 where it is undefined
+    std::vector<int> neighbours;     // neighbours within the radius in `from`
+    std::vector<bool> defined;       // false: fewer than 2 neighbours not on one line
+    Positions nonaffine;             // 2 x N: r_to - F r_from, minimum image (sigma_S)
     Mat2 affine = Mat2::Identity();  // F
-    double mean = 0, max = 0;     // over particles where defined
+    double mean = 0, max = 0;        // over particles where defined
     int argmax = -1;
     // Contacts (i < j) present in `to` and not in `from`, and the other way round.
     std::vector<std::pair<int, int>> made, broken;

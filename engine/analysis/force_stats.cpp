@@ -1,8 +1,8 @@
 #include "engine/analysis/force_stats.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Eigenvalues>
 
 #include "engine/errors.hpp"
 
@@ -10,7 +10,8 @@ namespace jam {
 
 std::vector<std::string> ForceStatsParams::problems() const {
     std::vector<std::string> out;
-    if (bins < 1 || bins > 100000) out.push_back("bins must be 1..100000 (got " + std::to_string(bins) + ")");
+    if (bins < 1 || bins > 100000)
+        out.push_back("bins must be 1..100000 (got " + std::to_string(bins) + ")");
     if (!(max_ratio >= 0)) out.push_back("max_ratio must be >= 0 (0: automatic)");
     if (!(min_force >= 0)) out.push_back("min_force must be >= 0");
     return out;

@@ -18,9 +18,9 @@
 namespace jam {
 
 struct ForceStatsParams {
-    int bins = 20;            // histogram bins
-    double max_ratio = 0;     // upper edge of the histogram in f/<f>; 0: the largest f/<f>
-    double min_force = 0;     // contacts with force <= this (eps/sigma_S) are left out
+    int bins = 20;         // histogram bins
+    double max_ratio = 0;  // upper edge of the histogram in f/<f>; 0: the largest f/<f>
+    double min_force = 0;  // contacts with force <= this (eps/sigma_S) are left out
     std::vector<double> tail_thresholds{2.0, 3.0, 5.0};  // reported P(f/<f> > x)
     std::vector<std::string> problems() const;
 };

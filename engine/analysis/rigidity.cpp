@@ -10,7 +10,8 @@ namespace jam {
 
 std::vector<std::string> RigidityParams::problems() const {
     std::vector<std::string> out;
-    if (!(min_force >= 0)) out.push_back("min_force must be >= 0 (got " + std::to_string(min_force) + ")");
+    if (!(min_force >= 0))
+        out.push_back("min_force must be >= 0 (got " + std::to_string(min_force) + ")");
     if (min_contacts < 0) out.push_back("min_contacts must be >= 0");
     return out;
 }
@@ -35,14 +36,21 @@ Eigen::Vector2i contact_gain(const Box& box, const Vec2& ri, const Vec2& rj, con
 class PebbleGame {
   public:
     struct Edge {
-        int a, b;                // endpoints
-        Eigen::Vector2i gain;    // image cell of b seen from a
-        int tail;                // the vertex whose pebble covers the edge
+        int a, b;              // endpoints
+        Eigen::Vector2i gain;  // image cell of b seen from a
+        int tail;              // the vertex whose pebble covers the edge
     };
 
     explicit PebbleGame(int n)
-        : pebbles_(n, 2), out_(n), adj_(n), seen_(n, 0), parent_(n, -1), potential_(n),
-          block_(n, -1), block_pot_(n), tight_(n, -1) {}
+        : pebbles_(n, 2),
+          out_(n),
+          adj_(n),
+          seen_(n, 0),
+          parent_(n, -1),
+          potential_(n),
+          block_(n, -1),
+          block_pot_(n),
+          tight_(n, -1) {}
 
     // Plays one bond; true if it is independent (accepted).
     bool add(int a, int b, const Eigen::Vector2i& gain) {
@@ -54,8 +62,7 @@ class PebbleGame {
         // so they are kept merged (union-find). This saves the O(N) failed searches that would
         // find the set again, for most redundant bonds of a rigid packing.
         if (tight_[a] >= 0 && tight_[b] >= 0 && root(a) == root(b)) return false;
-        if (block_[a] >= 0 && block_[a] == block_[b] &&
-            block_pot_[b] - block_pot_[a] == gain)
+        if (block_[a] >= 0 && block_[a] == block_[b] && block_pot_[b] - block_pot_[a] == gain)
             return false;
         if (!gather(a, b, 3)) {  // (2,2)-dependent: redundant
             reach(a, b);         // the tight set that refused the third pebble

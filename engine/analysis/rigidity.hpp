@@ -12,9 +12,10 @@
 // rigidity matroid is then the one of Ross (Discrete Comput. Geom. 54, 78 (2015), frameworks
 // on the fixed torus): an edge set is independent iff every subset E' spanning V' has
 // |E'| <= 2|V'| - 2, and |E'| <= 2|V'| - 3 when E' is balanced (every cycle of E' has zero net
-// winding, i.e. it does not wrap the box). It is played as the (2,2) pebble game plus a balance test on the set a
-// failed fourth-pebble search reaches (Berardi, Heeringa, Malestein & Theran, CCCG 2011); on
-// networks that do not wrap it is exactly the (2,3) game of Jacobs & Hendrickson. So:
+// winding, i.e. it does not wrap the box). It is played as the (2,2) pebble game plus a balance
+// test on the set a failed fourth-pebble search reaches (Berardi, Heeringa, Malestein & Theran,
+// CCCG 2011); on networks that do not wrap it is exactly the (2,3) game of Jacobs & Hendrickson.
+// So:
 //   free_dof     = 2 N' - independent_bonds   (N' = non-rattlers; zero modes of the network)
 //   floppy_modes = free_dof - 2               (minus the 2 global translations)
 //   redundant_bonds = contacts - independent_bonds (states of self-stress)
@@ -56,18 +57,18 @@ struct RigidCluster {
 };
 
 struct RigidityResult {
-    int n = 0;               // disks
+    int n = 0;  // disks
     int n_rattlers = 0;
-    int n_network = 0;       // non-rattlers N'
-    int n_bonds = 0;         // contacts between non-rattlers (above min_force)
+    int n_network = 0;  // non-rattlers N'
+    int n_bonds = 0;    // contacts between non-rattlers (above min_force)
     int independent_bonds = 0;
     int redundant_bonds = 0;
-    int free_dof = 0;        // 2 N' - independent_bonds
-    int floppy_modes = 0;    // free_dof - 2 (0 for an empty network)
+    int free_dof = 0;      // 2 N' - independent_bonds
+    int floppy_modes = 0;  // free_dof - 2 (0 for an empty network)
     // Clusters sorted by size, largest first; trivial ones (2 disks) included at the end.
     std::vector<RigidCluster> clusters;
-    int n_clusters = 0;      // clusters with >= 3 disks
-    int largest_cluster = 0; // disks in the largest cluster (0 if none has >= 3)
+    int n_clusters = 0;                   // clusters with >= 3 disks
+    int largest_cluster = 0;              // disks in the largest cluster (0 if none has >= 3)
     double largest_cluster_fraction = 0;  // largest_cluster / n
     bool percolates = false;              // some cluster (>= 3 disks) wraps the box
     // Per particle: index into `clusters` of the largest non-trivial cluster it belongs to,

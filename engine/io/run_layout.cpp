@@ -51,7 +51,8 @@ const std::vector<RigidityScalar>& rigidity_scalars() {
     static const std::vector<RigidityScalar> table = {
         {"rigid_largest_cluster_fraction", Scalar::F64,
          [](const R& r) { return r.largest_cluster_fraction; }},
-        {"rigid_largest_cluster", Scalar::I32, [](const R& r) { return double(r.largest_cluster); }},
+        {"rigid_largest_cluster", Scalar::I32,
+         [](const R& r) { return double(r.largest_cluster); }},
         {"rigid_clusters", Scalar::I32, [](const R& r) { return double(r.n_clusters); }},
         {"rigid_percolates", Scalar::I32, [](const R& r) { return r.percolates ? 1.0 : 0.0; }},
         {"floppy_modes", Scalar::I32, [](const R& r) { return double(r.floppy_modes); }},

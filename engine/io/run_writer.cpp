@@ -213,7 +213,8 @@ void RunWriter::Impl::open_existing() {
     // A file that has the rigidity series keeps getting it, whatever the options say.
     if (h5::exists(obs.get(), std::string(layout::rigidity_scalars()[0].name) + "/value"))
         for (const auto& s : layout::rigidity_scalars())
-            rigidity.push_back(h5::open_dataset(obs.get(), std::string(s.name) + "/value", p, true));
+            rigidity.push_back(
+                h5::open_dataset(obs.get(), std::string(s.name) + "/value", p, true));
     stress = h5::open_dataset(obs.get(), std::string(layout::kStress) + "/value", p, true);
     stop_reason =
         h5::open_dataset(obs.get(), std::string(layout::kStopReason) + "/value", p, true);

@@ -3,8 +3,8 @@
 // right across the Lees-Edwards boundary.
 #include <gtest/gtest.h>
 
-#include "engine/errors.hpp"
 #include "engine/analysis/d2min.hpp"
+#include "engine/errors.hpp"
 #include "support/fixtures.hpp"
 
 using namespace jam;
@@ -66,8 +66,10 @@ TEST(D2min, OneDisplacedDiskLightsUpItselfAndItsNeighboursOnly) {
                 EXPECT_LT(r.d2min[i], 1e-24) << "disk " << i << " at " << d.norm();
             }
             const double u = r.nonaffine.col(i).norm();
-            if (i == k) EXPECT_NEAR(u, Vec2(0.08, -0.05).norm(), 1e-12);
-            else EXPECT_LT(u, 1e-12);
+            if (i == k)
+                EXPECT_NEAR(u, Vec2(0.08, -0.05).norm(), 1e-12);
+            else
+                EXPECT_LT(u, 1e-12);
         }
         EXPECT_GT(lit, 10);
         EXPECT_GT(across, 2) << "neighbours across the Lees-Edwards boundary";

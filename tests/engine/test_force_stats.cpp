@@ -1,8 +1,8 @@
 // Force statistics (engine/analysis/force_stats.hpp) worked by hand on small contact lists.
 #include <gtest/gtest.h>
 
-#include "engine/errors.hpp"
 #include "engine/analysis/force_stats.hpp"
+#include "engine/errors.hpp"
 
 using namespace jam;
 
@@ -22,8 +22,7 @@ Contact contact(double f, Vec2 rij) {
 TEST(ForceStats, HandWorkedFourContacts) {
     Frame fr;
     // Forces 1, 1, 2, 4 (mean 2): two along x, two along y.
-    fr.contacts = {contact(1, {1, 0}), contact(1, {-1, 0}), contact(2, {0, 1}),
-                   contact(4, {0, 2})};
+    fr.contacts = {contact(1, {1, 0}), contact(1, {-1, 0}), contact(2, {0, 1}), contact(4, {0, 2})};
     ForceStatsParams p;
     p.bins = 4;
     p.max_ratio = 2.0;  // bins of width 0.5 in f/<f>: [0,.5) [.5,1) [1,1.5) [1.5,2]
@@ -42,7 +41,7 @@ TEST(ForceStats, HandWorkedFourContacts) {
     EXPECT_EQ(s.n_weak, 3);
     EXPECT_DOUBLE_EQ(s.strong_force_share, 4.0 / 8.0);
     EXPECT_DOUBLE_EQ(s.strong_pressure_share, 8.0 / (1 + 1 + 2 + 8));  // |r| f
-    EXPECT_DOUBLE_EQ(s.tail_beta, 1.0);  // one x above 1, x - 1 = 1
+    EXPECT_DOUBLE_EQ(s.tail_beta, 1.0);                                // one x above 1, x - 1 = 1
     // Fabric: all contacts: half along x, half along y: isotropic.
     EXPECT_NEAR(s.all.anisotropy, 0.0, 1e-15);
     EXPECT_NEAR(s.all.tensor(0, 0), 0.5, 1e-15);

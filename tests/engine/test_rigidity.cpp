@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <random>
 
-#include "engine/errors.hpp"
 #include "engine/analysis/rigidity.hpp"
+#include "engine/errors.hpp"
 #include "engine/fire.hpp"
 #include "engine/measure.hpp"
 
@@ -315,6 +315,29 @@ TEST(Rigidity, DilutedPackingCountMatchesRigidityMatrixRank) {
             ASSERT_FALSE(rs.clusters.empty());
             EXPECT_EQ(rs.clusters[0].particles, c.particles) << "cluster " << k;
             EXPECT_EQ(rs.clusters[0].percolates, c.percolates);
+            // Maximal: with any bonded outside disk and all bonds among them, not rigid.
+            std::vector<int> outside;
+            for (const Contact& b : f.contacts) {
+                const bool in_i = std::binary_search(c.particles.begin(), c.particles.end(), b.i);
+                const bool in_j = std::binary_search(c.particles.begin(), c.particles.end(), b.j);
+                if (in_i != in_j) outside.push_back(in_i ? b.j : b.i);
+            }
+            std::sort(outside.begin(), outside.end());
+            outside.erase(std::unique(outside.begin(), outside.end()), outside.end());
+            for (int w : outside) {
+                std::vector<int> grown = c.particles;
+                grown.insert(std::upper_bound(grown.begin(), grown.end(), w), w);
+                Frame g = f;
+                g.contacts.clear();
+                for (const Contact& b : f.contacts)
+                    if (std::binary_search(grown.begin(), grown.end(), b.i) &&
+                        std::binary_search(grown.begin(), grown.end(), b.j))
+                        g.contacts.push_back(b);
+                const RigidityResult rg = rigid_clusters(g, kAll);
+                ASSERT_FALSE(rg.clusters.empty());
+                EXPECT_NE(rg.clusters[0].particles, grown)
+                    << "cluster " << k << " plus disk " << w << " is rigid: not maximal";
+            }
             for (size_t l = k + 1; l < r.clusters.size(); ++l) {
                 int shared = 0;
                 for (int i : r.clusters[l].particles)

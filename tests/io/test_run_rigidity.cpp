@@ -35,7 +35,7 @@ std::vector<double> column(const std::vector<Frame>& fs, const char* what) {
     for (const Frame& f : fs) {
         const RigidityResult r = rigid_clusters(f);
         const std::string w = what;
-        v.push_back(w == "fraction"    ? r.largest_cluster_fraction
+        v.push_back(w == "fraction"     ? r.largest_cluster_fraction
                     : w == "percolates" ? (r.percolates ? 1.0 : 0.0)
                     : w == "floppy"     ? r.floppy_modes
                                         : r.largest_cluster);
@@ -73,7 +73,7 @@ TEST(RunFileRigidity, SeriesRoundTripsAndMatchesTheFramesReadBack) {
     EXPECT_GT(frac.front(), 0.5);
     EXPECT_EQ(r.series("rigid_percolates").front(), 1.0);
     EXPECT_LT(frac.back(), frac.front());
-    EXPECT_GT(r.series("floppy_modes").back(), 0.0);
+    EXPECT_EQ(r.series("rigid_percolates").back(), 0.0);  // below jamming
 }
 
 TEST(RunFileRigidity, AbsentUnlessRequestedAndKeptOnResume) {

@@ -111,8 +111,8 @@ TEST(AnalysisColors, D2minLightsTheRearrangedNeighbourhood) {
     EXPECT_TRUE(near(at(k), sample(s.color_map, 1.0)));
     int dark = 0;
     for (int i = 0; i < f.config.size(); ++i) {
-        const Vec2 d = f.config.box.minimum_image(Vec2(ref.config.positions.col(i) -
-                                                       ref.config.positions.col(k)));
+        const Vec2 d = f.config.box.minimum_image(
+            Vec2(ref.config.positions.col(i) - ref.config.positions.col(k)));
         if (d.norm() > 3.5) dark += near(at(i), sample(s.color_map, 0.0));
     }
     EXPECT_GT(dark, 200);
