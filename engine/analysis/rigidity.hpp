@@ -21,7 +21,9 @@
 //   redundant_bonds = contacts - independent_bonds (states of self-stress)
 // A jammed packing with a fixed box needs at least 2N' - 1 contacts (Goodrich, Liu & Nagel,
 // PRL 109, 095704 (2012)); it is then rigid with floppy_modes = 0 and at least 1 redundant
-// bond (the one carrying the pressure). A finite cluster that does not wrap the box can still
+// bond (the one carrying the pressure). A shear-stabilised state (box strain relaxed,
+// Dagois-Bohy et al. 2012) needs one contact more; the count here still holds the box fixed,
+// so it shows as one more redundant bond. A finite cluster that does not wrap the box can still
 // rotate: that rotation is one of its floppy modes (an isolated triangle has floppy_modes = 1).
 //
 // Clusters: every bond belongs to exactly one rigid cluster (a maximal mutually rigid set of
