@@ -85,7 +85,7 @@ class PebbleGame {
         --pebbles_[tail];
         const int id = static_cast<int>(edges_.size());
         edges_.push_back({a, b, gain, tail});
-        out_[tail].push_back(id);
+        out_[tail].push(id);
         adj_[a].push_back(id);
         if (b != a) adj_[b].push_back(id);
         if (tightens) merge_tight(scratch_);
@@ -262,17 +262,32 @@ class PebbleGame {
             const int e = parent_[x];
             Edge& ed = edges_[e];
             const int from = ed.tail;  // == the vertex before x on the path
-            auto& o = out_[from];
-            o.erase(std::find(o.begin(), o.end(), e));
+            out_[from].erase(e);
             ed.tail = x;
-            out_[x].push_back(e);
+            out_[x].push(e);
             x = from;
         }
         ++pebbles_[start];
     }
 
+    // Out-edges of a vertex: each is covered by one of its 2 pebbles, so there are at most 2.
+    struct Out {
+        int e[2] = {-1, -1};
+        int n = 0;
+        const int* begin() const { return e; }
+        const int* end() const { return e + n; }
+        void push(int id) {
+            JAM_ASSERT(n < 2, "a vertex covers at most 2 edges (pebble count broken)");
+            e[n++] = id;
+        }
+        void erase(int id) {
+            if (e[0] == id) e[0] = e[1];
+            --n;
+        }
+    };
     std::vector<int> pebbles_;
-    std::vector<std::vector<int>> out_, adj_;
+    std::vector<Out> out_;
+    std::vector<std::vector<int>> adj_;
     std::vector<Edge> edges_;
     std::vector<unsigned> seen_;
     unsigned stamp_ = 0;
