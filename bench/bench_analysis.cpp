@@ -2,7 +2,8 @@
 //   - a packing of N disks (default 1156) at phi (default 0.845, near jamming, where the
 //     rigid cluster is largest and the pebble game slowest; 0.90 is also reported) relaxed
 //     by FIRE to mean |f| < 1e-14;
-//   - one AQS step dgamma = 1e-4 (affine step + FIRE), median of 11;
+//   - one AQS step of dgamma = 1e-4 and one of 1e-3 (the paper's step past gamma = 1e-3):
+//     affine step + FIRE to 1e-14, median of 11 each, from the same start;
 //   - rigid_clusters (pebble game + cluster decomposition), d2min (radius 2.5) between the
 //     frames before and after the step, force_stats: median of 21 each.
 // CPU time per thread (the machine is shared), wall time beside it.
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
         }
     }
     for (double phi : {0.845, 0.90}) {
+        Timing aqs{};
         Configuration c = random_packing({.n = n, .phi = phi, .seed = seed});
         EnergyModel model;
         FireParams fp;
@@ -68,22 +70,33 @@ int main(int argc, char** argv) {
         // One AQS step, repeated from the same start so every repetition does the same work.
         FramePtr after;
         long its = 0;
-        const Timing aqs = median_of(11, [&] {
-            Configuration s = c;
-            s.box.shear_affine(s.positions, 1e-4);
-            its = minimize_fire(s, model, fp).iterations;
-            after = make_frame(s, model, "bench", 1, 1);
-        });
+        Timing aqs3{};
+        for (double dg : {1e-3, 1e-4}) {
+            const Timing t = median_of(11, [&] {
+                Configuration s = c;
+                s.box.shear_affine(s.positions, dg);
+                its = minimize_fire(s, model, fp).iterations;
+                after = make_frame(s, model, "bench", 1, 1);
+            });
+            if (dg == 1e-3)
+                aqs3 = t;
+            else
+                aqs = t;
+        }
         RigidityResult rr;
         const Timing rig = median_of(21, [&] { rr = rigid_clusters(*after); });
         D2minResult dr;
         const Timing d2 = median_of(21, [&] { dr = d2min(*before, *after); });
         ForceStats fs;
         const Timing fo = median_of(21, [&] { fs = force_stats(*after); });
-        std::printf("N = %d, phi = %.3f: P = %.3g, Z = %.3f, %d rattlers; %ld FIRE iterations\n", n,
-                    phi, after->obs.pressure, after->obs.z, after->obs.n_rattlers, its);
-        std::printf("  AQS step dgamma=1e-4   %8.3f ms CPU (%8.3f ms wall)\n", aqs.cpu_ms,
-                    aqs.wall_ms);
+        std::printf(
+            "N = %d, phi = %.3f: P = %.3g, Z = %.3f, %d rattlers; %ld FIRE iterations (1e-4 "
+            "step)\n",
+            n, phi, after->obs.pressure, after->obs.z, after->obs.n_rattlers, its);
+        std::printf("  AQS step dgamma=1e-3   %8.3f ms CPU (%8.3f ms wall)\n", aqs3.cpu_ms,
+                    aqs3.wall_ms);
+        std::printf("  AQS step dgamma=1e-4   %8.3f ms CPU (%8.3f ms wall)  (the frame analysed)\n",
+                    aqs.cpu_ms, aqs.wall_ms);
         std::printf(
             "  rigid_clusters         %8.3f ms CPU (%8.3f ms wall): %d clusters, largest "
             "%d, percolates %s, floppy %d, redundant %d\n",
