@@ -58,7 +58,7 @@ std::vector<std::string> save_state(const Frame&, const FrameSource*, const std:
                                     const std::string&, bool, const Metadata&) {
     no_io("save");
 }
-void Outputs::open_run(const std::string&, long, bool, const Metadata&) { no_io("dump"); }
+void Outputs::open_run(const std::string&, long, bool, const Metadata&, bool) { no_io("dump"); }
 void Outputs::append_run(const std::string&, long, long) { no_io("shear continue"); }
 std::optional<Outputs::RunPosition> Outputs::run_position() const { return std::nullopt; }
 
@@ -302,9 +302,11 @@ std::vector<std::string> save_state(const Frame& frame, const FrameSource* run,
     return written;
 }
 
-void Outputs::open_run(const std::string& path, long every, bool overwrite, const Metadata& meta) {
+void Outputs::open_run(const std::string& path, long every, bool overwrite, const Metadata& meta,
+                       bool rigidity) {
     io::RunWriterOptions o;
     o.overwrite = overwrite;
+    o.rigidity = rigidity;
     o.schedule = every <= 1 ? io::Schedule::every_frame() : io::Schedule::every_kth(every);
     auto slot = std::make_unique<Slot>();
     slot->kind = "dump";

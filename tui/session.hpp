@@ -43,6 +43,7 @@ struct SessionParams {
     bool overwrite = false;
     std::string color = "auto";
     std::string plot_log = "none";
+    std::string follow = "none";  // analyze rigidity|d2min|forces after every `frame` move
 };
 
 class LiveSink;
@@ -104,6 +105,7 @@ private:
     void cmd_set_param(const Command& c);
     void cmd_status(const Command& c);
     void cmd_frame(const Command& c);
+    void cmd_analyze(const Command& c);  // analyze rigidity|d2min|forces (session_analysis.cpp)
     void cmd_minimize(const Command& c);
     void cmd_set_phi(const Command& c);
     void cmd_train(const Command& c, bool jam_only);
