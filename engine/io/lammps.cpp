@@ -38,6 +38,7 @@ bool ignorable_header(const std::vector<std::string>& tok) {
     return false;
 }
 
+// "box_strain=" (and "strain=" of files written before the two strains were named apart).
 std::optional<double> title_strain(const std::string& title) {
     const auto at = title.find("strain=");
     if (at == std::string::npos) return std::nullopt;
@@ -366,7 +367,7 @@ void write_lammps_data(const std::string& path, const Configuration& c, bool ove
     using text::fmt17;
     text::TextOut out(path, overwrite);
     const Box& b = c.box;
-    out.printf("LAMMPS data file written by jamscope %s strain=%s\n\n", JAM_VERSION,
+    out.printf("LAMMPS data file written by jamscope %s box_strain=%s\n\n", JAM_VERSION,
                fmt17(b.strain()).c_str());
     out.printf("%d atoms\n%d atom types\n\n", c.size(), c.species.maxCoeff() + 1);
     out.printf("0 %s xlo xhi\n0 %s ylo yhi\n-0.5 0.5 zlo zhi\n%s 0 0 xy xz yz\n\n",

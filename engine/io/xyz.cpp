@@ -93,7 +93,9 @@ Configuration read_xyz(const std::string& path, const XyzReadOptions& options) {
                 "not supported)");
     const double lx = l[0], ly = l[4], bx = l[3];
     double gamma = bx / ly;
-    if (const auto st = kv.find("strain"); st != kv.end()) {
+    auto st = kv.find("box_strain");
+    if (st == kv.end()) st = kv.find("strain");  // files written before the strains were named
+    if (st != kv.end()) {
         const double g = text::parse_double(st->second, in, "strain");
         if (std::fabs(g * ly - bx) <= 1e-9 * std::max(1.0, std::fabs(bx))) gamma = g;
     }
@@ -199,7 +201,7 @@ void write_xyz(const std::string& path, const Configuration& c, bool overwrite) 
     const Box& b = c.box;
     out.printf("%d\n", c.size());
     out.printf("Lattice=\"%s 0 0 %s %s 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1:"
-               "image:I:2 strain=%s pbc=\"T T F\"\n",
+               "image:I:2 box_strain=%s pbc=\"T T F\"\n",
                fmt17(b.lx()).c_str(), fmt17(b.strain() * b.ly()).c_str(), fmt17(b.ly()).c_str(),
                fmt17(b.strain()).c_str());
     for (int j = 0; j < c.size(); ++j)
