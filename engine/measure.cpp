@@ -22,6 +22,12 @@ Observables measure(Configuration& c, EnergyModel& model, ContactList* contacts_
 
 FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& protocol, long index,
                     long step, const FireResult* fire) {
+    return build_frame(c, model, protocol, index, step, fire);
+}
+
+std::shared_ptr<Frame> build_frame(Configuration& c, EnergyModel& model,
+                                   const std::string& protocol, long index, long step,
+                                   const FireResult* fire) {
     auto fr = std::make_shared<Frame>();
     fr->index = index;
     fr->step = step;

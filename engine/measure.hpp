@@ -15,5 +15,10 @@ Observables measure(Configuration& c, EnergyModel& model, ContactList* contacts_
 // reason.
 FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& protocol, long index,
                     long step, const FireResult* fire = nullptr);
+// The same frame, still being filled in (strain origin, shear bookkeeping). It becomes
+// immutable when it is handed on as a FramePtr; nothing may change it after that.
+std::shared_ptr<Frame> build_frame(Configuration& c, EnergyModel& model,
+                                   const std::string& protocol, long index, long step,
+                                   const FireResult* fire = nullptr);
 
 }  // namespace jam

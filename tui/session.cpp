@@ -162,8 +162,7 @@ FramePtr Session::current_frame() {
     if (!current_) {
         EnergyModel model(make_potential(params_.alpha, params_.eps), params_.skin);
         Configuration c = *config_;
-        auto fr = std::const_pointer_cast<Frame>(
-            make_frame(c, model, last_protocol_, frame_counter_, last_step_));
+        auto fr = build_frame(c, model, last_protocol_, frame_counter_, last_step_);
         fr->strain_origin = strain_origin_;
         fr->obs.iterations = last_iterations_;
         fr->obs.stop_reason = last_stop_reason_;

@@ -155,8 +155,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     } else {
         r0.reason = StopReason::Converged;
     }
-    auto first = std::const_pointer_cast<Frame>(
-        make_frame(c, ctx.model, name, ctx.frame_counter++, p.start_step, &r0));
+    auto first = build_frame(c, ctx.model, name, ctx.frame_counter++, p.start_step, &r0);
     // The applied strain counts from the state the (fresh) run started at; a resumed run's
     // checkpointed state is already start_step increments past it.
     double applied_before = 0;
@@ -201,7 +200,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
                                 " produced non-finite forces");
         if (!r.converged() && res.failure.empty())
             res.failure = "step " + std::to_string(step) + ": " + to_string(r.reason);
-        auto fr = std::const_pointer_cast<Frame>(make_frame(c, ctx.model, name, 0, step, &r));
+        auto fr = build_frame(c, ctx.model, name, 0, step, &r);
         fr->dgamma = inc[k];
         fr->strain_origin = origin;
         const auto now = contact_set(fr->contacts);
@@ -231,8 +230,8 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
             write_checkpoint();
         if (step % 10 == 0 || k + 1 == inc.size()) {
             char buf[200];
-            std::snprintf(buf, sizeof buf, "gamma = %.4e  sigma_xy = %.3e  P = %.3e  Z = %.2f",
-                          fr->obs.gamma, fr->obs.sigma_xy, fr->obs.pressure, fr->obs.z);
+            std::snprintf(buf, sizeof buf, "strain = %.4e  sigma_xy = %.3e  P = %.3e  Z = %.2f",
+                          fr->obs.gamma - origin, fr->obs.sigma_xy, fr->obs.pressure, fr->obs.z);
             ctx.report({name, step, double(step) / inc.size(), buf});
         }
     }
