@@ -26,6 +26,8 @@ struct SweepParams {
     TrainingParams training;      // phi_max is overwritten per point
     FireParams fire;
     double alpha = 2.0;  // pair potential exponent (2 = harmonic)
+    double eps = 1.0;    // pair energy scale
+    double skin = 0.2;   // Verlet skin (sigma_S)
     std::vector<double> phi_maxes{1.2};
     std::vector<double> dphis{1e-3};  // states at phi_J0 + dphi (negative allowed)
     int seeds = 1;

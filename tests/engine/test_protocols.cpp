@@ -496,3 +496,40 @@ TEST(PhiJ, SweepReplicaEqualsTheProtocolsRunOneByOne) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Ensemble, ReplicaUsesTheWholePairModel) {
+    // eps and skin reach the replica's model: the replica equals the protocols run by hand with
+    // that model, and differs from the default model (so a dropped setting would show).
+    SweepParams sp;
+    sp.packing.n = 48;
+    sp.phi_maxes = {0.86};
+    sp.dphis = {1e-2};
+    sp.linear_response = false;
+    sp.eps = 2.0;
+    sp.skin = 0.3;
+    const ReplicaSpec spec = sweep_replicas(sp).front();
+    const ReplicaResult rr = run_replica(sp, spec, nullptr);
+    ASSERT_EQ(rr.points.size(), 1u);
+    RandomPackingParams rp = sp.packing;
+    rp.seed = spec.seed;
+    Configuration c = random_packing(rp);
+    ProtocolContext ctx;
+    ctx.model = EnergyModel(make_potential(2.0, 2.0), 0.3);
+    TrainingParams tp = sp.training;
+    tp.phi_max = 0.86;
+    const TrainingResult tr = train(c, tp, ctx);
+    EXPECT_EQ(rr.phi_j0, tr.phi_j0);
+    Configuration s = tr.at_phi_j0;
+    prepare_at_phi(s, tr.phi_j0 + 1e-2, true, ctx);
+    EXPECT_EQ(rr.points[0].pressure, measure(s, ctx.model).pressure);
+    SweepParams plain = sp;
+    plain.eps = 1.0;
+    plain.skin = 0.2;
+    const ReplicaResult r1 = run_replica(plain, spec, nullptr);
+    ASSERT_EQ(r1.points.size(), 1u);
+    EXPECT_GT(rr.points[0].pressure, 1.5 * r1.points[0].pressure);  // P scales with eps
+}
+
+}  // namespace
