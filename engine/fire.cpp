@@ -64,6 +64,7 @@ class System {
     double forces(VecX& f) {
         Eigen::Map<Positions> fp(f.data(), 2, c_.size());
         const ForceResult r = model_.compute(c_, fp);
+        n_contacts_ = r.n_contacts;
         stress_ = r.virial / c_.box.area();
         Eigen::Index k = n2_;
         if (box_.shear) f[k++] = -c_.box.lx() * stress_(0, 1);
@@ -93,6 +94,7 @@ class System {
         return true;
     }
     const Mat2& stress() const { return stress_; }
+    int n_contacts() const { return n_contacts_; }
     const Configuration& config() const { return c_; }
 
   private:
@@ -101,6 +103,7 @@ class System {
     BoxDofs box_;
     Eigen::Index n2_, k_ = 0;
     Mat2 stress_ = Mat2::Zero();
+    int n_contacts_ = 0;
 };
 
 }  // namespace
@@ -108,6 +111,13 @@ class System {
 FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& prm,
                          const BoxDofs& box, const RunControl* control,
                          const FireObserver& observer, long observe_every) {
+    return minimize_fire_handover(c, model, prm, box, control, observer, observe_every, 0.0);
+}
+
+FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& prm,
+                                  const BoxDofs& box, const RunControl* control,
+                                  const FireObserver& observer, long observe_every,
+                                  double handover) {
     throw_if_problems(prm.problems(), "minimize");
     if (box.pressure && !(*box.pressure > 0))
         throw InputError("minimize: target pressure must be positive");
@@ -130,6 +140,20 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
     const double ftol2n = prm.ftol * prm.ftol * n;  // rms-based bounds, see below
     long it = 0;
     auto exact_mean = [&] { return mean_force(Eigen::Map<const Positions>(f.data(), 2, n)); };
+    // The hand-over test (see fire.hpp); reads only, so FIRE's path is the same with or without.
+    const double mean_diameter = n > 0 ? c.diameters.mean() : 1.0;
+    auto handover_reached = [&](double fp2) {
+        const double p = pressure_from_stress(sys.stress());
+        const int nc = sys.n_contacts();
+        if (!(p > 0) || nc == 0) return false;
+        const double fc = 2.0 * c.box.area() * p / (nc * mean_diameter);
+        const double fs = handover * fc;
+        if (!(fp2 < fs * fs * n * n)) return false;  // mean <= rms: cheap rejection
+        if (box.shear && !(std::abs(sys.stress()(0, 1)) < handover * p)) return false;
+        if (box.pressure && !(std::abs(p - *box.pressure) < handover * *box.pressure))
+            return false;
+        return exact_mean() < fs;
+    };
 
     double* const vp = v.data();
     double* const fpp = f.data();
@@ -172,6 +196,11 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
                 res.reason = StopReason::Converged;
                 break;
             }
+        }
+        if (handover > 0 && handover_reached(fp2)) {
+            res.handed_over = true;
+            res.reason = StopReason::Converged;
+            break;
         }
         if (it >= prm.max_iterations) {
             res.reason = StopReason::MaxIterations;

@@ -56,15 +56,30 @@ struct BoxDofs {
     std::optional<double> pressure;  // constant pressure P0
 };
 
+// What a Newton finish (engine/newton.hpp) did; all zero for FIRE alone.
+struct NewtonStats {
+    long solves = 0;          // Newton linear systems solved (one per Newton iteration)
+    long factorizations = 0;  // numeric factorisations, the final positive-definite check included
+    long analyses = 0;        // symbolic analyses (a new contact network or rattler set)
+    int fallbacks = 0;        // Newton finishes abandoned for FIRE (not positive definite, ...)
+    double seconds = 0;       // wall time in assembly, factorisation and solves
+    double factor_seconds = 0;  // of which numeric factorisation
+};
+
+// The result of a minimisation (FIRE alone, or FIRE then Newton).
 struct FireResult {
     StopReason reason = StopReason::MaxIterations;
-    long iterations = 0;
+    long iterations = 0;    // FIRE iterations
     double mean_force = 0;  // mean |f_j| at the end
     double energy = 0;      // U_tot at the end
     Mat2 stress = Mat2::Zero();
     long list_builds = 0;
+    bool handed_over = false;  // minimize_fire_handover: stopped at the hand-over test
+    bool newton = false;       // a Newton finish (newton.hpp) reached the minimum
+    NewtonStats newton_stats;
     bool converged() const { return reason == StopReason::Converged; }
 };
+using MinimizeResult = FireResult;
 
 // Progress callback: (iteration, mean_force estimate, energy). Return false to stop.
 using FireObserver = std::function<bool(long, double, double)>;
@@ -72,5 +87,16 @@ using FireObserver = std::function<bool(long, double, double)>;
 FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& params,
                          const BoxDofs& box = {}, const RunControl* control = nullptr,
                          const FireObserver& observer = {}, long observe_every = 10000);
+
+// FIRE that hands over to a finishing minimiser (newton.hpp). It runs exactly as minimize_fire
+// and also stops, with reason Converged and handed_over set, once mean |f_j| < handover * f_c
+// and, per box dof, |sigma_xy| < handover * P and |P - P0| < handover * P0, where
+// f_c = 2 A P / (N_c <sigma>) is the virial estimate of the mean contact force (N_c contacts,
+// <sigma> the mean diameter). No test while P <= 0 or there are no contacts (an unjammed state
+// is left to FIRE). handover = 0 is minimize_fire.
+FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& params,
+                                  const BoxDofs& box, const RunControl* control,
+                                  const FireObserver& observer, long observe_every,
+                                  double handover);
 
 }  // namespace jam

@@ -29,6 +29,7 @@ FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& pro
     fr->obs = measure(c, model, &fr->contacts);
     if (fire) {
         fr->obs.iterations = fire->iterations;
+        fr->obs.newton_solves = fire->newton_stats.solves;
         fr->obs.stop_reason = to_string(fire->reason);
     }
     fr->config = c.wrapped();

@@ -25,7 +25,8 @@ struct Observables {
     int n_contacts = 0;       // all contacts
     int n_contacts_nr = 0;    // contacts between non-rattlers
     double mean_force = 0;    // mean |f_j| over all particles (FIRE convergence measure)
-    long iterations = 0;      // minimiser iterations that produced this state
+    long iterations = 0;      // minimiser (FIRE) iterations that produced this state
+    long newton_solves = 0;   // Newton solves of the same relaxation (0: FIRE alone)
     std::string stop_reason;  // minimiser stop reason
 };
 

@@ -70,6 +70,8 @@ std::vector<ValueSpec> fire_keys() {
                     {"none", "shear"}),
         pos("pressure", "", "relax the box area at constant pressure P0 (eps/sigma_S^2)"),
         integer("max_iterations", "20000000", "give up after this many FIRE iterations", 1),
+        enumeration("minimizer", "", "fire+newton or fire (default: the `set minimizer` value)",
+                    {"fire+newton", "fire"}),
     };
 }
 
@@ -391,6 +393,10 @@ std::vector<ValueSpec> build_parameters() {
         pos("ftol", "1e-14", "default FIRE tolerance on mean |f_j| (eps/sigma_S)"),
         pos("box_tol", "1e-14", "tolerance on |sigma_xy| and |P - P0| with box dofs"),
         enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
+        enumeration("minimizer", "fire+newton",
+                    "every relaxation: FIRE, then a Newton finish once FIRE has chosen the "
+                    "basin (fire+newton), or FIRE alone (fire)",
+                    {"fire+newton", "fire"}),
         integer("max_iterations", "20000000", "default FIRE iteration cap", 1),
         num("alpha", "2", "pair exponent: U = eps/alpha (1 - r/s)^alpha (2.5: Hertz)", 1, 10),
         pos("eps", "1", "energy scale eps"),

@@ -252,6 +252,7 @@ void Session::launch(const Command& c, std::function<void(Job&)> body, bool need
         job->ctx.frame_counter = frame_counter_;
     }
     job->ctx.fire = params_.fire;
+    job->ctx.newton = params_.newton;
     job->ctx.control = &worker_.control();
     job->ctx.progress = [this](const Progress& p) { worker_.report(p); };
     job->ctx.sinks.push_back(live_.get());

@@ -44,6 +44,7 @@ struct HistoryPoint {
 // Session parameters (`set NAME VALUE`); defaults are parameter_table()'s.
 struct SessionParams {
     FireParams fire;
+    NewtonParams newton;  // `set minimizer fire` disables the Newton finish
     double alpha = 2.0, eps = 1.0, skin = 0.2;
     bool progress = true;
     bool overwrite = false;

@@ -17,6 +17,7 @@ Metadata Session::metadata() const {
                  {"skin", params_.skin},
                  {"max_iterations", static_cast<double>(params_.fire.max_iterations)}};
     m.texts = {{"algorithm", params_.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
+               {"minimizer", minimizer_name(params_.newton)},
                {"program", "jamscope " JAM_VERSION}};
     std::lock_guard lock(state_mutex_);
     if (phi_j0_) m.numbers["phi_j0"] = *phi_j0_;

@@ -65,13 +65,15 @@ struct CheckpointFields {
 // to the sinks, so the open run file's row count matches the checkpointed state.
 std::function<void(const Configuration&, long, long)> checkpoint_writer(ShearParams p,
                                                                         std::string path,
-                                                                        Outputs* outputs) {
+                                                                        Outputs* outputs,
+                                                                        std::string minimizer) {
     p.on_checkpoint = nullptr;
-    return [p, path, outputs](const Configuration& conf, long steps, long next_frame) {
+    return [p, path, outputs, minimizer](const Configuration& conf, long steps, long next_frame) {
         io::Checkpoint ck;
         ck.config = conf;
         ck.protocol = "shear";
         put_shear_params(p, ck);
+        ck.texts["minimizer"] = minimizer;
         ck.integers["step"] = steps;
         ck.integers["frame_counter"] = next_frame;
         stamp_run_position(outputs, ck);
@@ -180,6 +182,7 @@ std::function<void(const Configuration&, const TrainingState&)> training_checkpo
         io::Checkpoint ck;
         ck.config = conf;
         put_training(p, st, ck);
+        ck.texts["minimizer"] = minimizer_name(ctx->newton);
         ck.integers["frame_counter"] = ctx->frame_counter;
         stamp_run_position(outputs, ck);
         io::write_checkpoint(path, ck);
@@ -204,13 +207,19 @@ void report_fire(Session::Job& job, const Command& c, const FireResult& r) {
     if (c.flag("json")) {
         JsonWriter w(job.report);
         w.begin_object().field("command", c.name).field("stop_reason", to_string(r.reason));
-        w.field("iterations", r.iterations).field("mean_force", r.mean_force);
+        w.field("iterations", r.iterations).field("newton_solves", r.newton_stats.solves);
+        w.field("minimizer", minimizer_name(job.ctx.newton)).field("newton_finish", r.newton);
+        w.field("mean_force", r.mean_force);
         w.field("energy", o.energy).field("pressure", o.pressure).field("sigma_xy", o.sigma_xy);
         w.field("phi", o.phi).field("gamma", o.gamma).end_object();
         job.report << "\n";
     } else {
         job.report << c.name << ": " << to_string(r.reason) << " after " << r.iterations
-                   << " iterations; mean |f| = " << num(r.mean_force) << ", U/N = " << num(o.energy)
+                   << " FIRE iterations";
+        if (r.newton_stats.solves > 0)
+            job.report << " and " << r.newton_stats.solves << " Newton solves"
+                       << (r.newton ? "" : " (FIRE finished)");
+        job.report << "; mean |f| = " << num(r.mean_force) << ", U/N = " << num(o.energy)
                    << ", P = " << num(o.pressure) << ", phi = " << num(o.phi) << "\n";
     }
 }
@@ -241,18 +250,21 @@ void Session::cmd_minimize(const Command& c) {
     fp.variant = c.str("algorithm") == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
     if (c.given("max_iterations")) fp.max_iterations = c.integer("max_iterations");
     throw_if_problems(fp.problems(), c.name);
+    NewtonParams np = params_.newton;
+    if (c.has("minimizer")) np.enabled = c.str("minimizer") == "fire+newton";
     BoxDofs dofs;
     dofs.shear = c.str("stabilize") == "shear";
     if (c.has("pressure")) dofs.pressure = c.number("pressure");
-    launch(c, [c, fp, dofs](Job& job) {
+    launch(c, [c, fp, np, dofs](Job& job) {
         job.ctx.fire = fp;
+        job.ctx.newton = np;
         auto prog = std::make_shared<FireProgress>();
         ProtocolContext* ctx = &job.ctx;
         const FireObserver obs = [prog, ctx, fp](long it, double f, double u) {
             return (*prog)(*ctx, it, f, u / 1.0, fp.ftol);
         };
         const FireResult r =
-            minimize_fire(job.config, job.ctx.model, fp, dofs, job.ctx.control, obs, 2000);
+            minimize(job.config, job.ctx.model, fp, np, dofs, job.ctx.control, obs, 2000);
         if (r.reason == StopReason::NonFinite)
             throw InputError("minimize: non-finite forces (is the packing valid?)");
         finish_relaxation(job, r, "minimize");
@@ -295,6 +307,12 @@ void Session::restore_checkpoint(const io::Checkpoint& ck, const std::string& pr
                              every == ck.integers.end() ? 1 : every->second);
         print(protocol + " continue: " + run->second + " cut back to " +
               std::to_string(ck.run_frames) + " rows and continued");
+    }
+    // Continue with the minimiser that wrote the checkpoint (a run is exact only with it).
+    const auto mz = ck.texts.find("minimizer");
+    if (mz != ck.texts.end() && mz->second != minimizer_name(params_.newton)) {
+        params_.newton.enabled = mz->second == "fire+newton";
+        print(protocol + " continue: minimizer = " + mz->second + " (from the checkpoint)");
     }
     std::lock_guard lock(state_mutex_);
     config_ = ck.config;
@@ -372,12 +390,14 @@ void Session::cmd_train(const Command& c, bool jam_only) {
             JsonWriter w(job.report);
             w.begin_object().field("command", c.name).field("phi_j0", r.phi_j0);
             w.field("steps", r.steps).field("iterations", r.iterations);
+            w.field("newton_solves", r.newton_solves);
             w.field("stopped", r.stopped).field("failure", r.failure);
             w.field("curve_points", static_cast<long>(r.curve.size())).end_object();
             job.report << "\n";
         } else if (!r.stopped) {
             job.report << c.name << ": phi_J0 = " << num(r.phi_j0) << " after " << r.steps
-                       << " steps (" << r.iterations << " FIRE iterations)\n";
+                       << " steps (" << r.iterations << " FIRE iterations, " << r.newton_solves
+                       << " Newton solves)\n";
         }
         if (!r.failure.empty()) job.report << c.name << ": warning: " << r.failure << "\n";
     });
@@ -432,7 +452,7 @@ void Session::cmd_shear(const Command& c) {
     if (!ckpt_path.empty()) {
 #if JAM_TUI_HAVE_IO
         p.checkpoint_every = c.integer("checkpoint_every");
-        p.on_checkpoint = checkpoint_writer(p, ckpt_path, outputs_.get());
+        p.on_checkpoint = checkpoint_writer(p, ckpt_path, outputs_.get(), minimizer_name(params_.newton));
 #else
         throw InputError("shear: checkpoint= needs the storage library (built without HDF5)");
 #endif
@@ -450,7 +470,8 @@ void Session::shear_continue(const Command& c) {
     restore_checkpoint(ck, "shear");
     if (c.has("checkpoint")) {
         p.checkpoint_every = c.integer("checkpoint_every");
-        p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), outputs_.get());
+        p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), outputs_.get(),
+                                             minimizer_name(params_.newton));
     }
     print("shear continue: from step " + std::to_string(p.start_step) + " of " + path);
     run_shear(c, p, p.schedule.amplitude > 0);

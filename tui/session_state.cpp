@@ -60,6 +60,7 @@ void Session::cmd_show(const Command& c) {
             {"ftol", num(fp.ftol)},
             {"box_tol", num(fp.box_tol)},
             {"algorithm", fp.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
+            {"minimizer", minimizer_name(params_.newton)},
             {"max_iterations", std::to_string(fp.max_iterations)},
             {"alpha", num(params_.alpha)},
             {"eps", num(params_.eps)},
@@ -224,6 +225,7 @@ void Session::cmd_set_param(const Command& c) {
     else if (p == "algorithm")
         params_.fire.variant = v.text == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
     else if (p == "max_iterations") params_.fire.max_iterations = v.integer;
+    else if (p == "minimizer") params_.newton.enabled = v.text == "fire+newton";
     else if (p == "alpha") params_.alpha = v.number;
     else if (p == "eps") params_.eps = v.number;
     else if (p == "skin") params_.skin = v.number;

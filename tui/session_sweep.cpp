@@ -35,6 +35,7 @@ void Session::cmd_sweep(const Command& c) {
     p.packing.n = static_cast<int>(c.integer("n"));
     p.packing.seed = static_cast<std::uint64_t>(c.integer("seed"));
     p.fire = params_.fire;
+    p.newton = params_.newton;
     p.alpha = params_.alpha;
     p.phi_maxes = parse_list(c.str("phimax"), "phimax");
     p.dphis = parse_list(c.str("dphi"), "dphi");

@@ -127,7 +127,8 @@ ShearRecord record_of(const Frame& f, double dgamma, long step) {
             f.contacts_broken,
             f.plastic_event,
             o.iterations,
-            o.stop_reason};
+            o.stop_reason,
+            o.newton_solves};
 }
 
 }  // namespace
@@ -150,7 +151,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     ctx.model.neighbor_list().build(c);
     FireResult r0;
     if (p.start_step == 0) {
-        r0 = minimize_fire(c, ctx.model, ctx.fire, dofs, ctx.control);
+        r0 = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control);
     } else {
         r0.reason = StopReason::Converged;
     }
@@ -176,7 +177,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         const long step = static_cast<long>(k) + 1;
         ctx.model.neighbor_list().build(c);  // each step a pure function of its start state
         c.box.shear_affine(c.positions, inc[k]);
-        const FireResult r = minimize_fire(c, ctx.model, ctx.fire, dofs, ctx.control);
+        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control);
         if (r.reason == StopReason::Stopped) {
             res.stopped = true;
             break;

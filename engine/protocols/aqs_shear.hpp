@@ -58,8 +58,9 @@ struct ShearRecord {
     double sigma_xy, pressure, energy, phi, z;
     int n_contacts, n_rattlers, contacts_made, contacts_broken;
     bool plastic;
-    long iterations;
+    long iterations;  // FIRE iterations
     std::string stop_reason;
+    long newton_solves = 0;
 };
 
 struct ShearResult {

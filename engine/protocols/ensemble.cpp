@@ -79,6 +79,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
     ProtocolContext ctx;
     ctx.model = EnergyModel(make_potential(p.alpha));
     ctx.fire = p.fire;
+    ctx.newton = p.newton;
     ctx.control = control;
     ctx.progress = progress;
     auto finish = [&] {
@@ -160,7 +161,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
                 if (k >= inc.size()) break;
                 s.box.shear_affine(s.positions, inc[k]);
                 g += inc[k++];
-                const FireResult fr = minimize_fire(s, ctx.model, ctx.fire, {}, control);
+                const FireResult fr = minimize(s, ctx.model, ctx.fire, ctx.newton, {}, control);
                 if (fr.reason == StopReason::Stopped) {
                     res.stopped = true;
                     return finish();

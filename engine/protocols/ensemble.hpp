@@ -25,6 +25,7 @@ struct SweepParams {
     RandomPackingParams packing;  // n, start phi (0.8395), composition; seed = base seed
     TrainingParams training;      // phi_max is overwritten per point
     FireParams fire;
+    NewtonParams newton;  // the Newton finish of every relaxation (enabled: FIRE+Newton)
     double alpha = 2.0;  // pair potential exponent (2 = harmonic)
     std::vector<double> phi_maxes{1.2};
     std::vector<double> dphis{1e-3};  // states at phi_J0 + dphi (negative allowed)

@@ -3,73 +3,29 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 
-#include "engine/observables.hpp"
+#include "engine/hessian.hpp"
 
 namespace jam {
-
-namespace {
-
-// d2U/dr2 and U'(r) for the model's potential.
-struct Curvature {
-    double k, t;  // k = U''(r), t = U'(r)/r
-};
-
-Curvature curvature(const Potential& pot, double r, double s) {
-    return std::visit(
-        [&](const auto& q) {
-            const PairTerm pt = q.evaluate(r, s);
-            return Curvature{q.stiffness(r, s), pt.dudr / r};
-        },
-        pot);
-}
-
-}  // namespace
 
 LinearResponse linear_response(Configuration& c, EnergyModel& model) {
     LinearResponse out;
     const ContactList contacts = model.contacts(c);
-    const int n = c.size();
-    const std::vector<bool> rattler = find_rattlers(n, contacts);
-    std::vector<int> index(n, -1);
-    int m = 0;
-    for (int j = 0; j < n; ++j)
-        if (!rattler[j]) index[j] = m++;
-    out.n_rattlers = n - m;
+    // Unpinned (translations are projected out below) and with the affine mixed columns
+    // Xi = K e, K r: the formulas below hold at force balance, where the stress terms vanish.
+    HessianOptions ho;
+    ho.shear = true;
+    ho.dilation = true;
+    ho.pin = false;
+    ho.stress_terms = false;
+    const Hessian hs = assemble_hessian(c, contacts, model.potential(), ho);
+    const std::vector<bool>& rattler = hs.rattler;
+    const int m = hs.particle_dofs() / 2;
+    out.n_rattlers = hs.n_rattlers;
     if (m < 2) return out;
-
-    std::vector<Eigen::Triplet<double>> trip;
-    VecX xi_shear = VecX::Zero(2 * m), xi_bulk = VecX::Zero(2 * m);
-    double born_shear = 0, born_bulk = 0;
-    for (const Contact& ct : contacts) {
-        const int a = index[ct.i], b = index[ct.j];
-        if (a < 0 || b < 0) continue;
-        const double r = ct.rij.norm();
-        const double s = 0.5 * (c.diameters[ct.i] + c.diameters[ct.j]);
-        const Curvature cv = curvature(model.potential(), r, s);
-        const Vec2 nhat = ct.rij / r;
-        // Pair Hessian block K = k n n^T + t (1 - n n^T).
-        const Mat2 K =
-            cv.k * nhat * nhat.transpose() + cv.t * (Mat2::Identity() - nhat * nhat.transpose());
-        for (int p = 0; p < 2; ++p)
-            for (int q = 0; q < 2; ++q) {
-                trip.emplace_back(2 * a + p, 2 * a + q, K(p, q));
-                trip.emplace_back(2 * b + p, 2 * b + q, K(p, q));
-                trip.emplace_back(2 * a + p, 2 * b + q, -K(p, q));
-                trip.emplace_back(2 * b + p, 2 * a + q, -K(p, q));
-            }
-        // Affine derivatives of r_ij: shear d r/d gamma = (y, 0); dilation (per unit ln L) = r.
-        const Vec2 es(ct.rij.y(), 0.0);
-        const Vec2 eb = ct.rij;
-        born_shear += es.dot(K * es);
-        born_bulk += eb.dot(K * eb);
-        const Vec2 ks = K * es, kb = K * eb;
-        xi_shear.segment<2>(2 * b) += ks;
-        xi_shear.segment<2>(2 * a) -= ks;
-        xi_bulk.segment<2>(2 * b) += kb;
-        xi_bulk.segment<2>(2 * a) -= kb;
-    }
-    Eigen::SparseMatrix<double> h(2 * m, 2 * m);
-    h.setFromTriplets(trip.begin(), trip.end());
+    VecX xi_shear = hs.mixed.col(hs.shear_col), xi_bulk = hs.mixed.col(hs.dilation_col);
+    const double born_shear = hs.box(hs.shear_col, hs.shear_col);
+    const double born_bulk = hs.box(hs.dilation_col, hs.dilation_col);
+    const Eigen::SparseMatrix<double>& h = hs.particles;
     // Project out global translations (Xi is orthogonal to them already up to rounding).
     auto project = [&](VecX& v) {
         for (int d = 0; d < 2; ++d) {
@@ -97,8 +53,7 @@ LinearResponse linear_response(Configuration& c, EnergyModel& model) {
     // Here we report K = A d2U/dA2 = (1/(4A)) [d2U/dlnL^2 - dU/dlnL].
     double du_dlnl = 0;
     for (const Contact& ct : contacts) {
-        const int a = index[ct.i], b = index[ct.j];
-        if (a < 0 || b < 0) continue;
+        if (rattler[ct.i] || rattler[ct.j]) continue;
         du_dlnl += -ct.force * ct.rij.norm();
     }
     out.bulk = ((born_bulk - xi_bulk.dot(ub)) - du_dlnl) / (4.0 * area);

@@ -20,7 +20,7 @@ PhiJResult find_phi_j_fixed_strain(Configuration& c, const PhiJParams& p, Protoc
     PhiJResult res;
     auto relax = [&](double phi) -> double {
         c.set_packing_fraction(phi);
-        const FireResult r = minimize_fire(c, ctx.model, ctx.fire, {}, ctx.control);
+        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, {}, ctx.control);
         ++res.steps;
         if (r.reason == StopReason::NonFinite)
             throw ProtocolError("phij: non-finite forces at phi = " + std::to_string(phi));

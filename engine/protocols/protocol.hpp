@@ -10,6 +10,7 @@
 
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
+#include "engine/newton.hpp"
 #include "engine/frame.hpp"
 #include "engine/run_control.hpp"
 
@@ -25,6 +26,7 @@ struct Progress {
 struct ProtocolContext {
     EnergyModel model;                              // potential and neighbour list
     FireParams fire;                                // minimiser settings for every relaxation
+    NewtonParams newton;                            // the Newton finish (enabled: FIRE+Newton)
     const RunControl* control = nullptr;            // pause / stop (may be null)
     std::vector<FrameSink*> sinks;                  // receive every emitted frame
     std::function<void(const Progress&)> progress;  // may be empty

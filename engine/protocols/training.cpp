@@ -25,7 +25,7 @@ FireResult prepare_at_phi(Configuration& c, double phi, bool stabilize, Protocol
     c.set_packing_fraction(phi);
     BoxDofs dofs;
     dofs.shear = stabilize;
-    FireResult r = minimize_fire(c, ctx.model, ctx.fire, dofs, ctx.control);
+    FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control);
     if (r.reason == StopReason::NonFinite)
         throw ProtocolError("relaxation at phi = " + std::to_string(phi) +
                             " produced non-finite forces");
@@ -46,6 +46,7 @@ struct Stepper {
         const FireResult r = prepare_at_phi(c, phi, p.stabilize, ctx);
         const long step = ++state.step;
         res.iterations += r.iterations;
+        res.newton_solves += r.newton_stats.solves;
         if (r.reason == StopReason::Stopped) return false;
         if (!r.converged() && res.failure.empty())
             res.failure = std::string("step ") + std::to_string(step) +

@@ -55,7 +55,8 @@ struct TrainingResult {
     Configuration last_jammed;         // the last state with U >= u_jam, just above phi_J0
     std::vector<TrainingPoint> curve;  // U(phi) along the cycle (Fig. 1a)
     long steps = 0;
-    long iterations = 0;
+    long iterations = 0;     // FIRE iterations
+    long newton_solves = 0;  // Newton solves (since the start or the resume)
     bool stopped = false;  // the user stopped it; phi_j0 is then 0
     std::string failure;   // a minimisation that did not converge (empty if none)
 };

@@ -1,0 +1,346 @@
+#include "engine/newton.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+#include <chrono>
+#include <cmath>
+
+#include "engine/errors.hpp"
+#include "engine/hessian.hpp"
+
+namespace jam {
+
+std::vector<std::string> NewtonParams::problems() const {
+    std::vector<std::string> out;
+    if (!(switch_tol > 0 && switch_tol < 1)) out.push_back("switch_tol must be in (0, 1)");
+    if (max_solves < 1) out.push_back("max_solves must be >= 1");
+    if (!(max_step > 0)) out.push_back("max_step must be positive");
+    if (!(max_box_step > 0)) out.push_back("max_box_step must be positive");
+    if (line_search < 1) out.push_back("line_search must be >= 1");
+    if (max_fallbacks < 0) out.push_back("max_fallbacks must be >= 0");
+    return out;
+}
+
+std::string minimizer_name(const NewtonParams& p) { return p.enabled ? "fire+newton" : "fire"; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+// The minimised function at the current state.
+struct Eval {
+    Positions f;            // particle forces, 2 x N
+    double energy = 0;      // U_tot
+    double objective = 0;   // U_tot, plus P0 A at constant pressure
+    Mat2 stress = Mat2::Zero();
+    double grad_g = 0;      // dU/dg (box strain), = A sigma_xy
+    double grad_s = 0;      // dH/ds (box scale), = tr(virial) + 2 P0 A
+    double merit = 0;       // |F|^2 with FIRE's box forces (-L_x sigma_xy, (2A/L_x)(P - P0))
+    double mean = 0;        // mean |f_j|
+    bool finite = true;
+};
+
+enum class Outcome { Converged, Fallback, Saddle, Stopped, NonFinite };
+
+class Finisher {
+  public:
+    Finisher(Configuration& c, EnergyModel& model, const FireParams& fp, const NewtonParams& np,
+             const BoxDofs& box, NewtonStats& st)
+        : c_(c), model_(model), fp_(fp), np_(np), box_(box), st_(st) {
+        opt_.shear = box.shear;
+        opt_.dilation = box.pressure.has_value();
+        opt_.pressure = box.pressure.value_or(0.0);
+        opt_.pin = true;
+        opt_.stress_terms = true;
+    }
+
+    Eval eval() {
+        Eval e;
+        e.f.resize(2, c_.size());
+        const ForceResult r = model_.compute(c_, e.f);
+        const double area = c_.box.area();
+        e.energy = r.energy;
+        e.stress = r.virial / area;
+        e.grad_g = r.virial(0, 1);
+        const double p0 = box_.pressure.value_or(0.0);
+        e.grad_s = r.virial.trace() + 2.0 * p0 * area;
+        e.objective = r.energy + (box_.pressure ? p0 * area : 0.0);
+        e.merit = e.f.squaredNorm();
+        if (box_.shear) e.merit += std::pow(c_.box.lx() * e.stress(0, 1), 2);
+        if (box_.pressure)
+            e.merit +=
+                std::pow(2.0 * area / c_.box.lx() * (pressure_from_stress(e.stress) - p0), 2);
+        e.mean = mean_force(e.f);
+        e.finite = std::isfinite(e.merit) && std::isfinite(e.objective);
+        return e;
+    }
+
+    bool converged(const Eval& e) const {
+        if (!(e.mean < fp_.ftol)) return false;
+        if (box_.shear && !(std::abs(e.stress(0, 1)) < fp_.box_tol)) return false;
+        if (box_.pressure &&
+            !(std::abs(pressure_from_stress(e.stress) - *box_.pressure) < fp_.box_tol))
+            return false;
+        return true;
+    }
+
+    // Newton iterations from the current state; `cur` is its evaluation and is kept current.
+    Outcome run(const RunControl* control, Eval& cur) {
+        for (int it = 0;; ++it) {
+            if (!cur.finite) return Outcome::NonFinite;
+            if (converged(cur)) return positive_definite() ? Outcome::Converged : Outcome::Saddle;
+            if (it >= np_.max_solves) return Outcome::Fallback;
+            if (control && control->checkpoint()) return Outcome::Stopped;
+            VecX dr;
+            double dg = 0, ds = 0;
+            if (!newton_step(cur, dr, dg, ds)) return Outcome::Fallback;
+            if (!line_search(cur, dr, dg, ds)) return Outcome::Fallback;
+        }
+    }
+
+    // The Hessian at the current state, factorised: positive definite (particle block and the
+    // Schur complement of the box block)?
+    bool positive_definite() {
+        const ContactList contacts = model_.contacts(c_);
+        const Hessian h = assemble_hessian(c_, contacts, model_.potential(), opt_);
+        if (h.particle_dofs() == 0) return false;
+        if (!factorize(h)) return false;
+        if (h.box_dofs() == 0) return true;
+        return schur_positive(h);
+    }
+
+  private:
+    bool factorize(const Hessian& h) {
+        const auto t0 = Clock::now();
+        const SpMat& a = h.particles;
+        const auto nnz = static_cast<size_t>(a.nonZeros());
+        const bool same =
+            analysed_ && a.rows() == rows_ && outer_.size() == static_cast<size_t>(a.cols() + 1) &&
+            inner_.size() == nnz &&
+            std::equal(outer_.begin(), outer_.end(), a.outerIndexPtr()) &&
+            std::equal(inner_.begin(), inner_.end(), a.innerIndexPtr());
+        if (!same) {
+            ldlt_.analyzePattern(a);
+            rows_ = a.rows();
+            outer_.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1);
+            inner_.assign(a.innerIndexPtr(), a.innerIndexPtr() + nnz);
+            analysed_ = true;
+            ++st_.analyses;
+        }
+        const auto t1 = Clock::now();
+        ldlt_.factorize(a);
+        st_.factor_seconds += since(t1);
+        ++st_.factorizations;
+        (void)t0;
+        if (ldlt_.info() != Eigen::Success) return false;
+        return (ldlt_.vectorD().array() > 0).all();
+    }
+
+    bool schur_positive(const Hessian& h) {
+        y_ = ldlt_.solve(h.mixed);
+        schur_ = h.box - h.mixed.transpose() * y_;
+        Eigen::LLT<Eigen::MatrixXd> llt(schur_);
+        return llt.info() == Eigen::Success;
+    }
+
+    // The Newton step (dr: 2N lab displacements; dg, ds: box strain and scale increments).
+    bool newton_step(const Eval& cur, VecX& dr, double& dg, double& ds) {
+        const ContactList contacts = model_.contacts(c_);
+        const Hessian h = assemble_hessian(c_, contacts, model_.potential(), opt_);
+        const int n = c_.size();
+        if (h.particle_dofs() == 0) return false;
+        if (!factorize(h)) return false;
+        const int k = h.box_dofs();
+        if (k > 0 && !schur_positive(h)) return false;
+        VecX grad(h.particle_dofs());
+        for (int j = 0; j < n; ++j)
+            if (h.dof[j] >= 0) grad.segment<2>(h.dof[j]) = -cur.f.col(j);
+        const VecX z = ldlt_.solve(grad);
+        ++st_.solves;
+        VecX dp = -z;
+        VecX db = VecX::Zero(k);
+        if (k > 0) {
+            VecX gb(k);
+            if (h.shear_col >= 0) gb[h.shear_col] = cur.grad_g;
+            if (h.dilation_col >= 0) gb[h.dilation_col] = cur.grad_s;
+            db = -schur_.llt().solve(gb - h.mixed.transpose() * z);
+            dp -= y_ * db;
+        }
+        dr = VecX::Zero(2 * n);
+        for (int j = 0; j < n; ++j)
+            if (h.dof[j] >= 0) dr.segment<2>(2 * j) = dp.segment<2>(h.dof[j]);
+        rattler_steps(h, contacts, cur, dr);
+        // No net translation (the pinned disk fixes it arbitrarily): FIRE keeps the centre of
+        // mass where it is (sum F = 0), and so the two land on the same positions.
+        Eigen::Map<Positions> d(dr.data(), 2, n);
+        const Vec2 mean = d.rowwise().sum() / n;
+        d.colwise() -= mean;
+        double max2 = 0;
+        for (int j = 0; j < n; ++j) max2 = std::max(max2, dr.segment<2>(2 * j).squaredNorm());
+        dg = h.shear_col >= 0 ? db[h.shear_col] : 0.0;
+        ds = h.dilation_col >= 0 ? db[h.dilation_col] : 0.0;
+        if (!dr.allFinite() || !std::isfinite(dg) || !std::isfinite(ds)) return false;
+        if (max2 > np_.max_step * np_.max_step) return false;
+        if (std::abs(dg) > np_.max_box_step || std::abs(ds) > np_.max_box_step) return false;
+        return true;
+    }
+
+    // Rattlers in contact: a Gauss-Newton step on their own contacts (normal stiffness only,
+    // sum U'' n n^T, pseudo-inverse), which for the harmonic contact moves a one-contact rattler
+    // exactly to touching. Their contacts are not in the Hessian (its tangential terms make a
+    // rattler's block indefinite).
+    void rattler_steps(const Hessian& h, const ContactList& contacts, const Eval& cur, VecX& dr) {
+        if (h.n_rattlers == 0) return;
+        std::vector<Mat2> kr(h.rattler.size(), Mat2::Zero());
+        std::vector<char> touched(h.rattler.size(), 0);
+        for (const Contact& ct : contacts) {
+            if (!h.rattler[ct.i] && !h.rattler[ct.j]) continue;
+            const double r = ct.rij.norm();
+            const double s = 0.5 * (c_.diameters[ct.i] + c_.diameters[ct.j]);
+            const PairCurvature cv = pair_curvature(model_.potential(), r, s);
+            const Vec2 nh = ct.rij / r;
+            const Mat2 kn = cv.k * nh * nh.transpose();
+            for (int q : {ct.i, ct.j})
+                if (h.rattler[q]) kr[q] += kn, touched[q] = 1;
+        }
+        for (size_t j = 0; j < kr.size(); ++j) {
+            if (!touched[j]) continue;
+            Eigen::SelfAdjointEigenSolver<Mat2> es(kr[j]);
+            const Vec2 lam = es.eigenvalues();
+            const Vec2 f = cur.f.col(static_cast<Eigen::Index>(j));
+            Vec2 step = Vec2::Zero();
+            for (int q = 0; q < 2; ++q)
+                if (lam[q] > 1e-12 * lam.cwiseAbs().maxCoeff()) {
+                    const Vec2 v = es.eigenvectors().col(q);
+                    step += v * (v.dot(f) / lam[q]);
+                }
+            dr.segment<2>(2 * static_cast<Eigen::Index>(j)) = step;
+        }
+    }
+
+    void apply(const VecX& dr, double dg, double ds, double a) {
+        c_.positions += a * Eigen::Map<const Positions>(dr.data(), 2, c_.size());
+        if (box_.shear) c_.box.shear_affine(c_.positions, a * dg);
+        if (box_.pressure) c_.box.scale_affine(c_.positions, 1.0 + a * ds);
+    }
+
+    // Backtracking from the full step; a trial is accepted when the objective does not rise
+    // beyond round-off and |F| falls. Restores the start state if none is.
+    bool line_search(Eval& cur, const VecX& dr, double dg, double ds) {
+        const Positions p0 = c_.positions;
+        const Images i0 = c_.images;
+        const Box b0 = c_.box;
+        const long builds0 = model_.neighbor_list().builds();
+        // Round-off of the energy sum (every term is positive) and of P0 A.
+        const double tol = 1e-13 * std::abs(cur.objective);
+        double a = 1.0;
+        for (int t = 0; t < np_.line_search; ++t, a *= 0.5) {
+            apply(dr, dg, ds, a);
+            Eval trial = eval();
+            if (trial.finite && trial.objective <= cur.objective + tol &&
+                trial.merit < cur.merit) {
+                cur = std::move(trial);
+                return true;
+            }
+            c_.positions = p0;
+            c_.images = i0;
+            c_.box = b0;
+            // A rebuild may have wrapped the positions just restored: rebuild from them.
+            if (model_.neighbor_list().builds() != builds0) model_.neighbor_list().invalidate();
+        }
+        cur = eval();
+        return false;
+    }
+
+    Configuration& c_;
+    EnergyModel& model_;
+    const FireParams& fp_;
+    const NewtonParams& np_;
+    BoxDofs box_;
+    NewtonStats& st_;
+    HessianOptions opt_;
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+    bool analysed_ = false;
+    Eigen::Index rows_ = -1;
+    std::vector<int> outer_, inner_;
+    Eigen::MatrixXd y_, schur_;
+};
+
+}  // namespace
+
+bool hessian_positive_definite(Configuration& c, EnergyModel& model, const BoxDofs& box) {
+    NewtonStats st;
+    const FireParams fp;
+    const NewtonParams np;
+    Finisher fin(c, model, fp, np, box, st);
+    return fin.positive_definite();
+}
+
+FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire,
+                    const NewtonParams& newton, const BoxDofs& box, const RunControl* control,
+                    const FireObserver& observer, long observe_every) {
+    if (!newton.enabled)
+        return minimize_fire(c, model, fire, box, control, observer, observe_every);
+    throw_if_problems(newton.problems(), "minimize");
+    NewtonStats st;
+    long iterations = 0, builds = 0;
+    double handover = newton.switch_tol;
+    bool fire_only = false;
+    for (int attempt = 0;; ++attempt) {
+        FireParams fp = fire;
+        fp.max_iterations = std::max(0L, fire.max_iterations - iterations);
+        const double h = fire_only || attempt > newton.max_fallbacks ? 0.0 : handover;
+        FireResult fr = minimize_fire_handover(c, model, fp, box, control, observer,
+                                               observe_every, h);
+        iterations += fr.iterations;
+        builds += fr.list_builds;
+        if (!fr.handed_over) {
+            fr.iterations = iterations;
+            fr.list_builds = builds;
+            fr.newton_stats = st;
+            return fr;
+        }
+        const Configuration saved = c;  // the state FIRE handed over
+        const long b0 = model.neighbor_list().builds();
+        const auto t0 = Clock::now();
+        Outcome o;
+        Eval e;
+        {
+            Finisher fin(c, model, fire, newton, box, st);
+            e = fin.eval();
+            o = fin.run(control, e);
+        }
+        st.seconds += since(t0);
+        builds += model.neighbor_list().builds() - b0;
+        if (o == Outcome::Converged || o == Outcome::Stopped || o == Outcome::NonFinite) {
+            FireResult out;
+            out.reason = o == Outcome::Converged
+                             ? StopReason::Converged
+                             : (o == Outcome::Stopped ? StopReason::Stopped : StopReason::NonFinite);
+            out.iterations = iterations;
+            out.mean_force = e.mean;
+            out.energy = e.energy;
+            out.stress = e.stress;
+            out.list_builds = builds;
+            out.newton = o == Outcome::Converged;
+            out.newton_stats = st;
+            return out;
+        }
+        ++st.fallbacks;
+        if (o == Outcome::Saddle) {
+            // Converged onto a saddle: back to where FIRE handed over, and FIRE alone from there.
+            c = saved;
+            model.neighbor_list().invalidate();
+            fire_only = true;
+        }
+        handover *= 1e-2;
+    }
+}
+
+}  // namespace jam
