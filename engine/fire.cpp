@@ -111,13 +111,14 @@ class System {
 FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& prm,
                          const BoxDofs& box, const RunControl* control,
                          const FireObserver& observer, long observe_every) {
-    return minimize_fire_handover(c, model, prm, box, control, observer, observe_every, 0.0);
+    return minimize_fire_handover(c, model, prm, box, control, observer, observe_every, 0.0,
+                                  nullptr);
 }
 
 FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& prm,
                                   const BoxDofs& box, const RunControl* control,
                                   const FireObserver& observer, long observe_every,
-                                  double handover) {
+                                  double handover, FireState* state) {
     throw_if_problems(prm.problems(), "minimize");
     if (box.pressure && !(*box.pressure > 0))
         throw InputError("minimize: target pressure must be positive");
@@ -139,6 +140,18 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
     long best_at = 0;
     const double ftol2n = prm.ftol * prm.ftol * n;  // rms-based bounds, see below
     long it = 0;
+    if (state && state->started) {  // resume exactly where a previous call stopped
+        JAM_ASSERT(state->v.size() == ndof, "FireState from a run with other dofs");
+        v = state->v;
+        dt = state->dt;
+        alpha = state->alpha;
+        n_pos = state->n_pos;
+        n_neg = state->n_neg;
+        best_f2 = state->best_f2;
+        best_at = state->best_at;
+        it = state->it;
+    }
+    const long it0 = it;
     auto exact_mean = [&] { return mean_force(Eigen::Map<const Positions>(f.data(), 2, n)); };
     // The hand-over test (see fire.hpp); reads only, so FIRE's path is the same with or without.
     const double mean_diameter = n > 0 ? c.diameters.mean() : 1.0;
@@ -290,7 +303,18 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
         sys.displace(dx);
         energy = sys.forces(f);
     }
-    res.iterations = it;
+    if (state) {
+        state->started = true;
+        state->v = v;
+        state->dt = dt;
+        state->alpha = alpha;
+        state->n_pos = n_pos;
+        state->n_neg = n_neg;
+        state->best_f2 = best_f2;
+        state->best_at = best_at;
+        state->it = it;
+    }
+    res.iterations = it - it0;
     res.energy = energy;
     res.mean_force = exact_mean();
     res.stress = sys.stress();

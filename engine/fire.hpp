@@ -94,9 +94,23 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
 // f_c = 2 A P / (N_c <sigma>) is the virial estimate of the mean contact force (N_c contacts,
 // <sigma> the mean diameter). No test while P <= 0 or there are no contacts (an unjammed state
 // is left to FIRE). handover = 0 is minimize_fire.
+//
+// `state` (may be null) carries FIRE's dynamics between calls: a call given the state a previous
+// call left, with c and the model (its neighbour list) as that call left them, continues
+// exactly as the uninterrupted run would have (a Newton finish that gives up restores those and
+// resumes FIRE, so FIRE, not the attempt, keeps choosing the basin).
+struct FireState {
+    bool started = false;
+    VecX v;  // velocities of every dof
+    double dt = 0, alpha = 0;
+    long n_pos = 0, n_neg = 0;
+    double best_f2 = 0;  // stall detection
+    long best_at = 0;
+    long it = 0;  // iterations so far (max_iterations counts them all)
+};
 FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& params,
                                   const BoxDofs& box, const RunControl* control,
                                   const FireObserver& observer, long observe_every,
-                                  double handover);
+                                  double handover, FireState* state);
 
 }  // namespace jam

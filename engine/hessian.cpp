@@ -19,9 +19,15 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
     const int n = c.size();
     h.rattler = find_rattlers(n, contacts);
     h.dof.assign(n, -1);
+    std::vector<char> touching(n, 0);
+    if (opt.rattler_model)
+        for (const Contact& ct : contacts) touching[ct.i] = touching[ct.j] = 1;
     int m = 0;
     for (int j = 0; j < n; ++j) {
-        if (h.rattler[j]) continue;
+        if (h.rattler[j]) {
+            if (touching[j]) h.dof[j] = 2 * m++;
+            continue;
+        }
         if (opt.pin && h.pinned < 0) {
             h.pinned = j;
             continue;
@@ -39,8 +45,32 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
 
     std::vector<Eigen::Triplet<double>> trip;
     trip.reserve(16 * contacts.size());
+    // Gauss-Newton block of a contact with a rattler (see HessianOptions::rattler_model).
+    auto rattler_block = [&](const Contact& ct) {
+        const int a = h.dof[ct.i], b = h.dof[ct.j];
+        const double r = ct.rij.norm();
+        const double s = 0.5 * (c.diameters[ct.i] + c.diameters[ct.j]);
+        const PairCurvature cv = pair_curvature(pot, r, s);
+        const Vec2 nhat = ct.rij / r;
+        const Mat2 K = cv.k * nhat * nhat.transpose();
+        for (int p = 0; p < 2; ++p) {
+            for (int q = 0; q < 2; ++q) {
+                if (a >= 0) trip.emplace_back(a + p, a + q, K(p, q));
+                if (b >= 0) trip.emplace_back(b + p, b + q, K(p, q));
+                if (a >= 0 && b >= 0) {
+                    trip.emplace_back(a + p, b + q, -K(p, q));
+                    trip.emplace_back(b + p, a + q, -K(p, q));
+                }
+            }
+            if (a >= 0 && h.rattler[ct.i]) trip.emplace_back(a + p, a + p, opt.rattler_shift * cv.k);
+            if (b >= 0 && h.rattler[ct.j]) trip.emplace_back(b + p, b + p, opt.rattler_shift * cv.k);
+        }
+    };
     for (const Contact& ct : contacts) {
-        if (h.rattler[ct.i] || h.rattler[ct.j]) continue;
+        if (h.rattler[ct.i] || h.rattler[ct.j]) {
+            if (opt.rattler_model) rattler_block(ct);
+            continue;
+        }
         ++h.n_contacts;
         const int a = h.dof[ct.i], b = h.dof[ct.j];  // -1: pinned
         const double r = ct.rij.norm();

@@ -38,6 +38,12 @@ struct HessianOptions {
     double pressure = 0;    // P0 of the enthalpy U + P0 A (with dilation; 0: the energy)
     bool pin = true;        // pin one non-rattler (removes translations)
     bool stress_terms = true;  // the exact mixed columns (false: affine K e, K d)
+    // Rattlers in contact get dofs too, their contacts only the normal (Gauss-Newton) block
+    // U'' n n^T (the tangential U'/r < 0 makes a rattler's exact block indefinite), and their
+    // diagonal a shift of rattler_shift * U'': a Newton model that moves a one-contact harmonic
+    // rattler exactly to touching in one step, together with the backbone. Not the Hessian.
+    bool rattler_model = false;
+    double rattler_shift = 1e-6;
 };
 
 struct Hessian {
@@ -47,7 +53,8 @@ struct Hessian {
     // then dilation); k = 0, 1 or 2 columns.
     Eigen::MatrixXd mixed;  // (particle dofs) x k
     Eigen::MatrixXd box;    // k x k
-    std::vector<int> dof;   // first dof of particle j (2 consecutive), -1: rattler or pinned
+    std::vector<int> dof;   // first dof of particle j (2 consecutive), -1: no dofs (a rattler
+                            // (in contact, with rattler_model: dofs), or the pinned disk)
     std::vector<bool> rattler;
     int pinned = -1;  // the pinned particle (-1: none)
     int n_rattlers = 0;

@@ -5,6 +5,8 @@
 #include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "engine/errors.hpp"
 #include "engine/hessian.hpp"
@@ -43,6 +45,7 @@ struct Eval {
     double grad_s = 0;      // dH/ds (box scale), = tr(virial) + 2 P0 A
     double merit = 0;       // |F|^2 with FIRE's box forces (-L_x sigma_xy, (2A/L_x)(P - P0))
     double mean = 0;        // mean |f_j|
+    int n_contacts = 0;
     bool finite = true;
 };
 
@@ -66,6 +69,7 @@ class Finisher {
         const ForceResult r = model_.compute(c_, e.f);
         const double area = c_.box.area();
         e.energy = r.energy;
+        e.n_contacts = r.n_contacts;
         e.stress = r.virial / area;
         e.grad_g = r.virial(0, 1);
         const double p0 = box_.pressure.value_or(0.0);
@@ -99,8 +103,14 @@ class Finisher {
             if (control && control->checkpoint()) return Outcome::Stopped;
             VecX dr;
             double dg = 0, ds = 0;
+            if (std::getenv("JAM_NEWTON_DEBUG"))
+                std::fprintf(stderr, "newton it %d mean %.3e merit %.3e E %.17g\n", it, cur.mean,
+                             cur.merit, cur.objective);
             if (!newton_step(cur, dr, dg, ds)) return Outcome::Fallback;
-            if (!line_search(cur, dr, dg, ds)) return Outcome::Fallback;
+            if (!line_search(cur, dr, dg, ds)) {
+                if (std::getenv("JAM_NEWTON_DEBUG")) std::fprintf(stderr, "  line search failed\n");
+                return Outcome::Fallback;
+            }
         }
     }
 
@@ -108,7 +118,9 @@ class Finisher {
     // Schur complement of the box block)?
     bool positive_definite() {
         const ContactList contacts = model_.contacts(c_);
-        const Hessian h = assemble_hessian(c_, contacts, model_.potential(), opt_);
+        HessianOptions exact = opt_;
+        exact.rattler_model = false;
+        const Hessian h = assemble_hessian(c_, contacts, model_.potential(), exact);
         if (h.particle_dofs() == 0) return false;
         if (!factorize(h)) return false;
         if (h.box_dofs() == 0) return true;
@@ -152,10 +164,15 @@ class Finisher {
     // The Newton step (dr: 2N lab displacements; dg, ds: box strain and scale increments).
     bool newton_step(const Eval& cur, VecX& dr, double& dg, double& ds) {
         const ContactList contacts = model_.contacts(c_);
-        const Hessian h = assemble_hessian(c_, contacts, model_.potential(), opt_);
+        HessianOptions model = opt_;
+        model.rattler_model = true;
+        const Hessian h = assemble_hessian(c_, contacts, model_.potential(), model);
         const int n = c_.size();
         if (h.particle_dofs() == 0) return false;
-        if (!factorize(h)) return false;
+        if (!factorize(h)) {
+            if (std::getenv("JAM_NEWTON_DEBUG")) std::fprintf(stderr, "  not PD\n");
+            return false;
+        }
         const int k = h.box_dofs();
         if (k > 0 && !schur_positive(h)) return false;
         VecX grad(h.particle_dofs());
@@ -175,7 +192,6 @@ class Finisher {
         dr = VecX::Zero(2 * n);
         for (int j = 0; j < n; ++j)
             if (h.dof[j] >= 0) dr.segment<2>(2 * j) = dp.segment<2>(h.dof[j]);
-        rattler_steps(h, contacts, cur, dr);
         // No net translation (the pinned disk fixes it arbitrarily): FIRE keeps the centre of
         // mass where it is (sum F = 0), and so the two land on the same positions.
         Eigen::Map<Positions> d(dr.data(), 2, n);
@@ -186,42 +202,12 @@ class Finisher {
         dg = h.shear_col >= 0 ? db[h.shear_col] : 0.0;
         ds = h.dilation_col >= 0 ? db[h.dilation_col] : 0.0;
         if (!dr.allFinite() || !std::isfinite(dg) || !std::isfinite(ds)) return false;
+        if (std::getenv("JAM_NEWTON_DEBUG"))
+            std::fprintf(stderr, "  step max %.3e dg %.3e ds %.3e rattlers %d\n", std::sqrt(max2), dg,
+                         ds, h.n_rattlers);
         if (max2 > np_.max_step * np_.max_step) return false;
         if (std::abs(dg) > np_.max_box_step || std::abs(ds) > np_.max_box_step) return false;
         return true;
-    }
-
-    // Rattlers in contact: a Gauss-Newton step on their own contacts (normal stiffness only,
-    // sum U'' n n^T, pseudo-inverse), which for the harmonic contact moves a one-contact rattler
-    // exactly to touching. Their contacts are not in the Hessian (its tangential terms make a
-    // rattler's block indefinite).
-    void rattler_steps(const Hessian& h, const ContactList& contacts, const Eval& cur, VecX& dr) {
-        if (h.n_rattlers == 0) return;
-        std::vector<Mat2> kr(h.rattler.size(), Mat2::Zero());
-        std::vector<char> touched(h.rattler.size(), 0);
-        for (const Contact& ct : contacts) {
-            if (!h.rattler[ct.i] && !h.rattler[ct.j]) continue;
-            const double r = ct.rij.norm();
-            const double s = 0.5 * (c_.diameters[ct.i] + c_.diameters[ct.j]);
-            const PairCurvature cv = pair_curvature(model_.potential(), r, s);
-            const Vec2 nh = ct.rij / r;
-            const Mat2 kn = cv.k * nh * nh.transpose();
-            for (int q : {ct.i, ct.j})
-                if (h.rattler[q]) kr[q] += kn, touched[q] = 1;
-        }
-        for (size_t j = 0; j < kr.size(); ++j) {
-            if (!touched[j]) continue;
-            Eigen::SelfAdjointEigenSolver<Mat2> es(kr[j]);
-            const Vec2 lam = es.eigenvalues();
-            const Vec2 f = cur.f.col(static_cast<Eigen::Index>(j));
-            Vec2 step = Vec2::Zero();
-            for (int q = 0; q < 2; ++q)
-                if (lam[q] > 1e-12 * lam.cwiseAbs().maxCoeff()) {
-                    const Vec2 v = es.eigenvectors().col(q);
-                    step += v * (v.dot(f) / lam[q]);
-                }
-            dr.segment<2>(2 * static_cast<Eigen::Index>(j)) = step;
-        }
     }
 
     void apply(const VecX& dr, double dg, double ds, double a) {
@@ -231,7 +217,8 @@ class Finisher {
     }
 
     // Backtracking from the full step; a trial is accepted when the objective does not rise
-    // beyond round-off and |F| falls. Restores the start state if none is.
+    // beyond round-off and |F| falls (or the number of contacts changed). Restores the start
+    // state if none is.
     bool line_search(Eval& cur, const VecX& dr, double dg, double ds) {
         const Positions p0 = c_.positions;
         const Images i0 = c_.images;
@@ -243,8 +230,13 @@ class Finisher {
         for (int t = 0; t < np_.line_search; ++t, a *= 0.5) {
             apply(dr, dg, ds, a);
             Eval trial = eval();
+            if (std::getenv("JAM_NEWTON_DEBUG"))
+                std::fprintf(stderr, "    trial a=%g dE=%.3e (tol %.1e) merit %.3e -> %.3e\n", a,
+                             trial.objective - cur.objective, tol, cur.merit, trial.merit);
+            // |F| may rise when the step makes or breaks a contact (the model knew only the
+            // old network); the next iteration then solves on the new one.
             if (trial.finite && trial.objective <= cur.objective + tol &&
-                trial.merit < cur.merit) {
+                (trial.merit < cur.merit || trial.n_contacts != cur.n_contacts)) {
                 cur = std::move(trial);
                 return true;
             }
@@ -292,12 +284,11 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
     long iterations = 0, builds = 0;
     double handover = newton.switch_tol;
     bool fire_only = false;
+    FireState fs;
     for (int attempt = 0;; ++attempt) {
-        FireParams fp = fire;
-        fp.max_iterations = std::max(0L, fire.max_iterations - iterations);
         const double h = fire_only || attempt > newton.max_fallbacks ? 0.0 : handover;
-        FireResult fr = minimize_fire_handover(c, model, fp, box, control, observer,
-                                               observe_every, h);
+        FireResult fr = minimize_fire_handover(c, model, fire, box, control, observer,
+                                               observe_every, h, &fs);
         iterations += fr.iterations;
         builds += fr.list_builds;
         if (!fr.handed_over) {
@@ -306,7 +297,10 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
             fr.newton_stats = st;
             return fr;
         }
-        const Configuration saved = c;  // the state FIRE handed over
+        // FIRE's state at the hand-over, neighbour list included: a finish that gives up
+        // restores it, and FIRE goes on exactly as FIRE alone would have.
+        const Configuration saved = c;
+        const EnergyModel saved_model = model;
         const long b0 = model.neighbor_list().builds();
         const auto t0 = Clock::now();
         Outcome o;
@@ -317,6 +311,8 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
             o = fin.run(control, e);
         }
         st.seconds += since(t0);
+        if (std::getenv("JAM_NEWTON_DEBUG"))
+            std::fprintf(stderr, "finish at FIRE it %ld: outcome %d\n", fs.it, int(o));
         builds += model.neighbor_list().builds() - b0;
         if (o == Outcome::Converged || o == Outcome::Stopped || o == Outcome::NonFinite) {
             FireResult out;
@@ -333,12 +329,9 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
             return out;
         }
         ++st.fallbacks;
-        if (o == Outcome::Saddle) {
-            // Converged onto a saddle: back to where FIRE handed over, and FIRE alone from there.
-            c = saved;
-            model.neighbor_list().invalidate();
-            fire_only = true;
-        }
+        c = saved;
+        model = saved_model;
+        if (o == Outcome::Saddle) fire_only = true;  // FIRE alone from here
         handover *= 1e-2;
     }
 }

@@ -1,0 +1,201 @@
+// FIRE then Newton (engine/newton.hpp) against FIRE alone: the same minimum (positions of the
+// non-rattlers to 1e-10, energy and stress to 1e-12 relative) on plain, shear-stabilised and
+// constant-pressure relaxations; the same AQS stress series and plastic events; the same
+// phi_J0 from training. Rattlers are not compared: with no contacts at a minimum, where each
+// stops is the minimiser's doing, not the energy's; and positions are compared up to a common
+// translation (a zero mode; both minimisers keep the centre of mass of all disks, rattlers
+// included, so the backbone's differs by the rattlers' different stops over N).
+//
+// For the same-minimum tests FIRE alone runs to mean |f| < 1e-15: at the default 1e-14 its own
+// distance from the minimum along the soft modes is ~1e-12 in stress (measured: 1.1e-12 between
+// FIRE at 1e-14 and FIRE at 1e-15 on seed 2), the size of the tolerance, while Newton's finish
+// ends near 1e-15 (quadratic convergence).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/newton.hpp"
+#include "engine/observables.hpp"
+#include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/training.hpp"
+
+using namespace jam;
+
+namespace {
+
+struct Pair {
+    Configuration fire, newton;
+    FireResult rf, rn;
+};
+
+Pair relax_both(const Configuration& start, const BoxDofs& dofs) {
+    Pair p{start, start, {}, {}};
+    EnergyModel mf, mn;
+    FireParams tight;
+    tight.ftol = 1e-15;
+    tight.box_tol = 1e-15;
+    p.rf = minimize_fire(p.fire, mf, tight, dofs);
+    p.rn = minimize(p.newton, mn, FireParams{}, NewtonParams{}, dofs);
+    return p;
+}
+
+void expect_same_minimum(const Pair& p) {
+    ASSERT_TRUE(p.rf.converged());
+    ASSERT_TRUE(p.rn.converged());
+    // The finish must have been Newton's, or this compares FIRE with itself.
+    EXPECT_TRUE(p.rn.newton);
+    EXPECT_GT(p.rn.newton_stats.solves, 0);
+    EXPECT_LT(p.rn.iterations, p.rf.iterations);
+    EXPECT_NEAR(p.rn.energy, p.rf.energy, 1e-12 * std::abs(p.rf.energy));
+    EXPECT_LT((p.rn.stress - p.rf.stress).norm(), 1e-12 * p.rf.stress.norm());
+    const Box& bf = p.fire.box;
+    const Box& bn = p.newton.box;
+    EXPECT_NEAR(bn.lx(), bf.lx(), 1e-12 * bf.lx());
+    EXPECT_NEAR(bn.strain(), bf.strain(), 1e-10);
+    Configuration probe = p.fire;
+    EnergyModel m;
+    const std::vector<bool> rattler = find_rattlers(probe.size(), m.contacts(probe));
+    auto diff = [&](int j) {
+        return Vec2(bf.minimum_image(p.newton.positions.col(j) - p.fire.positions.col(j)));
+    };
+    Vec2 shift = Vec2::Zero();
+    int compared = 0;
+    for (int j = 0; j < p.fire.size(); ++j)
+        if (!rattler[j]) shift += diff(j), ++compared;
+    shift /= std::max(compared, 1);
+    EXPECT_LT(shift.norm(), 1e-6);  // a translation by the rattlers' share, no more
+    double worst = 0;
+    for (int j = 0; j < p.fire.size(); ++j)
+        if (!rattler[j]) worst = std::max(worst, (diff(j) - shift).norm());
+    EXPECT_GT(compared, p.fire.size() / 2);
+    EXPECT_LT(worst, 1e-10) << "largest non-rattler displacement between the two minima";
+}
+
+Configuration start(int n, double phi, std::uint64_t seed) {
+    return random_packing({.n = n, .phi = phi, .seed = seed});
+}
+
+TEST(Newton, SameMinimumAsFirePlain) {
+    for (std::uint64_t seed : {1, 2}) expect_same_minimum(relax_both(start(256, 0.90, seed), {}));
+}
+
+TEST(Newton, SameMinimumAsFireShearStabilised) {
+    for (std::uint64_t seed : {3, 4})
+        expect_same_minimum(relax_both(start(256, 0.88, seed), {.shear = true, .pressure = {}}));
+}
+
+TEST(Newton, SameMinimumAsFireConstantPressure) {
+    expect_same_minimum(relax_both(start(256, 0.88, 5), {.shear = false, .pressure = 1e-2}));
+    expect_same_minimum(relax_both(start(256, 0.88, 6), {.shear = true, .pressure = 2e-3}));
+}
+
+TEST(Newton, FinalHessianIsPositiveDefinite) {
+    Configuration c = start(256, 0.90, 7);
+    EnergyModel m;
+    const FireResult r = minimize(c, m, FireParams{}, NewtonParams{});
+    ASSERT_TRUE(r.newton);
+    EXPECT_TRUE(hessian_positive_definite(c, m));
+    EXPECT_GE(r.newton_stats.factorizations, r.newton_stats.solves + 1);  // the final check
+}
+
+TEST(Newton, DisabledIsExactlyFire) {
+    Configuration a = start(128, 0.9, 8), b = a;
+    EnergyModel ma, mb;
+    NewtonParams off;
+    off.enabled = false;
+    const FireResult ra = minimize_fire(a, ma, FireParams{});
+    const FireResult rb = minimize(b, mb, FireParams{}, off);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(ra.iterations, rb.iterations);
+    EXPECT_EQ(rb.newton_stats.solves, 0);
+    EXPECT_EQ(minimizer_name(off), "fire");
+    EXPECT_EQ(minimizer_name(NewtonParams{}), "fire+newton");
+}
+
+TEST(Newton, HandoverDoesNotChangeFiresPath) {
+    // A FIRE run handed over and resumed (FireState, same configuration and model) continues
+    // exactly as the uninterrupted run: the fallback path is FIRE's own.
+    Configuration a = start(128, 0.9, 9), b = a;
+    EnergyModel ma, mb;
+    const FireResult ra = minimize_fire(a, ma, FireParams{});
+    FireState st;
+    const FireResult h = minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000,
+                                                1e-4, &st);
+    ASSERT_TRUE(h.handed_over);
+    const FireResult rb =
+        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 0.0, &st);
+    EXPECT_FALSE(rb.handed_over);
+    EXPECT_EQ(h.iterations + rb.iterations, ra.iterations);
+    EXPECT_EQ(a, b);
+}
+
+// AQS at phi = 0.90 with dgamma = 1e-3: the stress series and the plastic events both ways.
+void expect_same_shear_series(int n, std::uint64_t seed, int steps) {
+    Configuration c = start(n, 0.90, seed);
+    ProtocolContext ctx;
+    ctx.newton.enabled = false;
+    minimize(c, ctx.model, ctx.fire, ctx.newton);
+    ShearParams sp;
+    sp.schedule.fixed_dgamma = 1e-3;
+    sp.schedule.gamma_max = steps * 1e-3;
+    sp.frame_every = 0;
+    Configuration a = c, b = c;
+    const ShearResult ra = shear(a, sp, ctx);
+    ProtocolContext cn;
+    const ShearResult rb = shear(b, sp, cn);
+    ASSERT_EQ(ra.records.size(), rb.records.size());
+    ASSERT_EQ(static_cast<int>(ra.records.size()), steps + 1);
+    int plastic = 0, finished = 0;
+    for (size_t k = 0; k < ra.records.size(); ++k) {
+        const ShearRecord &x = ra.records[k], &y = rb.records[k];
+        // 1e-9 of the stress scale (sigma_xy itself crosses zero).
+        const double scale = std::max(std::abs(x.sigma_xy), x.pressure);
+        EXPECT_NEAR(y.sigma_xy, x.sigma_xy, 1e-9 * scale) << "step " << k;
+        EXPECT_EQ(y.plastic, x.plastic) << "step " << k;
+        plastic += x.plastic;
+        finished += y.newton_solves > 0;
+    }
+    EXPECT_GT(plastic, 0) << "no plastic event: the run tests too little";
+    EXPECT_GT(finished, steps / 2) << "Newton finished too few steps";
+}
+
+TEST(Newton, SameAqsStressSeriesN256) { expect_same_shear_series(256, 1, 100); }
+
+TEST(Newton, SlowSameAqsStressSeriesN1156) {
+    for (std::uint64_t seed : {1, 2, 3}) expect_same_shear_series(1156, seed, 200);
+}
+
+// Training both ways: phi_J0 on the 1e-6 grid.
+int branched_trainings(int n, double phi_max, int seeds) {
+    int branched = 0;
+    for (int s = 0; s < seeds; ++s) {
+        TrainingParams tp;
+        tp.phi_max = phi_max;
+        double phi_j[2];
+        for (int way = 0; way < 2; ++way) {
+            Configuration c = start(n, 0.8395, 100 + s);
+            ProtocolContext ctx;
+            ctx.newton.enabled = way == 1;
+            const TrainingResult r = train(c, tp, ctx);
+            EXPECT_TRUE(r.failure.empty()) << r.failure;
+            if (way == 1) {
+                EXPECT_GT(r.newton_solves, 0);
+            }
+            phi_j[way] = r.phi_j0;
+        }
+        if (std::abs(phi_j[0] - phi_j[1]) > 1e-9) {
+            ++branched;
+            std::printf("seed %d: phi_J0 %.7f (FIRE) vs %.7f (FIRE+Newton)\n", 100 + s, phi_j[0],
+                        phi_j[1]);
+        }
+    }
+    return branched;
+}
+
+TEST(Newton, SameTrainedPhiJ0N128) { EXPECT_EQ(branched_trainings(128, 0.86, 2), 0); }
+
+TEST(Newton, SlowSameTrainedPhiJ0N256EightSeeds) {
+    EXPECT_EQ(branched_trainings(256, 1.2, 8), 0);
+}
+
+}  // namespace
