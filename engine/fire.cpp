@@ -117,8 +117,8 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
 
 FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& prm,
                                   const BoxDofs& box, const RunControl* control,
-                                  const FireObserver& observer, long observe_every,
-                                  double handover, FireState* state) {
+                                  const FireObserver& observer, long observe_every, double handover,
+                                  FireState* state) {
     throw_if_problems(prm.problems(), "minimize");
     if (box.pressure && !(*box.pressure > 0))
         throw InputError("minimize: target pressure must be positive");
@@ -163,8 +163,7 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
         const double fs = handover * fc;
         if (!(fp2 < fs * fs * n * n)) return false;  // mean <= rms: cheap rejection
         if (box.shear && !(std::abs(sys.stress()(0, 1)) < handover * p)) return false;
-        if (box.pressure && !(std::abs(p - *box.pressure) < handover * *box.pressure))
-            return false;
+        if (box.pressure && !(std::abs(p - *box.pressure) < handover * *box.pressure)) return false;
         return exact_mean() < fs;
     };
 

@@ -110,7 +110,7 @@ struct FireState {
 };
 FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& params,
                                   const BoxDofs& box, const RunControl* control,
-                                  const FireObserver& observer, long observe_every,
-                                  double handover, FireState* state);
+                                  const FireObserver& observer, long observe_every, double handover,
+                                  FireState* state);
 
 }  // namespace jam

@@ -1,5 +1,9 @@
 #include "engine/hessian.hpp"
 
+#include <Eigen/OrderingMethods>
+#include <numeric>
+
+#include "engine/errors.hpp"
 #include "engine/observables.hpp"
 
 namespace jam {
@@ -13,6 +17,26 @@ PairCurvature pair_curvature(const Potential& pot, double r, double s) {
         pot);
 }
 
+std::vector<int> contact_graph_order(int n, const ContactList& contacts) {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(2 * contacts.size() + n);
+    for (int j = 0; j < n; ++j) t.emplace_back(j, j, 1.0);
+    for (const Contact& ct : contacts) {
+        t.emplace_back(ct.i, ct.j, 1.0);
+        t.emplace_back(ct.j, ct.i, 1.0);
+    }
+    Eigen::SparseMatrix<double> g(n, n);
+    g.setFromTriplets(t.begin(), t.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
+    Eigen::AMDOrdering<int> amd;
+    amd(g, perm);
+    // Eigen's orderings return the inverse permutation (perm[new] = old; SimplicialCholesky
+    // permutes by its inverse).
+    std::vector<int> rank(n);
+    for (int q = 0; q < n; ++q) rank[perm.indices()[q]] = q;
+    return rank;
+}
+
 Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, const Potential& pot,
                          const HessianOptions& opt) {
     Hessian h;
@@ -23,13 +47,23 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
     if (opt.rattler_model)
         for (const Contact& ct : contacts) touching[ct.i] = touching[ct.j] = 1;
     int m = 0;
-    for (int j = 0; j < n; ++j) {
+    std::vector<int> by_rank(n);
+    std::iota(by_rank.begin(), by_rank.end(), 0);
+    if (!opt.rank.empty()) {
+        JAM_ASSERT(static_cast<int>(opt.rank.size()) == n,
+                   "HessianOptions::rank: one per particle");
+        for (int j = 0; j < n; ++j) by_rank[opt.rank[j]] = j;
+    }
+    for (int j = 0; j < n; ++j)
+        if (!h.rattler[j] && opt.pin) {
+            h.pinned = j;
+            break;
+        }
+    for (int q = 0; q < n; ++q) {
+        const int j = by_rank[q];
+        if (j == h.pinned) continue;
         if (h.rattler[j]) {
             if (touching[j]) h.dof[j] = 2 * m++;
-            continue;
-        }
-        if (opt.pin && h.pinned < 0) {
-            h.pinned = j;
             continue;
         }
         h.dof[j] = 2 * m++;
@@ -45,6 +79,10 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
 
     std::vector<Eigen::Triplet<double>> trip;
     trip.reserve(16 * contacts.size());
+    const bool lower = opt.lower_only;
+    auto put = [&](int r, int col, double v) {
+        if (!lower || r >= col) trip.emplace_back(r, col, v);
+    };
     // Gauss-Newton block of a contact with a rattler (see HessianOptions::rattler_model).
     auto rattler_block = [&](const Contact& ct) {
         const int a = h.dof[ct.i], b = h.dof[ct.j];
@@ -55,15 +93,17 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
         const Mat2 K = cv.k * nhat * nhat.transpose();
         for (int p = 0; p < 2; ++p) {
             for (int q = 0; q < 2; ++q) {
-                if (a >= 0) trip.emplace_back(a + p, a + q, K(p, q));
-                if (b >= 0) trip.emplace_back(b + p, b + q, K(p, q));
+                if (a >= 0) put(a + p, a + q, K(p, q));
+                if (b >= 0) put(b + p, b + q, K(p, q));
                 if (a >= 0 && b >= 0) {
-                    trip.emplace_back(a + p, b + q, -K(p, q));
-                    trip.emplace_back(b + p, a + q, -K(p, q));
+                    put(a + p, b + q, -K(p, q));
+                    put(b + p, a + q, -K(p, q));
                 }
             }
-            if (a >= 0 && h.rattler[ct.i]) trip.emplace_back(a + p, a + p, opt.rattler_shift * cv.k);
-            if (b >= 0 && h.rattler[ct.j]) trip.emplace_back(b + p, b + p, opt.rattler_shift * cv.k);
+            if (a >= 0 && h.rattler[ct.i])
+                trip.emplace_back(a + p, a + p, opt.rattler_shift * cv.k);
+            if (b >= 0 && h.rattler[ct.j])
+                trip.emplace_back(b + p, b + p, opt.rattler_shift * cv.k);
         }
     };
     for (const Contact& ct : contacts) {
@@ -82,11 +122,11 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
             cv.k * nhat * nhat.transpose() + cv.t * (Mat2::Identity() - nhat * nhat.transpose());
         for (int p = 0; p < 2; ++p)
             for (int q = 0; q < 2; ++q) {
-                if (a >= 0) trip.emplace_back(a + p, a + q, K(p, q));
-                if (b >= 0) trip.emplace_back(b + p, b + q, K(p, q));
+                if (a >= 0) put(a + p, a + q, K(p, q));
+                if (b >= 0) put(b + p, b + q, K(p, q));
                 if (a >= 0 && b >= 0) {
-                    trip.emplace_back(a + p, b + q, -K(p, q));
-                    trip.emplace_back(b + p, a + q, -K(p, q));
+                    put(a + p, b + q, -K(p, q));
+                    put(b + p, a + q, -K(p, q));
                 }
             }
         if (k == 0) continue;

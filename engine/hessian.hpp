@@ -33,10 +33,10 @@
 namespace jam {
 
 struct HessianOptions {
-    bool shear = false;     // a box-strain coordinate g
-    bool dilation = false;  // a box-scale coordinate s
-    double pressure = 0;    // P0 of the enthalpy U + P0 A (with dilation; 0: the energy)
-    bool pin = true;        // pin one non-rattler (removes translations)
+    bool shear = false;        // a box-strain coordinate g
+    bool dilation = false;     // a box-scale coordinate s
+    double pressure = 0;       // P0 of the enthalpy U + P0 A (with dilation; 0: the energy)
+    bool pin = true;           // pin one non-rattler (removes translations)
     bool stress_terms = true;  // the exact mixed columns (false: affine K e, K d)
     // Rattlers in contact get dofs too, their contacts only the normal (Gauss-Newton) block
     // U'' n n^T (the tangential U'/r < 0 makes a rattler's exact block indefinite), and their
@@ -44,7 +44,16 @@ struct HessianOptions {
     // rattler exactly to touching in one step, together with the backbone. Not the Hessian.
     bool rattler_model = false;
     double rattler_shift = 1e-6;
+    bool lower_only = false;  // store the lower triangle only (what a Cholesky solver reads)
+    // Dof numbering: particles in increasing rank[j] (a fill-reducing order, e.g.
+    // contact_graph_order); empty: by index. The pinned disk is the lowest-index non-rattler.
+    std::vector<int> rank;
 };
+
+// A fill-reducing order of the particles (approximate minimum degree on the contact graph,
+// Eigen's AMD): rank[j] for every particle. Numbering the dofs in it keeps the Cholesky factor
+// of the Hessian sparse while the symbolic analysis runs in natural order.
+std::vector<int> contact_graph_order(int n, const ContactList& contacts);
 
 struct Hessian {
     // Particle block over the free particle dofs (symmetric, both triangles stored).
@@ -59,7 +68,7 @@ struct Hessian {
     int pinned = -1;  // the pinned particle (-1: none)
     int n_rattlers = 0;
     int shear_col = -1, dilation_col = -1;  // columns of `mixed` (-1: absent)
-    long n_contacts = 0;  // contacts between non-rattlers (the network assembled)
+    long n_contacts = 0;                    // contacts between non-rattlers (the network assembled)
     int particle_dofs() const { return static_cast<int>(particles.rows()); }
     int box_dofs() const { return static_cast<int>(box.rows()); }
 };

@@ -5,8 +5,6 @@
 #include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "engine/errors.hpp"
 #include "engine/hessian.hpp"
@@ -37,14 +35,14 @@ using SpMat = Eigen::SparseMatrix<double>;
 
 // The minimised function at the current state.
 struct Eval {
-    Positions f;            // particle forces, 2 x N
-    double energy = 0;      // U_tot
-    double objective = 0;   // U_tot, plus P0 A at constant pressure
+    Positions f;           // particle forces, 2 x N
+    double energy = 0;     // U_tot
+    double objective = 0;  // U_tot, plus P0 A at constant pressure
     Mat2 stress = Mat2::Zero();
-    double grad_g = 0;      // dU/dg (box strain), = A sigma_xy
-    double grad_s = 0;      // dH/ds (box scale), = tr(virial) + 2 P0 A
-    double merit = 0;       // |F|^2 with FIRE's box forces (-L_x sigma_xy, (2A/L_x)(P - P0))
-    double mean = 0;        // mean |f_j|
+    double grad_g = 0;  // dU/dg (box strain), = A sigma_xy
+    double grad_s = 0;  // dH/ds (box scale), = tr(virial) + 2 P0 A
+    double merit = 0;   // |F|^2 with FIRE's box forces (-L_x sigma_xy, (2A/L_x)(P - P0))
+    double mean = 0;    // mean |f_j|
     int n_contacts = 0;
     bool finite = true;
 };
@@ -61,6 +59,7 @@ class Finisher {
         opt_.pressure = box.pressure.value_or(0.0);
         opt_.pin = true;
         opt_.stress_terms = true;
+        opt_.lower_only = true;
     }
 
     Eval eval() {
@@ -103,14 +102,8 @@ class Finisher {
             if (control && control->checkpoint()) return Outcome::Stopped;
             VecX dr;
             double dg = 0, ds = 0;
-            if (std::getenv("JAM_NEWTON_DEBUG"))
-                std::fprintf(stderr, "newton it %d mean %.3e merit %.3e E %.17g\n", it, cur.mean,
-                             cur.merit, cur.objective);
             if (!newton_step(cur, dr, dg, ds)) return Outcome::Fallback;
-            if (!line_search(cur, dr, dg, ds)) {
-                if (std::getenv("JAM_NEWTON_DEBUG")) std::fprintf(stderr, "  line search failed\n");
-                return Outcome::Fallback;
-            }
+            if (!line_search(cur, dr, dg, ds)) return Outcome::Fallback;
         }
     }
 
@@ -118,6 +111,7 @@ class Finisher {
     // Schur complement of the box block)?
     bool positive_definite() {
         const ContactList contacts = model_.contacts(c_);
+        if (opt_.rank.empty()) opt_.rank = contact_graph_order(c_.size(), contacts);
         HessianOptions exact = opt_;
         exact.rattler_model = false;
         const Hessian h = assemble_hessian(c_, contacts, model_.potential(), exact);
@@ -134,8 +128,7 @@ class Finisher {
         const auto nnz = static_cast<size_t>(a.nonZeros());
         const bool same =
             analysed_ && a.rows() == rows_ && outer_.size() == static_cast<size_t>(a.cols() + 1) &&
-            inner_.size() == nnz &&
-            std::equal(outer_.begin(), outer_.end(), a.outerIndexPtr()) &&
+            inner_.size() == nnz && std::equal(outer_.begin(), outer_.end(), a.outerIndexPtr()) &&
             std::equal(inner_.begin(), inner_.end(), a.innerIndexPtr());
         if (!same) {
             ldlt_.analyzePattern(a);
@@ -164,15 +157,13 @@ class Finisher {
     // The Newton step (dr: 2N lab displacements; dg, ds: box strain and scale increments).
     bool newton_step(const Eval& cur, VecX& dr, double& dg, double& ds) {
         const ContactList contacts = model_.contacts(c_);
+        if (opt_.rank.empty()) opt_.rank = contact_graph_order(c_.size(), contacts);
         HessianOptions model = opt_;
         model.rattler_model = true;
         const Hessian h = assemble_hessian(c_, contacts, model_.potential(), model);
         const int n = c_.size();
         if (h.particle_dofs() == 0) return false;
-        if (!factorize(h)) {
-            if (std::getenv("JAM_NEWTON_DEBUG")) std::fprintf(stderr, "  not PD\n");
-            return false;
-        }
+        if (!factorize(h)) return false;
         const int k = h.box_dofs();
         if (k > 0 && !schur_positive(h)) return false;
         VecX grad(h.particle_dofs());
@@ -202,9 +193,6 @@ class Finisher {
         dg = h.shear_col >= 0 ? db[h.shear_col] : 0.0;
         ds = h.dilation_col >= 0 ? db[h.dilation_col] : 0.0;
         if (!dr.allFinite() || !std::isfinite(dg) || !std::isfinite(ds)) return false;
-        if (std::getenv("JAM_NEWTON_DEBUG"))
-            std::fprintf(stderr, "  step max %.3e dg %.3e ds %.3e rattlers %d\n", std::sqrt(max2), dg,
-                         ds, h.n_rattlers);
         if (max2 > np_.max_step * np_.max_step) return false;
         if (std::abs(dg) > np_.max_box_step || std::abs(ds) > np_.max_box_step) return false;
         return true;
@@ -230,9 +218,6 @@ class Finisher {
         for (int t = 0; t < np_.line_search; ++t, a *= 0.5) {
             apply(dr, dg, ds, a);
             Eval trial = eval();
-            if (std::getenv("JAM_NEWTON_DEBUG"))
-                std::fprintf(stderr, "    trial a=%g dE=%.3e (tol %.1e) merit %.3e -> %.3e\n", a,
-                             trial.objective - cur.objective, tol, cur.merit, trial.merit);
             // |F| may rise when the step makes or breaks a contact (the model knew only the
             // old network); the next iteration then solves on the new one.
             if (trial.finite && trial.objective <= cur.objective + tol &&
@@ -257,7 +242,8 @@ class Finisher {
     BoxDofs box_;
     NewtonStats& st_;
     HessianOptions opt_;
-    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+    // Natural order on dofs numbered in contact_graph_order (computed once per finish).
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt_;
     bool analysed_ = false;
     Eigen::Index rows_ = -1;
     std::vector<int> outer_, inner_;
@@ -287,8 +273,8 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
     FireState fs;
     for (int attempt = 0;; ++attempt) {
         const double h = fire_only || attempt > newton.max_fallbacks ? 0.0 : handover;
-        FireResult fr = minimize_fire_handover(c, model, fire, box, control, observer,
-                                               observe_every, h, &fs);
+        FireResult fr =
+            minimize_fire_handover(c, model, fire, box, control, observer, observe_every, h, &fs);
         iterations += fr.iterations;
         builds += fr.list_builds;
         if (!fr.handed_over) {
@@ -311,14 +297,12 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
             o = fin.run(control, e);
         }
         st.seconds += since(t0);
-        if (std::getenv("JAM_NEWTON_DEBUG"))
-            std::fprintf(stderr, "finish at FIRE it %ld: outcome %d\n", fs.it, int(o));
         builds += model.neighbor_list().builds() - b0;
         if (o == Outcome::Converged || o == Outcome::Stopped || o == Outcome::NonFinite) {
             FireResult out;
-            out.reason = o == Outcome::Converged
-                             ? StopReason::Converged
-                             : (o == Outcome::Stopped ? StopReason::Stopped : StopReason::NonFinite);
+            out.reason = o == Outcome::Converged ? StopReason::Converged
+                                                 : (o == Outcome::Stopped ? StopReason::Stopped
+                                                                          : StopReason::NonFinite);
             out.iterations = iterations;
             out.mean_force = e.mean;
             out.energy = e.energy;

@@ -5,17 +5,23 @@
 // dynamics choose the basin; Newton then lands on that basin's minimum in a few solves, where
 // FIRE would spend most of its iterations on the last decades of force. A Newton iteration
 // assembles the Hessian on the current contact network (hessian.hpp: rattlers out, one disk
-// pinned, the box dofs as a bordered block), factorises the particle block with Eigen's
-// SimplicialLDLT (AMD ordering; the symbolic analysis is kept while the network is unchanged),
-// solves the bordered system through the Schur complement of the box block, moves rattlers in
-// contact by a Gauss-Newton step on their own contacts, and takes the step with a backtracking
-// line search. It goes back to FIRE (continuing from the last accepted state, with a 100x
-// tighter hand-over) when the particle block or the Schur complement is not positive definite,
-// no trial of the line search lowers both the energy (within round-off) and |F|, a particle
-// would move by more than max_step, or max_solves is reached; after max_fallbacks such returns
-// FIRE alone finishes. The stop rule is FIRE's (mean |f_j| < ftol and the box tolerances, on a
-// fresh force evaluation), and the Hessian at the final state must be positive definite; if it
-// is not, the state saved at the hand-over is restored and FIRE alone finishes from there.
+// pinned, the box dofs as a bordered block; rattlers still in contact enter with the normal
+// Gauss-Newton block of their contacts), factorises the particle block with Eigen's
+// SimplicialLDLT (dofs in a minimum-degree order of the contact graph, computed once per finish;
+// the symbolic analysis is kept while the pattern is unchanged), solves the bordered system
+// through the Schur complement of the box block, removes the net translation (FIRE keeps the
+// centre of mass), and takes the step with a backtracking line search.
+//
+// Back to FIRE when the particle block or the Schur complement is not positive definite, no
+// trial of the line search lowers the energy (within round-off) together with |F| (a trial that
+// makes or breaks a contact may raise |F|: the next iteration solves on the new network), a
+// particle would move by more than max_step or the box by more than max_box_step, or max_solves
+// is reached. Going back restores FIRE's state at the hand-over exactly (velocities, time step,
+// counters, configuration and neighbour list), so FIRE continues as if never interrupted, with
+// a 100x tighter hand-over; after max_fallbacks returns FIRE alone finishes. The stop rule is
+// FIRE's (mean |f_j| < ftol and the box tolerances, on a fresh force evaluation) plus a
+// positive-definite Hessian (without the rattler blocks) factorised at the final state; if that
+// fails, FIRE's hand-over state is restored and FIRE alone finishes.
 #pragma once
 
 #include <string>
@@ -26,10 +32,12 @@
 namespace jam {
 
 struct NewtonParams {
-    bool enabled = true;       // false: FIRE alone, exactly minimize_fire (console: minimizer=fire)
-    double switch_tol = 1e-5;  // hand-over: mean |f_j| < switch_tol * mean contact force
-    int max_solves = 30;       // Newton iterations per finish before going back to FIRE
-    double max_step = 0.05;    // largest particle displacement of a Newton step (sigma_S)
+    bool enabled = true;  // false: FIRE alone, exactly minimize_fire (console: minimizer=fire)
+    // Hand-over: mean |f_j| < switch_tol * mean contact force (see test_newton and the closing
+    // note of issue 10 for how it was chosen).
+    double switch_tol = 1e-5;
+    int max_solves = 30;         // Newton iterations per finish before going back to FIRE
+    double max_step = 0.05;      // largest particle displacement of a Newton step (sigma_S)
     double max_box_step = 1e-2;  // largest box strain or relative box-length change of a step
     int line_search = 4;         // trials of the backtracking line search (1, 1/2, 1/4, ...)
     int max_fallbacks = 2;       // Newton finishes abandoned before FIRE alone finishes

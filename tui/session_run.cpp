@@ -452,7 +452,8 @@ void Session::cmd_shear(const Command& c) {
     if (!ckpt_path.empty()) {
 #if JAM_TUI_HAVE_IO
         p.checkpoint_every = c.integer("checkpoint_every");
-        p.on_checkpoint = checkpoint_writer(p, ckpt_path, outputs_.get(), minimizer_name(params_.newton));
+        p.on_checkpoint =
+            checkpoint_writer(p, ckpt_path, outputs_.get(), minimizer_name(params_.newton));
 #else
         throw InputError("shear: checkpoint= needs the storage library (built without HDF5)");
 #endif

@@ -67,8 +67,7 @@ void check_against_differences(const Configuration& c, const Potential& pot, dou
         if (h.dof[j] < 0) continue;
         for (int a = 0; a < 2; ++a) {
             const int q = 2 * j + a;
-            const VecX col =
-                (grad(q, hstep, 0, 1) - grad(q, -hstep, 0, 1)) / (2 * hstep);
+            const VecX col = (grad(q, hstep, 0, 1) - grad(q, -hstep, 0, 1)) / (2 * hstep);
             for (int full = 0; full < 2 * n; ++full) {
                 const int r = hrow(full);
                 if (r < 0) continue;

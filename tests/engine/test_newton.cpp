@@ -119,8 +119,8 @@ TEST(Newton, HandoverDoesNotChangeFiresPath) {
     EnergyModel ma, mb;
     const FireResult ra = minimize_fire(a, ma, FireParams{});
     FireState st;
-    const FireResult h = minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000,
-                                                1e-4, &st);
+    const FireResult h =
+        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 1e-4, &st);
     ASSERT_TRUE(h.handed_over);
     const FireResult rb =
         minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 0.0, &st);
@@ -194,8 +194,6 @@ int branched_trainings(int n, double phi_max, int seeds) {
 
 TEST(Newton, SameTrainedPhiJ0N128) { EXPECT_EQ(branched_trainings(128, 0.86, 2), 0); }
 
-TEST(Newton, SlowSameTrainedPhiJ0N256EightSeeds) {
-    EXPECT_EQ(branched_trainings(256, 1.2, 8), 0);
-}
+TEST(Newton, SlowSameTrainedPhiJ0N256EightSeeds) { EXPECT_EQ(branched_trainings(256, 1.2, 8), 0); }
 
 }  // namespace
