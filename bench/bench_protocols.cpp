@@ -6,10 +6,15 @@
 //   - with --ensemble R: R replicas of the sweep pipeline (training to --ensemble-phimax, default
 //     0.8415, then the state at phi_J0 + 1e-3 with its Hessian G) on one thread and on two,
 //     and the throughput ratio (target >= 1.9 on the 2 cores). Run it on an idle machine.
+//   Each measure runs with FIRE alone and with FIRE then Newton (issue 10) side by side, with
+//   FIRE iterations, Newton solves and factorisation times beside the times (--minimizer picks
+//   one; --switch sets the hand-over tolerance; --gamma the shear run's end).
 //   bench_protocols [--n N] [--phimax X] [--seed S] [--skip-train] [--skip-run]
+//                   [--minimizer both|fire|newton] [--switch X] [--gamma G]
 //                   [--ensemble R] [--ensemble-n N] [--ensemble-phimax X]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -17,6 +22,7 @@
 #include <vector>
 
 #include "bench/bench_clock.hpp"
+#include "engine/newton.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/ensemble.hpp"
 #include "engine/protocols/linear_response.hpp"
@@ -37,6 +43,8 @@ int main(int argc, char** argv) {
     int ensemble = 0, ensemble_n = 1156;
     double ensemble_phimax = 0.8415;
     FireParams fire;
+    std::string minimizer = "both";
+    double switch_tol = 0, gamma_max = 1.0;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--n") && i + 1 < argc)
             n = std::atoi(argv[++i]);
@@ -50,6 +58,12 @@ int main(int argc, char** argv) {
             fire.dt = std::atof(argv[++i]);
         else if (!std::strcmp(argv[i], "--dtmax") && i + 1 < argc)
             fire.dt_max_factor = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--minimizer") && i + 1 < argc)
+            minimizer = argv[++i];
+        else if (!std::strcmp(argv[i], "--switch") && i + 1 < argc)
+            switch_tol = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--gamma") && i + 1 < argc)
+            gamma_max = std::atof(argv[++i]);
         else if (!std::strcmp(argv[i], "--skip-run"))
             skip_run = true;
         else if (!std::strcmp(argv[i], "--ensemble") && i + 1 < argc)
@@ -61,7 +75,8 @@ int main(int argc, char** argv) {
         else {
             std::fprintf(stderr,
                          "usage: bench_protocols [--n N] [--phimax X] [--seed S] [--skip-train] "
-                         "[--skip-run] [--ensemble R] [--ensemble-n N] [--ensemble-phimax X]\n");
+                         "[--skip-run] [--minimizer both|fire|newton] [--switch X] [--gamma G] "
+                         "[--ensemble R] [--ensemble-n N] [--ensemble-phimax X]\n");
             return 2;
         }
     }
@@ -94,66 +109,107 @@ int main(int argc, char** argv) {
     RandomPackingParams rp;
     rp.n = n;
     rp.seed = seed;
+    // The minimisers side by side (issue 10): FIRE alone and FIRE then Newton.
+    std::vector<NewtonParams> ways;
+    if (minimizer != "newton") {
+        NewtonParams off;
+        off.enabled = false;
+        ways.push_back(off);
+    }
+    if (minimizer != "fire") {
+        NewtonParams on;
+        if (switch_tol > 0) on.switch_tol = switch_tol;
+        ways.push_back(on);
+    }
+    auto label = [](const NewtonParams& np) { return np.enabled ? "fire+newton" : "fire       "; };
 
-    // One AQS step at phi = 0.90.
+    // One AQS step at phi = 0.90: the same relaxed start for both, 21 steps, medians.
     {
         rp.phi = 0.90;
+        Configuration start = random_packing(rp);
+        {
+            EnergyModel m;
+            minimize_fire(start, m, fire);
+        }
+        for (const NewtonParams& np : ways) {
+            Configuration c = start;
+            ProtocolContext ctx;
+            ctx.fire = fire;
+            ctx.newton = np;
+            std::vector<double> ms, cpu_ms;
+            long its = 0;
+            NewtonStats st;
+            for (int k = 0; k < 21; ++k) {
+                ctx.model.neighbor_list().build(c);  // as the shear protocol does
+                const auto t0 = Clock::now();
+                const double c0 = bench::thread_cpu_seconds();
+                c.box.shear_affine(c.positions, 1e-3);
+                const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton);
+                cpu_ms.push_back(1e3 * (bench::thread_cpu_seconds() - c0));
+                ms.push_back(1e3 * seconds_since(t0));
+                its += r.iterations;
+                st.solves += r.newton_stats.solves;
+                st.factorizations += r.newton_stats.factorizations;
+                st.fallbacks += r.newton_stats.fallbacks;
+                st.seconds += r.newton_stats.seconds;
+                st.factor_seconds += r.newton_stats.factor_seconds;
+            }
+            std::sort(ms.begin(), ms.end());
+            std::sort(cpu_ms.begin(), cpu_ms.end());
+            std::printf(
+                "AQS step dgamma=1e-3 at phi=0.90, N=%d, %s: median %.2f ms CPU (%.2f ms wall); "
+                "per step %.0f FIRE iterations, %.2f Newton solves, %.2f factorisations "
+                "(%.2f ms), Newton %.2f ms, %d fallbacks in 21\n",
+                n, label(np), cpu_ms[cpu_ms.size() / 2], ms[ms.size() / 2], its / 21.0,
+                st.solves / 21.0, st.factorizations / 21.0, 1e3 * st.factor_seconds / 21,
+                1e3 * st.seconds / 21, st.fallbacks);
+            std::fflush(stdout);
+        }
+    }
+    if (skip_train) return 0;
+    for (const NewtonParams& np : ways) {
+        rp.phi = 0.8395;
         Configuration c = random_packing(rp);
         ProtocolContext ctx;
         ctx.fire = fire;
-        minimize_fire(c, ctx.model, ctx.fire);
-        std::vector<double> ms, cpu_ms;
-        long its = 0;
-        for (int k = 0; k < 21; ++k) {
-            const auto t0 = Clock::now();
-            const double c0 = bench::thread_cpu_seconds();
-            c.box.shear_affine(c.positions, 1e-3);
-            const FireResult r = minimize_fire(c, ctx.model, ctx.fire);
-            cpu_ms.push_back(1e3 * (bench::thread_cpu_seconds() - c0));
-            ms.push_back(1e3 * seconds_since(t0));
-            its += r.iterations;
-        }
-        std::sort(ms.begin(), ms.end());
-        std::sort(cpu_ms.begin(), cpu_ms.end());
+        ctx.newton = np;
+        TrainingParams tp;
+        tp.phi_max = phimax;
+        const auto t0 = Clock::now();
+        const double c0 = bench::thread_cpu_seconds();
+        const TrainingResult tr = train(c, tp, ctx);
+        const double train_cpu = bench::thread_cpu_seconds() - c0;
         std::printf(
-            "AQS step dgamma=1e-3 at phi=0.90, N=%d: median %.2f ms CPU time (%.2f ms wall), "
-            "%.0f FIRE iterations per step\n",
-            n, cpu_ms[cpu_ms.size() / 2], ms[ms.size() / 2], its / 21.0);
+            "training to phi_MAX=%.4f, N=%d, seed %llu, %s: phi_J0 = %.7f, %ld steps, %ld FIRE "
+            "iterations, %ld Newton solves, %.1f s CPU time (%.1f s wall)%s%s\n",
+            phimax, n, (unsigned long long)seed, label(np), tr.phi_j0, tr.steps, tr.iterations,
+            tr.newton_solves, train_cpu, seconds_since(t0),
+            tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
+        std::fflush(stdout);
+        if (skip_run || !std::isfinite(tr.phi_j0)) continue;
+        Configuration s = tr.at_phi_j0;
+        prepare_at_phi(s, tr.phi_j0 + 1e-3, true, ctx);
+        Configuration h = s;
+        const LinearResponse lr = linear_response(h, ctx.model);
+        ShearParams sp;
+        sp.schedule.gamma_max = gamma_max;
+        sp.frame_every = 0;
+        const auto t1 = Clock::now();
+        const double c1 = bench::thread_cpu_seconds();
+        const ShearResult sr = shear(s, sp, ctx);
+        const double shear_cpu = bench::thread_cpu_seconds() - c1;
+        long its = 0, solves = 0;
+        int plastic = 0;
+        for (const auto& r : sr.records) its += r.iterations, solves += r.newton_solves;
+        for (const auto& r : sr.records) plastic += r.plastic;
+        std::printf(
+            "AQS to gamma=%g at phi_J0+1e-3 (paper schedule, %zu steps), %s: %.1f s CPU time "
+            "(%.1f s wall), %ld FIRE iterations, %ld Newton solves, %d plastic events, "
+            "G(slope at gamma = 1e-7) = %.5f, G(Hessian) = %.5f, sigma_Y = %.3e%s%s\n",
+            gamma_max, sr.records.size() - 1, label(np), shear_cpu, seconds_since(t1), its, solves,
+            plastic, sr.g_slope(), lr.g, sr.yield_stress(),
+            sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
+        std::fflush(stdout);
     }
-    if (skip_train) return 0;
-    rp.phi = 0.8395;
-    Configuration c = random_packing(rp);
-    ProtocolContext ctx;
-    ctx.fire = fire;
-    TrainingParams tp;
-    tp.phi_max = phimax;
-    const auto t0 = Clock::now();
-    const double c0 = bench::thread_cpu_seconds();
-    const TrainingResult tr = train(c, tp, ctx);
-    const double train_cpu = bench::thread_cpu_seconds() - c0;
-    std::printf(
-        "training to phi_MAX=%.4f, N=%d, seed %llu: phi_J0 = %.6f, %ld steps, %ld FIRE iterations, "
-        "%.1f s CPU time (%.1f s wall)%s%s\n",
-        phimax, n, (unsigned long long)seed, tr.phi_j0, tr.steps, tr.iterations, train_cpu,
-        seconds_since(t0), tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
-    if (skip_run) return 0;
-    Configuration s = tr.at_phi_j0;
-    prepare_at_phi(s, tr.phi_j0 + 1e-3, true, ctx);
-    Configuration h = s;
-    const LinearResponse lr = linear_response(h, ctx.model);
-    ShearParams sp;
-    sp.schedule.gamma_max = 1.0;
-    const auto t1 = Clock::now();
-    const double c1 = bench::thread_cpu_seconds();
-    const ShearResult sr = shear(s, sp, ctx);
-    const double shear_cpu = bench::thread_cpu_seconds() - c1;
-    long its = 0;
-    for (const auto& r : sr.records) its += r.iterations;
-    std::printf(
-        "AQS to gamma=1 at phi_J0+1e-3 (paper schedule, %zu steps): %.1f s CPU time (%.1f s wall), "
-        "%ld FIRE iterations, "
-        "G(slope at gamma = 1e-7) = %.5f, G(Hessian) = %.5f, sigma_Y = %.3e%s%s\n",
-        sr.records.size() - 1, shear_cpu, seconds_since(t1), its, sr.g_slope(), lr.g,
-        sr.yield_stress(), sr.failure.empty() ? "" : ", first failure: ", sr.failure.c_str());
     return 0;
 }

@@ -68,6 +68,7 @@ void put_records(Writer& w, const std::vector<ShearRecord>& recs) {
         w.put(k.energy), w.put(k.phi), w.put(k.z), w.put(k.n_contacts), w.put(k.n_rattlers);
         w.put(k.contacts_made), w.put(k.contacts_broken), w.put(k.plastic), w.put(k.iterations);
         w.put_str(k.stop_reason);
+        w.put(k.newton_solves);
     }
 }
 
@@ -80,6 +81,7 @@ std::vector<ShearRecord> get_records(Reader& rd) {
         k.n_rattlers = rd.get<int>(), k.contacts_made = rd.get<int>();
         k.contacts_broken = rd.get<int>(), k.plastic = rd.get<bool>();
         k.iterations = rd.get<long>(), k.stop_reason = rd.get_str();
+        k.newton_solves = rd.get<long>();
     }
     return recs;
 }
