@@ -33,9 +33,10 @@ namespace jam {
 
 struct NewtonParams {
     bool enabled = true;  // false: FIRE alone, exactly minimize_fire (console: minimizer=fire)
-    // Hand-over: mean |f_j| < switch_tol * mean contact force (see test_newton and the closing
-    // note of issue 10 for how it was chosen).
-    double switch_tol = 1e-5;
+    // Hand-over: mean |f_j| < switch_tol * mean contact force. Chosen on AQS at phi = 0.90,
+    // N = 1156, dgamma = 1e-3 against FIRE alone (test_newton's slow test): 1e-4 parted from
+    // FIRE's minimum at 5 of 200 steps, 1e-5 at 1 of 600, 1e-6 at none of 600 (issue 10).
+    double switch_tol = 1e-6;
     int max_solves = 30;         // Newton iterations per finish before going back to FIRE
     double max_step = 0.05;      // largest particle displacement of a Newton step (sigma_S)
     double max_box_step = 1e-2;  // largest box strain or relative box-length change of a step
