@@ -35,6 +35,7 @@ std::shared_ptr<Frame> build_frame(Configuration& c, EnergyModel& model,
     fr->obs = measure(c, model, &fr->contacts);
     if (fire) {
         fr->obs.iterations = fire->iterations;
+        fr->obs.newton_solves = fire->newton_stats.solves;
         fr->obs.stop_reason = to_string(fire->reason);
     }
     fr->config = c.wrapped();

@@ -55,6 +55,7 @@ struct PhysicsSetting {
 
 std::string plain(double v) { return format_number(v); }
 std::string algorithm_name(double v) { return v == 0 ? "fire2" : "bitzek"; }
+std::string minimizer_text(double v) { return v != 0 ? "fire+newton" : "fire"; }
 
 const std::vector<PhysicsSetting>& physics_settings() {
     static const std::vector<PhysicsSetting> table = {
@@ -78,6 +79,9 @@ const std::vector<PhysicsSetting>& physics_settings() {
              s.fire.variant = v == 0 ? FireVariant::Fire2 : FireVariant::Bitzek;
          },
          algorithm_name},
+        // A run is exact only with the minimiser that started it.
+        {"minimizer", [](const SessionParams& s) { return s.newton.enabled ? 1.0 : 0.0; },
+         [](SessionParams& s, double v) { s.newton.enabled = v != 0; }, minimizer_text},
     };
     return table;
 }
@@ -85,6 +89,7 @@ const std::vector<PhysicsSetting>& physics_settings() {
 void put_physics_settings(const SessionParams& s, io::Checkpoint& ck) {
     for (const PhysicsSetting& p : physics_settings())
         ck.numbers[std::string("setting.") + p.name] = p.get(s);
+    ck.texts["minimizer"] = minimizer_name(s.newton);  // for a reader of the file
 }
 
 // Typed reads of a checkpoint's fields; a missing one is an InputError naming the file.
@@ -252,13 +257,19 @@ void report_fire(Session::Job& job, const Command& c, const FireResult& r) {
     if (c.flag("json")) {
         JsonWriter w(job.report);
         w.begin_object().field("command", c.name).field("stop_reason", to_string(r.reason));
-        w.field("iterations", r.iterations).field("mean_force", r.mean_force);
+        w.field("iterations", r.iterations).field("newton_solves", r.newton_stats.solves);
+        w.field("minimizer", minimizer_name(job.ctx.newton)).field("newton_finish", r.newton);
+        w.field("mean_force", r.mean_force);
         w.field("energy", o.energy).field("pressure", o.pressure).field("sigma_xy", o.sigma_xy);
         w.field("phi", o.phi).field("gamma", o.gamma).end_object();
         job.report << "\n";
     } else {
         job.report << c.name << ": " << to_string(r.reason) << " after " << r.iterations
-                   << " iterations; mean |f| = " << num(r.mean_force) << ", U/N = " << num(o.energy)
+                   << " FIRE iterations";
+        if (r.newton_stats.solves > 0)
+            job.report << " and " << r.newton_stats.solves << " Newton solves"
+                       << (r.newton ? "" : " (FIRE finished)");
+        job.report << "; mean |f| = " << num(r.mean_force) << ", U/N = " << num(o.energy)
                    << ", P = " << num(o.pressure) << ", phi = " << num(o.phi) << "\n";
     }
 }
@@ -289,18 +300,21 @@ void Session::cmd_minimize(const Command& c) {
     fp.variant = c.str("algorithm") == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
     if (c.given("max_iterations")) fp.max_iterations = c.integer("max_iterations");
     throw_if_problems(fp.problems(), c.name);
+    NewtonParams np = params_.newton;
+    if (c.has("minimizer")) np.enabled = c.str("minimizer") == "fire+newton";
     BoxDofs dofs;
     dofs.shear = c.str("stabilize") == "shear";
     if (c.has("pressure")) dofs.pressure = c.number("pressure");
-    launch(c, [c, fp, dofs](Job& job) {
+    launch(c, [c, fp, np, dofs](Job& job) {
         job.ctx.fire = fp;
+        job.ctx.newton = np;
         auto prog = std::make_shared<FireProgress>();
         ProtocolContext* ctx = &job.ctx;
         const FireObserver obs = [prog, ctx, fp](long it, double f, double u) {
             return (*prog)(*ctx, it, f, u / 1.0, fp.ftol);
         };
         const FireResult r =
-            minimize_fire(job.config, job.ctx.model, fp, dofs, job.ctx.control, obs, 2000);
+            minimize(job.config, job.ctx.model, fp, np, dofs, job.ctx.control, obs, 2000);
         if (r.reason == StopReason::NonFinite)
             throw InputError("minimize: non-finite forces (is the packing valid?)");
         finish_relaxation(job, r, "minimize");
@@ -450,12 +464,14 @@ void Session::cmd_train(const Command& c, bool jam_only) {
             JsonWriter w(job.report);
             w.begin_object().field("command", c.name).field("phi_j0", r.phi_j0);
             w.field("steps", r.steps).field("iterations", r.iterations);
+            w.field("newton_solves", r.newton_solves);
             w.field("stopped", r.stopped).field("failure", r.failure);
             w.field("curve_points", static_cast<long>(r.curve.size())).end_object();
             job.report << "\n";
         } else if (!r.stopped) {
             job.report << c.name << ": phi_J0 = " << num(r.phi_j0) << " after " << r.steps
-                       << " steps (" << r.iterations << " FIRE iterations)\n";
+                       << " steps (" << r.iterations << " FIRE iterations, " << r.newton_solves
+                       << " Newton solves)\n";
         }
         if (!r.failure.empty()) job.report << c.name << ": warning: " << r.failure << "\n";
     });

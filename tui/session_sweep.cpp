@@ -35,6 +35,7 @@ void Session::cmd_sweep(const Command& c) {
     p.packing.n = static_cast<int>(c.integer("n"));
     p.packing.seed = static_cast<std::uint64_t>(c.integer("seed"));
     p.fire = params_.fire;
+    p.newton = params_.newton;
     p.alpha = params_.alpha;
     p.eps = params_.eps;  // the session's whole pair model, as the single commands use it
     p.skin = params_.skin;

@@ -90,6 +90,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
     ProtocolContext ctx;
     ctx.model = EnergyModel(make_potential(p.alpha, p.eps), p.skin);
     ctx.fire = p.fire;
+    ctx.newton = p.newton;
     ctx.control = control;
     ctx.progress = progress;
     auto finish = [&] {

@@ -25,6 +25,7 @@ struct SweepParams {
     RandomPackingParams packing;  // n, start phi (0.8395), composition; seed = base seed
     TrainingParams training;      // phi_max is overwritten per point
     FireParams fire;
+    NewtonParams newton;  // the Newton finish of every relaxation (enabled: FIRE+Newton)
     double alpha = 2.0;  // pair potential exponent (2 = harmonic)
     double eps = 1.0;    // pair energy scale
     double skin = 0.2;   // Verlet skin (sigma_S)

@@ -1,0 +1,62 @@
+// The minimiser every protocol uses: FIRE, then a Newton finish (DESIGN.md, "Newton finish").
+//
+// FIRE (fire.hpp) runs until the hand-over test (minimize_fire_handover: mean |f_j| below
+// switch_tol times the mean contact force, box residuals below switch_tol times P), so FIRE's
+// dynamics choose the basin; Newton then lands on that basin's minimum in a few solves, where
+// FIRE would spend most of its iterations on the last decades of force. A Newton iteration
+// assembles the Hessian on the current contact network (hessian.hpp: rattlers out, one disk
+// pinned, the box dofs as a bordered block; rattlers still in contact enter with the normal
+// Gauss-Newton block of their contacts), factorises the particle block with Eigen's
+// SimplicialLDLT (dofs in a minimum-degree order of the contact graph, computed once per finish;
+// the symbolic analysis is kept while the pattern is unchanged), solves the bordered system
+// through the Schur complement of the box block, removes the net translation (FIRE keeps the
+// centre of mass), and takes the step with a backtracking line search.
+//
+// Back to FIRE when the particle block or the Schur complement is not positive definite, no
+// trial of the line search lowers the energy (within round-off) together with |F| (a trial that
+// makes or breaks a contact may raise |F|: the next iteration solves on the new network), a
+// particle would move by more than max_step or the box by more than max_box_step, or max_solves
+// is reached. Going back restores FIRE's state at the hand-over exactly (velocities, time step,
+// counters, configuration and neighbour list), so FIRE continues as if never interrupted, with
+// a 100x tighter hand-over; after max_fallbacks returns FIRE alone finishes. The stop rule is
+// FIRE's (mean |f_j| < ftol and the box tolerances, on a fresh force evaluation) plus a
+// positive-definite Hessian (without the rattler blocks) factorised at the final state; if that
+// fails, FIRE's hand-over state is restored and FIRE alone finishes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/fire.hpp"
+
+namespace jam {
+
+struct NewtonParams {
+    bool enabled = true;  // false: FIRE alone, exactly minimize_fire (console: minimizer=fire)
+    // Hand-over: mean |f_j| < switch_tol * mean contact force. Chosen on AQS at phi = 0.90,
+    // N = 1156, dgamma = 1e-3 against FIRE alone (test_newton's slow test): 1e-4 parted from
+    // FIRE's minimum at 5 of 200 steps, 1e-5 at 1 of 600, 1e-6 at none of 600 (issue 10).
+    double switch_tol = 1e-6;
+    int max_solves = 30;         // Newton iterations per finish before going back to FIRE
+    double max_step = 0.05;      // largest particle displacement of a Newton step (sigma_S)
+    double max_box_step = 1e-2;  // largest box strain or relative box-length change of a step
+    int line_search = 4;         // trials of the backtracking line search (1, 1/2, 1/4, ...)
+    int max_fallbacks = 2;       // Newton finishes abandoned before FIRE alone finishes
+    std::vector<std::string> problems() const;
+};
+
+// "fire+newton" or "fire": what run files and checkpoints record.
+std::string minimizer_name(const NewtonParams& p);
+
+// Minimises c (positions and the box dofs) with FIRE alone or FIRE then Newton. The result's
+// iterations are FIRE iterations; newton_stats counts the Newton work.
+FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire,
+                    const NewtonParams& newton, const BoxDofs& box = {},
+                    const RunControl* control = nullptr, const FireObserver& observer = {},
+                    long observe_every = 10000);
+
+// Is the Hessian of c (rattlers out, one disk pinned, with the box dofs of `box`) positive
+// definite? Empty backbone: false.
+bool hessian_positive_definite(Configuration& c, EnergyModel& model, const BoxDofs& box = {});
+
+}  // namespace jam
