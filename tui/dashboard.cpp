@@ -3,7 +3,10 @@
 #define NCURSES_WIDECHAR 1
 #include <ncurses.h>
 
+#include <algorithm>
+#include <chrono>
 #include <clocale>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,13 +15,14 @@
 
 #include "engine/errors.hpp"
 #include "tui/braille.hpp"
+#include "tui/outputs.hpp"
 #include "tui/preview.hpp"
 
 namespace jam::tui {
 
 namespace {
 
-constexpr size_t kLogLines = 500;
+constexpr size_t kLogLines = 2000;
 
 struct Log {
     std::mutex mutex;
@@ -37,31 +41,67 @@ struct Log {
     }
 };
 
+// Display width of UTF-8 text (one column per code point: the log is ASCII and braille).
+size_t display_width(const std::string& s) {
+    size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+// Byte offset of display column `col` in UTF-8 text.
+size_t byte_at_column(const std::string& s, size_t col) {
+    size_t n = 0;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) {
+            if (n == col) return i;
+            ++n;
+        }
+    }
+    return s.size();
+}
+
+// Wraps one log line to `width` columns, at a space where one is near the end, so numbers are
+// not cut ("P = 0.003" stays whole); continuation lines are indented by two.
+std::vector<std::string> wrap(const std::string& line, int width) {
+    std::vector<std::string> out;
+    const size_t w = static_cast<size_t>(std::max(8, width));
+    std::string rest = line;
+    bool first = true;
+    while (true) {
+        const size_t avail = first ? w : w - 2;
+        if (display_width(rest) <= avail) {
+            out.push_back((first ? "" : "  ") + rest);
+            break;
+        }
+        size_t cut = byte_at_column(rest, avail);
+        const size_t sp = rest.rfind(' ', cut);
+        if (sp != std::string::npos && sp > cut / 2) cut = sp;
+        out.push_back((first ? "" : "  ") + rest.substr(0, cut));
+        rest = rest.substr(cut);
+        if (!rest.empty() && rest[0] == ' ') rest.erase(0, 1);
+        first = false;
+    }
+    return out;
+}
+
 std::string fmt(const char* f, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, f, v);
     return buf;
 }
 
-// Draws a braille plot of y(gamma) into the rectangle (r0, c0, rows, cols).
-void draw_plot(int r0, int c0, int rows, int cols, const std::vector<HistoryPoint>& h, bool pressure,
-               const std::string& log) {
-    if (rows < 4 || cols < 16) return;
-    std::vector<double> x, y;
-    for (const auto& p : h) {
-        x.push_back(p.gamma);
-        y.push_back(pressure ? p.pressure : p.sigma_xy);
-    }
-    BrailleOptions o;
-    o.cols = cols - 10;
-    o.rows = rows - 3;
-    o.log_x = log == "x" || log == "xy";
-    o.log_y = log == "y" || log == "xy";
-    o.title = pressure ? "P vs gamma" : "sigma_xy vs gamma";
-    const auto lines = braille_plot(x, y, o);
-    for (int i = 0; i < static_cast<int>(lines.size()) && i < rows; ++i)
-        mvaddstr(r0 + i, c0, lines[static_cast<size_t>(i)].c_str());
+// The stress-strain history cut into runs: each run starts at applied strain 0 (the start
+// record of a shear run) after a point that was not at 0.
+std::vector<std::pair<size_t, size_t>> split_runs(const std::vector<HistoryPoint>& h) {
+    std::vector<std::pair<size_t, size_t>> runs;
+    size_t b = 0;
+    for (size_t i = 1; i < h.size(); ++i)
+        if (h[i].gamma == 0 && h[i - 1].gamma != 0) runs.emplace_back(b, i), b = i;
+    if (b < h.size()) runs.emplace_back(b, h.size());
+    return runs;
 }
+
+const char* const kColorModes[] = {"species", "pressure", "z", "forces"};
 
 class Dashboard {
 public:
@@ -69,10 +109,30 @@ public:
     int run();
 
 private:
+    struct Layout {
+        bool compact = false;
+        int rows = 0, cols = 0;
+        int top_h = 0, log_h = 0, state_w = 0;
+        int plot_c0 = 0, plot_w = 0;  // plot_w 0: not shown
+        int prev_c0 = 0, prev_w = 0;  // prev_w 0: not shown
+    };
+    Layout layout() const;
     void draw();
-    void draw_state(int r0, int c0, int rows, int cols);
+    void draw_state(int r0, int c0, int rows, int cols, const FramePtr& f);
+    void draw_plots(const Layout& L);
+    void draw_plot(int r0, int c0, int rows, int cols, bool pressure,
+                   const std::vector<HistoryPoint>& h,
+                   const std::vector<std::pair<size_t, size_t>>& runs, size_t sel);
+    void draw_log(const Layout& L);
+    void draw_preview(const Layout& L, const FramePtr& f);
     void handle_key(int ch);
     void submit();
+    void zoom_by(double k);
+    void pan(double dx, double dy);
+    void full_repaint() {
+        clear();
+        preview_dirty_ = true;
+    }
 
     Interpreter& interp_;
     Session& session_;
@@ -83,10 +143,23 @@ private:
     bool quit_ = false;
     bool color_ = false;
     ColorDepth depth_ = ColorDepth::None;
-    FramePtr shown_;          // frame of the preview on screen
+    int tab_ = 0;     // compact layout: 0 plots, 1 preview
+    int scroll_ = 0;  // log: wrapped lines scrolled back from the newest
+    int log_page_ = 5;
+    long run_sel_ = -1;  // plotted run (index into split_runs), -1: the newest
+    int color_mode_ = 0;
+    double zoom_ = 1, cx_ = -1, cy_ = -1;  // preview view (cx_ < 0: the cell centre)
+    double box_l_ = 0;
+    FramePtr last_;    // last frame shown (kept while a job has not emitted one yet)
+    FramePtr compared_, position_;  // the state last looked up; its run frame (or null)
+    FramePtr shown_;   // frame of the preview on screen
     bool preview_dirty_ = true;
     std::string preview_escapes_;
+    std::vector<std::string> ascii_;
+    std::shared_ptr<Renderer> renderer_;
+    std::chrono::steady_clock::time_point preview_time_{};
     long ticks_ = 0;
+    bool key_seen_ = false;
 };
 
 int Dashboard::run() {
@@ -96,6 +169,8 @@ int Dashboard::run() {
     cbreak();  // Ctrl-C still raises SIGINT: the app's handler stops the running command
     noecho();
     keypad(stdscr, TRUE);
+    mousemask(BUTTON4_PRESSED | BUTTON5_PRESSED, nullptr);  // the wheel scrolls the log
+    mouseinterval(0);
     timeout(100);
     depth_ = detect_color_depth(0);
     color_ = depth_ != ColorDepth::None && has_colors();
@@ -105,18 +180,25 @@ int Dashboard::run() {
         init_pair(1, COLOR_CYAN, -1);
         init_pair(2, COLOR_YELLOW, -1);
         init_pair(3, COLOR_RED, -1);
+        init_pair(4, COLOR_GREEN, -1);
     }
     if (color_ && COLORS < 256 && depth_ == ColorDepth::Ansi256) depth_ = ColorDepth::None;
+    renderer_ = make_renderer();
     session_.set_printer([this](const std::string& s) { log_.add(s); });
     session_.set_async(true);
     const auto saved_dashboard = interp_.on_dashboard;
     interp_.on_dashboard = [] { throw InputError("dashboard: already open"); };
     log_.add("jamscope dashboard: type commands below (help, demo quick, shear to=0.1 ...); "
              "pause/resume/stop act on the running command; quit or Ctrl-D leaves.");
+    log_.add("keys: PgUp/PgDn (or the wheel) scroll this log, End jumps back; F2 switches "
+             "plots/preview on small screens; F3/F4 previous/next run in the plots; preview: "
+             "F5/F6 zoom in/out, Shift+arrows pan, F7 colour (species, pressure, z, forces), "
+             "F8 whole cell.");
     while (!quit_ && !interp_.quit_requested()) {
         draw();
         const int ch = getch();
         if (ch == ERR) continue;
+        key_seen_ = true;
         handle_key(ch);
     }
     endwin();
@@ -127,14 +209,36 @@ int Dashboard::run() {
     return 0;
 }
 
-void Dashboard::draw_state(int r0, int c0, int rows, int cols) {
-    const FramePtr f = session_.live_frame();
+Dashboard::Layout Dashboard::layout() const {
+    Layout L;
+    getmaxyx(stdscr, L.rows, L.cols);
+    // Below 120 x 36 the plots and the preview share one panel (F2 switches), so that each
+    // gets a usable size at 80 x 24; the log gets a third of the screen.
+    L.compact = L.cols < 120 || L.rows < 36;
+    L.log_h = L.compact ? std::max(4, L.rows / 3) : std::max(6, L.rows / 4);
+    L.top_h = L.rows - L.log_h - 2;
+    L.state_w = 24;
+    const int right = L.cols - L.state_w;
+    if (L.compact) {
+        if (tab_ == 0) L.plot_c0 = L.state_w, L.plot_w = right;
+        else L.prev_c0 = L.state_w, L.prev_w = right;
+    } else {
+        // The preview is square in pixels: a cell is one pixel wide and two tall.
+        L.prev_w = std::min(2 * (L.top_h - 1), right / 2);
+        L.prev_c0 = L.cols - L.prev_w;
+        L.plot_c0 = L.state_w;
+        L.plot_w = right - L.prev_w - 1;
+    }
+    return L;
+}
+
+void Dashboard::draw_state(int r0, int c0, int rows, int cols, const FramePtr& f) {
     std::vector<std::string> s;
     if (f) {
         const Observables& o = f->obs;
         s = {"n          " + std::to_string(o.n),
              "phi        " + fmt("%.6f", o.phi),
-             "gamma      " + fmt("%.6g", o.gamma),
+             "gamma box  " + fmt("%.6g", o.gamma),
              "U/N        " + fmt("%.4e", o.energy),
              "P          " + fmt("%.4e", o.pressure),
              "sigma_xy   " + fmt("%.4e", o.sigma_xy),
@@ -143,92 +247,215 @@ void Dashboard::draw_state(int r0, int c0, int rows, int cols) {
              "contacts   " + std::to_string(o.n_contacts),
              "mean |f|   " + fmt("%.3e", o.mean_force),
              "iterations " + std::to_string(o.iterations),
-             "stop       " + (o.stop_reason.empty() ? std::string("-") : o.stop_reason)};
+             "stop       " + (o.stop_reason.empty() ? std::string("-") : o.stop_reason),
+             "frame      " + f->protocol + " " + std::to_string(f->step)};
+        if (f->protocol.find("shear") != std::string::npos || f->protocol == "cyclic")
+            s.insert(s.begin() + 3, "strain     " + fmt("%.6g", o.gamma - f->strain_origin));
     } else {
         s = {"no configuration", "", "try: packing random n=256", "     train phimax=1.2",
              "     shear to=0.2", "or:  demo quick"};
     }
-    if (color_) attron(COLOR_PAIR(1) | A_BOLD);
-    mvaddnstr(r0, c0, "State", cols);
-    if (color_) attroff(COLOR_PAIR(1) | A_BOLD);
+    const bool live = session_.busy();
+    if (color_) attron(COLOR_PAIR(live ? 4 : 1) | A_BOLD);
+    mvaddnstr(r0, c0, live ? "State (live)" : "State", cols);
+    if (color_) attroff(COLOR_PAIR(live ? 4 : 1) | A_BOLD);
     for (int i = 0; i < static_cast<int>(s.size()) && i + 1 < rows; ++i)
         mvaddnstr(r0 + 1 + i, c0, s[static_cast<size_t>(i)].c_str(), cols);
 }
 
+void Dashboard::draw_plot(int r0, int c0, int rows, int cols, bool pressure,
+                          const std::vector<HistoryPoint>& h,
+                          const std::vector<std::pair<size_t, size_t>>& runs, size_t sel) {
+    if (rows < 5 || cols < 24) return;
+    const std::string log = session_.params().plot_log;
+    std::vector<BrailleSeries> series;
+    auto add = [&](size_t r) {
+        BrailleSeries sr;
+        for (size_t i = runs[r].first; i < runs[r].second; ++i) {
+            sr.x.push_back(h[i].gamma);
+            sr.y.push_back(pressure ? h[i].pressure : h[i].sigma_xy);
+        }
+        series.push_back(std::move(sr));
+    };
+    if (!runs.empty()) {
+        add(sel);
+        if (sel > 0) add(sel - 1);  // the run before, dimmed behind
+    }
+    BrailleOptions o;
+    o.rows = rows - 4;
+    o.log_x = log == "x" || log == "xy";
+    o.log_y = log == "y" || log == "xy";
+    o.zero_floor = zero_floor_for(pressure ? "pressure" : "sigma_xy");
+    o.zero_name = pressure ? "pressure" : "sigma_xy";
+    std::string title = pressure ? "P vs strain" : "sigma_xy vs strain";
+    if (runs.size() > 1)
+        title += "  run " + std::to_string(sel + 1) + "/" + std::to_string(runs.size()) +
+                 (sel > 0 ? " (dim: run " + std::to_string(sel) + ")" : "") + " F3/F4";
+    o.title = title;
+    o.cols = std::max(8, cols - 11);
+    const BrailleFigure fig = braille_figure(series, o);
+    for (int i = 0; i < static_cast<int>(fig.lines.size()) && i < rows; ++i) {
+        const int r = i - fig.canvas_line;
+        if (r < 0 || r >= static_cast<int>(fig.front.size())) {
+            mvaddnstr(r0 + i, c0, fig.lines[static_cast<size_t>(i)].c_str(), -1);
+            continue;
+        }
+        // Canvas rows cell by cell: the selected run bright, the one before dim.
+        const std::string& l = fig.lines[static_cast<size_t>(i)];
+        mvaddnstr(r0 + i, c0, l.c_str(),
+                  static_cast<int>(byte_at_column(l, static_cast<size_t>(fig.canvas_col))));
+        const auto& fr = fig.front[static_cast<size_t>(r)];
+        const auto& bk = fig.back[static_cast<size_t>(r)];
+        for (size_t c = 0; c < fr.size(); ++c) {
+            const bool back_only = fr[c] == 0 && bk[c] != 0;
+            if (back_only) attron(A_DIM);
+            mvaddstr(r0 + i, c0 + fig.canvas_col + static_cast<int>(c),
+                     braille_cell(fr[c] ? fr[c] : bk[c]).c_str());
+            if (back_only) attroff(A_DIM);
+        }
+    }
+}
+
+void Dashboard::draw_plots(const Layout& L) {
+    if (L.plot_w <= 0) return;
+    const auto h = session_.history();
+    const auto runs = split_runs(h);
+    size_t sel = runs.empty() ? 0 : runs.size() - 1;
+    if (run_sel_ >= 0 && !runs.empty()) sel = std::min(static_cast<size_t>(run_sel_), sel);
+    const int r0 = L.compact ? 1 : 0, rows = L.top_h - r0;
+    draw_plot(r0, L.plot_c0, rows / 2, L.plot_w, false, h, runs, sel);
+    draw_plot(r0 + rows / 2, L.plot_c0, rows - rows / 2, L.plot_w, true, h, runs, sel);
+}
+
+void Dashboard::draw_log(const Layout& L) {
+    std::vector<std::string> wrapped;
+    std::vector<bool> is_err;
+    {
+        std::lock_guard lock(log_.mutex);
+        for (const auto& l : log_.lines) {
+            const bool err = l.find("error") != std::string::npos;
+            for (auto& w : wrap(l, L.cols)) wrapped.push_back(std::move(w)), is_err.push_back(err);
+        }
+    }
+    const int n = static_cast<int>(wrapped.size());
+    log_page_ = std::max(1, L.log_h - 1);
+    scroll_ = std::clamp(scroll_, 0, std::max(0, n - L.log_h));
+    const int end = n - scroll_, begin = std::max(0, end - L.log_h);
+    for (int i = begin; i < end; ++i) {
+        const bool err = is_err[static_cast<size_t>(i)];
+        if (err && color_) attron(COLOR_PAIR(3));
+        mvaddnstr(L.top_h + 1 + (i - begin), 0, wrapped[static_cast<size_t>(i)].c_str(), -1);
+        if (err && color_) attroff(COLOR_PAIR(3));
+    }
+    if (scroll_ > 0) {
+        const std::string more = " " + std::to_string(scroll_) + " more lines below (PgDn, End) ";
+        if (color_) attron(COLOR_PAIR(2) | A_REVERSE);
+        mvaddnstr(L.top_h + L.log_h, std::max(0, L.cols - static_cast<int>(more.size()) - 1),
+                  more.c_str(), -1);
+        if (color_) attroff(COLOR_PAIR(2) | A_REVERSE);
+    }
+}
+
+void Dashboard::draw_preview(const Layout& L, const FramePtr& f) {
+    if (L.prev_w <= 0) {
+        preview_escapes_.clear();
+        return;
+    }
+    const int prev_rows = L.top_h - 1;
+    std::string title = std::string("Preview  ") + kColorModes[color_mode_] + " (F7)";
+    if (zoom_ > 1) title += "  zoom " + fmt("%g", zoom_) + "x";
+    mvaddnstr(0, L.prev_c0, title.c_str(), L.prev_w);
+    if (!f || prev_rows < 2) return;
+    box_l_ = std::max(f->config.box.lx(), f->config.box.ly());
+    if (cx_ < 0) cx_ = 0.5 * f->config.box.lx(), cy_ = 0.5 * f->config.box.ly();
+    const auto now = std::chrono::steady_clock::now();
+    // While a job runs its frames arrive faster than a preview is worth redrawing.
+    const bool due = !session_.busy() || now - preview_time_ > std::chrono::milliseconds(300);
+    const bool changed = f != shown_ || preview_dirty_;
+    if (changed && due) {
+        PreviewView v;
+        v.color = kColorModes[color_mode_];
+        v.zoom = zoom_, v.cx = cx_, v.cy = cy_;
+        RgbImage img;
+        try {
+            img = render_preview(*renderer_, *f, v, L.prev_w, 2 * prev_rows);
+        } catch (const std::exception& e) {
+            log_.add(std::string("preview: ") + e.what() + " (using the terminal rasteriser)");
+            img = rasterize_preview(*f, L.prev_w, 2 * prev_rows);
+        }
+        preview_time_ = now;
+        preview_dirty_ = false;
+        shown_ = f;
+        if (depth_ == ColorDepth::None) {
+            preview_escapes_.clear();
+            ascii_ = ascii_preview(img);
+        } else {
+            preview_escapes_ = halfblock_ansi(img, 2, L.prev_c0 + 1, depth_);
+        }
+    }
+    if (depth_ == ColorDepth::None)
+        for (int i = 0; i < static_cast<int>(ascii_.size()) && i < prev_rows; ++i)
+            mvaddnstr(1 + i, L.prev_c0, ascii_[static_cast<size_t>(i)].c_str(), L.prev_w);
+}
+
 void Dashboard::draw() {
-    int rows, cols;
-    getmaxyx(stdscr, rows, cols);
+    const Layout L = layout();
     erase();
-    if (rows < 12 || cols < 50) {
-        mvaddstr(0, 0, "terminal too small for the dashboard (need 50x12)");
+    if (L.rows < 16 || L.cols < 60) {
+        mvaddstr(0, 0, "terminal too small for the dashboard (need 60x16)");
         refresh();
         return;
     }
-    const int log_h = std::max(5, rows / 4);
-    const int top_h = rows - log_h - 2;
-    const int state_w = 26;
-    // Preview: square-ish in pixels; a cell is two pixels tall and about half as wide as tall.
-    const int prev_w = std::min(top_h * 2, std::max(10, (cols - state_w) / 3));
-    const int plot_w = cols - state_w - prev_w - 2;
-    draw_state(0, 0, top_h, state_w - 1);
-    const auto h = session_.history();
-    const std::string log = session_.params().plot_log;
-    draw_plot(0, state_w, top_h / 2, plot_w, h, false, log);
-    draw_plot(top_h / 2, state_w, top_h - top_h / 2, plot_w, h, true, log);
+    const bool busy = session_.busy();
+    FramePtr f = session_.live_frame();
+    if (!f && busy) f = last_;  // a job that has not emitted a frame yet
+    // Idle: the run's frame the state came from (the last frame of the job, or `frame N` of
+    // a loaded run), when it is the current state: it names the run, step and applied strain,
+    // which the re-measured state does not. Looked up once per state change.
+    if (!busy && f) {
+        if (f != compared_) {
+            compared_ = f;
+            const FramePtr p = session_.position_frame();
+            position_ = p && p->config == f->config ? p : nullptr;
+        }
+        if (position_) f = position_;
+    }
+    if (f) last_ = f;
+    draw_state(0, 0, L.top_h, L.state_w - 1, f);
+    if (L.compact) {
+        const std::string tabs = tab_ == 0 ? "[Plots] Preview  (F2)" : " Plots [Preview] (F2)";
+        if (tab_ == 0) mvaddnstr(0, L.cols - static_cast<int>(tabs.size()) - 1, tabs.c_str(), -1);
+        else mvaddnstr(L.top_h - 1, L.cols - static_cast<int>(tabs.size()) - 1, tabs.c_str(), -1);
+    }
+    draw_plots(L);
 
     // Progress / status line.
     const ProgressInfo p = session_.progress();
     std::string status = p.running ? p.line() : "idle";
     if (color_) attron(COLOR_PAIR(p.paused ? 2 : 1));
-    mvhline(top_h, 0, ACS_HLINE, cols);
-    mvaddnstr(top_h, 2, (" " + status + " ").c_str(), cols - 4);
+    mvhline(L.top_h, 0, ACS_HLINE, L.cols);
+    mvaddnstr(L.top_h, 2, (" " + status + " ").c_str(), L.cols - 4);
     if (color_) attroff(COLOR_PAIR(p.paused ? 2 : 1));
 
-    // Log pane.
-    {
-        std::lock_guard lock(log_.mutex);
-        const int n = static_cast<int>(log_.lines.size());
-        for (int i = 0; i < log_h && i < n; ++i) {
-            const std::string& l = log_.lines[static_cast<size_t>(n - std::min(n, log_h) + i)];
-            const bool err = l.find("error") != std::string::npos;
-            if (err && color_) attron(COLOR_PAIR(3));
-            mvaddnstr(top_h + 1 + i, 0, l.c_str(), cols);
-            if (err && color_) attroff(COLOR_PAIR(3));
-        }
-    }
-    mvaddnstr(rows - 1, 0, ("jamscope> " + line_).c_str(), cols - 1);
+    draw_log(L);
+    mvaddnstr(L.rows - 1, 0, ("jamscope> " + line_).c_str(), L.cols - 1);
 
     // Preview, drawn around ncurses: ncurses never writes those cells, so they survive.
-    const FramePtr f = session_.live_frame();
-    const int prev_rows = top_h - 1, prev_col0 = cols - prev_w;
-    const bool changed = f && (f != shown_ || preview_dirty_);
-    if (changed) {
-        const RgbImage img = rasterize_preview(*f, prev_w, 2 * prev_rows);
-        if (depth_ == ColorDepth::None) {
-            preview_escapes_.clear();
-            const auto lines = ascii_preview(img);
-            for (int i = 0; i < static_cast<int>(lines.size()); ++i)
-                mvaddnstr(1 + i, prev_col0, lines[static_cast<size_t>(i)].c_str(), prev_w);
-        } else {
-            preview_escapes_ = halfblock_ansi(img, 2, prev_col0 + 1, depth_);
-        }
-        shown_ = f;
-    } else if (f && depth_ == ColorDepth::None) {
-        const auto lines = ascii_preview(rasterize_preview(*f, prev_w, 2 * prev_rows));
-        for (int i = 0; i < static_cast<int>(lines.size()); ++i)
-            mvaddnstr(1 + i, prev_col0, lines[static_cast<size_t>(i)].c_str(), prev_w);
-    }
-    mvaddnstr(0, prev_col0, "Preview", prev_w);
-    move(rows - 1, std::min(cols - 1, 10 + static_cast<int>(line_.size())));
+    const bool had = !preview_escapes_.empty();
+    const FramePtr before = shown_;
+    draw_preview(L, f);
+    const bool changed = shown_ != before || (!had && !preview_escapes_.empty());
+    move(L.rows - 1, std::min(L.cols - 1, 10 + static_cast<int>(line_.size())));
     refresh();
-    if (!preview_escapes_.empty() && (changed || ++ticks_ % 10 == 0)) {
-        // Re-sent once a second too, in case the terminal lost it (ncurses does not know it).
+    // Re-sent after a key too (ncurses may clear to the end of a line it redraws) and once a
+    // second in case the terminal lost it (ncurses does not know it is there).
+    if (!preview_escapes_.empty() && (changed || key_seen_ || ++ticks_ % 10 == 0)) {
         std::fputs("\x1b" "7", stdout);  // save cursor
         std::fputs(preview_escapes_.c_str(), stdout);
         std::fputs("\x1b" "8", stdout);  // restore cursor
         std::fflush(stdout);
     }
-    preview_dirty_ = false;
+    key_seen_ = false;
 }
 
 void Dashboard::submit() {
@@ -238,6 +465,7 @@ void Dashboard::submit() {
     history_.push_back(line);
     history_pos_ = history_.size();
     log_.add("> " + line);
+    scroll_ = 0;  // a new command: back to the newest lines
     try {
         interp_.run_line(line, {"<dashboard>", 0});
     } catch (const std::exception& e) {
@@ -246,11 +474,24 @@ void Dashboard::submit() {
     if (interp_.quit_requested()) quit_ = true;
 }
 
+void Dashboard::zoom_by(double k) {
+    zoom_ = std::clamp(zoom_ * k, 1.0, 64.0);
+    preview_dirty_ = true;
+}
+
+void Dashboard::pan(double dx, double dy) {
+    if (box_l_ <= 0) return;
+    const double step = 0.25 * box_l_ / zoom_;  // a quarter of the view
+    cx_ = std::clamp(cx_ + dx * step, 0.0, box_l_);
+    cy_ = std::clamp(cy_ + dy * step, 0.0, box_l_);
+    preview_dirty_ = true;
+}
+
 void Dashboard::handle_key(int ch) {
     switch (ch) {
         case KEY_RESIZE:
-            clear();
-            preview_dirty_ = true;
+        case 12:  // Ctrl-L
+            full_repaint();
             return;
         case '\n':
         case KEY_ENTER:
@@ -264,16 +505,73 @@ void Dashboard::handle_key(int ch) {
         case 4:  // Ctrl-D
             if (line_.empty()) quit_ = true;
             return;
-        case 12:  // Ctrl-L
-            clear();
-            preview_dirty_ = true;
-            return;
         case KEY_UP:
             if (history_pos_ > 0) line_ = history_[--history_pos_];
             return;
         case KEY_DOWN:
             if (history_pos_ + 1 < history_.size()) line_ = history_[++history_pos_];
             else history_pos_ = history_.size(), line_.clear();
+            return;
+        case KEY_PPAGE:
+            scroll_ += log_page_;
+            return;
+        case KEY_NPAGE:
+            scroll_ = std::max(0, scroll_ - log_page_);
+            return;
+        case KEY_END:
+            scroll_ = 0;
+            return;
+        case KEY_MOUSE: {
+            MEVENT ev;
+            if (getmouse(&ev) == OK) {
+                if (ev.bstate & BUTTON4_PRESSED) scroll_ += 3;
+#ifdef BUTTON5_PRESSED
+                if (ev.bstate & BUTTON5_PRESSED) scroll_ = std::max(0, scroll_ - 3);
+#endif
+            }
+            return;
+        }
+        case KEY_F(2):
+            tab_ = 1 - tab_;
+            full_repaint();
+            return;
+        case KEY_F(3): {
+            const auto runs = split_runs(session_.history());
+            const long last = static_cast<long>(runs.size()) - 1;
+            run_sel_ = std::max(0L, (run_sel_ < 0 ? last : run_sel_) - 1);
+            return;
+        }
+        case KEY_F(4): {
+            const auto runs = split_runs(session_.history());
+            const long last = static_cast<long>(runs.size()) - 1;
+            if (run_sel_ >= 0 && ++run_sel_ >= last) run_sel_ = -1;  // back to following the newest
+            return;
+        }
+        case KEY_F(5):
+            zoom_by(2);
+            return;
+        case KEY_F(6):
+            zoom_by(0.5);
+            return;
+        case KEY_F(7):
+            color_mode_ = (color_mode_ + 1) % 4;
+            preview_dirty_ = true;
+            return;
+        case KEY_F(8):
+            zoom_ = 1, cx_ = -1;
+            preview_dirty_ = true;
+            return;
+        case KEY_SLEFT:
+            pan(-1, 0);
+            return;
+        case KEY_SRIGHT:
+            pan(1, 0);
+            return;
+        case KEY_SR:  // shift-up
+            pan(0, 1);
+            return;
+        case KEY_SF:  // shift-down
+            pan(0, -1);
             return;
         case '\t': {
             const Completion c = complete(line_);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/frame.hpp"
+#include "tui/preview.hpp"
 #include "tui/session.hpp"
 
 #ifndef JAM_TUI_HAVE_IO
@@ -67,6 +68,16 @@ class Renderer;  // the console's renderer (lazy GL context), defined in outputs
 std::shared_ptr<Renderer> make_renderer();  // shared_ptr: the deleter is bound where complete
 void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
                 const PictureOptions& o, const std::string& path);
+// The dashboard's preview: the same renderer as `render` (no overlay), supersampled and
+// box-filtered down to width x height pixels (RGB, row 0 at the top). color: species,
+// pressure, z or forces (force chains over pale disks). zoom >= 1 magnifies around the world
+// point (cx, cy); zoom 1 shows the whole cell. Without jam_viz: the terminal rasteriser.
+struct PreviewView {
+    std::string color = "species";
+    double zoom = 1, cx = 0, cy = 0;
+};
+RgbImage render_preview(Renderer& r, const Frame& frame, const PreviewView& view, int width,
+                        int height);
 // A plot of y against gamma as a PNG (viz plots).
 void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::string& y,
               const std::string& log, const std::string& path);
@@ -89,8 +100,15 @@ class Outputs {
         long every = 1;
     };
     std::optional<RunPosition> run_position() const;
+    // every > 1: every k-th frame; else frames > 0: that many frames per shear run, picked
+    // evenly in applied strain (viz::pick_frames); frames 0: every frame.
     void open_movie(const std::string& path, const PictureOptions& o, int fps, long every,
-                    bool overwrite);
+                    long frames, bool overwrite);
+    // Tells the movie (if one is recording with a frame budget) the schedule of the shear run
+    // about to start: protocol "shear", "cyclic" or "npshear"; log_until: end of the schedule's
+    // log-spaced part (0: none).
+    void plan_run(const std::string& protocol, const std::vector<double>& increments,
+                  double log_until);
     // Close one ("dump" or "record"); returns a line describing what was written.
     std::string close(const std::string& which);
     void close_all();

@@ -1,8 +1,11 @@
 // Pictures and movies through jam_viz.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "engine/errors.hpp"
 #include "tui/outputs.hpp"
+#include "tui/braille.hpp"
 #include "tui/outputs_slot.hpp"
 
 #if JAM_TUI_HAVE_VIZ
@@ -50,17 +53,24 @@ void plot_png(Renderer&, const std::vector<HistoryPoint>&, const std::string&, c
               const std::string&) {
     no_viz("plot");
 }
-void Outputs::open_movie(const std::string&, const PictureOptions&, int, long, bool) {
+RgbImage render_preview(Renderer&, const Frame& frame, const PreviewView&, int width, int height) {
+    return rasterize_preview(frame, width, height);
+}
+void Outputs::open_movie(const std::string&, const PictureOptions&, int, long, long, bool) {
     no_viz("record");
 }
+void Outputs::plan_run(const std::string&, const std::vector<double>&, double) {}
 
 #else
 
 // The GL context is made on first use, on the thread that renders (the console's).
 class Renderer {
   public:
+    // The context is made current on every use: the dashboard's preview and the session's
+    // `render` each own one on the same thread.
     viz::Renderer& get() {
         if (!r_) r_ = std::make_unique<viz::Renderer>();
+        else r_->context().make_current();
         return *r_;
     }
 
@@ -107,6 +117,56 @@ viz::StressStrainHistory to_history(const std::vector<HistoryPoint>& h) {
 
 std::shared_ptr<Renderer> make_renderer() { return std::make_shared<Renderer>(); }
 
+RgbImage render_preview(Renderer& r, const Frame& frame, const PreviewView& view, int width,
+                        int height) {
+    // 3x3 supersampling: a disk of 1.4 sigma_S covers a few terminal pixels at n ~ 1000, and the
+    // box filter keeps its outline and the thin chains visible as shades rather than aliasing.
+    constexpr int kSuper = 3;
+    RgbImage out;
+    out.width = std::max(1, width);
+    out.height = std::max(1, height);
+    out.rgb.assign(3 * static_cast<size_t>(out.width) * out.height, 255);
+    if (frame.config.size() == 0) return out;
+    viz::RenderStyle s;
+    s.width = std::min(viz::kMaxImageSide, kSuper * out.width);
+    s.height = std::min(viz::kMaxImageSide, kSuper * out.height);
+    s.overlay.enabled = false;
+    s.margin = 0.01;
+    s.outline_width = 0.06;
+    s.rattlers = viz::RattlerStyle::Grey;
+    if (view.color == "pressure") s.color_by = viz::ColorBy::Pressure;
+    else if (view.color == "z") s.color_by = viz::ColorBy::Coordination;
+    if (view.color == "forces") {
+        s.color_by = viz::ColorBy::Fixed;
+        s.fixed_color = {225, 230, 238, 255};
+        s.rattler_color = {240, 240, 240, 255};
+        s.contacts = viz::ContactMode::ForceChains;
+        s.chain_width = 0.3;
+    }
+    if (view.zoom > 1) {
+        const Box& b = frame.config.box;
+        const double h = 0.5 * std::max(b.lx(), b.ly()) / view.zoom;
+        s.zoom_region = {view.cx - h, view.cy - h, view.cx + h, view.cy + h};
+    }
+    const viz::Image img = r.get().render(frame, s);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            int sum[3] = {0, 0, 0}, count = 0;
+            for (int dy = 0; dy < kSuper; ++dy)
+                for (int dx = 0; dx < kSuper; ++dx) {
+                    const int sx = x * kSuper + dx, sy = y * kSuper + dy;
+                    if (sx >= img.width || sy >= img.height) continue;
+                    const viz::Rgba c = img.at(sx, sy);
+                    sum[0] += c.r, sum[1] += c.g, sum[2] += c.b, ++count;
+                }
+            if (count)
+                out.set(x, y, static_cast<std::uint8_t>(sum[0] / count),
+                        static_cast<std::uint8_t>(sum[1] / count),
+                        static_cast<std::uint8_t>(sum[2] / count));
+        }
+    return out;
+}
+
 void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
                 const PictureOptions& o, const std::string& path) {
     const auto h = to_history(history);
@@ -131,13 +191,28 @@ void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::
                       : y == "phi"      ? h.phi
                                         : static_cast<double>(h.n_contacts));
     }
+    // Noise shown as zero: on a linear axis the y range contains 0 and spans at least the
+    // quantity's floor, and a plot of noise only says so in its title.
+    if (const double floor = zero_floor_for(y); floor > 0 && !p.y.log && !s.y.empty()) {
+        double lo = 0, hi = 0, max_abs = 0;
+        for (double v : s.y)
+            if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v), max_abs = std::max(max_abs, std::fabs(v));
+        if (hi - lo < floor) {
+            if (hi <= 0 && lo < 0) lo = hi - floor;
+            else hi = lo + floor;
+        }
+        const double pad = 0.05 * (hi - lo);
+        p.y.min = lo < 0 ? lo - pad : 0;
+        p.y.max = hi + pad;
+        if (max_abs < floor) p.title += "  [" + zero_note(y, floor) + "]";
+    }
     p.series.push_back(std::move(s));
     p.legend = viz::LegendPos::None;
     viz::write_png(viz::render_plot(p, r.get()), path);
 }
 
 void Outputs::open_movie(const std::string& path, const PictureOptions& o, int fps, long every,
-                         bool overwrite) {
+                         long frames, bool overwrite) {
     (void)overwrite;  // checked by the caller (the encoder replaces the file)
     viz::RenderSinkParams rp;
     rp.style = to_style(o);
@@ -168,9 +243,18 @@ void Outputs::open_movie(const std::string& path, const PictureOptions& o, int f
     slot->kind = "record";
     slot->path = path;
     slot->summary = summary;
-    slot->sink = every > 1 ? std::make_unique<EveryKSink>(std::move(sink), every) : std::move(sink);
+    if (every > 1) slot->sink = std::make_unique<EveryKSink>(std::move(sink), every);
+    else if (frames > 0) slot->sink = std::make_unique<viz::FrameBudgetSink>(std::move(sink), frames);
+    else slot->sink = std::move(sink);
     close("record");
     slots_.push_back(std::move(slot));
+}
+
+void Outputs::plan_run(const std::string& protocol, const std::vector<double>& increments,
+                       double log_until) {
+    for (const auto& slot : slots_)
+        if (auto* b = dynamic_cast<viz::FrameBudgetSink*>(slot->sink.get()))
+            b->set_plan(protocol, increments, log_until);
 }
 
 #endif

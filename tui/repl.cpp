@@ -6,9 +6,16 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <sys/select.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "tui/command.hpp"
 
@@ -75,6 +82,89 @@ private:
     bool active_ = false;
 };
 
+
+// Background output while the prompt is up. Session::print() may be called from the worker
+// thread at any time; readline is not thread-safe, so a message is queued and the console
+// thread is woken through a pipe; it then erases the prompt and the half-typed line, prints the
+// message and redraws both (readline's callback interface keeps the line across this).
+class AsyncPrinter {
+public:
+    explicit AsyncPrinter(std::ostream& out) : out_(out) {
+        if (pipe(fds_) == 0) {
+            fcntl(fds_[0], F_SETFL, O_NONBLOCK);
+            fcntl(fds_[1], F_SETFL, O_NONBLOCK);
+        } else {
+            fds_[0] = fds_[1] = -1;
+        }
+    }
+    ~AsyncPrinter() {
+        for (int fd : fds_)
+            if (fd >= 0) close(fd);
+    }
+    int wake_fd() const { return fds_[0]; }
+    // While the prompt is up, messages are queued; otherwise they go straight out.
+    void set_prompt_active(bool on) {
+        std::lock_guard lock(mutex_);
+        prompt_active_ = on;
+    }
+    void print(const std::string& text) {
+        std::lock_guard lock(mutex_);
+        if (!prompt_active_ || fds_[1] < 0) {
+            write_out(text);
+            return;
+        }
+        pending_.push_back(text);
+        const char c = 'x';
+        (void)!write(fds_[1], &c, 1);
+    }
+    // On the console thread, with the readline callback handler installed.
+    void flush_pending() {
+        char buf[64];
+        while (fds_[0] >= 0 && read(fds_[0], buf, sizeof buf) > 0) {
+        }
+        std::vector<std::string> msgs;
+        {
+            std::lock_guard lock(mutex_);
+            msgs.swap(pending_);
+        }
+        if (msgs.empty()) return;
+        rl_clear_visible_line();
+        for (const auto& m : msgs) write_out(m);
+        rl_forced_update_display();
+    }
+
+private:
+    void write_out(const std::string& text) {
+        if (text.empty()) return;
+        out_ << text;
+        if (text.back() != '\n') out_ << '\n';
+        out_.flush();
+    }
+    std::ostream& out_;
+    std::mutex mutex_;
+    bool prompt_active_ = false;
+    std::vector<std::string> pending_;
+    int fds_[2] = {-1, -1};
+};
+
+// The line readline's callback interface hands over (one at a time).
+struct LineSlot {
+    bool ready = false, eof = false;
+    std::string text;
+};
+LineSlot* g_line = nullptr;
+
+extern "C" void on_line(char* raw) {
+    if (!g_line) return;
+    g_line->ready = true;
+    if (!raw) {
+        g_line->eof = true;
+        return;
+    }
+    g_line->text = raw;
+    std::free(raw);
+}
+
 }  // namespace
 
 int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
@@ -92,6 +182,8 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
            "While a command runs: p pauses, r resumes, s or Ctrl-C stops. "
            "End a line with & to run it in the background.\n";
     out.flush();
+    AsyncPrinter printer(out);
+    s.set_printer([&](const std::string& text) { printer.print(text); });
     std::unique_ptr<KeyPoll> keys;
     s.set_foreground_poll([&] {
         if (!keys) return;
@@ -101,15 +193,50 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
             if (k == 's' || k == 'q') s.control().request_stop(), err << "\r[stopping]\x1b[K\n";
         }
     });
-    int code = 0;
+    LineSlot slot;
+    g_line = &slot;
+    const char* prompt = "jamscope> ";
     while (!interp.quit_requested()) {
-        char* raw = readline("jamscope> ");
-        if (!raw) {  // Ctrl-D
+        slot = LineSlot{};
+        rl_callback_handler_install(prompt, on_line);
+        printer.set_prompt_active(true);
+        printer.flush_pending();  // messages that came while the last command ran
+        while (!slot.ready) {
+            fd_set fds;
+            FD_ZERO(&fds);
+            FD_SET(STDIN_FILENO, &fds);
+            int maxfd = STDIN_FILENO;
+            if (printer.wake_fd() >= 0) {
+                FD_SET(printer.wake_fd(), &fds);
+                maxfd = std::max(maxfd, printer.wake_fd());
+            }
+            const int r = select(maxfd + 1, &fds, nullptr, nullptr, nullptr);
+            if (r < 0) {
+                if (errno != EINTR) break;
+                // Ctrl-C at the prompt (the app's handler requested a stop): with nothing
+                // running, drop the half-typed line and start a fresh prompt, as a shell does.
+                // With a background job running, the stop request stops it.
+                if (s.control().stop_requested() && !s.busy()) {
+                    s.control().reset();
+                    rl_free_line_state();
+                    rl_replace_line("", 0);
+                    rl_crlf();
+                    rl_on_new_line();
+                    rl_redisplay();
+                }
+                continue;
+            }
+            if (printer.wake_fd() >= 0 && FD_ISSET(printer.wake_fd(), &fds))
+                printer.flush_pending();
+            if (FD_ISSET(STDIN_FILENO, &fds)) rl_callback_read_char();
+        }
+        printer.set_prompt_active(false);
+        rl_callback_handler_remove();
+        if (!slot.ready || slot.eof) {  // Ctrl-D (or stdin gone)
             out << "\n";
             break;
         }
-        std::string line(raw);
-        std::free(raw);
+        std::string line = slot.text;
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
         add_history(line.c_str());
         bool background = false;
@@ -119,22 +246,24 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
             line.resize(last);
         }
         s.set_async(background);
-        s.control().reset();  // a Ctrl-C at the idle prompt must not stop the next command
+        // A Ctrl-C at the idle prompt must not stop the next command; but a paused (or
+        // stopping) background job keeps its state across typed lines until resume/stop.
+        if (!s.busy()) s.control().reset();
         try {
             keys = background ? nullptr : std::make_unique<KeyPoll>();
             interp.run_line(line, {"<console>", 0});
         } catch (const std::exception& e) {
             err << "error: " << e.what() << "\n";
-            code = 1;
         }
         keys.reset();
         s.set_async(false);
         out.flush();
     }
+    g_line = nullptr;
     s.set_foreground_poll({});
+    s.set_printer({});
     write_history(hist.c_str());
-    (void)code;  // interactive errors were reported; leaving the console is success
-    return 0;
+    return 0;  // interactive errors were reported; leaving the console is success
 }
 
 }  // namespace jam::tui

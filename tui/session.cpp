@@ -161,11 +161,23 @@ FramePtr Session::current_frame() {
     return current_;
 }
 
-FramePtr Session::live_frame() const {
-    if (worker_.running())
+FramePtr Session::live_frame() {
+    if (worker_.running()) {
         if (FramePtr f = live_->latest()) return f;
+        std::lock_guard lock(state_mutex_);
+        return current_;  // before the job's first frame: the state it started from, if measured
+    }
+    return current_frame();  // idle: the committed state, measured when it changed
+}
+
+FramePtr Session::position_frame() const {
     std::lock_guard lock(state_mutex_);
-    return current_;
+    if (!frames_ || frame_pos_ < 0 || frame_pos_ >= frames_->count()) return nullptr;
+    try {
+        return frames_->get(frame_pos_);
+    } catch (const std::exception&) {  // a run-file row without particle data
+        return nullptr;
+    }
 }
 
 std::vector<HistoryPoint> Session::history() const {

@@ -96,7 +96,12 @@ public:
     void close_outputs();
 
     // Thread-safe snapshots for display.
-    FramePtr live_frame() const;                 // latest frame of a job, else the current state
+    // The latest frame of a running job, else the current state (measured if it changed:
+    // after a job ends, the state it committed). Console thread only when idle.
+    FramePtr live_frame();
+    // The frame that `frame` navigation is at (the last run's or the loaded run file's), or
+    // null; the dashboard shows it when it is the current state (it names run, step, strain).
+    FramePtr position_frame() const;
     std::vector<HistoryPoint> history() const;
     bool has_configuration() const;
     // Values that scripts can use as ${name}: phi_j0, g, yield_stress, ... (after commands).

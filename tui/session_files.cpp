@@ -115,9 +115,19 @@ void Session::cmd_record(const Command& c) {
         throw InputError("record: '" + path +
                          "' is not a movie (.mp4, .webm, .gif) or a PNG pattern (frame_%04d.png)");
     if (!sequence) check_writable(path, force, "record");
-    outputs_->open_movie(path, picture_options(c), static_cast<int>(c.integer("fps")),
-                         static_cast<long>(c.integer("every")), force);
-    print("record: recording " + path + " for every following run (`record stop` ends it)");
+    if (c.given("every") && c.given("frames"))
+        throw InputError("record: give frames= (a budget per run) or every= (every k-th frame), "
+                         "not both");
+    const long every = static_cast<long>(c.integer("every"));
+    const long frames = every > 1 ? 0 : static_cast<long>(c.integer("frames"));
+    outputs_->open_movie(path, picture_options(c), static_cast<int>(c.integer("fps")), every,
+                         frames, force);
+    const std::string what =
+        every > 1    ? "every " + std::to_string(every) + "th frame"
+        : frames > 0 ? std::to_string(frames) + " frames per shear run, evenly in strain"
+                     : "every frame";
+    print("record: recording " + path + " (" + what +
+          ") for every following run (`record stop` ends it)");
 }
 
 void Session::cmd_render(const Command& c) {
@@ -159,6 +169,8 @@ void Session::cmd_plot(const Command& c) {
     o.rows = static_cast<int>(c.integer("height"));
     o.log_x = log == "x" || log == "xy";
     o.log_y = log == "y" || log == "xy";
+    o.zero_floor = zero_floor_for(y);  // noise drawn as 0, with a note when all of it is noise
+    o.zero_name = y;
     o.title = y + " vs gamma (" + std::to_string(h.size()) + " points)";
     std::string text;
     for (const auto& line : braille_plot(xs, ys, o)) text += line + "\n";

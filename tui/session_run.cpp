@@ -461,6 +461,10 @@ void Session::shear_continue(const Command& c) {
 }
 
 void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
+    // A movie with a frame budget spreads it over this run's schedule.
+    outputs_->plan_run(cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear"),
+                       p.schedule.increments(),
+                       cyclic || p.schedule.fixed_dgamma ? 0.0 : p.schedule.gamma_switch);
     launch(c, [c, p, cyclic](Job& job) {
         const ShearResult r = shear(job.config, p, job.ctx);
         job.protocol = cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear");

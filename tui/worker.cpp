@@ -1,5 +1,6 @@
 #include "tui/worker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -98,7 +99,10 @@ ProgressInfo Worker::progress() const {
     ProgressInfo p = progress_;
     const auto now = std::chrono::steady_clock::now();
     p.paused = control_.paused();
-    p.elapsed_s = std::chrono::duration<double>(now - started_).count();
+    // Running time only: time spent paused counts neither in elapsed nor in the rate, so the
+    // ETA holds still while paused.
+    p.paused_s = control_.paused_seconds();
+    p.elapsed_s = std::max(0.0, std::chrono::duration<double>(now - started_).count() - p.paused_s);
     // ETA from the planned fraction at the average rate so far: t_left = t (1 - f) / f.
     if (p.running && p.fraction > 1e-3 && p.fraction <= 1)
         p.eta_s = p.elapsed_s * (1 - p.fraction) / p.fraction;

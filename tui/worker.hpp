@@ -22,7 +22,8 @@ struct ProgressInfo {
     long step = 0;
     double fraction = -1;  // 0..1, or -1 when unknown
     std::string message;
-    double elapsed_s = 0;
+    double elapsed_s = 0;  // running time, pauses left out
+    double paused_s = 0;   // time spent paused
     double eta_s = -1;     // -1: unknown
 
     // "shear  42%  step 120  gamma = 0.42  [1:02 elapsed, ETA 0:13]"

@@ -1,5 +1,8 @@
 #include "viz/sinks.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine/errors.hpp"
 #include "viz/renderer.hpp"
 
@@ -114,6 +117,62 @@ PngSequenceSink::~PngSequenceSink() { stop_noexcept(); }
 
 void PngSequenceSink::write(const Image& image, const Frame&) {
     write_png(image, sequence_path(pattern_, index_++));
+}
+
+std::vector<long> pick_frames(const std::vector<double>& increments, double log_until,
+                              long budget) {
+    const long n = static_cast<long>(increments.size());
+    std::vector<long> out;
+    if (budget <= 0 || n + 1 <= budget) {
+        for (long k = 0; k <= n; ++k) out.push_back(k);
+        return out;
+    }
+    // Accumulated |strain| after each step (cyclic runs go back and forth).
+    std::vector<double> s(static_cast<size_t>(n + 1), 0.0);
+    for (long k = 0; k < n; ++k) s[k + 1] = s[k] + std::fabs(increments[k]);
+    // m: the last step of the log-spaced part.
+    long m = 0;
+    while (m < n && s[m + 1] <= log_until * (1 + 1e-9)) ++m;
+    // A tenth to the log part; what the linear part cannot use (fewer steps than its share)
+    // goes back to the log part, so the movie has exactly `budget` frames.
+    const long k_log0 = std::min(m + 1, std::max(1L, std::lround(0.1 * double(budget))));
+    const long k_lin = std::min(budget - k_log0, n - m);
+    const long k_log = std::min(m + 1, budget - k_lin);
+    for (long j = 0; j < k_log; ++j)  // steps 0..m, evenly in step number (log in strain)
+        out.push_back(k_log == 1 ? 0 : std::lround(double(j) * m / double(k_log - 1)));
+    const double s0 = s[m], s1 = s[n];
+    long k = m;
+    for (long j = 1; j <= k_lin; ++j) {  // targets evenly in strain over (s0, s1]
+        const double target = s0 + (s1 - s0) * double(j) / double(k_lin);
+        while (k < n && s[k + 1] <= target) ++k;
+        long best = k;
+        if (k < n && std::fabs(s[k + 1] - target) < std::fabs(s[k] - target)) best = k + 1;
+        out.push_back(best);
+    }
+    out.push_back(n);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+FrameBudgetSink::FrameBudgetSink(std::unique_ptr<FrameSink> inner, long budget)
+    : inner_(std::move(inner)), budget_(budget) {}
+
+void FrameBudgetSink::set_plan(std::string protocol, const std::vector<double>& increments,
+                               double log_until) {
+    protocol_ = std::move(protocol);
+    keep_.assign(increments.size() + 1, 0);
+    for (long k : pick_frames(increments, log_until, budget_)) keep_[static_cast<size_t>(k)] = 1;
+}
+
+void FrameBudgetSink::consume(const FramePtr& f) {
+    if (protocol_.empty() || f->protocol != protocol_) {
+        if (!protocol_.empty() && f->step == 0) protocol_.clear();  // another run began
+        inner_->consume(f);
+        return;
+    }
+    const auto k = static_cast<size_t>(std::max(0L, f->step));
+    if (k < keep_.size() && keep_[k]) inner_->consume(f);
 }
 
 }  // namespace jam::viz

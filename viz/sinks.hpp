@@ -10,8 +10,11 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "engine/frame.hpp"
 #include "viz/gl_context.hpp"
@@ -86,6 +89,37 @@ class PngSequenceSink final : public RenderSink {
     void write(const Image& image, const Frame& frame) override;
     std::string pattern_;
     long index_ = 0;
+};
+
+// ---- frame budgets: a movie whose time runs with strain ----
+
+// The steps of a run to draw when a movie may have `budget` frames (step k = the state after
+// k increments; 0 = the start state). `increments` is the run's strain schedule
+// (ShearSchedule::increments()). Steps up to applied strain `log_until` (the paper's
+// log-spaced part, gamma_switch; 0 for a run without one) are log-spaced in strain, so they
+// are evenly spaced in step number there: they get a tenth of the budget (at least the start
+// state). The rest is evenly spaced in accumulated |strain| over the remainder of the run, and
+// the last step is always drawn. Sorted, unique; all steps when they fit in the budget.
+std::vector<long> pick_frames(const std::vector<double>& increments, double log_until, long budget);
+
+// Passes on the frames pick_frames() chose for the current run (set_plan() before each run);
+// frames of runs without a plan (training, minimisation), or of another protocol than the
+// plan's, pass through unchanged. consume() runs on the engine thread and only compares.
+class FrameBudgetSink final : public FrameSink {
+  public:
+    FrameBudgetSink(std::unique_ptr<FrameSink> inner, long budget);
+    // The run about to start: its protocol name ("shear", "cyclic", "npshear") and schedule.
+    void set_plan(std::string protocol, const std::vector<double>& increments, double log_until);
+    void consume(const FramePtr& frame) override;
+    void finish() override { inner_->finish(); }
+    long budget() const { return budget_; }
+    FrameSink& inner() { return *inner_; }
+
+  private:
+    std::unique_ptr<FrameSink> inner_;
+    long budget_;
+    std::string protocol_;
+    std::vector<char> keep_;  // by step
 };
 
 }  // namespace jam::viz

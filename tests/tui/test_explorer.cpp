@@ -1,0 +1,282 @@
+// The explorer experience (issue 12), end to end through the jamscope executable: the REPL's
+// pause and background output (tmux), the dashboard's State panel, log, small layout and
+// preview (tmux), movies with a frame budget (ffprobe), and the demos' outcomes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "json_reader.hpp"
+
+namespace jam::tui {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("jamscope_explorer_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Runs a shell command; returns its exit code and stdout.
+std::pair<int, std::string> sh(const std::string& cmd) {
+    const fs::path out = fs::temp_directory_path() / "jamscope_explorer_sh.txt";
+    const int st = std::system((cmd + " > '" + out.string() + "' 2>&1").c_str());
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out)};
+}
+
+bool have(const char* tool) {
+    return std::system((std::string("command -v ") + tool + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+// ---- tmux ----
+
+struct Tmux {
+    std::string name;
+    Tmux(const std::string& n, const std::string& command, int cols = 150, int rows = 45)
+        : name(n) {
+        std::system(("tmux kill-session -t " + name + " 2>/dev/null").c_str());
+        const fs::path home = temp_dir("home_" + n);
+        std::system(("tmux new-session -d -s " + name + " -x " + std::to_string(cols) + " -y " +
+                     std::to_string(rows) + " \"cd '" + home.string() + "' && env HOME='" +
+                     home.string() + "' COLORTERM=truecolor " + command + "\"")
+                        .c_str());
+    }
+    ~Tmux() { std::system(("tmux kill-session -t " + name + " 2>/dev/null").c_str()); }
+    void keys(const std::string& k) const {
+        std::system(("tmux send-keys -t " + name + " " + k).c_str());
+    }
+    // The screen as text (escapes = true: with colours, -e).
+    std::string screen(bool escapes = false) const {
+        const fs::path f = fs::temp_directory_path() / ("jamscope_explorer_" + name + ".txt");
+        std::system(("tmux capture-pane -p " + std::string(escapes ? "-e " : "") + "-t " + name +
+                     " > '" + f.string() + "'")
+                        .c_str());
+        return slurp(f);
+    }
+    bool wait_for(const std::string& text, double seconds) const {
+        const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (std::chrono::steady_clock::now() < end) {
+            if (screen().find(text) != std::string::npos) return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        return false;
+    }
+    // The line of the screen containing `text` (empty if none).
+    std::string line_with(const std::string& text) const {
+        std::istringstream is(screen());
+        for (std::string l; std::getline(is, l);)
+            if (l.find(text) != std::string::npos) return l;
+        return "";
+    }
+};
+
+// The value after `key` in `text` (e.g. "step 120" -> 120), or -1.
+long number_after(const std::string& text, const std::string& key) {
+    const auto p = text.rfind(key);
+    if (p == std::string::npos) return -1;
+    return std::atol(text.c_str() + p + key.size());
+}
+
+TEST(Explorer, ReplPauseHoldsAcrossTypedLinesUntilResume) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_pause", JAMSCOPE_EXE);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=300 seed=1' Enter");
+    ASSERT_TRUE(t.wait_for("packing: 300 disks", 5)) << t.screen();
+    t.keys("'train phimax=1.2 &' Enter");
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    t.keys("'pause' Enter");
+    ASSERT_TRUE(t.wait_for("paused", 3)) << t.screen();
+    // Lines typed while paused must not resume the job.
+    t.keys("'echo hi' Enter");
+    ASSERT_TRUE(t.wait_for("hi", 3)) << t.screen();
+    t.keys("'status' Enter");
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    const std::string first = t.line_with("PAUSED");
+    ASSERT_FALSE(first.empty()) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    t.keys("C-l 'status' Enter");  // clear the screen so only the new status line shows
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    const std::string second = t.line_with("PAUSED");
+    ASSERT_FALSE(second.empty()) << t.screen();
+    EXPECT_EQ(number_after(first, "step "), number_after(second, "step ")) << first << "\n"
+                                                                           << second;
+    // Elapsed running time (and so the ETA) holds still while paused.
+    const auto elapsed = [](const std::string& l) {
+        const auto p = l.find("[");
+        return p == std::string::npos ? std::string() : l.substr(p, l.find(" elapsed") - p);
+    };
+    EXPECT_EQ(elapsed(first), elapsed(second)) << first << "\n" << second;
+    t.keys("'status --json' Enter");
+    ASSERT_TRUE(t.wait_for("\"paused\":true", 3)) << t.screen();
+    t.keys("'resume' Enter");
+    ASSERT_TRUE(t.wait_for("resumed", 3)) << t.screen();
+    t.keys("'stop' Enter");
+    ASSERT_TRUE(t.wait_for("train: stopped", 5)) << t.screen();
+    t.keys("'quit' Enter");
+}
+
+TEST(Explorer, ReplBackgroundResultRedrawsThePromptAndTheHalfTypedLine) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_prompt", JAMSCOPE_EXE);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=100 seed=1' Enter");
+    ASSERT_TRUE(t.wait_for("packing: 100 disks", 5)) << t.screen();
+    t.keys("'minimize &' Enter");
+    t.keys("'show pa'");  // half-typed, not entered
+    ASSERT_TRUE(t.wait_for("minimize:", 10)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // The result is on its own line(s) and the prompt with the half-typed text is redrawn
+    // below it, as the last non-empty line.
+    std::istringstream is(t.screen());
+    std::string l, last;
+    while (std::getline(is, l))
+        if (l.find_first_not_of(' ') != std::string::npos) last = l;
+    EXPECT_EQ(last.substr(0, 17), "jamscope> show pa") << t.screen();
+    EXPECT_EQ(t.line_with("minimize:").find("jamscope>"), std::string::npos) << t.screen();
+    t.keys("'rams' Enter");  // the line typed before the message is still there
+    ASSERT_TRUE(t.wait_for("ftol", 3)) << t.screen();
+    t.keys("'quit' Enter");
+}
+
+TEST(Explorer, DashboardStatePanelStaysLiveAfterWorkerCommands) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_state", std::string(JAMSCOPE_EXE) + " --dashboard", 160, 48);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=200 phi=0.86 seed=1' Enter");
+    ASSERT_TRUE(t.wait_for("200 disks", 5)) << t.screen();
+    t.keys("'minimize' Enter");
+    ASSERT_TRUE(t.wait_for("minimize:", 20)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    EXPECT_EQ(t.screen().find("no configuration"), std::string::npos) << t.screen();
+    EXPECT_NE(t.screen().find("n          200 "), std::string::npos) << t.screen();
+    EXPECT_NE(t.screen().find("stop       converged"), std::string::npos) << t.screen();
+    t.keys("'shear to=0.02 dgamma=1e-3' Enter");
+    ASSERT_TRUE(t.wait_for("shear:", 60)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    const std::string s = t.screen();
+    EXPECT_EQ(s.find("no configuration"), std::string::npos) << s;
+    EXPECT_NE(s.find("strain     0.02 "), std::string::npos) << s;  // applied, of the run
+    EXPECT_NE(s.find("frame      shear 20 "), std::string::npos) << s;
+    t.keys("'quit' Enter");
+}
+
+TEST(Explorer, DashboardLogScrollsAndWrapsAt80x24) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_log", std::string(JAMSCOPE_EXE) + " --dashboard", 80, 24);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    // The compact layout: the State panel and one of plots/preview, with the switch shown.
+    EXPECT_TRUE(t.wait_for("[Plots] Preview  (F2)", 3)) << t.screen();
+    t.keys("'help shear' Enter");
+    ASSERT_TRUE(t.wait_for("checkpoint", 5)) << t.screen();
+    // `help shear` is longer than the log pane: its first line is scrolled off ...
+    const std::string head = "athermal quasi-static simple shear";
+    EXPECT_EQ(t.screen().find(head), std::string::npos) << t.screen();
+    // ... and PgUp brings it back, with a note of what is below.
+    for (int i = 0; i < 6 && t.screen().find(head) == std::string::npos; ++i) {
+        t.keys("PPage");
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    EXPECT_NE(t.screen().find(head), std::string::npos) << t.screen();
+    EXPECT_NE(t.screen().find("more lines below"), std::string::npos) << t.screen();
+    t.keys("End");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(t.screen().find("more lines below"), std::string::npos) << t.screen();
+    // No line is cut at 80 columns mid-number: a long line wraps at a space.
+    t.keys(
+        "'echo aaaa bbbb cccc dddd eeee ffff gggg hhhh iiii jjjj kkkk llll mmmm nnnn oooo "
+        "pppp 0.0031415926' Enter");
+    ASSERT_TRUE(t.wait_for("0.0031415926", 3)) << t.screen();
+    t.keys("'quit' Enter");
+}
+
+// Distinct 24-bit background colours in the screen's escapes (the preview's half blocks).
+size_t distinct_colours(const std::string& s) {
+    std::set<std::string> c;
+    const std::regex re("48;2;[0-9]+;[0-9]+;[0-9]+");
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), re); it != std::sregex_iterator(); ++it)
+        c.insert(it->str());
+    return c.size();
+}
+
+TEST(Explorer, DashboardPreviewIsTheRendererWithZoomAndColourings) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_prev", std::string(JAMSCOPE_EXE) + " --dashboard", 160, 48);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=200 phi=0.86 seed=1' Enter");
+    ASSERT_TRUE(t.wait_for("200 disks", 5)) << t.screen();
+    t.keys("'minimize' Enter");
+    ASSERT_TRUE(t.wait_for("minimize:", 20)) << t.screen();
+    ASSERT_TRUE(t.wait_for("\u2580\u2580\u2580", 5)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const std::string whole = t.screen(true);
+    // The renderer's anti-aliased disks give many shades; the old rasteriser gave 4 colours.
+    EXPECT_GT(distinct_colours(whole), 20u);
+    t.keys("F5");
+    ASSERT_TRUE(t.wait_for("zoom 2x", 3)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const std::string zoomed = t.screen(true);
+    EXPECT_NE(zoomed, whole);
+    t.keys("F7");  // pressure
+    ASSERT_TRUE(t.wait_for("Preview  pressure", 3)) << t.screen();
+    t.keys("F7 F7");  // z, then force chains
+    ASSERT_TRUE(t.wait_for("Preview  forces", 3)) << t.screen();
+    t.keys("F8");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(t.screen().find("zoom 2x"), std::string::npos);
+    t.keys("'quit' Enter");
+}
+
+// ---- movies with a frame budget ----
+
+long ffprobe_frames(const fs::path& movie) {
+    const auto [code, out] =
+        sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+           "stream=nb_read_frames -of csv=p=0 '" +
+           movie.string() + "'");
+    return code == 0 ? std::atol(out.c_str()) : -1;
+}
+
+TEST(Explorer, RecordFramesWritesTheBudgetOfEachRun) {
+    if (!have("ffprobe")) GTEST_SKIP() << "ffprobe not installed";
+    const fs::path d = temp_dir("record");
+    // A paper-schedule run to 0.03: 41 log-spaced points and 29 steps of 1e-3 (71 states).
+    const std::string script =
+        "packing random n=40 phi=0.88 seed=1\nminimize\n"
+        "record m.mp4 frames=24 width=160 height=120\nshear to=0.03\nrecord stop\n"
+        "record all.mp4 frames=0 width=160 height=120\nshear to=0.005\nrecord stop\n";
+    std::ofstream(d / "r.jam") << script;
+    const auto [code, out] = sh("cd '" + d.string() + "' && " JAMSCOPE_EXE " r.jam");
+    ASSERT_EQ(code, 0) << out;
+    EXPECT_NE(out.find("24 frames per shear run"), std::string::npos) << out;
+    EXPECT_EQ(ffprobe_frames(d / "m.mp4"), 24);
+    // frames=0: every state (41 log points + 4 steps + the start).
+    EXPECT_EQ(ffprobe_frames(d / "all.mp4"), 46);
+}
+
+TEST(Explorer, RecordRefusesBothABudgetAndEvery) {
+    const fs::path d = temp_dir("record_bad");
+    const auto [code, out] =
+        sh("cd '" + d.string() + "' && " JAMSCOPE_EXE " -c 'record m.mp4 frames=10 every=2'");
+    EXPECT_NE(code, 0);
+    EXPECT_NE(out.find("not both"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace jam::tui
