@@ -100,6 +100,11 @@ BrailleFigure braille_figure(const std::vector<BrailleSeries>& series, const Bra
             y0 = std::min(y0, y), y1 = std::max(y1, y);
         }
     const bool floored = o.zero_floor > 0 && !o.log_y;
+    const bool all_noise = floored && max_abs < o.zero_floor;
+    if (all_noise)  // noise only: drawn as the zero it is, on [0, floor]
+        for (auto& pts : layers)
+            for (auto& pt : pts) pt.second = 0;
+    if (all_noise) y0 = 0, y1 = 0;
     if (floored) {
         y0 = std::min(y0, 0.0);
         y1 = std::max(y1, 0.0);
@@ -135,7 +140,7 @@ BrailleFigure braille_figure(const std::vector<BrailleSeries>& series, const Bra
     const std::string top = label(unlog(y1, o.log_y)), bottom = label(unlog(y0, o.log_y));
     const size_t w = std::max(top.size(), bottom.size());
     if (!o.title.empty()) fig.lines.push_back(std::string(w + 1, ' ') + o.title);
-    if (floored && max_abs < o.zero_floor)
+    if (all_noise)
         fig.lines.push_back(std::string(w + 1, ' ') + zero_note(o.zero_name, o.zero_floor));
     fig.canvas_line = static_cast<int>(fig.lines.size());
     fig.canvas_col = static_cast<int>(w) + 1;

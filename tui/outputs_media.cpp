@@ -195,8 +195,11 @@ void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::
     // quantity's floor, and a plot of noise only says so in its title.
     if (const double floor = zero_floor_for(y); floor > 0 && !p.y.log && !s.y.empty()) {
         double lo = 0, hi = 0, max_abs = 0;
-        for (double v : s.y)
-            if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v), max_abs = std::max(max_abs, std::fabs(v));
+        for (double v : s.y) {
+            if (!std::isfinite(v)) continue;
+            lo = std::min(lo, v), hi = std::max(hi, v);
+            max_abs = std::max(max_abs, std::fabs(v));
+        }
         if (hi - lo < floor) {
             if (hi <= 0 && lo < 0) lo = hi - floor;
             else hi = lo + floor;
@@ -204,7 +207,12 @@ void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::
         const double pad = 0.05 * (hi - lo);
         p.y.min = lo < 0 ? lo - pad : 0;
         p.y.max = hi + pad;
-        if (max_abs < floor) p.title += "  [" + zero_note(y, floor) + "]";
+        if (max_abs < floor) {  // noise only: drawn as the zero it is, on [0, floor]
+            p.title += "  [" + zero_note(y, floor) + "]";
+            for (double& v : s.y) v = 0;
+            p.y.min = 0;
+            p.y.max = floor;
+        }
     }
     p.series.push_back(std::move(s));
     p.legend = viz::LegendPos::None;

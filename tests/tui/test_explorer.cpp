@@ -278,5 +278,82 @@ TEST(Explorer, RecordRefusesBothABudgetAndEvery) {
     EXPECT_NE(out.find("not both"), std::string::npos) << out;
 }
 
+
+// ---- demos: each shows what its name says ----
+
+struct RunRows {
+    std::vector<double> strain, pressure;
+};
+
+// The observables of a run file, through `load` + `show history --json` (applied strain: the
+// row's "strain" where the console gives one, else its "gamma").
+RunRows run_rows(const fs::path& run) {
+    const auto [code, out] = sh(JAMSCOPE_EXE " --no-progress -c 'load " + run.string() +
+                                "; show history --json'");
+    RunRows r;
+    if (code != 0) return r;
+    const std::string json = out.substr(out.rfind("\n{") == std::string::npos ? out.find('{')
+                                                                            : out.rfind("\n{") + 1);
+    const test::Json j = test::parse_json(json);
+    for (const auto& row : j["history"].array) {
+        r.strain.push_back(row.has("strain") ? row["strain"].number : row["gamma"].number);
+        r.pressure.push_back(row["pressure"].number);
+    }
+    return r;
+}
+
+constexpr double kJammedP = 1e-10;  // the plots' floor: below it P is minimiser noise
+
+// Runs `jamscope [defines] demo NAME out=DIR` and returns the run file's rows.
+RunRows run_demo(const std::string& name, const std::string& defines, const fs::path& d) {
+    const auto [code, out] = sh("cd '" + d.string() + "' && " JAMSCOPE_EXE " --no-progress " +
+                                defines + " demo " + name + " out=demo");
+    EXPECT_EQ(code, 0) << out;
+    return run_rows(d / "demo" / (name + ".h5"));
+}
+
+void expect_shear_jamming(const RunRows& r) {
+    ASSERT_GT(r.strain.size(), 10u);
+    EXPECT_LT(r.pressure.front(), kJammedP) << "starts unjammed (P = 0)";
+    const double last = r.strain.back();
+    for (size_t i = 0; i < r.strain.size(); ++i)
+        if (r.strain[i] >= 0.8 * last)
+            EXPECT_GT(r.pressure[i], kJammedP)
+                << "unjammed at strain " << r.strain[i] << " in the last fifth (to " << last << ")";
+    EXPECT_GT(r.pressure.back(), kJammedP) << "ends jammed";
+}
+
+void expect_shear_melting(const RunRows& r) {
+    ASSERT_GT(r.strain.size(), 10u);
+    EXPECT_GT(r.pressure.front(), kJammedP) << "starts jammed";
+    EXPECT_LT(r.pressure.back(), kJammedP) << "ends unjammed";
+}
+
+// The default demos, shortened: the same packing, training and state, sheared to 0.1 with a
+// small movie. The trajectory is the full run's up to 0.1, so this checks its first third.
+TEST(Explorer, DemoShearJammingQuick) {
+    const fs::path d = temp_dir("demo_jam_quick");
+    expect_shear_jamming(
+        run_demo("shear_jamming", "-D strain=0.1 -D width=320 -D height=180", d));
+}
+
+TEST(Explorer, DemoShearMeltingQuick) {
+    const fs::path d = temp_dir("demo_melt_quick");
+    expect_shear_melting(
+        run_demo("shear_melting", "-D strain=0.1 -D width=320 -D height=180", d));
+}
+
+// The full defaults, as tools/demo runs them (about a minute each on 2 cores).
+TEST(Explorer, SlowDemoShearJammingDefault) {
+    const fs::path d = temp_dir("demo_jam_full");
+    expect_shear_jamming(run_demo("shear_jamming", "", d));
+    EXPECT_TRUE(fs::exists(d / "demo" / "shear_jamming.mp4"));
+}
+
+TEST(Explorer, SlowDemoShearMeltingDefault) {
+    const fs::path d = temp_dir("demo_melt_full");
+    expect_shear_melting(run_demo("shear_melting", "", d));
+}
+
 }  // namespace
 }  // namespace jam::tui
