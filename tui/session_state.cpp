@@ -34,19 +34,29 @@ void Session::cmd_packing(const Command& c) {
     p.large_fraction = c.number("large_fraction");
     p.aspect = c.number("aspect");
     throw_if_problems(p.problems(), c.name);
-    Configuration conf = random_packing(p);
-    set_config(std::move(conf), "random");
-    {
-        std::lock_guard lock(state_mutex_);
-        history_.clear();
-        phi_j0_.reset();
-        at_phi_j0_.reset();
-        frames_.reset();
-        frame_pos_ = -1;
-    }
-    const FramePtr f = current_frame();
-    print("packing: " + std::to_string(p.n) + " disks, phi = " + num(f->obs.phi) + ", L = " +
-          num(f->config.box.lx()) + ", seed " + std::to_string(p.seed));
+    // On the worker, so a large packing shows progress and a stop (Ctrl-C) before it is made
+    // leaves the state as it was. The message comes from the configuration, not a measured
+    // frame: measuring a random, overlapping packing (neighbour list, contacts) is what took a
+    // minute and gigabytes at n = 1e7; `show`, `minimize` and the rest measure when needed.
+    launch(
+        c,
+        [this, p](Job& job) {
+            job.ctx.report({"packing", 0, -1, "placing " + std::to_string(p.n) + " disks"});
+            Configuration conf = random_packing(p);
+            if (job.ctx.control && job.ctx.control->stop_requested())
+                throw InputError("stopped before the packing was made; the state is unchanged");
+            job.report << "packing: " << p.n << " disks, phi = " << num(conf.packing_fraction())
+                       << ", L = " << num(conf.box.lx()) << ", seed " << p.seed << "\n";
+            job.config = std::move(conf);
+            job.protocol = "random";
+            std::lock_guard lock(state_mutex_);  // a new packing starts a new story
+            history_.clear();
+            phi_j0_.reset();
+            at_phi_j0_.reset();
+            frames_.reset();
+            frame_pos_ = -1;
+        },
+        false);
 }
 
 void Session::cmd_show(const Command& c) {

@@ -155,6 +155,22 @@ TEST(Explorer, ReplBackgroundResultRedrawsThePromptAndTheHalfTypedLine) {
     t.keys("'quit' Enter");
 }
 
+TEST(Explorer, ReplLargePackingShowsProgressAndStops) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_pack", JAMSCOPE_EXE);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=10000000' Enter");
+    ASSERT_TRUE(t.wait_for("placing 10000000 disks", 10)) << t.screen();  // the progress line
+    t.keys("C-c");
+    ASSERT_TRUE(t.wait_for("stopped before the packing was made", 60)) << t.screen();
+    t.keys("'show' Enter");
+    ASSERT_TRUE(t.wait_for("no configuration", 5)) << t.screen();
+    // Not stopped, it is made without measuring contacts (a minute and 4.5 GB before).
+    t.keys("'packing random n=10000000 seed=2' Enter");
+    ASSERT_TRUE(t.wait_for("packing: 10000000 disks", 60)) << t.screen();
+    t.keys("'quit' Enter");
+}
+
 TEST(Explorer, DashboardStatePanelStaysLiveAfterWorkerCommands) {
     if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
     Tmux t("jx_state", std::string(JAMSCOPE_EXE) + " --dashboard", 160, 48);
@@ -316,10 +332,11 @@ void expect_shear_jamming(const RunRows& r) {
     ASSERT_GT(r.strain.size(), 10u);
     EXPECT_LT(r.pressure.front(), kJammedP) << "starts unjammed (P = 0)";
     const double last = r.strain.back();
-    for (size_t i = 0; i < r.strain.size(); ++i)
-        if (r.strain[i] >= 0.8 * last)
-            EXPECT_GT(r.pressure[i], kJammedP)
-                << "unjammed at strain " << r.strain[i] << " in the last fifth (to " << last << ")";
+    for (size_t i = 0; i < r.strain.size(); ++i) {
+        if (r.strain[i] < 0.8 * last) continue;
+        EXPECT_GT(r.pressure[i], kJammedP)
+            << "unjammed at strain " << r.strain[i] << " in the last fifth (to " << last << ")";
+    }
     EXPECT_GT(r.pressure.back(), kJammedP) << "ends jammed";
 }
 
