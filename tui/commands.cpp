@@ -308,8 +308,8 @@ std::vector<CommandSpec> build_commands() {
             .example = "record shear.mp4 fps=25"};
         s.keys = style;
         s.keys.push_back(integer("fps", "25", "frames per second", 1, 240));
-        s.keys.push_back(integer("frames", "300",
-                                 "frames per shear run (300 at fps=25: a 12 s movie), evenly in "
+        s.keys.push_back(integer("frames", "250",
+                                 "frames per shear run (250 at fps=25: a 10 s movie), evenly in "
                                  "applied strain and log-spaced over the schedule's log part; "
                                  "0: every frame",
                                  0, 1e6));

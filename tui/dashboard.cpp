@@ -377,12 +377,16 @@ void Dashboard::draw_preview(const Layout& L, const FramePtr& f) {
         v.color = kColorModes[color_mode_];
         v.zoom = zoom_, v.cx = cx_, v.cy = cy_;
         RgbImage img;
-        try {
-            img = render_preview(*renderer_, *f, v, L.prev_w, 2 * prev_rows);
-        } catch (const std::exception& e) {
-            log_.add(std::string("preview: ") + e.what() + " (using the terminal rasteriser)");
-            img = rasterize_preview(*f, L.prev_w, 2 * prev_rows);
+        if (renderer_) {
+            try {
+                img = render_preview(*renderer_, *f, v, L.prev_w, 2 * prev_rows);
+            } catch (const std::exception& e) {  // no GL here: the rasteriser from now on
+                log_.add(std::string("preview: ") + e.what() +
+                         " (drawing with the terminal rasteriser instead)");
+                renderer_.reset();
+            }
         }
+        if (!renderer_) img = rasterize_preview(*f, L.prev_w, 2 * prev_rows);
         preview_time_ = now;
         preview_dirty_ = false;
         shown_ = f;
@@ -422,11 +426,6 @@ void Dashboard::draw() {
     }
     if (f) last_ = f;
     draw_state(0, 0, L.top_h, L.state_w - 1, f);
-    if (L.compact) {
-        const std::string tabs = tab_ == 0 ? "[Plots] Preview  (F2)" : " Plots [Preview] (F2)";
-        if (tab_ == 0) mvaddnstr(0, L.cols - static_cast<int>(tabs.size()) - 1, tabs.c_str(), -1);
-        else mvaddnstr(L.top_h - 1, L.cols - static_cast<int>(tabs.size()) - 1, tabs.c_str(), -1);
-    }
     draw_plots(L);
 
     // Progress / status line.
@@ -434,7 +433,13 @@ void Dashboard::draw() {
     std::string status = p.running ? p.line() : "idle";
     if (color_) attron(COLOR_PAIR(p.paused ? 2 : 1));
     mvhline(L.top_h, 0, ACS_HLINE, L.cols);
-    mvaddnstr(L.top_h, 2, (" " + status + " ").c_str(), L.cols - 4);
+    // Compact layout: which panel shows, at the right end of the status line.
+    const std::string tabs = !L.compact  ? ""
+                             : tab_ == 0 ? " [Plots] Preview  (F2) "
+                                         : " Plots [Preview]  (F2) ";
+    const int tabs_w = static_cast<int>(tabs.size());
+    mvaddnstr(L.top_h, 2, (" " + status + " ").c_str(), std::max(0, L.cols - 4 - tabs_w));
+    if (!tabs.empty()) mvaddnstr(L.top_h, L.cols - tabs_w - 1, tabs.c_str(), tabs_w);
     if (color_) attroff(COLOR_PAIR(p.paused ? 2 : 1));
 
     draw_log(L);

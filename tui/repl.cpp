@@ -197,6 +197,7 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
     g_line = &slot;
     const char* prompt = "jamscope> ";
     while (!interp.quit_requested()) {
+        s.set_printer([&](const std::string& text) { printer.print(text); });  // again after `dashboard`
         slot = LineSlot{};
         rl_callback_handler_install(prompt, on_line);
         printer.set_prompt_active(true);
