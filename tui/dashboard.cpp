@@ -143,7 +143,7 @@ private:
     bool quit_ = false;
     bool color_ = false;
     ColorDepth depth_ = ColorDepth::None;
-    int tab_ = 0;     // compact layout: 0 plots, 1 preview
+    int tab_ = 0;     // compact layout: 0 sigma_xy, 1 P, 2 preview
     int scroll_ = 0;  // log: wrapped lines scrolled back from the newest
     int log_page_ = 5;
     long run_sel_ = -1;  // plotted run (index into split_runs), -1: the newest
@@ -191,7 +191,7 @@ int Dashboard::run() {
     log_.add("jamscope dashboard: type commands below (help, demo quick, shear to=0.1 ...); "
              "pause/resume/stop act on the running command; quit or Ctrl-D leaves.");
     log_.add("keys: PgUp/PgDn (or the wheel) scroll this log, End jumps back; F2 switches "
-             "plots/preview on small screens; F3/F4 previous/next run in the plots; preview: "
+             "sigma_xy/P/preview on small screens; F3/F4 previous/next run in the plots; preview: "
              "F5/F6 zoom in/out, Shift+arrows pan, F7 colour (species, pressure, z, forces), "
              "F8 whole cell.");
     while (!quit_ && !interp_.quit_requested()) {
@@ -219,8 +219,8 @@ Dashboard::Layout Dashboard::layout() const {
     L.top_h = L.rows - L.log_h - 2;
     L.state_w = 24;
     const int right = L.cols - L.state_w;
-    if (L.compact) {
-        if (tab_ == 0) L.plot_c0 = L.state_w, L.plot_w = right;
+    if (L.compact) {  // one panel at a time: sigma_xy, P or the preview (F2 cycles)
+        if (tab_ < 2) L.plot_c0 = L.state_w, L.plot_w = right;
         else L.prev_c0 = L.state_w, L.prev_w = right;
     } else {
         // The preview is square in pixels: a cell is one pixel wide and two tall.
@@ -239,6 +239,7 @@ void Dashboard::draw_state(int r0, int c0, int rows, int cols, const FramePtr& f
         s = {"n          " + std::to_string(o.n),
              "phi        " + fmt("%.6f", o.phi),
              "gamma box  " + fmt("%.6g", o.gamma),
+             "frame      " + f->protocol + " " + std::to_string(f->step),
              "U/N        " + fmt("%.4e", o.energy),
              "P          " + fmt("%.4e", o.pressure),
              "sigma_xy   " + fmt("%.4e", o.sigma_xy),
@@ -247,8 +248,7 @@ void Dashboard::draw_state(int r0, int c0, int rows, int cols, const FramePtr& f
              "contacts   " + std::to_string(o.n_contacts),
              "mean |f|   " + fmt("%.3e", o.mean_force),
              "iterations " + std::to_string(o.iterations),
-             "stop       " + (o.stop_reason.empty() ? std::string("-") : o.stop_reason),
-             "frame      " + f->protocol + " " + std::to_string(f->step)};
+             "stop       " + (o.stop_reason.empty() ? std::string("-") : o.stop_reason)};
         if (f->protocol.find("shear") != std::string::npos || f->protocol == "cyclic")
             s.insert(s.begin() + 3, "strain     " + fmt("%.6g", o.gamma - f->strain_origin));
     } else {
@@ -322,9 +322,12 @@ void Dashboard::draw_plots(const Layout& L) {
     const auto runs = split_runs(h);
     size_t sel = runs.empty() ? 0 : runs.size() - 1;
     if (run_sel_ >= 0 && !runs.empty()) sel = std::min(static_cast<size_t>(run_sel_), sel);
-    const int r0 = L.compact ? 1 : 0, rows = L.top_h - r0;
-    draw_plot(r0, L.plot_c0, rows / 2, L.plot_w, false, h, runs, sel);
-    draw_plot(r0 + rows / 2, L.plot_c0, rows - rows / 2, L.plot_w, true, h, runs, sel);
+    if (L.compact) {
+        draw_plot(0, L.plot_c0, L.top_h, L.plot_w, tab_ == 1, h, runs, sel);
+        return;
+    }
+    draw_plot(0, L.plot_c0, L.top_h / 2, L.plot_w, false, h, runs, sel);
+    draw_plot(L.top_h / 2, L.plot_c0, L.top_h - L.top_h / 2, L.plot_w, true, h, runs, sel);
 }
 
 void Dashboard::draw_log(const Layout& L) {
@@ -435,8 +438,9 @@ void Dashboard::draw() {
     mvhline(L.top_h, 0, ACS_HLINE, L.cols);
     // Compact layout: which panel shows, at the right end of the status line.
     const std::string tabs = !L.compact  ? ""
-                             : tab_ == 0 ? " [Plots] Preview  (F2) "
-                                         : " Plots [Preview]  (F2) ";
+                             : tab_ == 0 ? " [sigma_xy] P  preview (F2) "
+                             : tab_ == 1 ? " sigma_xy [P]  preview (F2) "
+                                         : " sigma_xy  P [preview] (F2) ";
     const int tabs_w = static_cast<int>(tabs.size());
     mvaddnstr(L.top_h, 2, (" " + status + " ").c_str(), std::max(0, L.cols - 4 - tabs_w));
     if (!tabs.empty()) mvaddnstr(L.top_h, L.cols - tabs_w - 1, tabs.c_str(), tabs_w);
@@ -537,7 +541,7 @@ void Dashboard::handle_key(int ch) {
             return;
         }
         case KEY_F(2):
-            tab_ = 1 - tab_;
+            tab_ = (tab_ + 1) % 3;
             full_repaint();
             return;
         case KEY_F(3): {

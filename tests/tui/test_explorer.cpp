@@ -190,6 +190,14 @@ TEST(Explorer, DashboardStatePanelStaysLiveAfterWorkerCommands) {
     EXPECT_EQ(s.find("no configuration"), std::string::npos) << s;
     EXPECT_NE(s.find("strain     0.02 "), std::string::npos) << s;  // applied, of the run
     EXPECT_NE(s.find("frame      shear 20 "), std::string::npos) << s;
+    // A second run: plotted alone (its applied strain from 0), the first one dimmed behind;
+    // F3 goes back to the first.
+    t.keys("'shear to=0.01 dgamma=1e-3' Enter");
+    ASSERT_TRUE(t.wait_for("run 2/2 (dim: run 1)", 60)) << t.screen();
+    t.keys("F3");
+    ASSERT_TRUE(t.wait_for("run 1/2 F3/F4", 3)) << t.screen();
+    t.keys("F4");
+    ASSERT_TRUE(t.wait_for("run 2/2 (dim: run 1)", 3)) << t.screen();
     t.keys("'quit' Enter");
 }
 
@@ -198,7 +206,7 @@ TEST(Explorer, DashboardLogScrollsAndWrapsAt80x24) {
     Tmux t("jx_log", std::string(JAMSCOPE_EXE) + " --dashboard", 80, 24);
     ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
     // The compact layout: the State panel and one of plots/preview, with the switch shown.
-    EXPECT_TRUE(t.wait_for("[Plots] Preview  (F2)", 3)) << t.screen();
+    EXPECT_TRUE(t.wait_for("[sigma_xy] P  preview (F2)", 3)) << t.screen();
     t.keys("'help shear' Enter");
     ASSERT_TRUE(t.wait_for("checkpoint", 5)) << t.screen();
     // `help shear` is longer than the log pane: its first line is scrolled off ...
@@ -219,6 +227,14 @@ TEST(Explorer, DashboardLogScrollsAndWrapsAt80x24) {
         "'echo aaaa bbbb cccc dddd eeee ffff gggg hhhh iiii jjjj kkkk llll mmmm nnnn oooo "
         "pppp 0.0031415926' Enter");
     ASSERT_TRUE(t.wait_for("0.0031415926", 3)) << t.screen();
+    // F2 cycles the shared panel: P, then the preview.
+    t.keys("'packing random n=100 seed=1' Enter");
+    ASSERT_TRUE(t.wait_for("100 disks", 5)) << t.screen();
+    t.keys("F2");
+    EXPECT_TRUE(t.wait_for("sigma_xy [P]  preview (F2)", 3)) << t.screen();
+    t.keys("F2");
+    EXPECT_TRUE(t.wait_for("sigma_xy  P [preview] (F2)", 3)) << t.screen();
+    EXPECT_TRUE(t.wait_for("\u2580\u2580\u2580", 3)) << t.screen();
     t.keys("'quit' Enter");
 }
 
@@ -294,7 +310,6 @@ TEST(Explorer, RecordRefusesBothABudgetAndEvery) {
     EXPECT_NE(out.find("not both"), std::string::npos) << out;
 }
 
-
 // ---- demos: each shows what its name says ----
 
 struct RunRows {
@@ -304,12 +319,12 @@ struct RunRows {
 // The observables of a run file, through `load` + `show history --json` (applied strain: the
 // row's "strain" where the console gives one, else its "gamma").
 RunRows run_rows(const fs::path& run) {
-    const auto [code, out] = sh(JAMSCOPE_EXE " --no-progress -c 'load " + run.string() +
-                                "; show history --json'");
+    const auto [code, out] =
+        sh(JAMSCOPE_EXE " --no-progress -c 'load " + run.string() + "; show history --json'");
     RunRows r;
     if (code != 0) return r;
-    const std::string json = out.substr(out.rfind("\n{") == std::string::npos ? out.find('{')
-                                                                            : out.rfind("\n{") + 1);
+    const std::string json =
+        out.substr(out.rfind("\n{") == std::string::npos ? out.find('{') : out.rfind("\n{") + 1);
     const test::Json j = test::parse_json(json);
     for (const auto& row : j["history"].array) {
         r.strain.push_back(row.has("strain") ? row["strain"].number : row["gamma"].number);
@@ -346,18 +361,16 @@ void expect_shear_melting(const RunRows& r) {
     EXPECT_LT(r.pressure.back(), kJammedP) << "ends unjammed";
 }
 
-// The default demos, shortened: the same packing, training and state, sheared to 0.1 with a
-// small movie. The trajectory is the full run's up to 0.1, so this checks its first third.
+// The default demos, shortened: the same packing, training and state, sheared to 0.1 (jamming)
+// or 0.05 (melting) with a small movie. The trajectory is the full run's up to there.
 TEST(Explorer, DemoShearJammingQuick) {
     const fs::path d = temp_dir("demo_jam_quick");
-    expect_shear_jamming(
-        run_demo("shear_jamming", "-D strain=0.1 -D width=320 -D height=180", d));
+    expect_shear_jamming(run_demo("shear_jamming", "-D strain=0.1 -D width=320 -D height=180", d));
 }
 
 TEST(Explorer, DemoShearMeltingQuick) {
     const fs::path d = temp_dir("demo_melt_quick");
-    expect_shear_melting(
-        run_demo("shear_melting", "-D strain=0.1 -D width=320 -D height=180", d));
+    expect_shear_melting(run_demo("shear_melting", "-D strain=0.05 -D width=320 -D height=180", d));
 }
 
 // The full defaults, as tools/demo runs them (about a minute each on 2 cores).
