@@ -123,7 +123,7 @@ void Session::cmd_record(const Command& c) {
     outputs_->open_movie(path, picture_options(c), static_cast<int>(c.integer("fps")), every,
                          frames, force);
     const std::string what =
-        every > 1    ? "every " + std::to_string(every) + "th frame"
+        every > 1    ? "every " + std::to_string(every) + "-th frame"
         : frames > 0 ? std::to_string(frames) + " frames per shear run, evenly in strain"
                      : "every frame";
     print("record: recording " + path + " (" + what +
