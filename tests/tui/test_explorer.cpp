@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "json_reader.hpp"
+#include "tui/dashboard_text.hpp"
 
 namespace jam::tui {
 namespace {
@@ -273,6 +274,41 @@ TEST(Explorer, DashboardPreviewIsTheRendererWithZoomAndColourings) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     EXPECT_EQ(t.screen().find("zoom 2x"), std::string::npos);
     t.keys("'quit' Enter");
+}
+
+// ---- dashboard text layout ----
+
+TEST(Explorer, LogLinesWrapAtSpacesWithinTheWidth) {
+    const std::string l = "shear: 20 steps to gamma = 0.02; sigma_xy = -5.889105782e-05, P = "
+                          "0.005400242302, z = 4.462311558, 7 plastic events";
+    const auto w = wrap_line(l, 40);
+    ASSERT_GT(w.size(), 2u);
+    std::string joined;
+    for (size_t i = 0; i < w.size(); ++i) {
+        EXPECT_LE(display_width(w[i]), 40u) << w[i];
+        if (i > 0) {
+            EXPECT_EQ(w[i].substr(0, 2), "  ");
+        }
+        joined += (i ? " " + w[i].substr(2) : w[i]);
+    }
+    EXPECT_EQ(joined, l);  // nothing lost, every number whole
+    // UTF-8 (braille) counts one column per character; a word longer than the width is cut.
+    const std::string braille = "\u2800\u2801\u2802\u2803\u2804\u2805\u2806\u2807\u2808\u2809";
+    EXPECT_EQ(display_width(braille), 10u);
+    EXPECT_EQ(byte_at_column(braille, 3), 9u);
+    EXPECT_EQ(wrap_line(std::string(20, 'x'), 8).size(), 3u);  // 8, then 6 + 6
+}
+
+TEST(Explorer, HistorySplitsIntoRunsAtEachStartRecord) {
+    std::vector<HistoryPoint> h(7);
+    const double g[] = {0, 1e-3, 2e-3, 0, 1e-3, 0, 0};  // the last two: a run, then a start
+    for (size_t i = 0; i < 7; ++i) h[i].gamma = g[i];
+    const auto runs = split_runs(h);
+    ASSERT_EQ(runs.size(), 3u);
+    EXPECT_EQ(runs[0], std::make_pair(size_t{0}, size_t{3}));
+    EXPECT_EQ(runs[1], std::make_pair(size_t{3}, size_t{5}));
+    EXPECT_EQ(runs[2], std::make_pair(size_t{5}, size_t{7}));
+    EXPECT_TRUE(split_runs({}).empty());
 }
 
 // ---- movies with a frame budget ----
