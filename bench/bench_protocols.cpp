@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
         ways.push_back(off);
     }
     if (minimizer != "fire") {
-        NewtonParams on;
+        NewtonParams on = NewtonParams::on();
         if (switch_tol > 0) on.switch_tol = switch_tol;
         ways.push_back(on);
     }

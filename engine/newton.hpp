@@ -32,7 +32,16 @@
 namespace jam {
 
 struct NewtonParams {
-    bool enabled = true;  // false: FIRE alone, exactly minimize_fire (console: minimizer=fire)
+    // Off by default: measured on the 2-core box (issue 10 closing note), the finish does not
+    // yet beat FIRE alone near jamming and it changes which minimum some relaxations reach, so
+    // the protocols keep FIRE's bits unless asked (console: `set minimizer fire+newton`).
+    // false: FIRE alone, exactly minimize_fire.
+    bool enabled = false;
+    static NewtonParams on() {
+        NewtonParams p;
+        p.enabled = true;
+        return p;
+    }
     // Hand-over: mean |f_j| < switch_tol * mean contact force. Chosen on AQS at phi = 0.90,
     // N = 1156, dgamma = 1e-3 against FIRE alone (test_newton's slow test): 1e-4 parted from
     // FIRE's minimum at 5 of 200 steps, 1e-5 at 1 of 600, 1e-6 at none of 600 (issue 10).

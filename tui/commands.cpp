@@ -444,9 +444,9 @@ std::vector<ValueSpec> build_parameters() {
         pos("ftol", "1e-14", "default FIRE tolerance on mean |f_j| (eps/sigma_S)"),
         pos("box_tol", "1e-14", "tolerance on |sigma_xy| and |P - P0| with box dofs"),
         enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
-        enumeration("minimizer", "fire+newton",
-                    "every relaxation: FIRE, then a Newton finish once FIRE has chosen the "
-                    "basin (fire+newton), or FIRE alone (fire)",
+        enumeration("minimizer", "fire",
+                    "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish once "
+                    "FIRE has chosen the basin (fire+newton; not yet faster, see issue 10)",
                     {"fire+newton", "fire"}),
         integer("max_iterations", "20000000", "default FIRE iteration cap", 1),
         num("alpha", "2", "pair exponent: U = eps/alpha (1 - r/s)^alpha (2.5: Hertz)", 1, 10),

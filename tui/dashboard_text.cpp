@@ -53,7 +53,7 @@ std::vector<std::pair<size_t, size_t>> split_runs(const std::vector<HistoryPoint
     std::vector<std::pair<size_t, size_t>> runs;
     size_t b = 0;
     for (size_t i = 1; i < h.size(); ++i)
-        if (h[i].gamma == 0 && h[i - 1].gamma != 0) runs.emplace_back(b, i), b = i;
+        if (h[i].strain == 0 && h[i - 1].strain != 0) runs.emplace_back(b, i), b = i;
     if (b < h.size()) runs.emplace_back(b, h.size());
     return runs;
 }

@@ -158,9 +158,14 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
         s0 = log_s ? 1e-6 : -1;
         s1 = log_s ? 1e-2 : 1;
     }
+    // An unjammed run's stress is minimiser noise (~1e-15): the axis spans at least
+    // kNoiseFloor from 0, so noise is drawn as zero and labelled as such.
+    constexpr double kNoiseFloor = 1e-10;
+    const bool all_noise = !log_s && std::max(std::fabs(s0), std::fabs(s1)) < kNoiseFloor;
     if (!log_s) {
         s0 = std::min(s0, 0.0);
         s1 = std::max(s1, 0.0);
+        if (s1 - s0 < kNoiseFloor) s1 = s0 + kNoiseFloor;
     }
     pad_range(g0, g1, log_g, 0.02);
     pad_range(s0, s1, log_s, 0.06);
@@ -209,6 +214,8 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
     }
     dl->PopClipRect();
     dl->AddRect({left, top}, {right, bottom}, kInk);
+    if (all_noise)
+        text(0.5f * (left + right), 0.5f * (top + bottom), "σ_xy = 0 (unjammed)", kInk, 0.5f);
 }
 
 }  // namespace jam::viz

@@ -35,7 +35,7 @@ Pair relax_both(const Configuration& start, const BoxDofs& dofs) {
     tight.ftol = 1e-15;
     tight.box_tol = 1e-15;
     p.rf = minimize_fire(p.fire, mf, tight, dofs);
-    p.rn = minimize(p.newton, mn, FireParams{}, NewtonParams{}, dofs);
+    p.rn = minimize(p.newton, mn, FireParams{}, NewtonParams::on(), dofs);
     return p;
 }
 
@@ -92,7 +92,7 @@ TEST(Newton, SameMinimumAsFireConstantPressure) {
 TEST(Newton, FinalHessianIsPositiveDefinite) {
     Configuration c = start(256, 0.90, 7);
     EnergyModel m;
-    const FireResult r = minimize(c, m, FireParams{}, NewtonParams{});
+    const FireResult r = minimize(c, m, FireParams{}, NewtonParams::on());
     ASSERT_TRUE(r.newton);
     EXPECT_TRUE(hessian_positive_definite(c, m));
     EXPECT_GE(r.newton_stats.factorizations, r.newton_stats.solves + 1);  // the final check
@@ -109,7 +109,8 @@ TEST(Newton, DisabledIsExactlyFire) {
     EXPECT_EQ(ra.iterations, rb.iterations);
     EXPECT_EQ(rb.newton_stats.solves, 0);
     EXPECT_EQ(minimizer_name(off), "fire");
-    EXPECT_EQ(minimizer_name(NewtonParams{}), "fire+newton");
+    EXPECT_EQ(minimizer_name(NewtonParams{}), "fire");  // the default
+    EXPECT_EQ(minimizer_name(NewtonParams::on()), "fire+newton");
 }
 
 TEST(Newton, HandoverDoesNotChangeFiresPath) {
@@ -142,6 +143,7 @@ void expect_same_shear_series(int n, std::uint64_t seed, int steps) {
     Configuration a = c, b = c;
     const ShearResult ra = shear(a, sp, ctx);
     ProtocolContext cn;
+    cn.newton.enabled = true;
     const ShearResult rb = shear(b, sp, cn);
     ASSERT_EQ(ra.records.size(), rb.records.size());
     ASSERT_EQ(static_cast<int>(ra.records.size()), steps + 1);

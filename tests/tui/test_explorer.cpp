@@ -302,7 +302,7 @@ TEST(Explorer, LogLinesWrapAtSpacesWithinTheWidth) {
 TEST(Explorer, HistorySplitsIntoRunsAtEachStartRecord) {
     std::vector<HistoryPoint> h(7);
     const double g[] = {0, 1e-3, 2e-3, 0, 1e-3, 0, 0};  // the last two: a run, then a start
-    for (size_t i = 0; i < 7; ++i) h[i].gamma = g[i];
+    for (size_t i = 0; i < 7; ++i) h[i].strain = g[i];
     const auto runs = split_runs(h);
     ASSERT_EQ(runs.size(), 3u);
     EXPECT_EQ(runs[0], std::make_pair(size_t{0}, size_t{3}));
