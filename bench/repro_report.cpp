@@ -4,7 +4,9 @@
 // (yield_stress, gamma_s columns) it adds the yield stress against phi - phi_JS (paper
 // Fig. 7b), the crossover strain gamma_s against dphi (Fig. 9b), and phi_J(gamma) (Fig. 5a)
 // from phij.csv or partial_phij.csv.
-//   repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X]
+//   repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] [--pressure [--n N]]
+// --pressure adds the analysis of P's prefactor against the paper's (issue 14; N for the
+// paper's U read as a total energy, default 1156).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -108,17 +110,132 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         }
 }
 
+
+// Issue 14: where P's prefactor differs from the paper's (P = 0.2866 dphi^1.0266). Per phi_MAX:
+// P/dphi per dphi against the paper's law, the identity P = (phi^2/a_bar) dU/dphi on the kept
+// replicas, what the paper's own U fit (C = 325.14 read as the total energy, C/N per particle)
+// implies for P, and the P prefactor for several fit ranges and averagings.
+constexpr double kPaperA = 0.2866, kPaperAlpha = 1.0266;  // paper, Fig. 6a
+constexpr double kPaperC = 325.14, kPaperGammaU = 2.04703;  // paper, Fig. 6c (misprinted C)
+constexpr double kABar = 1.16238928;  // (pi/4)(1 + 1.4^2)/2, mean disk area, sigma_S = 1
+
+using Rows = std::vector<const std::map<std::string, std::string>*>;
+
+// Fits P against dphi over [lo, hi] four ways; returns a Markdown cell row.
+std::string pressure_fits(const std::map<double, Rows>& byd, double lo, double hi,
+                          bool per_seed_fits = true) {
+    std::vector<double> x, pm, pg, logoff;
+    std::map<int, std::pair<std::vector<double>, std::vector<double>>> per_seed;
+    for (const auto& [d, list] : byd) {
+        if (d < lo * 0.999 || d > hi * 1.001) continue;
+        double s = 0, sl = 0;
+        for (const auto* r : list) {
+            const double p = num(*r, "pressure");
+            s += p, sl += std::log(p);
+            logoff.push_back(std::log(p) - kPaperAlpha * std::log(d));
+            auto& ps = per_seed[static_cast<int>(num(*r, "seed_index"))];
+            ps.first.push_back(d), ps.second.push_back(p);
+        }
+        x.push_back(d), pm.push_back(s / list.size()), pg.push_back(std::exp(sl / list.size()));
+    }
+    if (x.size() < 2) return "";
+    const PowerFit fm = fit_power_law(x, pm), fg = fit_power_law(x, pg);
+    std::vector<double> a, e;
+    for (const auto& [seed, v] : per_seed)
+        if (v.first.size() == x.size()) {
+            const PowerFit f = fit_power_law(v.first, v.second);
+            a.push_back(f.prefactor), e.push_back(f.exponent);
+        }
+    const MeanSe ma = mean_se(a), me = mean_se(e), mo = mean_se(logoff);
+    char seeds[120] = "-";
+    if (per_seed_fits)
+        std::snprintf(seeds, sizeof seeds, "%.4f +- %.4f, a = %.4f (%d)", ma.mean, ma.se, me.mean,
+                      ma.n);
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "| %g..%g | %.4f dphi^%.4f | %.4f dphi^%.4f | %s | %.4f (%.2f) |\n",
+                  lo, hi, fm.prefactor, fm.exponent, fg.prefactor, fg.exponent, seeds,
+                  std::exp(mo.mean), std::exp(mo.mean) / kPaperA);
+    return buf;
+}
+
+void report_pressure(const std::map<double, std::map<double, Rows>>& pts, int n_particles) {
+    std::printf(
+        "\nPressure prefactor (issue 14). Paper: P = %.4f dphi^%.4f; its U = %.2f dphi^%.5f "
+        "read as the total energy (C/N = %.4f per particle at N = %d) implies through "
+        "P = (phi^2/a_bar) dU/dphi, a_bar = %.5f, P_U = (phi^2/a_bar) %.5f (C/N) dphi^%.5f.\n",
+        kPaperA, kPaperAlpha, kPaperC, kPaperGammaU, kPaperC / n_particles, n_particles, kABar,
+        kPaperGammaU, kPaperGammaU - 1);
+    for (const auto& [pm, byd] : pts) {
+        // The exponent of U over 1e-5..1e-2 (seed means) for dU/dphi = c U / dphi.
+        std::vector<double> xu, yu;
+        for (const auto& [d, list] : byd) {
+            if (d < 0.999e-5 || d > 1.001e-2) continue;
+            double s = 0;
+            for (const auto* r : list) s += num(*r, "energy");
+            xu.push_back(d), yu.push_back(s / list.size());
+        }
+        const double cu = xu.size() >= 2 ? fit_power_law(xu, yu).exponent : 2.0;
+        std::printf(
+            "\nphi_MAX = %.4f (U exponent over 1e-5..1e-2: c = %.4f):\n\n"
+            "| dphi | replicas | <P>/dphi | exp<log P>/dphi | <P> / paper's P | identity "
+            "(phi^2/a_bar) c U/dphi / P | paper's P_U / paper's P | <P> / paper's P_U |\n"
+            "|---|---|---|---|---|---|---|---|\n",
+            pm, cu);
+        for (const auto& [d, list] : byd) {
+            std::vector<double> p, lp, id, phi;
+            for (const auto* r : list) {
+                const double pr = num(*r, "pressure"), u = num(*r, "energy"), f = num(*r, "phi");
+                p.push_back(pr / d), lp.push_back(std::log(pr)), phi.push_back(f);
+                id.push_back(f * f / kABar * cu * u / d / pr);
+            }
+            const MeanSe mp = mean_se(p), ml = mean_se(lp), mi = mean_se(id), mf = mean_se(phi);
+            const double paper_p = kPaperA * std::pow(d, kPaperAlpha);
+            const double paper_pu = mf.mean * mf.mean / kABar * kPaperGammaU *
+                                    (kPaperC / n_particles) * std::pow(d, kPaperGammaU - 1);
+            std::printf("| %g | %d | %.4f +- %.4f | %.4f | %.3f | %.3f +- %.3f | %.3f | %.3f |\n",
+                        d, mp.n, mp.mean, mp.se, std::exp(ml.mean) / d, mp.mean * d / paper_p,
+                        mi.mean, mi.se, paper_pu / paper_p, mp.mean * d / paper_pu);
+        }
+        std::printf(
+            "\n| fit range | fit of <P> | fit of exp<log P> | per-seed fits: mean A +- s.e., "
+            "mean a (seeds) | A at the paper's a = 1.0266 (/ 0.2866) |\n|---|---|---|---|---|\n");
+        const double ranges[][2] = {{1e-5, 1e-2}, {1e-5, 1e-4}, {1e-5, 1e-3}, {1e-4, 1e-2},
+                                    {1e-3, 1e-2}, {1e-3, 1e-1}, {1e-5, 1e-1}};
+        for (const auto& rg : ranges) std::printf("%s", pressure_fits(byd, rg[0], rg[1]).c_str());
+    }
+    // All training depths pooled, in case the paper's dashed line fits every phi_MAX at once.
+    std::map<double, Rows> pooled;
+    for (const auto& [pm, byd] : pts)
+        for (const auto& [d, list] : byd)
+            pooled[d].insert(pooled[d].end(), list.begin(), list.end());
+    std::printf(
+        "\nAll phi_MAX pooled:\n\n"
+        "| fit range | fit of <P> | fit of exp<log P> | per-seed fits | A at a = 1.0266 |\n"
+        "|---|---|---|---|---|\n%s",
+        pressure_fits(pooled, 1e-5, 1e-2, false).c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(stderr,
-                     "usage: repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X]\n");
+                     "usage: repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] "
+                     "[--pressure [--n N]]\n");
         return 2;
     }
     double fit_min = 0, fit_max = 1;
     double phi_js = 0.8426;  // the paper's value; --phi-js to use another
-    for (int i = 2; i + 1 < argc; i += 2) {
+    bool pressure = false;
+    int n_particles = 1156;
+    for (int i = 2; i < argc; i += 2) {
+        if (std::string(argv[i]) == "--pressure") {
+            pressure = true;
+            --i;
+            continue;
+        }
+        if (i + 1 >= argc) break;
+        if (std::string(argv[i]) == "--n") n_particles = std::atoi(argv[i + 1]);
         if (std::string(argv[i]) == "--fit-min") fit_min = std::atof(argv[i + 1]);
         if (std::string(argv[i]) == "--fit-max") fit_max = std::atof(argv[i + 1]);
         if (std::string(argv[i]) == "--phi-js") phi_js = std::atof(argv[i + 1]);
@@ -172,6 +289,7 @@ int main(int argc, char** argv) {
             pm, fp.prefactor, fp.exponent, fp.exponent_err, fg.prefactor, fg.exponent,
             fg.exponent_err, fu.prefactor, fu.exponent, fu.exponent_err, z0);
     }
+    if (pressure) report_pressure(pts, n_particles);
     report_shear(rows, dir, phi_js);
     return 0;
 }
