@@ -5,8 +5,10 @@
 // Fig. 7b), the crossover strain gamma_s against dphi (Fig. 9b), and phi_J(gamma) (Fig. 5a)
 // from phij.csv or partial_phij.csv.
 //   repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] [--pressure [--n N]]
-// --pressure adds the analysis of P's prefactor against the paper's (issue 14; N for the
-// paper's U read as a total energy, default 1156).
+//                [--probe CSV]...
+// --pressure adds the analysis of P's prefactor against the paper's (issue 14; N for the paper's
+// U read as a total energy, default 1156). --probe summarises a table written by
+// assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts, issue 14).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -215,18 +217,41 @@ void report_pressure(const std::map<double, std::map<double, Rows>>& pts, int n_
         pressure_fits(pooled, 1e-5, 1e-2, false).c_str());
 }
 
+// Issue 14: the table of assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts
+// against the phi_J0 of the same training), summarised per N and probe.
+void report_probe(const std::string& file) {
+    std::map<std::pair<int, std::string>, std::vector<double>> by;
+    for (const auto& r : read_csv(file))
+        by[{static_cast<int>(num(r, "n")), r.at("probe")}].push_back(num(r, "phi_j") -
+                                                                      num(r, "phi_j0"));
+    std::printf(
+        "\nphi_J(0) - phi_J0 by start of the probe (%s):\n\n"
+        "| N | probe | seeds | mean +- s.e. | min | max | seeds with > 1e-5 |\n"
+        "|---|---|---|---|---|---|---|\n",
+        file.c_str());
+    for (const auto& [key, v] : by) {
+        const MeanSe m = mean_se(v);
+        double lo = 1, hi = -1;
+        int big = 0;
+        for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x), big += x > 1e-5;
+        std::printf("| %d | %s | %d | %.2e +- %.1e | %.1e | %.1e | %d |\n", key.first,
+                    key.second.c_str(), m.n, m.mean, m.se, lo, hi, big);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(stderr,
                      "usage: repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] "
-                     "[--pressure [--n N]]\n");
+                     "[--pressure [--n N]] [--probe CSV]...\n");
         return 2;
     }
     double fit_min = 0, fit_max = 1;
     double phi_js = 0.8426;  // the paper's value; --phi-js to use another
     bool pressure = false;
+    std::vector<std::string> probe_files;
     int n_particles = 1156;
     for (int i = 2; i < argc; i += 2) {
         if (std::string(argv[i]) == "--pressure") {
@@ -235,6 +260,7 @@ int main(int argc, char** argv) {
             continue;
         }
         if (i + 1 >= argc) break;
+        if (std::string(argv[i]) == "--probe") probe_files.push_back(argv[i + 1]);
         if (std::string(argv[i]) == "--n") n_particles = std::atoi(argv[i + 1]);
         if (std::string(argv[i]) == "--fit-min") fit_min = std::atof(argv[i + 1]);
         if (std::string(argv[i]) == "--fit-max") fit_max = std::atof(argv[i + 1]);
@@ -290,6 +316,7 @@ int main(int argc, char** argv) {
             fg.exponent_err, fu.prefactor, fu.exponent, fu.exponent_err, z0);
     }
     if (pressure) report_pressure(pts, n_particles);
+    for (const auto& f : probe_files) report_probe(f);
     report_shear(rows, dir, phi_js);
     return 0;
 }

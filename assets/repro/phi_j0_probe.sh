@@ -4,9 +4,12 @@
 # Per seed: train to phi_MAX (state saved at phi_J0), then three phi_J probes at zero applied strain
 # (`phij`, fixed box strain), each from the saved phi_J0 state:
 #   from0843: `set phi 0.843` first (compresses past phi_MAX = 0.8415, as the sweep does)
+#   fromphimax: `set phi <phi_MAX>` first (back to the training depth, not beyond it)
 #   fromj0p : `set phi <phi_J0 + 1e-4>` first (stays below phi_MAX)
 #   fromj0  : the phi_J0 state itself (phij compresses in 1e-4 steps until jammed, then decompresses)
-# usage: phi_j0_probe.sh OUT.csv N SEED... (JAMSCOPE=path/to/jamscope, PHIMAX=0.8415)
+# usage: phi_j0_probe.sh OUT.csv N SEED...
+#   (JAMSCOPE=path/to/jamscope, PHIMAX=0.8415, PROBES="from0843 fromphimax fromj0p fromj0")
+# Seeds that never jam up to phi_MAX are reported on stdout and skipped. Rows are appended.
 set -euo pipefail
 out=$1; n=$2; shift 2
 J=${JAMSCOPE:-build/tui/jamscope}
@@ -21,9 +24,10 @@ for seed in "$@"; do
     pj0=$(echo "$tr" | python3 -c "import json,sys; d=json.load(sys.stdin); print(repr(d.get('phi_j0', d.get('phi_J0'))))")
     if [ "$pj0" = "None" ]; then echo "seed $seed: no phi_J0 ($tr)"; continue; fi
     start_p=$(python3 -c "print(repr(round($pj0 + 1e-4, 10)))")
-    for probe in from0843 fromj0p fromj0; do
+    for probe in ${PROBES:-from0843 fromphimax fromj0p fromj0}; do
         case $probe in
             from0843) pre="set phi 0.843;"; sp=0.843 ;;
+            fromphimax) pre="set phi $phimax;"; sp=$phimax ;;
             fromj0p) pre="set phi $start_p;"; sp=$start_p ;;
             fromj0) pre=""; sp=$pj0 ;;
         esac
