@@ -112,12 +112,11 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         }
 }
 
-
 // Issue 14: where P's prefactor differs from the paper's (P = 0.2866 dphi^1.0266). Per phi_MAX:
 // P/dphi per dphi against the paper's law, the identity P = (phi^2/a_bar) dU/dphi on the kept
 // replicas, what the paper's own U fit (C = 325.14 read as the total energy, C/N per particle)
 // implies for P, and the P prefactor for several fit ranges and averagings.
-constexpr double kPaperA = 0.2866, kPaperAlpha = 1.0266;  // paper, Fig. 6a
+constexpr double kPaperA = 0.2866, kPaperAlpha = 1.0266;    // paper, Fig. 6a
 constexpr double kPaperC = 325.14, kPaperGammaU = 2.04703;  // paper, Fig. 6c (misprinted C)
 constexpr double kABar = 1.16238928;  // (pi/4)(1 + 1.4^2)/2, mean disk area, sigma_S = 1
 
@@ -154,9 +153,10 @@ std::string pressure_fits(const std::map<double, Rows>& byd, double lo, double h
         std::snprintf(seeds, sizeof seeds, "%.4f +- %.4f, a = %.4f (%d)", ma.mean, ma.se, me.mean,
                       ma.n);
     char buf[400];
-    std::snprintf(buf, sizeof buf, "| %g..%g | %.4f dphi^%.4f | %.4f dphi^%.4f | %s | %.4f (%.2f) |\n",
-                  lo, hi, fm.prefactor, fm.exponent, fg.prefactor, fg.exponent, seeds,
-                  std::exp(mo.mean), std::exp(mo.mean) / kPaperA);
+    std::snprintf(buf, sizeof buf,
+                  "| %g..%g | %.4f dphi^%.4f | %.4f dphi^%.4f | %s | %.4f (%.2f) |\n", lo, hi,
+                  fm.prefactor, fm.exponent, fg.prefactor, fg.exponent, seeds, std::exp(mo.mean),
+                  std::exp(mo.mean) / kPaperA);
     return buf;
 }
 
@@ -223,7 +223,7 @@ void report_probe(const std::string& file) {
     std::map<std::pair<int, std::string>, std::vector<double>> by;
     for (const auto& r : read_csv(file))
         by[{static_cast<int>(num(r, "n")), r.at("probe")}].push_back(num(r, "phi_j") -
-                                                                      num(r, "phi_j0"));
+                                                                     num(r, "phi_j0"));
     std::printf(
         "\nphi_J(0) - phi_J0 by start of the probe (%s):\n\n"
         "| N | probe | seeds | mean +- s.e. | min | max | seeds with > 1e-5 |\n"
