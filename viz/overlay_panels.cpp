@@ -56,6 +56,7 @@ void PanelPainter::text_vertical(float cx, float cy, const std::string& s, ImU32
 float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
                         bool backing) const {
     const Observables& o = f.obs;
+    auto nz = [](double v) { return v == 0 ? 0.0 : v; };  // -0 (a sum of tiny terms) shows as 0
     struct Row {
         std::string name, value;
     };
@@ -64,9 +65,9 @@ float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
         {"strain", fmt("%.6g", o.gamma - f.strain_origin)},  // applied, since the run's start
         {"γ box", fmt("%.6g", o.gamma)},                       // Lees-Edwards offset / L_y
         {"φ", fmt("%.5f", o.phi)},
-        {"P", fmt("%.4e", o.pressure)},
-        {"σ_xy", fmt("%.4e", o.sigma_xy)},
-        {"U/N", fmt("%.4e", o.energy)},
+        {"P", fmt("%.4e", nz(o.pressure))},
+        {"σ_xy", fmt("%.4e", nz(o.sigma_xy))},
+        {"U/N", fmt("%.4e", nz(o.energy))},
         {"Z", fmt("%.3f", o.z)},
         {"rattlers", std::to_string(o.n_rattlers) + " / " + std::to_string(o.n)},
     };
