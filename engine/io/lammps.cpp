@@ -56,6 +56,28 @@ struct Atom {
     int ix = 0, iy = 0;
 };
 
+// c (its box set) with the atoms, in id order: positions from the cell's lower corner, image
+// flags, diameters, species = type - 1; wrapped and validated.
+Configuration with_atoms(Configuration c, const std::vector<Atom>& atoms, const std::string& path) {
+    const auto n = static_cast<Eigen::Index>(atoms.size());
+    c.positions.resize(2, n);
+    c.images = Images::Zero(2, n);
+    c.diameters.resize(n);
+    c.species.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const Atom& a = atoms[static_cast<size_t>(j)];
+        c.positions(0, j) = a.x;
+        c.positions(1, j) = a.y;
+        c.images(0, j) = a.ix;
+        c.images(1, j) = a.iy;
+        c.diameters[j] = a.diameter;
+        c.species[j] = a.type - 1;
+    }
+    c.wrap();
+    throw_if_problems(c.problems(), path);
+    return c;
+}
+
 }  // namespace
 
 Configuration read_lammps_data(const std::string& path, const LammpsReadOptions& options) {
@@ -196,23 +218,7 @@ Configuration read_lammps_data(const std::string& path, const LammpsReadOptions&
     } catch (const InputError& e) {
         throw InputError(path + ": " + e.what());
     }
-    const auto n = static_cast<Eigen::Index>(n_atoms);
-    c.positions.resize(2, n);
-    c.images = Images::Zero(2, n);
-    c.diameters.resize(n);
-    c.species.resize(n);
-    for (Eigen::Index j = 0; j < n; ++j) {
-        const Atom& a = atoms[static_cast<size_t>(j)];
-        c.positions(0, j) = a.x;
-        c.positions(1, j) = a.y;
-        c.images(0, j) = a.ix;
-        c.images(1, j) = a.iy;
-        c.diameters[j] = a.diameter;
-        c.species[j] = a.type - 1;
-    }
-    c.wrap();
-    throw_if_problems(c.problems(), path);
-    return c;
+    return with_atoms(c, atoms, path);
 }
 
 namespace {
@@ -333,23 +339,7 @@ Configuration read_lammps_dump(const std::string& path, long frame, long* frames
     } catch (const InputError& e) {
         throw InputError(path + ": " + e.what());
     }
-    const auto n = static_cast<Eigen::Index>(chosen.atoms.size());
-    c.positions.resize(2, n);
-    c.images = Images::Zero(2, n);
-    c.diameters.resize(n);
-    c.species.resize(n);
-    for (Eigen::Index j = 0; j < n; ++j) {
-        const Atom& a = chosen.atoms[static_cast<size_t>(j)];
-        c.positions(0, j) = a.x;
-        c.positions(1, j) = a.y;
-        c.images(0, j) = a.ix;
-        c.images(1, j) = a.iy;
-        c.diameters[j] = a.diameter;
-        c.species[j] = a.type - 1;
-    }
-    c.wrap();
-    throw_if_problems(c.problems(), path);
-    return c;
+    return with_atoms(c, chosen.atoms, path);
 }
 
 namespace {

@@ -122,17 +122,8 @@ TEST(TriangularLattice, PressureByHand) {
     // Equal unit disks on a triangular lattice of spacing a < 1: 6 contacts each,
     // U/N = 3 (1-a)^2 / 2 and P = sqrt(3) (1 - a) / a.
     const double a = 0.95;
-    const int nx = 6, ny = 6;
-    Configuration c;
-    const int n = nx * ny;
-    c.box = Box(nx * a, ny * a * std::sqrt(3.0) / 2);
-    c.positions.resize(2, n);
-    c.diameters = VecX::Ones(n);
-    c.species = Eigen::VectorXi::Zero(n);
-    c.images = Images::Zero(2, n);
-    for (int r = 0; r < ny; ++r)
-        for (int q = 0; q < nx; ++q)
-            c.positions.col(r * nx + q) << (q + 0.5 * (r % 2)) * a, r * a * std::sqrt(3.0) / 2;
+    const int nx = 6, ny = 6, n = nx * ny;
+    Configuration c = test::triangular_lattice(nx, ny, a);
     EnergyModel m;
     Positions f(2, n);
     const ForceResult res = m.compute(c, f);

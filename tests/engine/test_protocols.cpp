@@ -428,17 +428,8 @@ TEST(PhiJ, TriangularLatticeUnjamsAtTheCloseContactDensity) {
     // Equal unit disks on a triangular lattice touch at spacing 1: phi_c = pi / (2 sqrt 3). Above
     // it U/N = 3 (1 - a)^2 / 2 with a = sqrt(phi_c / phi), so U/N < u_jam = 1e-16 first within
     // ~2e-8 above phi_c; the fine steps (1e-6) stop at the first one below that.
-    const double a = 0.99, phi_c = kPi / (2 * std::sqrt(3.0));
-    const int nx = 8, ny = 8, n = nx * ny;
-    Configuration c;
-    c.box = Box(nx * a, ny * a * std::sqrt(3.0) / 2);
-    c.positions.resize(2, n);
-    c.diameters = VecX::Ones(n);
-    c.species = Eigen::VectorXi::Zero(n);
-    c.images = Images::Zero(2, n);
-    for (int r = 0; r < ny; ++r)
-        for (int q = 0; q < nx; ++q)
-            c.positions.col(r * nx + q) << (q + 0.5 * (r % 2)) * a, r * a * std::sqrt(3.0) / 2;
+    const double phi_c = kPi / (2 * std::sqrt(3.0));
+    Configuration c = test::triangular_lattice(8, 8, 0.99);
     PhiJParams p;
     p.phi_max = 0.95;
     ProtocolContext ctx;

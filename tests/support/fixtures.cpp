@@ -1,6 +1,22 @@
 #include "support/fixtures.hpp"
 
+#include <cmath>
+
 namespace jam::test {
+
+Configuration triangular_lattice(int nx, int ny, double a) {
+    Configuration c;
+    const int n = nx * ny;
+    c.box = Box(nx * a, ny * a * std::sqrt(3.0) / 2);
+    c.positions.resize(2, n);
+    c.diameters = VecX::Ones(n);
+    c.species = Eigen::VectorXi::Zero(n);
+    c.images = Images::Zero(2, n);
+    for (int r = 0; r < ny; ++r)
+        for (int q = 0; q < nx; ++q)
+            c.positions.col(r * nx + q) << (q + 0.5 * (r % 2)) * a, r * a * std::sqrt(3.0) / 2;
+    return c;
+}
 
 Configuration random_config(int n, double phi, std::uint64_t seed, double strain) {
     RandomPackingParams p;

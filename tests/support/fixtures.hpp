@@ -11,6 +11,10 @@ namespace jam::test {
 // A random bidisperse packing of n disks at phi (overlapping; not minimised).
 Configuration random_config(int n, double phi, std::uint64_t seed, double strain = 0.0);
 
+// Equal unit disks on an nx x ny triangular lattice of spacing a (ny even), in the box that
+// makes it periodic: they touch at a = 1, where phi = pi / (2 sqrt 3).
+Configuration triangular_lattice(int nx, int ny, double a);
+
 // Total energy of c with a fresh harmonic model (exact, no neighbour-list state carried over).
 double total_energy(Configuration c, const Potential& pot = Harmonic{});
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "batch_util.hpp"
 #include "json_reader.hpp"
@@ -33,6 +35,15 @@ bool contains(const std::string& s, const std::string& what) {
     return s.find(what) != std::string::npos;
 }
 
+// Every JSON report of `text`, in order.
+std::vector<test::Json> all_json(const std::string& text) {
+    std::vector<test::Json> js;
+    std::istringstream is(text);
+    for (std::string l; std::getline(is, l);)
+        if (!l.empty() && l[0] == '{') js.push_back(test::parse_json(l));
+    return js;
+}
+
 // A trained, shear-stabilised state: its box strain is not zero, so every place that confuses
 // the box strain with the applied strain shows it.
 const char* kStabilisedState =
@@ -47,12 +58,7 @@ TEST(ConsoleTruth, AppliedStrainAgreesLiveInHistoryInRunFileAndAfterLoad) {
     const Result a = jamscope("--no-progress a.jam", d);
     ASSERT_EQ(a.code, 0) << a.err;
     // Every JSON line in order: the prepared state, the sheared state, the history.
-    std::vector<test::Json> js;
-    {
-        std::istringstream is(a.out);
-        for (std::string l; std::getline(is, l);)
-            if (!l.empty() && l[0] == '{') js.push_back(test::parse_json(l));
-    }
+    const std::vector<test::Json> js = all_json(a.out);
     ASSERT_EQ(js.size(), 3u) << a.out;
     const double gamma0 = js[0]["gamma"].number;
     EXPECT_GT(std::fabs(gamma0), 1e-6) << "the prepared state should carry a box strain";
@@ -77,12 +83,7 @@ TEST(ConsoleTruth, AppliedStrainAgreesLiveInHistoryInRunFileAndAfterLoad) {
     std::ofstream(d / "b.jam") << "load r.h5\nframe last\nshow --json\nshow history --json\n";
     const Result b = jamscope("--no-progress b.jam", d);
     ASSERT_EQ(b.code, 0) << b.err;
-    std::vector<test::Json> jb;
-    {
-        std::istringstream is(b.out);
-        for (std::string l; std::getline(is, l);)
-            if (!l.empty() && l[0] == '{') jb.push_back(test::parse_json(l));
-    }
+    const std::vector<test::Json> jb = all_json(b.out);
     ASSERT_EQ(jb.size(), 2u) << b.out;
     for (const char* k : {"strain", "gamma", "sigma_xy", "pressure", "step"})
         EXPECT_EQ(jb[0][k].number, live[k].number) << k;
