@@ -3,6 +3,7 @@
 // preview (tmux), movies with a frame budget (ffprobe), and the demos' outcomes.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -36,7 +37,9 @@ std::string slurp(const fs::path& p) {
 
 // Runs a shell command; returns its exit code and stdout.
 std::pair<int, std::string> sh(const std::string& cmd) {
-    const fs::path out = fs::temp_directory_path() / "jamscope_explorer_sh.txt";
+    // One file per process: ctest runs tests in parallel processes, which must not share it.
+    const fs::path out = fs::temp_directory_path() /
+                         ("jamscope_explorer_sh_" + std::to_string(getpid()) + ".txt");
     const int st = std::system((cmd + " > '" + out.string() + "' 2>&1").c_str());
     return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out)};
 }
