@@ -83,6 +83,18 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
     auto put = [&](int r, int col, double v) {
         if (!lower || r >= col) trip.emplace_back(r, col, v);
     };
+    // Row p of a pair block K between dofs a and b (-1: pinned): +K on the diagonal blocks,
+    // -K off them.
+    auto put_pair_row = [&](int a, int b, const Mat2& K, int p) {
+        for (int q = 0; q < 2; ++q) {
+            if (a >= 0) put(a + p, a + q, K(p, q));
+            if (b >= 0) put(b + p, b + q, K(p, q));
+            if (a >= 0 && b >= 0) {
+                put(a + p, b + q, -K(p, q));
+                put(b + p, a + q, -K(p, q));
+            }
+        }
+    };
     // Gauss-Newton block of a contact with a rattler (see HessianOptions::rattler_model).
     auto rattler_block = [&](const Contact& ct) {
         const int a = h.dof[ct.i], b = h.dof[ct.j];
@@ -92,14 +104,7 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
         const Vec2 nhat = ct.rij / r;
         const Mat2 K = cv.k * nhat * nhat.transpose();
         for (int p = 0; p < 2; ++p) {
-            for (int q = 0; q < 2; ++q) {
-                if (a >= 0) put(a + p, a + q, K(p, q));
-                if (b >= 0) put(b + p, b + q, K(p, q));
-                if (a >= 0 && b >= 0) {
-                    put(a + p, b + q, -K(p, q));
-                    put(b + p, a + q, -K(p, q));
-                }
-            }
+            put_pair_row(a, b, K, p);
             if (a >= 0 && h.rattler[ct.i])
                 trip.emplace_back(a + p, a + p, opt.rattler_shift * cv.k);
             if (b >= 0 && h.rattler[ct.j])
@@ -120,15 +125,7 @@ Hessian assemble_hessian(const Configuration& c, const ContactList& contacts, co
         // Pair block K = U'' n n^T + (U'/r) (1 - n n^T).
         const Mat2 K =
             cv.k * nhat * nhat.transpose() + cv.t * (Mat2::Identity() - nhat * nhat.transpose());
-        for (int p = 0; p < 2; ++p)
-            for (int q = 0; q < 2; ++q) {
-                if (a >= 0) put(a + p, a + q, K(p, q));
-                if (b >= 0) put(b + p, b + q, K(p, q));
-                if (a >= 0 && b >= 0) {
-                    put(a + p, b + q, -K(p, q));
-                    put(b + p, a + q, -K(p, q));
-                }
-            }
+        for (int p = 0; p < 2; ++p) put_pair_row(a, b, K, p);
         if (k == 0) continue;
         const Vec2 es(ct.rij.y(), 0.0);  // d r / d g
         const Vec2& ed = ct.rij;         // d r / d s

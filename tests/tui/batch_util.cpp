@@ -10,8 +10,8 @@ namespace jam::tui::test {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("jamscope_batch_" + name);
+fs::path temp_dir(const std::string& name, const std::string& prefix) {
+    const fs::path d = fs::temp_directory_path() / (prefix + name);
     fs::remove_all(d);
     fs::create_directories(d);
     return d;

@@ -14,8 +14,10 @@ struct Result {
     std::string out, err;
 };
 
-// A fresh, empty directory under the system's temporary directory.
-std::filesystem::path temp_dir(const std::string& name);
+// A fresh, empty directory `prefix + name` under the system's temporary directory (each test
+// file has its own prefix, so parallel tests of different files never share one).
+std::filesystem::path temp_dir(const std::string& name,
+                               const std::string& prefix = "jamscope_batch_");
 std::string slurp(const std::filesystem::path& p);
 // Runs `args` (a shell fragment) after the jamscope path, in `dir`, with stdin_text as input.
 Result jamscope(const std::string& args, const std::filesystem::path& dir,

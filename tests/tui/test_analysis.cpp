@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "console_util.hpp"
 #include "json_reader.hpp"
 #include "tui/interpreter.hpp"
 #include "tui/session.hpp"
@@ -20,40 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::parse_json;
 
-struct Console {
-    std::ostringstream out, err;
-    Session session{out, err};
-    Interpreter interp{session, out};
-    Console() { interp.run_line("set progress off", {}); }
-    std::string run(const std::string& line) {
-        out.str("");
-        interp.run_line(line, {"test", 1});
-        return out.str();
-    }
-    test::Json json(const std::string& line) {
-        std::istringstream is(run(line));
-        std::string l, last;
-        while (std::getline(is, l))
-            if (!l.empty() && l[0] == '{') last = l;
-        return parse_json(last);
-    }
-    std::string error(const std::string& line) {
-        try {
-            run(line);
-        } catch (const ScriptError& e) {
-            return e.reason();
-        }
-        ADD_FAILURE() << "'" << line << "' should have failed";
-        return {};
-    }
-};
+using test::Console;
 
-fs::path temp_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("jamscope_analysis_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path temp_dir(const std::string& name) { return test::temp_dir(name, "jamscope_analysis_"); }
 
 TEST(Analyze, RigidityJsonOfAJammedState) {
     Console c;

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "batch_util.hpp"
 #include "json_reader.hpp"
 #include "tui/dashboard_text.hpp"
 
@@ -21,19 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("jamscope_explorer_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+fs::path temp_dir(const std::string& name) { return test::temp_dir(name, "jamscope_explorer_"); }
+using test::slurp;
 
 // Runs a shell command; returns its exit code and stdout.
 std::pair<int, std::string> sh(const std::string& cmd) {
