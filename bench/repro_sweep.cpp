@@ -54,13 +54,22 @@ static std::set<std::pair<int, double>> done_replicas(const std::string& path) {
     return done;
 }
 
+static void usage(std::FILE* to) {
+    std::fprintf(
+        to,
+        "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
+        "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] "
+        "[--skip CSV] [--states]\n");
+}
+
 int main(int argc, char** argv) {
-    if (argc < 2) {
-        std::fprintf(
-            stderr,
-            "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
-            "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] "
-            "[--skip CSV] [--states]\n");
+    if (argc >= 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+        usage(stdout);
+        return 0;
+    }
+    if (argc < 2 || argv[1][0] == '-') {
+        if (argc >= 2) std::fprintf(stderr, "repro_sweep: the first argument is OUTDIR, not %s\n", argv[1]);
+        usage(stderr);
         return 2;
     }
     const std::filesystem::path out = argv[1];
