@@ -144,25 +144,34 @@ int main(int argc, char** argv) {
                 const auto t0 = Clock::now();
                 const double c0 = bench::thread_cpu_seconds();
                 c.box.shear_affine(c.positions, 1e-3);
-                const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton);
+                const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, {}, nullptr, {},
+                                                10000, &ctx.newton_cache);
                 cpu_ms.push_back(1e3 * (bench::thread_cpu_seconds() - c0));
                 ms.push_back(1e3 * seconds_since(t0));
                 its += r.iterations;
                 st.solves += r.newton_stats.solves;
                 st.factorizations += r.newton_stats.factorizations;
+                st.analyses += r.newton_stats.analyses;
                 st.fallbacks += r.newton_stats.fallbacks;
                 st.seconds += r.newton_stats.seconds;
                 st.factor_seconds += r.newton_stats.factor_seconds;
             }
+            double cpu_total = 0;
+            for (double v : cpu_ms) cpu_total += v;
             std::sort(ms.begin(), ms.end());
             std::sort(cpu_ms.begin(), cpu_ms.end());
+            // The mean is the cost of a run (plastic steps take several times the iterations of
+            // an elastic one); the median is a typical elastic step. Cost per iteration: total
+            // CPU over total iterations (Newton's time included when it runs).
             std::printf(
-                "AQS step dgamma=1e-3 at phi=0.90, N=%d, %s: median %.2f ms CPU (%.2f ms wall); "
+                "AQS step dgamma=1e-3 at phi=0.90, N=%d, %s: mean %.2f ms CPU, median %.2f ms CPU "
+                "(%.2f ms wall), %.2f us CPU per FIRE iteration; "
                 "per step %.0f FIRE iterations, %.2f Newton solves, %.2f factorisations "
-                "(%.2f ms), Newton %.2f ms, %d fallbacks in 21\n",
-                n, label(np), cpu_ms[cpu_ms.size() / 2], ms[ms.size() / 2], its / 21.0,
+                "(%.2f ms), %.2f analyses, Newton %.2f ms, %d fallbacks in 21\n",
+                n, label(np), cpu_total / 21, cpu_ms[cpu_ms.size() / 2], ms[ms.size() / 2],
+                1e3 * cpu_total / std::max(1L, its), its / 21.0,
                 st.solves / 21.0, st.factorizations / 21.0, 1e3 * st.factor_seconds / 21,
-                1e3 * st.seconds / 21, st.fallbacks);
+                st.analyses / 21.0, 1e3 * st.seconds / 21, st.fallbacks);
             std::fflush(stdout);
         }
     }

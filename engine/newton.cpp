@@ -18,6 +18,7 @@ std::vector<std::string> NewtonParams::problems() const {
     if (!(max_step > 0)) out.push_back("max_step must be positive");
     if (!(max_box_step > 0)) out.push_back("max_box_step must be positive");
     if (line_search < 1) out.push_back("line_search must be >= 1");
+    if (!(chord_rate > 0 && chord_rate < 1)) out.push_back("chord_rate must be in (0, 1)");
     if (max_fallbacks < 0) out.push_back("max_fallbacks must be >= 0");
     return out;
 }
@@ -49,11 +50,80 @@ struct Eval {
 
 enum class Outcome { Converged, Fallback, Saddle, Stopped, NonFinite };
 
+using Ldlt = Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+
+// A factorisation that keeps its symbolic analysis while the matrix pattern is unchanged.
+struct Factor {
+    Ldlt ldlt;
+    bool analysed = false;
+    Eigen::Index rows = -1;
+    std::vector<int> outer, inner;
+
+    // Factorises a (lower triangle); true when it is positive definite (D > 0).
+    bool factorize(const SpMat& a, NewtonStats& st) {
+        const auto nnz = static_cast<size_t>(a.nonZeros());
+        const bool same =
+            analysed && a.rows() == rows && outer.size() == static_cast<size_t>(a.cols() + 1) &&
+            inner.size() == nnz && std::equal(outer.begin(), outer.end(), a.outerIndexPtr()) &&
+            std::equal(inner.begin(), inner.end(), a.innerIndexPtr());
+        if (!same) {
+            ldlt.analyzePattern(a);
+            rows = a.rows();
+            outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1);
+            inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + nnz);
+            analysed = true;
+            ++st.analyses;
+        }
+        const auto t1 = Clock::now();
+        ldlt.factorize(a);
+        st.factor_seconds += since(t1);
+        ++st.factorizations;
+        if (ldlt.info() != Eigen::Success) return false;
+        return (ldlt.vectorD().array() > 0).all();
+    }
+};
+
+}  // namespace
+
+struct NewtonCache::Impl {
+    // The contact graph (pairs in the contact list's order) the order `rank` was computed on.
+    int n = -1;
+    std::vector<std::pair<int, int>> graph;
+    std::vector<int> rank;
+    Factor model;  // the Newton model (rattlers in contact with Gauss-Newton blocks)
+    Factor exact;  // the exact Hessian of the backbone (the final check)
+
+    const std::vector<int>& order(int n_particles, const ContactList& contacts) {
+        bool same = n == n_particles && graph.size() == contacts.size();
+        for (size_t k = 0; same && k < contacts.size(); ++k)
+            same = graph[k].first == contacts[k].i && graph[k].second == contacts[k].j;
+        if (!same) {
+            rank = contact_graph_order(n_particles, contacts);
+            n = n_particles;
+            graph.resize(contacts.size());
+            for (size_t k = 0; k < contacts.size(); ++k) graph[k] = {contacts[k].i, contacts[k].j};
+        }
+        return rank;
+    }
+};
+
+NewtonCache::NewtonCache() : impl_(std::make_unique<Impl>()) {}
+NewtonCache::~NewtonCache() = default;
+NewtonCache::NewtonCache(const NewtonCache&) : impl_(std::make_unique<Impl>()) {}
+NewtonCache& NewtonCache::operator=(const NewtonCache& o) {
+    if (this != &o) impl_ = std::make_unique<Impl>();
+    return *this;
+}
+NewtonCache::NewtonCache(NewtonCache&&) noexcept = default;
+NewtonCache& NewtonCache::operator=(NewtonCache&&) noexcept = default;
+
+namespace {
+
 class Finisher {
   public:
     Finisher(Configuration& c, EnergyModel& model, const FireParams& fp, const NewtonParams& np,
-             const BoxDofs& box, NewtonStats& st)
-        : c_(c), model_(model), fp_(fp), np_(np), box_(box), st_(st) {
+             const BoxDofs& box, NewtonStats& st, NewtonCache::Impl& cache)
+        : c_(c), model_(model), fp_(fp), np_(np), box_(box), st_(st), cache_(cache) {
         opt_.shear = box.shear;
         opt_.dilation = box.pressure.has_value();
         opt_.pressure = box.pressure.value_or(0.0);
@@ -94,16 +164,36 @@ class Finisher {
     }
 
     // Newton iterations from the current state; `cur` is its evaluation and is kept current.
+    // The first iteration factorises the Newton model at the hand-over state; later ones are
+    // chord steps on that factorisation while each cuts |F| by chord_rate or more, and
+    // refactorise at the current state otherwise (NewtonParams::chord_rate).
     Outcome run(const RunControl* control, Eval& cur) {
+        bool factored = false;  // a factorisation of this finish to step with
+        int chord = 0;          // steps since it was made
         for (int it = 0;; ++it) {
             if (!cur.finite) return Outcome::NonFinite;
             if (converged(cur)) return positive_definite() ? Outcome::Converged : Outcome::Saddle;
             if (it >= np_.max_solves) return Outcome::Fallback;
             if (control && control->checkpoint()) return Outcome::Stopped;
+            if (!factored) {
+                if (!factor_model()) return Outcome::Fallback;
+                factored = true;
+                chord = 0;
+            }
             VecX dr;
             double dg = 0, ds = 0;
-            if (!newton_step(cur, dr, dg, ds)) return Outcome::Fallback;
-            if (!line_search(cur, dr, dg, ds)) return Outcome::Fallback;
+            const double merit0 = cur.merit;
+            const int contacts0 = cur.n_contacts;
+            const bool ok = solve_step(cur, dr, dg, ds) && line_search(cur, dr, dg, ds);
+            if (!ok) {
+                if (chord == 0) return Outcome::Fallback;  // a fresh factorisation failed
+                factored = false;                          // a stale one: refactorise here
+                continue;
+            }
+            ++chord;
+            if (!(cur.merit <= np_.chord_rate * np_.chord_rate * merit0) ||
+                cur.n_contacts != contacts0)
+                factored = false;
         }
     }
 
@@ -111,65 +201,56 @@ class Finisher {
     // Schur complement of the box block)?
     bool positive_definite() {
         const ContactList contacts = model_.contacts(c_);
-        if (opt_.rank.empty()) opt_.rank = contact_graph_order(c_.size(), contacts);
+        ensure_order(contacts);
         HessianOptions exact = opt_;
         exact.rattler_model = false;
         const Hessian h = assemble_hessian(c_, contacts, model_.potential(), exact);
         if (h.particle_dofs() == 0) return false;
-        if (!factorize(h)) return false;
+        if (!cache_.exact.factorize(h.particles, st_)) return false;
         if (h.box_dofs() == 0) return true;
-        return schur_positive(h);
+        Eigen::MatrixXd schur;
+        return schur_positive(cache_.exact.ldlt, h, nullptr, schur);
     }
 
   private:
-    bool factorize(const Hessian& h) {
-        const auto t0 = Clock::now();
-        const SpMat& a = h.particles;
-        const auto nnz = static_cast<size_t>(a.nonZeros());
-        const bool same =
-            analysed_ && a.rows() == rows_ && outer_.size() == static_cast<size_t>(a.cols() + 1) &&
-            inner_.size() == nnz && std::equal(outer_.begin(), outer_.end(), a.outerIndexPtr()) &&
-            std::equal(inner_.begin(), inner_.end(), a.innerIndexPtr());
-        if (!same) {
-            ldlt_.analyzePattern(a);
-            rows_ = a.rows();
-            outer_.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1);
-            inner_.assign(a.innerIndexPtr(), a.innerIndexPtr() + nnz);
-            analysed_ = true;
-            ++st_.analyses;
-        }
-        const auto t1 = Clock::now();
-        ldlt_.factorize(a);
-        st_.factor_seconds += since(t1);
-        ++st_.factorizations;
-        (void)t0;
-        if (ldlt_.info() != Eigen::Success) return false;
-        return (ldlt_.vectorD().array() > 0).all();
+    // The dof order: computed on the contact graph at the hand-over, kept for the finish.
+    void ensure_order(const ContactList& contacts) {
+        if (opt_.rank.empty()) opt_.rank = cache_.order(c_.size(), contacts);
     }
 
-    bool schur_positive(const Hessian& h) {
-        y_ = ldlt_.solve(h.mixed);
-        schur_ = h.box - h.mixed.transpose() * y_;
-        Eigen::LLT<Eigen::MatrixXd> llt(schur_);
+    static bool schur_positive(const Ldlt& ldlt, const Hessian& h, Eigen::MatrixXd* y,
+                               Eigen::MatrixXd& schur) {
+        const Eigen::MatrixXd yy = ldlt.solve(h.mixed);
+        schur = h.box - h.mixed.transpose() * yy;
+        if (y) *y = yy;
+        Eigen::LLT<Eigen::MatrixXd> llt(schur);
         return llt.info() == Eigen::Success;
     }
 
-    // The Newton step (dr: 2N lab displacements; dg, ds: box strain and scale increments).
-    bool newton_step(const Eval& cur, VecX& dr, double& dg, double& ds) {
+    // Assembles and factorises the Newton model at the current state.
+    bool factor_model() {
         const ContactList contacts = model_.contacts(c_);
-        if (opt_.rank.empty()) opt_.rank = contact_graph_order(c_.size(), contacts);
+        ensure_order(contacts);
         HessianOptions model = opt_;
         model.rattler_model = true;
-        const Hessian h = assemble_hessian(c_, contacts, model_.potential(), model);
+        h_ = assemble_hessian(c_, contacts, model_.potential(), model);
+        if (h_.particle_dofs() == 0) return false;
+        if (!cache_.model.factorize(h_.particles, st_)) return false;
+        if (h_.box_dofs() > 0 && !schur_positive(cache_.model.ldlt, h_, &y_, schur_))
+            return false;
+        return true;
+    }
+
+    // The step (dr: 2N lab displacements; dg, ds: box strain and scale increments) of the last
+    // factorisation for the current forces.
+    bool solve_step(const Eval& cur, VecX& dr, double& dg, double& ds) {
+        const Hessian& h = h_;
         const int n = c_.size();
-        if (h.particle_dofs() == 0) return false;
-        if (!factorize(h)) return false;
         const int k = h.box_dofs();
-        if (k > 0 && !schur_positive(h)) return false;
         VecX grad(h.particle_dofs());
         for (int j = 0; j < n; ++j)
             if (h.dof[j] >= 0) grad.segment<2>(h.dof[j]) = -cur.f.col(j);
-        const VecX z = ldlt_.solve(grad);
+        const VecX z = cache_.model.ldlt.solve(grad);
         ++st_.solves;
         VecX dp = -z;
         VecX db = VecX::Zero(k);
@@ -241,12 +322,9 @@ class Finisher {
     const NewtonParams& np_;
     BoxDofs box_;
     NewtonStats& st_;
+    NewtonCache::Impl& cache_;
     HessianOptions opt_;
-    // Natural order on dofs numbered in contact_graph_order (computed once per finish).
-    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt_;
-    bool analysed_ = false;
-    Eigen::Index rows_ = -1;
-    std::vector<int> outer_, inner_;
+    Hessian h_;  // the Newton model of the last factorisation
     Eigen::MatrixXd y_, schur_;
 };
 
@@ -256,17 +334,20 @@ bool hessian_positive_definite(Configuration& c, EnergyModel& model, const BoxDo
     NewtonStats st;
     const FireParams fp;
     const NewtonParams np;
-    Finisher fin(c, model, fp, np, box, st);
+    NewtonCache cache;
+    Finisher fin(c, model, fp, np, box, st, cache.impl());
     return fin.positive_definite();
 }
 
 FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire,
                     const NewtonParams& newton, const BoxDofs& box, const RunControl* control,
-                    const FireObserver& observer, long observe_every) {
+                    const FireObserver& observer, long observe_every, NewtonCache* cache) {
     if (!newton.enabled)
         return minimize_fire(c, model, fire, box, control, observer, observe_every);
     throw_if_problems(newton.problems(), "minimize");
     NewtonStats st;
+    NewtonCache local;
+    NewtonCache::Impl& kept = cache ? cache->impl() : local.impl();
     long iterations = 0, builds = 0;
     double handover = newton.switch_tol;
     bool fire_only = false;
@@ -292,7 +373,7 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
         Outcome o;
         Eval e;
         {
-            Finisher fin(c, model, fire, newton, box, st);
+            Finisher fin(c, model, fire, newton, box, st, kept);
             e = fin.eval();
             o = fin.run(control, e);
         }

@@ -24,12 +24,33 @@
 // fails, FIRE's hand-over state is restored and FIRE alone finishes.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/fire.hpp"
 
 namespace jam {
+
+// What the Newton finish may keep from one minimisation of a system to the next (an AQS run's
+// steps): the fill-reducing dof order of the last contact graph and the symbolic analyses of the
+// last matrix patterns. Reusing them does not change a result by a bit (the order is a function
+// of the contact graph, the numeric factorisation of the matrix and the order), so a run that
+// keeps a cache and one resumed with an empty cache end on the same bits. A copy is empty.
+class NewtonCache {
+  public:
+    NewtonCache();
+    ~NewtonCache();
+    NewtonCache(const NewtonCache&);
+    NewtonCache& operator=(const NewtonCache&);
+    NewtonCache(NewtonCache&&) noexcept;
+    NewtonCache& operator=(NewtonCache&&) noexcept;
+    struct Impl;
+    Impl& impl() { return *impl_; }
+
+  private:
+    std::unique_ptr<Impl> impl_;
+};
 
 struct NewtonParams {
     // Off by default: measured on the 2-core box (issue 10 closing note), the finish does not
@@ -50,6 +71,11 @@ struct NewtonParams {
     double max_step = 0.05;      // largest particle displacement of a Newton step (sigma_S)
     double max_box_step = 1e-2;  // largest box strain or relative box-length change of a step
     int line_search = 4;         // trials of the backtracking line search (1, 1/2, 1/4, ...)
+    // Chord steps: later Newton iterations of a finish reuse the factorisation of its first
+    // (the Hessian changes little over a finish) while each cuts |F| by at least this factor;
+    // a slower one, a changed contact count or a failed line search refactorises at the current
+    // state.
+    double chord_rate = 0.25;
     int max_fallbacks = 2;       // Newton finishes abandoned before FIRE alone finishes
     std::vector<std::string> problems() const;
 };
@@ -62,7 +88,7 @@ std::string minimizer_name(const NewtonParams& p);
 FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire,
                     const NewtonParams& newton, const BoxDofs& box = {},
                     const RunControl* control = nullptr, const FireObserver& observer = {},
-                    long observe_every = 10000);
+                    long observe_every = 10000, NewtonCache* cache = nullptr);
 
 // Is the Hessian of c (rattlers out, one disk pinned, with the box dofs of `box`) positive
 // definite? Empty backbone: false.

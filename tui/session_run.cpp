@@ -579,7 +579,12 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
             job.history.push_back(h);
         }
         int plastic = 0;
-        for (const auto& rec : r.records) plastic += rec.plastic;
+        long fire_iterations = 0, newton_solves = 0;  // the relaxation of the start included
+        for (size_t k = 0; k < r.records.size(); ++k) {
+            plastic += r.records[k].plastic;
+            fire_iterations += r.records[k].iterations;
+            newton_solves += r.records[k].newton_solves;
+        }
         const ShearRecord* last = r.records.empty() ? nullptr : &r.records.back();
         if (last) {
             job.iterations = last->iterations;
@@ -607,6 +612,7 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
                 w.field("z", last->z).field("phi", last->phi);
             }
             w.field("plastic_events", plastic);
+            w.field("iterations", fire_iterations).field("newton_solves", newton_solves);
             if (has_g) w.field("g_slope", r.g_slope());
             if (has_y) w.field("yield_stress", r.yield_stress());
             w.field("stopped", r.stopped).field("failure", r.failure).end_object();
@@ -616,7 +622,9 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
                        << " steps to strain = " << num(last->gamma - origin)
                        << " (box gamma = " << num(last->gamma) << ")"
                        << "; sigma_xy = " << num(last->sigma_xy) << ", P = " << num(last->pressure)
-                       << ", z = " << num(last->z) << ", " << plastic << " plastic events";
+                       << ", z = " << num(last->z) << ", " << plastic << " plastic events ("
+                       << fire_iterations << " FIRE iterations, " << newton_solves
+                       << " Newton solves)";
             if (has_g) job.report << "; G(slope) = " << num(r.g_slope());
             if (has_y) job.report << "; sigma_Y = " << num(r.yield_stress());
             job.report << "\n";

@@ -152,7 +152,8 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     ctx.model.neighbor_list().build(c);
     FireResult r0;
     if (p.start_step == 0) {
-        r0 = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control);
+        r0 = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control, {}, 10000,
+                     &ctx.newton_cache);
     } else {
         r0.reason = StopReason::Converged;
     }
@@ -191,7 +192,8 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         const long step = static_cast<long>(k) + 1;
         ctx.model.neighbor_list().build(c);  // each step a pure function of its start state
         c.box.shear_affine(c.positions, inc[k]);
-        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control);
+        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control, {}, 10000,
+                     &ctx.newton_cache);
         if (r.reason == StopReason::Stopped) {
             res.stopped = true;
             break;

@@ -25,7 +25,8 @@ PhiJResult find_phi_j_fixed_strain(Configuration& c, const PhiJParams& p, Protoc
     // Relaxes at phi with the strain fixed; U per particle, or nullopt when stopped.
     auto relax = [&](double phi) -> std::optional<double> {
         c.set_packing_fraction(phi);
-        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, {}, ctx.control);
+        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, {}, ctx.control, {}, 10000,
+                     &ctx.newton_cache);
         ++res.steps;
         if (r.reason == StopReason::NonFinite)
             throw ProtocolError("phij: non-finite forces at phi = " + std::to_string(phi));

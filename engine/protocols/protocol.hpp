@@ -27,6 +27,7 @@ struct ProtocolContext {
     EnergyModel model;                              // potential and neighbour list
     FireParams fire;                                // minimiser settings for every relaxation
     NewtonParams newton;                            // the Newton finish (enabled: FIRE+Newton)
+    NewtonCache newton_cache;                       // its dof order and analyses, step to step
     const RunControl* control = nullptr;            // pause / stop (may be null)
     std::vector<FrameSink*> sinks;                  // receive every emitted frame
     std::function<void(const Progress&)> progress;  // may be empty

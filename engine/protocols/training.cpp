@@ -28,7 +28,8 @@ FireResult prepare_at_phi(Configuration& c, double phi, bool stabilize, Protocol
     c.set_packing_fraction(phi);
     BoxDofs dofs;
     dofs.shear = stabilize;
-    FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control);
+    FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control, {}, 10000,
+                     &ctx.newton_cache);
     if (r.reason == StopReason::NonFinite)
         throw ProtocolError("relaxation at phi = " + std::to_string(phi) +
                             " produced non-finite forces");

@@ -95,7 +95,9 @@ TEST(Newton, FinalHessianIsPositiveDefinite) {
     const FireResult r = minimize(c, m, FireParams{}, NewtonParams::on());
     ASSERT_TRUE(r.newton);
     EXPECT_TRUE(hessian_positive_definite(c, m));
-    EXPECT_GE(r.newton_stats.factorizations, r.newton_stats.solves + 1);  // the final check
+    // One factorisation of the Newton model at the hand-over at least, and the final check.
+    EXPECT_GE(r.newton_stats.factorizations, 2);
+    EXPECT_GE(r.newton_stats.solves, 1);
 }
 
 TEST(Newton, DisabledIsExactlyFire) {
@@ -162,6 +164,46 @@ void expect_same_shear_series(int n, std::uint64_t seed, int steps) {
 }
 
 TEST(Newton, SameAqsStressSeriesN256) { expect_same_shear_series(256, 1, 100); }
+
+// The cache a protocol keeps from step to step (dof order, symbolic analyses) changes no bit:
+// 40 AQS steps with one cache end on the same configuration as the same steps each with a
+// fresh one (what a run resumed from a checkpoint has), and the chord steps do run (fewer
+// model factorisations than Newton solves).
+TEST(Newton, KeptCacheChangesNoBit) {
+    Configuration c = start(256, 0.90, 4);
+    {
+        EnergyModel m;
+        minimize_fire(c, m, FireParams{});
+    }
+    Configuration a = c, b = c;
+    EnergyModel ma, mb;
+    NewtonCache kept;
+    NewtonStats st;
+    long solves = 0, factorizations = 0, analyses_kept = 0, analyses_fresh = 0;
+    for (int k = 0; k < 40; ++k) {
+        ma.neighbor_list().build(a);
+        mb.neighbor_list().build(b);
+        a.box.shear_affine(a.positions, 1e-3);
+        b.box.shear_affine(b.positions, 1e-3);
+        const FireResult ra =
+            minimize(a, ma, FireParams{}, NewtonParams::on(), {}, nullptr, {}, 10000, &kept);
+        NewtonCache fresh;
+        const FireResult rb =
+            minimize(b, mb, FireParams{}, NewtonParams::on(), {}, nullptr, {}, 10000, &fresh);
+        ASSERT_EQ(a, b) << "step " << k;
+        EXPECT_EQ(ra.iterations, rb.iterations);
+        EXPECT_EQ(ra.newton_stats.solves, rb.newton_stats.solves);
+        solves += ra.newton_stats.solves;
+        factorizations += ra.newton_stats.factorizations;
+        analyses_kept += ra.newton_stats.analyses;
+        analyses_fresh += rb.newton_stats.analyses;
+    }
+    EXPECT_GT(solves, 0);
+    // Each finish factorises the model at least once and checks the end once: chord steps
+    // make the model factorisations fewer than the solves.
+    EXPECT_LT(factorizations - 40, solves);
+    EXPECT_LE(analyses_kept, analyses_fresh);
+}
 
 TEST(Newton, SlowSameAqsStressSeriesN1156) {
     for (std::uint64_t seed : {1, 2, 3}) expect_same_shear_series(1156, seed, 200);
