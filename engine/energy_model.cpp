@@ -1,5 +1,6 @@
 #include "engine/energy_model.hpp"
 
+#include <algorithm>
 #include <type_traits>
 
 namespace jam {
@@ -31,8 +32,11 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     // their separations, (2) evaluate the potential on those arrays (sqrt and division, SIMD),
     // (3) reduce energy and virial and scatter forces in pair order (deterministic sums).
     // The list is sorted by i, so pass (1) leaves each particle's contacts in one segment and
-    // pass (3) keeps the force on i in registers over it. Raw restrict pointers keep the
-    // compiler from reloading the scratch arrays' addresses after every store.
+    // pass (3) keeps the force on i in registers over it. The passes run over blocks of whole
+    // segments (about kBlock contacts), so the work arrays stay in cache at any N; every sum
+    // still runs in pair order, so the bits do not depend on the block size. Raw restrict
+    // pointers keep the compiler from reloading the scratch arrays' addresses after every store.
+    constexpr int kBlock = 1024;
     const double* __restrict x = c.positions.data();
     double ox[NeighborList::kImages], oy[NeighborList::kImages];
     NeighborList::image_offsets(c.box, ox, oy);
@@ -40,85 +44,97 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     const NeighborPair* __restrict pp = pairs.data();
     const int* __restrict starts = list_.starts().data();
     const int n = c.size();
+    // A block ends after the particle whose pairs take it to kBlock contacts or more: at most
+    // kBlock - 1 + (the most pairs of one particle) entries.
+    const int most = list_.most_pairs();
     Scratch& b = scratch_;
-    b.resize(pairs.size(), static_cast<size_t>(n));
+    b.resize(static_cast<size_t>(std::min<long>(static_cast<long>(pairs.size()), kBlock + most)),
+             static_cast<size_t>(n));
     double* __restrict bdx = b.dx.data();
     double* __restrict bdy = b.dy.data();
     double* __restrict br2 = b.r2.data();
     double* __restrict binv = b.inv_s.data();
-    int* __restrict bj = b.j.data();
-    int* __restrict seg = b.seg.data();
-    int m = 0;
-    seg[0] = 0;
-    for (int i = 0; i < n; ++i) {
-        const double xi = x[2 * i], yi = x[2 * i + 1];
-        const int k1 = starts[i + 1];
-        for (int k = starts[i]; k < k1; ++k) {
-            const NeighborPair& p = pp[k];
-            const double dx = x[2 * p.j] - xi + ox[p.image];
-            const double dy = x[2 * p.j + 1] - yi + oy[p.image];
-            const double r2 = dx * dx + dy * dy;
-            if (r2 < p.s * p.s) {  // (a branch-free gather measured slower)
-                bdx[m] = dx;
-                bdy[m] = dy;
-                br2[m] = r2;
-                binv[m] = p.inv_s;
-                bj[m] = p.j;
-                ++m;
-            }
-        }
-        seg[i + 1] = m;
-    }
     double* __restrict en = b.energy.data();
     double* __restrict fr = b.fr.data();
-    if constexpr (std::is_same_v<Pot, Harmonic>) {
-        evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
-    } else {
-        const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
-        for (int q = 0; q < m; ++q) {
-            const double r = std::sqrt(br2[q]);
-            const PairTerm t = local_pot.evaluate_inv(r, binv[q]);
-            en[q] = t.energy;
-            fr[q] = t.dudr / r;  // U'(r)/r
-        }
-    }
+    int* __restrict bj = b.j.data();
+    int* __restrict seg = b.seg.data();  // seg[i - i0]: first contact of particle i in the block
     double e = 0, vxx = 0, vxy = 0, vyy = 0;
     double* __restrict fo = f;
-    for (int i = 0; i < n; ++i) {
-        double fxi = 0, fyi = 0;
-        const int q1 = seg[i + 1];
-        for (int q = seg[i]; q < q1; ++q) {
-            const double dx = bdx[q], dy = bdy[q], g = fr[q];
-            e += en[q];
-            vxx += dx * dx * g;
-            vxy += dx * dy * g;
-            vyy += dy * dy * g;
-            if constexpr (kForces) {
-                // Force on j is -U'(r) r_ij/r, on i the opposite.
-                const double gx = g * dx, gy = g * dy;
-                fo[2 * bj[q]] -= gx;
-                fo[2 * bj[q] + 1] -= gy;
-                fxi += gx;
-                fyi += gy;
+    int total = 0;
+    if (out) out->reserve(out->size() + pairs.size());
+    for (int i0 = 0; i0 < n;) {
+        // (1) Gather whole segments until the block is full.
+        int m = 0, i1 = i0;
+        seg[0] = 0;
+        for (; i1 < n && m < kBlock; ++i1) {
+            const double xi = x[2 * i1], yi = x[2 * i1 + 1];
+            const int k1 = starts[i1 + 1];
+            for (int k = starts[i1]; k < k1; ++k) {
+                const NeighborPair& p = pp[k];
+                const double dx = x[2 * p.j] - xi + ox[p.image];
+                const double dy = x[2 * p.j + 1] - yi + oy[p.image];
+                const double r2 = dx * dx + dy * dy;
+                if (r2 < p.s * p.s) {  // (a branch-free gather measured slower)
+                    bdx[m] = dx;
+                    bdy[m] = dy;
+                    br2[m] = r2;
+                    binv[m] = p.inv_s;
+                    bj[m] = p.j;
+                    ++m;
+                }
             }
+            seg[i1 - i0 + 1] = m;
         }
-        if constexpr (kForces) {
-            fo[2 * i] += fxi;
-            fo[2 * i + 1] += fyi;
-        }
-    }
-    if (out) {
-        out->reserve(out->size() + m);
-        for (int i = 0; i < n; ++i)
-            for (int q = seg[i]; q < seg[i + 1]; ++q) {
+        // (2) The potential on the block's contacts.
+        if constexpr (std::is_same_v<Pot, Harmonic>) {
+            evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
+        } else {
+            const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
+            for (int q = 0; q < m; ++q) {
                 const double r = std::sqrt(br2[q]);
-                out->push_back({i, bj[q], Vec2(bdx[q], bdy[q]), 1.0 - r * binv[q], -fr[q] * r});
+                const PairTerm t = local_pot.evaluate_inv(r, binv[q]);
+                en[q] = t.energy;
+                fr[q] = t.dudr / r;  // U'(r)/r
             }
+        }
+        // (3) Sums and forces in pair order.
+        for (int i = i0; i < i1; ++i) {
+            double fxi = 0, fyi = 0;
+            const int q1 = seg[i - i0 + 1];
+            for (int q = seg[i - i0]; q < q1; ++q) {
+                const double dx = bdx[q], dy = bdy[q], g = fr[q];
+                e += en[q];
+                vxx += dx * dx * g;
+                vxy += dx * dy * g;
+                vyy += dy * dy * g;
+                if constexpr (kForces) {
+                    // Force on j is -U'(r) r_ij/r, on i the opposite.
+                    const double gx = g * dx, gy = g * dy;
+                    fo[2 * bj[q]] -= gx;
+                    fo[2 * bj[q] + 1] -= gy;
+                    fxi += gx;
+                    fyi += gy;
+                }
+            }
+            if constexpr (kForces) {
+                fo[2 * i] += fxi;
+                fo[2 * i + 1] += fyi;
+            }
+        }
+        if (out)
+            for (int i = i0; i < i1; ++i)
+                for (int q = seg[i - i0]; q < seg[i - i0 + 1]; ++q) {
+                    const double r = std::sqrt(br2[q]);
+                    out->push_back(
+                        {i, bj[q], Vec2(bdx[q], bdy[q]), 1.0 - r * binv[q], -fr[q] * r});
+                }
+        total += m;
+        i0 = i1;
     }
     ForceResult res;
     res.energy = e;
     res.virial << vxx, vxy, vxy, vyy;
-    res.n_contacts = m;
+    res.n_contacts = total;
     return res;
 }
 

@@ -113,7 +113,11 @@ void NeighborList::build(Configuration& c) {
     }
     starts_.assign(c.size() + 1, 0);
     for (const NeighborPair& p : pairs_) ++starts_[p.i + 1];
-    for (int i = 0; i < c.size(); ++i) starts_[i + 1] += starts_[i];
+    most_pairs_ = 0;
+    for (int i = 0; i < c.size(); ++i) {
+        most_pairs_ = std::max(most_pairs_, starts_[i + 1]);
+        starts_[i + 1] += starts_[i];
+    }
     ref_positions_ = c.positions;
     ref_box_ = c.box;
     ref_n_ = c.size();

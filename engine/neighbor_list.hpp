@@ -53,6 +53,7 @@ class NeighborList {
     // Pairs ordered by (i, j); the pairs of particle i are pairs()[starts()[i] .. starts()[i+1]).
     const std::vector<NeighborPair>& pairs() const { return pairs_; }
     const std::vector<int>& starts() const { return starts_; }
+    int most_pairs() const { return most_pairs_; }  // the most pairs of one particle
     long builds() const { return builds_; }
 
     // The O(N^2) reference search for the same pairs (for tests): all pairs with minimum-image
@@ -76,6 +77,7 @@ class NeighborList {
     long builds_ = 0;
     std::vector<NeighborPair> pairs_;
     std::vector<int> starts_;
+    int most_pairs_ = 0;
     // Reference state at build time.
     Positions ref_positions_;
     Box ref_box_;
