@@ -98,15 +98,17 @@ int main(int argc, char** argv) {
         // random start included) at N = 1156, 1e4 and 1e5.
         FireParams capped = fp;
         capped.max_iterations = 3000;
-        us_n1156 = run(1156, 0.90, 1, capped).us_per_iter;
-        std::printf("N=1156 phi=0.90, first 3000 iterations: %.2f us/iteration\n", us_n1156);
+        const Run small = run(1156, 0.90, 1, capped);
+        us_n1156 = small.us_per_iter;
+        std::printf("N=1156 phi=0.90, first 3000 iterations: %.2f us/iteration, %ld list builds\n",
+                    us_n1156, small.builds);
         for (int n : {10000, 100000}) {
             const Run r = run(n, 0.90, 1, capped);
             const double per = r.us_per_iter / n * 1156.0;
             std::printf(
                 "N=%d phi=0.90: %ld iterations, %.1f us/iter, per-particle cost %.2fx of N=1156, "
-                "%s\n",
-                n, r.iterations, r.us_per_iter, per / us_n1156, r.reason.c_str());
+                "%ld list builds, %s\n",
+                n, r.iterations, r.us_per_iter, per / us_n1156, r.builds, r.reason.c_str());
         }
     }
     return 0;

@@ -43,6 +43,7 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     const std::vector<NeighborPair>& pairs = list_.pairs();
     const NeighborPair* __restrict pp = pairs.data();
     const int* __restrict starts = list_.starts().data();
+    const int* __restrict order = list_.order().data();  // particle at visiting position t
     const int n = c.size();
     // A block ends after the particle whose pairs take it to kBlock contacts or more: at most
     // kBlock - 1 + (the most pairs of one particle) entries.
@@ -57,34 +58,52 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     double* __restrict en = b.energy.data();
     double* __restrict fr = b.fr.data();
     int* __restrict bj = b.j.data();
-    int* __restrict seg = b.seg.data();  // seg[i - i0]: first contact of particle i in the block
+    int* __restrict seg = b.seg.data();  // seg[t - t0]: first contact of order[t] in the block
     double e = 0, vxx = 0, vxy = 0, vyy = 0;
     double* __restrict fo = f;
     int total = 0;
     if (out) out->reserve(out->size() + pairs.size());
-    for (int i0 = 0; i0 < n;) {
-        // (1) Gather whole segments until the block is full.
-        int m = 0, i1 = i0;
+    for (int t0 = 0; t0 < n;) {
+        // (1) Gather whole segments until the block is full. Which pairs touch is a pattern
+        // the branch predictor learns in a small system (the same few thousand outcomes every
+        // iteration) but not in a large one, where the branch mispredicted on a third of the
+        // pairs: large (spatially ordered) systems gather branch-free, small ones branch (the
+        // branch-free gather measured 10% slower at N = 1156). The same contacts either way.
+        int m = 0, t1 = t0;
         seg[0] = 0;
-        for (; i1 < n && m < kBlock; ++i1) {
-            const double xi = x[2 * i1], yi = x[2 * i1 + 1];
-            const int k1 = starts[i1 + 1];
-            for (int k = starts[i1]; k < k1; ++k) {
-                const NeighborPair& p = pp[k];
-                const double dx = x[2 * p.j] - xi + ox[p.image];
-                const double dy = x[2 * p.j + 1] - yi + oy[p.image];
-                const double r2 = dx * dx + dy * dy;
-                if (r2 < p.s * p.s) {  // (a branch-free gather measured slower)
-                    bdx[m] = dx;
-                    bdy[m] = dy;
-                    br2[m] = r2;
-                    binv[m] = p.inv_s;
-                    bj[m] = p.j;
-                    ++m;
+        auto gather = [&](auto branch_free) {
+            for (; t1 < n && m < kBlock; ++t1) {
+                const int i = order[t1];
+                const double xi = x[2 * i], yi = x[2 * i + 1];
+                const int k1 = starts[t1 + 1];
+                for (int k = starts[t1]; k < k1; ++k) {
+                    const NeighborPair& p = pp[k];
+                    const double dx = x[2 * p.j] - xi + ox[p.image];
+                    const double dy = x[2 * p.j + 1] - yi + oy[p.image];
+                    const double r2 = dx * dx + dy * dy;
+                    if constexpr (decltype(branch_free)::value) {
+                        bdx[m] = dx;
+                        bdy[m] = dy;
+                        br2[m] = r2;
+                        binv[m] = p.inv_s;
+                        bj[m] = p.j;
+                        m += r2 < p.s * p.s;
+                    } else if (r2 < p.s * p.s) {
+                        bdx[m] = dx;
+                        bdy[m] = dy;
+                        br2[m] = r2;
+                        binv[m] = p.inv_s;
+                        bj[m] = p.j;
+                        ++m;
+                    }
                 }
+                seg[t1 - t0 + 1] = m;
             }
-            seg[i1 - i0 + 1] = m;
-        }
+        };
+        if (list_.spatially_ordered())
+            gather(std::true_type{});
+        else
+            gather(std::false_type{});
         // (2) The potential on the block's contacts.
         if constexpr (std::is_same_v<Pot, Harmonic>) {
             evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
@@ -98,10 +117,11 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
             }
         }
         // (3) Sums and forces in pair order.
-        for (int i = i0; i < i1; ++i) {
+        for (int t = t0; t < t1; ++t) {
+            const int i = order[t];
             double fxi = 0, fyi = 0;
-            const int q1 = seg[i - i0 + 1];
-            for (int q = seg[i - i0]; q < q1; ++q) {
+            const int q1 = seg[t - t0 + 1];
+            for (int q = seg[t - t0]; q < q1; ++q) {
                 const double dx = bdx[q], dy = bdy[q], g = fr[q];
                 e += en[q];
                 vxx += dx * dx * g;
@@ -122,14 +142,14 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
             }
         }
         if (out)
-            for (int i = i0; i < i1; ++i)
-                for (int q = seg[i - i0]; q < seg[i - i0 + 1]; ++q) {
+            for (int t = t0; t < t1; ++t)
+                for (int q = seg[t - t0], i = order[t]; q < seg[t - t0 + 1]; ++q) {
                     const double r = std::sqrt(br2[q]);
                     out->push_back(
                         {i, bj[q], Vec2(bdx[q], bdy[q]), 1.0 - r * binv[q], -fr[q] * r});
                 }
         total += m;
-        i0 = i1;
+        t0 = t1;
     }
     ForceResult res;
     res.energy = e;
@@ -166,6 +186,10 @@ ContactList EnergyModel::contacts(Configuration& c) {
             pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, &out);
         },
         pot_);
+    if (list_.spatially_ordered())  // the documented order, (i, j)
+        std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) {
+            return a.i != b.i ? a.i < b.i : a.j < b.j;
+        });
     return out;
 }
 

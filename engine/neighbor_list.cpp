@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "engine/errors.hpp"
 
@@ -100,24 +101,25 @@ void NeighborList::build(Configuration& c) {
     JAM_ASSERT(skin_ > 0, "neighbour-list skin must be positive");
     c.wrap();
     pairs_.clear();
+    const int n = c.size();
     max_s_ = c.diameters.size() ? c.diameters.maxCoeff() : 0.0;
     const double rc = max_s_ + skin_;
     const int ncx = static_cast<int>(std::floor(c.box.lx() / rc));
     const int ncy = static_cast<int>(std::floor(c.box.ly() / rc));
+    order_.resize(n);
+    starts_.assign(n + 1, 0);
+    spatial_ = false;
     if (ncx < 3 || ncy < 3) {
-        const int n = c.size();
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < n; ++i) {
+            order_[i] = i;
             for (int j = i + 1; j < n; ++j) add_if_close(c, i, j, skin_);
+            starts_[i + 1] = static_cast<int>(pairs_.size());
+        }
     } else {
         build_cells(c);
     }
-    starts_.assign(c.size() + 1, 0);
-    for (const NeighborPair& p : pairs_) ++starts_[p.i + 1];
     most_pairs_ = 0;
-    for (int i = 0; i < c.size(); ++i) {
-        most_pairs_ = std::max(most_pairs_, starts_[i + 1]);
-        starts_[i + 1] += starts_[i];
-    }
+    for (int t = 0; t < n; ++t) most_pairs_ = std::max(most_pairs_, starts_[t + 1] - starts_[t]);
     ref_positions_ = c.positions;
     ref_box_ = c.box;
     ref_n_ = c.size();
@@ -132,29 +134,47 @@ void NeighborList::build_cells(const Configuration& c) {
     const int ncy = static_cast<int>(std::floor(ly / rc));
     const double csx = lx / ncx, csy = ly / ncy;
     const int n = c.size();
-    cell_head_.assign(static_cast<size_t>(ncx) * ncy, -1);
-    cell_next_.assign(n, -1);
+    const int ncell = ncx * ncy;
     auto cell_x = [&](double x) {
         return std::clamp(static_cast<int>(std::floor(x / csx)), 0, ncx - 1);
     };
     auto cell_y = [&](double y) {
         return std::clamp(static_cast<int>(std::floor(y / csy)), 0, ncy - 1);
     };
-    // Insert in reverse so each cell lists particles in increasing index (deterministic order).
-    for (int j = n - 1; j >= 0; --j) {
-        const int cell = cell_y(c.positions(1, j)) * ncx + cell_x(c.positions(0, j));
-        cell_next_[j] = cell_head_[cell];
-        cell_head_[cell] = j;
+    // Particles binned by cell (a counting sort, stable: increasing index within a cell), their
+    // coordinates and diameters copied alongside, so the search reads contiguous memory.
+    cell_of_.resize(n);
+    cell_start_.assign(static_cast<size_t>(ncell) + 1, 0);
+    for (int j = 0; j < n; ++j) {
+        cell_of_[j] = cell_y(c.positions(1, j)) * ncx + cell_x(c.positions(0, j));
+        ++cell_start_[cell_of_[j] + 1];
     }
+    for (int q = 0; q < ncell; ++q) cell_start_[q + 1] += cell_start_[q];
+    bin_.resize(n);
+    {
+        std::vector<int>& fill = cell_fill_;
+        fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+        for (int j = 0; j < n; ++j) {
+            const int q = fill[cell_of_[j]]++;
+            bin_[q] = {c.positions(0, j), c.positions(1, j), c.diameters[j], j};
+        }
+    }
+    // The visiting order: by index, or (large systems) cell by cell, row by row.
+    spatial_ = n >= kSpatialOrderMin;
+    for (int t = 0; t < n; ++t) order_[t] = spatial_ ? bin_[t].index : t;
     // For each particle, the 3 rows of cells around it; a row across the top or bottom edge is
     // an image row (n_y = +-1) whose particles appear shifted by +-shift in x; each cell column
     // outside [0, ncx) is an image column (n_x). The separation is formed directly from the
     // image offsets, so no minimum-image rounding is needed (rc < L/3 makes the image unique).
     const double shift = c.box.shift();
-    for (int i = 0; i < n; ++i) {
+    const Binned* __restrict bins = bin_.data();
+    size_t used = 0;  // the first `used` entries of buffer_ are the list
+    for (int t = 0; t < n; ++t) {
+        const int i = order_[t];
+        const size_t first = used;
         const double xi = c.positions(0, i), yi = c.positions(1, i);
         const double si = c.diameters[i];
-        const int cy = cell_y(yi);
+        const int cy = cell_of_[i] / ncx;
         for (int dy = -1; dy <= 1; ++dy) {
             int row = cy + dy, ny = 0;
             if (row >= ncy) {
@@ -174,23 +194,42 @@ void NeighborList::build_cells(const Configuration& c) {
                 const int nx = colu >= 0 ? colu / ncx : -((-colu + ncx - 1) / ncx);
                 const int col = colu - nx * ncx;
                 const double ox = nx * lx + xs, oy = ny * ly;
-                for (int j = cell_head_[row * ncx + col]; j >= 0; j = cell_next_[j]) {
-                    if (j <= i) continue;
-                    const double dxx = c.positions(0, j) + ox - xi;
-                    const double dyy = c.positions(1, j) + oy - yi;
-                    const double s = 0.5 * (si + c.diameters[j]);
+                const int q0 = cell_start_[row * ncx + col], q1 = cell_start_[row * ncx + col + 1];
+                if (buffer_.size < used + static_cast<size_t>(q1 - q0)) {
+                    const size_t grown = 2 * (used + static_cast<size_t>(q1 - q0)) + 64;
+                    auto bigger = std::make_unique_for_overwrite<NeighborPair[]>(grown);
+                    if (used) std::copy(buffer_.data.get(), buffer_.data.get() + used, bigger.get());
+                    buffer_.data = std::move(bigger);
+                    buffer_.size = grown;
+                }
+                NeighborPair* __restrict out = buffer_.data.get();
+                const auto code = image_code(nx, ny);
+                // Branch-free: every candidate is written, the count advances for the kept
+                // ones (which candidates are kept is unpredictable).
+                for (int q = q0; q < q1; ++q) {
+                    const Binned& b = bins[q];
+                    const double dxx = b.x + ox - xi;
+                    const double dyy = b.y + oy - yi;
+                    const double s = 0.5 * (si + b.diameter);
                     const double rcp = s + skin_;
-                    if (dxx * dxx + dyy * dyy < rcp * rcp)
-                        pairs_.push_back({i, j, static_cast<std::int16_t>(nx),
-                                          static_cast<std::int16_t>(ny), image_code(nx, ny), s,
-                                          1.0 / s});
+                    out[used] = {i, b.index, static_cast<std::int16_t>(nx),
+                                 static_cast<std::int16_t>(ny), code, s, 1.0 / s};
+                    used += (b.index > i) & (dxx * dxx + dyy * dyy < rcp * rcp);
                 }
             }
         }
+        // j increasing within the group (a few pairs: insertion sort). A pair (i, j) appears
+        // once: rc < L/3 makes its image unique.
+        NeighborPair* __restrict pb = buffer_.data.get();
+        for (size_t a = first + 1; a < used; ++a) {
+            const NeighborPair p = pb[a];
+            size_t b = a;
+            for (; b > first && pb[b - 1].j > p.j; --b) pb[b] = pb[b - 1];
+            pb[b] = p;
+        }
+        starts_[t + 1] = static_cast<int>(used);
     }
-    std::sort(pairs_.begin(), pairs_.end(), [](const NeighborPair& a, const NeighborPair& b) {
-        return a.i != b.i ? a.i < b.i : a.j < b.j;
-    });
+    if (used) pairs_.assign(buffer_.data.get(), buffer_.data.get() + used);
 }
 
 }  // namespace jam

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -50,9 +51,16 @@ class NeighborList {
     // Unconditional rebuild from c (c is wrapped first).
     void build(Configuration& c);
 
-    // Pairs ordered by (i, j); the pairs of particle i are pairs()[starts()[i] .. starts()[i+1]).
+    // Pairs grouped by i in the list's visiting order, j increasing within a group: the pairs
+    // of particle order()[t] are pairs()[starts()[t] .. starts()[t+1]). The visiting order is
+    // by index (so pairs are ordered by (i, j)) below kSpatialOrderMin particles, and cell by
+    // cell above, so that consecutive particles share neighbours in cache (the particles'
+    // own order is never changed; only which bits of a large system's sums come first).
+    static constexpr int kSpatialOrderMin = 8192;
     const std::vector<NeighborPair>& pairs() const { return pairs_; }
     const std::vector<int>& starts() const { return starts_; }
+    const std::vector<int>& order() const { return order_; }
+    bool spatially_ordered() const { return spatial_; }
     int most_pairs() const { return most_pairs_; }  // the most pairs of one particle
     long builds() const { return builds_; }
 
@@ -77,14 +85,32 @@ class NeighborList {
     long builds_ = 0;
     std::vector<NeighborPair> pairs_;
     std::vector<int> starts_;
+    std::vector<int> order_;
+    bool spatial_ = false;
     int most_pairs_ = 0;
     // Reference state at build time.
     Positions ref_positions_;
     Box ref_box_;
     int ref_n_ = -1;
     double max_s_ = 0;
-    // Cell list scratch.
-    std::vector<int> cell_head_, cell_next_;
+    // Cell list scratch: particles binned by cell.
+    struct Binned {
+        double x, y, diameter;
+        int index;
+    };
+    std::vector<int> cell_of_, cell_start_, cell_fill_;
+    std::vector<Binned> bin_;
+    // The list as it is built (not initialised; scratch, so a copy starts without one).
+    struct Buffer {
+        std::unique_ptr<NeighborPair[]> data;
+        size_t size = 0;
+        Buffer() = default;
+        Buffer(const Buffer&) {}
+        Buffer& operator=(const Buffer&) { return *this; }
+        Buffer(Buffer&&) noexcept = default;
+        Buffer& operator=(Buffer&&) noexcept = default;
+    };
+    Buffer buffer_;
 };
 
 }  // namespace jam

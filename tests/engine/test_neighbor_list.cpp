@@ -4,6 +4,7 @@
 #include <set>
 #include <tuple>
 
+#include "engine/energy_model.hpp"
 #include "engine/neighbor_list.hpp"
 #include "support/fixtures.hpp"
 
@@ -31,6 +32,55 @@ TEST(NeighborList, CellListEqualsBruteForce) {
             }
         }
     }
+}
+
+// Above kSpatialOrderMin particles the list visits particles cell by cell: the same pairs, each
+// group's j increasing, every particle once; forces, energy and contacts as the O(N^2) sum
+// gives them (to round-off: the summation order differs), contacts in (i, j) order.
+TEST(NeighborList, SpatialOrderOfLargeSystemsKeepsPairsAndForces) {
+    const int n = NeighborList::kSpatialOrderMin + 500;
+    Configuration c = test::random_config(n, 0.9, 5, 0.37);
+    EnergyModel model;
+    Positions f(2, n);
+    const ForceResult res = model.compute(c, f);
+    const NeighborList& list = model.neighbor_list();
+    ASSERT_TRUE(list.spatially_ordered());
+    std::vector<int> seen(n, 0);
+    bool by_index = true;
+    for (int t = 0; t < n; ++t) {
+        ++seen[list.order()[t]];
+        by_index = by_index && list.order()[t] == t;
+        for (int k = list.starts()[t]; k < list.starts()[t + 1]; ++k) {
+            EXPECT_EQ(list.pairs()[k].i, list.order()[t]);
+            if (k > list.starts()[t]) {
+                EXPECT_LT(list.pairs()[k - 1].j, list.pairs()[k].j);
+            }
+        }
+    }
+    EXPECT_FALSE(by_index);
+    for (int j = 0; j < n; ++j) ASSERT_EQ(seen[j], 1) << j;
+    EXPECT_EQ(as_set(list.pairs()), as_set(NeighborList::brute_force(c, list.skin())));
+    // The O(N^2) sums.
+    Positions ref = Positions::Zero(2, n);
+    double energy = 0;
+    double fmax = 0;
+    for (const NeighborPair& p : NeighborList::brute_force(c, 0.0)) {
+        const Vec2 d = c.box.minimum_image(Vec2(c.positions.col(p.j) - c.positions.col(p.i)));
+        const double r = d.norm(), x = 1.0 - r / p.s;
+        energy += 0.5 * x * x;
+        const Vec2 fj = (x / p.s) * d / r;  // -dU/dr_j
+        ref.col(p.j) += fj;
+        ref.col(p.i) -= fj;
+    }
+    for (int j = 0; j < n; ++j) fmax = std::max(fmax, ref.col(j).norm());
+    EXPECT_NEAR(res.energy, energy, 1e-12 * energy);
+    EXPECT_LT((f - ref).cwiseAbs().maxCoeff(), 1e-12 * fmax);
+    const ContactList contacts = model.contacts(c);
+    EXPECT_EQ(static_cast<int>(contacts.size()), res.n_contacts);
+    for (size_t k = 1; k < contacts.size(); ++k)
+        ASSERT_TRUE(contacts[k - 1].i < contacts[k].i ||
+                    (contacts[k - 1].i == contacts[k].i && contacts[k - 1].j < contacts[k].j))
+            << k;
 }
 
 TEST(NeighborList, StaysCompleteUnderShearUntilRebuild) {
