@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -177,6 +178,10 @@ int main(int argc, char** argv) {
         }
     }
     if (skip_train) return 0;
+    // The sheared replica starts for every way from the state the first way's training gives
+    // (a training path can branch between the minimisers, and states near jamming differ
+    // much in cost), so the shear runs compare one start.
+    std::optional<Configuration> shared_start;
     for (const NewtonParams& np : ways) {
         rp.phi = 0.8395;
         Configuration c = random_packing(rp);
@@ -197,8 +202,12 @@ int main(int argc, char** argv) {
             tr.failure.empty() ? "" : ", first failure: ", tr.failure.c_str());
         std::fflush(stdout);
         if (skip_run || !std::isfinite(tr.phi_j0)) continue;
-        Configuration s = tr.at_phi_j0;
-        prepare_at_phi(s, tr.phi_j0 + 1e-3, true, ctx);
+        if (!shared_start) {
+            shared_start = tr.at_phi_j0;
+            prepare_at_phi(*shared_start, tr.phi_j0 + 1e-3, true, ctx);
+        }
+        Configuration s = *shared_start;
+        ctx.model.neighbor_list().invalidate();
         Configuration h = s;
         const LinearResponse lr = linear_response(h, ctx.model);
         ShearParams sp;
@@ -213,7 +222,8 @@ int main(int argc, char** argv) {
         for (const auto& r : sr.records) its += r.iterations, solves += r.newton_solves;
         for (const auto& r : sr.records) plastic += r.plastic;
         std::printf(
-            "AQS to gamma=%g at phi_J0+1e-3 (paper schedule, %zu steps), %s: %.1f s CPU time "
+            "AQS to gamma=%g at phi_J0+1e-3 of the first training (paper schedule, %zu steps), "
+            "%s: %.1f s CPU time "
             "(%.1f s wall), %ld FIRE iterations, %ld Newton solves, %d plastic events, "
             "G(slope at gamma = 1e-7) = %.5f, G(Hessian) = %.5f, sigma_Y = %.3e%s%s\n",
             gamma_max, sr.records.size() - 1, label(np), shear_cpu, seconds_since(t1), its, solves,
