@@ -1,5 +1,6 @@
-// The one table of console commands. Help, tab completion, validation and docs/console.md are
-// all generated from it, so a key documented is a key accepted and vice versa.
+// The one table of console commands. Help, tab completion, validation, value checks, execution
+// and docs/console.md all come from it, so a key documented is a key accepted and vice versa,
+// and a command is one entry: its keys, its checks and its executor.
 #pragma once
 
 #include <limits>
@@ -7,6 +8,21 @@
 #include <vector>
 
 namespace jam::tui {
+
+class Session;
+class Interpreter;
+struct Command;
+struct Value;
+struct SourceLocation;
+struct SessionParams;
+
+// Runs a command of the session (state, protocols, files, job control).
+using SessionExecutor = void (Session::*)(const Command&);
+// Runs a command of the language (variables, include, help, ...); the interpreter's own.
+using BuiltinExecutor = void (Interpreter::*)(const Command&, const SourceLocation&);
+// Value checks that need no state: appends every problem (without the command name) to
+// `problems`. Run before executing and by `check` / `--check`, which executes nothing.
+using CommandCheck = void (*)(const Command&, std::vector<std::string>& problems);
 
 enum class ValueType { Double, Int, String, Path, Enum, Bool };
 const char* to_string(ValueType t);
@@ -47,6 +63,15 @@ struct CommandSpec {
     std::string details;               // extra help text (may span lines)
     std::string example;               // one example line
 
+    // Execution. Exactly one of `run` and `builtin` is the command's executor; a builtin may
+    // hand the command on to `run` (show: `show vars` is the interpreter's, the rest the
+    // session's; quit: both stop).
+    SessionExecutor run = nullptr;
+    BuiltinExecutor builtin = nullptr;
+    bool while_busy = false;           // runs while a job runs (job control, show, status)
+    CommandCheck check = nullptr;      // value checks, nullptr: none beyond the keys' ranges
+    std::vector<std::string> results;  // script variables it defines (${phi_j0}, ...)
+
     std::string first_word() const;
     std::string sub_word() const;      // "" for one-word commands
     const ValueSpec* find_key(const std::string& exact) const;
@@ -56,8 +81,24 @@ struct CommandSpec {
 // Every command, in the order help lists them.
 const std::vector<CommandSpec>& command_table();
 
-// Session parameters (`set NAME VALUE`, `show params`), with the same spec type as keys.
-const std::vector<ValueSpec>& parameter_table();
+// A session parameter (`set NAME VALUE`, `show params`): the same spec as a key, with how it is
+// stored in and read back from SessionParams (tui/session.hpp).
+struct ParameterSpec : ValueSpec {
+    void (*assign)(SessionParams&, const Value&) = nullptr;
+    std::string (*show)(const SessionParams&) = nullptr;
+    bool energy_model = false;  // part of the energy model: the state is measured again
+};
+const std::vector<ParameterSpec>& parameter_table();
+
+// Builds both tables (commands.cpp). Session and Interpreter befriend it: an entry names their
+// private executors, which nothing else calls.
+struct CommandTableBuilder {
+    static std::vector<CommandSpec> commands();
+    static std::vector<ParameterSpec> parameters();
+};
+
+// Names of the script variables that commands define (every entry's `results`, once each).
+const std::vector<std::string>& result_variable_names();
 
 // Lookup by canonical name ("inspect particle"), nullptr if none.
 const CommandSpec* find_command(const std::string& name);

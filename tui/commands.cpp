@@ -1,7 +1,15 @@
-// The command and parameter tables (data only; behaviour lives in the executors). Defaults are
-// the paper's (Kawasaki & Miyazaki) unless a comment says otherwise. Users' scripts depend on
+// The command and parameter tables: the one registry. Each entry names its executor and its value
+// checks, which live beside the other executors of their group (session_*.cpp, interpreter.cpp);
+// each parameter its assignment. Defaults are the paper's (Kawasaki & Miyazaki) unless a comment says otherwise. Users' scripts depend on
 // these names: add, alias, but do not rename.
 #include "tui/command_table.hpp"
+
+#include <algorithm>
+
+#include "engine/newton.hpp"
+#include "tui/interpreter.hpp"
+#include "tui/outputs.hpp"
+#include "tui/session_internal.hpp"
 
 // The table uses designated initialisers that leave most members at their in-class defaults on
 // purpose; GCC's -Wextra would flag every entry.
@@ -114,7 +122,9 @@ std::vector<ValueSpec> schedule_keys() {
     };
 }
 
-std::vector<CommandSpec> build_commands() {
+}  // namespace
+
+std::vector<CommandSpec> CommandTableBuilder::commands() {
     std::vector<CommandSpec> c;
     auto add = [&](CommandSpec s) { c.push_back(std::move(s)); };
 
@@ -130,7 +140,8 @@ std::vector<CommandSpec> build_commands() {
                   num("ratio", "1.4", "diameter ratio sigma_L / sigma_S", 1, 100),
                   num("large_fraction", "0.5", "fraction of large disks", 0, 1),
                   pos("aspect", "1", "box aspect ratio L_y / L_x")},
-         .example = "packing random n=400 phi=0.84 seed=7"});
+         .example = "packing random n=400 phi=0.84 seed=7",
+         .run = &Session::cmd_packing});
     add({.name = "load",
          .summary = "read a configuration (run file frame, checkpoint, LAMMPS data or dump, XYZ)",
          .args = {file_arg("file to read")},
@@ -143,14 +154,18 @@ std::vector<CommandSpec> build_commands() {
                        "LAMMPS: type-to-diameter map, e.g. 1:1.0,2:1.4")},
          .details = "A file saved right after `train` or `jam` holds the phi_J0 state:\n"
                     "loading it lets `prepare` start from it without training again.",
-         .example = "load run.h5 frame=10"});
+         .example = "load run.h5 frame=10",
+         .run = &Session::cmd_load,
+         .check = &Session::check_file_format});
     add({.name = "save",
          .summary = "write the current state (run file, checkpoint, LAMMPS data, XYZ, CSV)",
          .args = {file_arg("file to write")},
          .keys = {enumeration("format", "auto", "file format (auto: from the extension)",
                               {"auto", "h5", "checkpoint", "lammps", "xyz", "csv"})},
          .flags = {force_flag()},
-         .example = "save jammed.h5"});
+         .example = "save jammed.h5",
+         .run = &Session::cmd_save,
+         .check = &Session::check_file_format});
     add({.name = "export",
          .summary = "write LAMMPS/OVITO (data, dump, contact bonds) or CSV forms",
          .args = {file_arg("file to write")},
@@ -158,7 +173,9 @@ std::vector<CommandSpec> build_commands() {
                               "auto: .data/.lmp LAMMPS data, .dump dump, .xyz, .csv observables",
                               {"auto", "lammps", "dump", "contacts", "xyz", "csv"})},
          .flags = {force_flag()},
-         .example = "export state.dump"});
+         .example = "export state.dump",
+         .run = &Session::cmd_export,
+         .check = &Session::check_file_format});
 
     // ---- protocols ----
     add({.name = "minimize",
@@ -167,14 +184,16 @@ std::vector<CommandSpec> build_commands() {
          .keys = fire_keys(),
          .flags = {json_flag()},
          .long_running = true,
-         .example = "minimize stabilize=shear"});
+         .example = "minimize stabilize=shear",
+         .run = &Session::cmd_minimize});
     add({.name = "set phi",
          .summary = "affinely rescale to packing fraction VALUE, then minimise",
          .args = {required(num("VALUE", "", "target packing fraction", 0, 4, true))},
          .keys = {enumeration("stabilize", "shear", "shear-stabilised relaxation",
                               {"shear", "none"})},
          .long_running = true,
-         .example = "set phi 0.85"});
+         .example = "set phi 0.85",
+         .run = &Session::cmd_set_phi});
     {
         CommandSpec s{.name = "train",
                       .summary = "mechanical training: compress to phimax, decompress to phi_J0",
@@ -188,6 +207,8 @@ std::vector<CommandSpec> build_commands() {
         s.keys.insert(s.keys.begin(), num("phimax", "1.2", "training depth phi_MAX", 0, 4, true));
         for (ValueSpec& k : checkpoint_keys("200", "training")) s.keys.push_back(std::move(k));
         s.flags = {json_flag()};
+        s.run = &Session::cmd_train;
+        s.results = {"phi_j0", "train_steps"};
         add(std::move(s));
     }
     {
@@ -198,6 +219,8 @@ std::vector<CommandSpec> build_commands() {
         s.keys = training_keys();
         s.keys.erase(s.keys.begin());  // no compression leg: dphi_up does not apply
         s.flags = {json_flag()};
+        s.run = &Session::cmd_jam;
+        s.results = {"phi_j0", "train_steps"};
         add(std::move(s));
     }
     add({.name = "prepare",
@@ -209,7 +232,8 @@ std::vector<CommandSpec> build_commands() {
          .long_running = true,
          .details = "Starts from the configuration that train/jam found at phi_J0, so repeated "
                     "prepares with\ndifferent dphi all start from the same state.",
-         .example = "prepare dphi=1e-3"});
+         .example = "prepare dphi=1e-3",
+         .run = &Session::cmd_prepare});
     {
         CommandSpec s{.name = "shear",
                       .summary = "athermal quasi-static simple shear",
@@ -228,6 +252,9 @@ std::vector<CommandSpec> build_commands() {
                       pos("to", "", "applied strain of the run (required unless cyclic)"));
         for (ValueSpec& k : checkpoint_keys("100", "shear run")) s.keys.push_back(std::move(k));
         s.flags = {json_flag(), {"cyclic", "same as the MODE word cyclic"}};
+        s.run = &Session::cmd_shear;
+        s.check = &Session::check_shear;
+        s.results = {"g_slope", "yield_stress", "sigma_xy", "pressure", "gamma", "strain"};
         add(std::move(s));
     }
     add({.name = "phij",
@@ -237,11 +264,15 @@ std::vector<CommandSpec> build_commands() {
                   pos("u_fine", "1e-8", "energy per particle that starts fine steps"),
                   pos("u_jam", "1e-16", "jamming threshold on U per particle")},
          .flags = {json_flag()},
-         .long_running = true});
+         .long_running = true,
+         .run = &Session::cmd_phij,
+         .results = {"phi_j_gamma"}});
     add({.name = "modulus",
          .summary = "linear-response shear and bulk moduli from the Hessian",
          .flags = {json_flag()},
-         .long_running = true});
+         .long_running = true,
+         .run = &Session::cmd_modulus,
+         .results = {"g", "bulk"}});
     add({.name = "sweep",
          .summary = "ensemble: seeds x phimax x dphi: train, prepare, moduli, shear; mean +- error",
          .keys = {integer("seeds", "4", "replicas (seeds) per point", 1, 100000),
@@ -267,7 +298,9 @@ std::vector<CommandSpec> build_commands() {
                        "(`load` it, then `prepare`)")},
          .flags = {json_flag()},
          .long_running = true,
-         .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256 out=sweep1"});
+         .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256 out=sweep1",
+         .run = &Session::cmd_sweep,
+         .results = {"phi_j0"}});
 
     // ---- reports ----
     add({.name = "show",
@@ -275,16 +308,22 @@ std::vector<CommandSpec> build_commands() {
          .args = {word("WHAT", T::Enum, "state", "what to show",
                        {"state", "params", "vars", "progress", "run", "history"})},
          .flags = {json_flag()},
-         .example = "show --json"});
+         .example = "show --json",
+         .run = &Session::cmd_show,
+         .builtin = &Interpreter::run_show,
+         .while_busy = true});
     add({.name = "inspect particle",
          .summary = "one particle: position, diameter, contacts, forces, rattler",
          .args = {required(integer("I", "", "particle index (0-based)", 0))},
-         .flags = {json_flag()}});
+         .flags = {json_flag()},
+         .run = &Session::cmd_inspect});
     add({.name = "inspect contact",
          .summary = "the contact between particles I and J: overlap, force, branch vector",
          .args = {required(integer("I", "", "first particle", 0)),
                   required(integer("J", "", "second particle", 0))},
-         .flags = {json_flag()}});
+         .flags = {json_flag()},
+         .run = &Session::cmd_inspect,
+         .check = &Session::check_inspect_contact});
     // ---- contact-network analyses (engine/analysis; tui/session_analysis.cpp) ----
     add({.name = "analyze rigidity",
          .summary = "rigid clusters (pebble game): largest cluster, percolation, floppy modes",
@@ -295,7 +334,8 @@ std::vector<CommandSpec> build_commands() {
              "The current state or frame. Rattlers removed; counted on the fixed periodic box\n"
              "(Ross matroid): floppy_modes excludes the 2 global translations; clusters of\n"
              ">= 3 disks count, and percolate when they wrap the box.",
-         .example = "analyze rigidity --json"});
+         .example = "analyze rigidity --json",
+         .run = &Session::cmd_analyze});
     add({.name = "analyze d2min",
          .summary = "D2_min (Falk & Langer) and non-affine displacements between two frames",
          .keys = {integer("from", "", "reference frame (default: the one before `to`)", 0, 1e12),
@@ -305,7 +345,8 @@ std::vector<CommandSpec> build_commands() {
          .flags = {json_flag()},
          .details =
              "Frames are those `frame N` moves through (a loaded run file, or the last run).",
-         .example = "analyze d2min from=10 to=11 radius=2.5"});
+         .example = "analyze d2min from=10 to=11 radius=2.5",
+         .run = &Session::cmd_analyze});
     add({.name = "analyze forces",
          .summary = "contact forces: P(f/<f>), tail, strong/weak network, fabric anisotropy",
          .keys = {integer("bins", "20", "histogram bins", 1, 10000),
@@ -315,13 +356,15 @@ std::vector<CommandSpec> build_commands() {
                   integer("width", "60", "terminal: columns", 10, 1000),
                   integer("height", "12", "terminal: rows", 4, 500)},
          .flags = {json_flag(), force_flag()},
-         .example = "analyze forces plot=forces.png"});
+         .example = "analyze forces plot=forces.png",
+         .run = &Session::cmd_analyze});
     add({.name = "frame",
          .summary = "move through the frames of the loaded or last run",
          .args = {required(word("WHICH", T::Int, "", "frame index or next|prev|first|last",
                                 {"next", "prev", "first", "last"}))},
          .flags = {json_flag()},
-         .example = "frame next"});
+         .example = "frame next",
+         .run = &Session::cmd_frame});
 
     // ---- pictures and files ----
     const std::vector<ValueSpec> style = {
@@ -330,7 +373,11 @@ std::vector<CommandSpec> build_commands() {
         enumeration("color", "species",
                     "disk colouring (rigid: rigid clusters; d2min, nonaffine: against the "
                     "previous frame)",
-                    {"species", "pressure", "z", "nonaffine", "fixed", "rigid", "d2min"}),
+                    [] {
+                        std::vector<std::string> words;
+                        for (const Coloring& k : coloring_table()) words.push_back(k.name);
+                        return words;
+                    }()),
         word("contacts", T::Bool, "off", "draw the contact network"),
         word("forces", T::Bool, "on", "draw force chains (width ~ f/<f>)"),
         word("rattlers", T::Bool, "on", "draw rattlers (grey)"),
@@ -343,7 +390,9 @@ std::vector<CommandSpec> build_commands() {
          .args = {file_arg("picture file (.png, .jpg)")},
          .keys = style,
          .flags = {force_flag()},
-         .example = "render state.png color=pressure"});
+         .example = "render state.png color=pressure",
+         .run = &Session::cmd_render,
+         .check = &Session::check_picture_file});
     {
         CommandSpec s{
             .name = "record",
@@ -359,6 +408,8 @@ std::vector<CommandSpec> build_commands() {
                                  0, 1e6));
         s.keys.push_back(integer("every", "1", "use every k-th frame instead of a budget", 1));
         s.flags = {force_flag()};
+        s.run = &Session::cmd_record;
+        s.check = &Session::check_movie_file;
         add(std::move(s));
     }
     add({.name = "dump",
@@ -369,7 +420,9 @@ std::vector<CommandSpec> build_commands() {
                        "also a per-frame rigidity series (largest cluster fraction, percolates, "
                        "floppy modes)")},
          .flags = {force_flag()},
-         .example = "dump shear.h5"});
+         .example = "dump shear.h5",
+         .run = &Session::cmd_dump,
+         .check = &Session::check_run_file});
     add({.name = "plot",
          .summary = "plot a recorded quantity against the applied strain (terminal, or PNG)",
          .args = {word("Y", T::Enum, "sigma_xy", "quantity",
@@ -380,14 +433,26 @@ std::vector<CommandSpec> build_commands() {
                   integer("width", "72", "terminal: columns", 10, 1000),
                   integer("height", "16", "terminal: rows", 4, 500)},
          .flags = {force_flag()},
-         .example = "plot sigma_xy log=xy"});
+         .example = "plot sigma_xy log=xy",
+         .run = &Session::cmd_plot,
+         .check = &Session::check_picture_file});
 
     // ---- job control ----
-    add({.name = "pause", .summary = "pause the running command"});
-    add({.name = "resume", .summary = "resume a paused command"});
-    add({.name = "stop", .summary = "stop the running command (files stay valid)"});
-    add({.name = "wait", .summary = "wait until the running command ends"});
-    add({.name = "status", .summary = "what is running, progress and ETA", .flags = {json_flag()}});
+    add({.name = "pause", .summary = "pause the running command",
+         .run = &Session::cmd_job_control,
+         .while_busy = true});
+    add({.name = "resume", .summary = "resume a paused command",
+         .run = &Session::cmd_job_control,
+         .while_busy = true});
+    add({.name = "stop", .summary = "stop the running command (files stay valid)",
+         .run = &Session::cmd_job_control,
+         .while_busy = true});
+    add({.name = "wait", .summary = "wait until the running command ends",
+         .run = &Session::cmd_wait,
+         .while_busy = true});
+    add({.name = "status", .summary = "what is running, progress and ETA", .flags = {json_flag()},
+         .run = &Session::cmd_status,
+         .while_busy = true});
 
     // ---- language ----
     add({.name = "set var",
@@ -398,7 +463,8 @@ std::vector<CommandSpec> build_commands() {
                       v.rest = true;
                       return v;
                   }()},
-         .example = "set var phimax 1.2"});
+         .example = "set var phimax 1.2",
+         .builtin = &Interpreter::run_set_var});
     {
         CommandSpec s{.name = "set",
                       .summary = "set a session parameter (see `show params`)",
@@ -406,73 +472,140 @@ std::vector<CommandSpec> build_commands() {
         ValueSpec p = required(word("PARAM", T::Enum, "", "parameter name"));
         for (const ValueSpec& q : parameter_table()) p.choices.push_back(q.name);
         s.args = {p, required(word("VALUE", T::String, "", "new value"))};
+        s.run = &Session::cmd_set_param;
         add(std::move(s));
     }
     add({.name = "include",
          .summary = "run the commands of another script",
-         .args = {file_arg("script")}});
+         .args = {file_arg("script")},
+         .builtin = &Interpreter::run_include});
     add({.name = "check",
          .summary = "parse a script without running it; one message per mistake",
-         .args = {file_arg("script")}});
+         .args = {file_arg("script")},
+         .builtin = &Interpreter::run_check});
     add({.name = "echo",
          .summary = "print text (after ${VAR} expansion)",
          .args = {[] {
              ValueSpec v = word("TEXT", T::String, "", "words to print");
              v.rest = true;
              return v;
-         }()}});
+         }()},
+         .builtin = &Interpreter::run_echo});
     add({.name = "help",
          .summary = "list commands, or explain one command and its keys",
          .args = {[] {
              ValueSpec v = word("COMMAND", T::String, "", "command or parameter name");
              v.rest = true;
              return v;
-         }()}});
+         }()},
+         .builtin = &Interpreter::run_help});
     add({.name = "demo",
          .summary = "run a demo (default: shear_jamming) into ./jamscope-demo/",
          .args = {word("NAME", T::Enum, "shear_jamming", "which demo",
                        {"shear_jamming", "shear_melting", "teaching", "quick"})},
          .keys = {word("out", T::Path, "jamscope-demo", "output directory"),
-                  integer("n", "", "override the number of disks", 16, 1e6)}});
-    add({.name = "dashboard", .summary = "open the full-screen dashboard (interactive only)"});
-    add({.name = "quit", .aliases = {"exit"}, .summary = "leave jamscope (stops a running job)"});
+                  integer("n", "", "override the number of disks", 16, 1e6)},
+         .builtin = &Interpreter::run_demo});
+    add({.name = "dashboard", .summary = "open the full-screen dashboard (interactive only)",
+         .builtin = &Interpreter::run_dashboard});
+    add({.name = "quit", .aliases = {"exit"}, .summary = "leave jamscope (stops a running job)",
+         .run = &Session::cmd_quit,
+         .builtin = &Interpreter::run_quit,
+         .while_busy = true});
     return c;
 }
 
-std::vector<ValueSpec> build_parameters() {
-    return {
-        pos("ftol", "1e-14", "default FIRE tolerance on mean |f_j| (eps/sigma_S)"),
-        pos("box_tol", "1e-14", "tolerance on |sigma_xy| and |P - P0| with box dofs"),
-        enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
-        enumeration("minimizer", "fire",
-                    "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish once "
-                    "FIRE has chosen the basin (fire+newton; not yet faster, see issue 10)",
-                    {"fire+newton", "fire"}),
-        integer("max_iterations", "20000000", "default FIRE iteration cap", 1),
-        num("alpha", "2", "pair exponent: U = eps/alpha (1 - r/s)^alpha (2.5: Hertz)", 1, 10),
-        pos("eps", "1", "energy scale eps"),
-        pos("skin", "0.2", "Verlet skin (sigma_S)"),
-        word("progress", T::Bool, "on", "print progress lines with ETA"),
-        word("overwrite", T::Bool, "off", "allow writing over existing files without --force"),
-        enumeration("color", "auto", "colour in the terminal", {"auto", "on", "off"}),
-        enumeration("plot_log", "none", "dashboard plots: logarithmic axes",
-                    {"none", "x", "y", "xy"}),
-        enumeration("follow", "none",
-                    "analysis printed again after every `frame` move (frame next|prev walks)",
-                    {"none", "rigidity", "d2min", "forces"}),
-    };
+namespace {
+
+// One entry per parameter: its spec, how `set` stores it and how `show params` reads it back.
+ParameterSpec param(ValueSpec v, void (*assign)(SessionParams&, const Value&),
+                    std::string (*show)(const SessionParams&), bool energy_model = false) {
+    ParameterSpec p;
+    static_cast<ValueSpec&>(p) = std::move(v);
+    p.assign = assign;
+    p.show = show;
+    p.energy_model = energy_model;
+    return p;
 }
+
+std::string on_off(bool b) { return b ? "on" : "off"; }
 
 }  // namespace
 
-const std::vector<ValueSpec>& parameter_table() {
-    static const std::vector<ValueSpec> table = build_parameters();
+std::vector<ParameterSpec> CommandTableBuilder::parameters() {
+    using P = SessionParams;
+    using V = const Value&;
+    return {
+        param(pos("ftol", "1e-14", "default FIRE tolerance on mean |f_j| (eps/sigma_S)"),
+              [](P& p, V v) { p.fire.ftol = v.number; },
+              [](const P& p) { return format_number(p.fire.ftol); }),
+        param(pos("box_tol", "1e-14", "tolerance on |sigma_xy| and |P - P0| with box dofs"),
+              [](P& p, V v) { p.fire.box_tol = v.number; },
+              [](const P& p) { return format_number(p.fire.box_tol); }),
+        param(enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
+              [](P& p, V v) {
+                  p.fire.variant = v.text == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
+              },
+              [](const P& p) {
+                  return std::string(p.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek");
+              }),
+        param(enumeration("minimizer", "fire",
+                          "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish "
+                          "once FIRE has chosen the basin (fire+newton; not yet faster, see "
+                          "issue 10)",
+                          {"fire+newton", "fire"}),
+              [](P& p, V v) { p.newton.enabled = v.text == "fire+newton"; },
+              [](const P& p) { return minimizer_name(p.newton); }),
+        param(integer("max_iterations", "20000000", "default FIRE iteration cap", 1),
+              [](P& p, V v) { p.fire.max_iterations = v.integer; },
+              [](const P& p) { return std::to_string(p.fire.max_iterations); }),
+        param(num("alpha", "2", "pair exponent: U = eps/alpha (1 - r/s)^alpha (2.5: Hertz)", 1,
+                  10),
+              [](P& p, V v) { p.alpha = v.number; },
+              [](const P& p) { return format_number(p.alpha); }, true),
+        param(pos("eps", "1", "energy scale eps"), [](P& p, V v) { p.eps = v.number; },
+              [](const P& p) { return format_number(p.eps); }, true),
+        param(pos("skin", "0.2", "Verlet skin (sigma_S)"), [](P& p, V v) { p.skin = v.number; },
+              [](const P& p) { return format_number(p.skin); }, true),
+        param(word("progress", T::Bool, "on", "print progress lines with ETA"),
+              [](P& p, V v) { p.progress = v.boolean; },
+              [](const P& p) { return on_off(p.progress); }),
+        param(word("overwrite", T::Bool, "off",
+                   "allow writing over existing files without --force"),
+              [](P& p, V v) { p.overwrite = v.boolean; },
+              [](const P& p) { return on_off(p.overwrite); }),
+        param(enumeration("color", "auto", "colour in the terminal", {"auto", "on", "off"}),
+              [](P& p, V v) { p.color = v.text; }, [](const P& p) { return p.color; }),
+        param(enumeration("plot_log", "none", "dashboard plots: logarithmic axes",
+                          {"none", "x", "y", "xy"}),
+              [](P& p, V v) { p.plot_log = v.text; }, [](const P& p) { return p.plot_log; }),
+        param(enumeration("follow", "none",
+                          "analysis printed again after every `frame` move (frame next|prev "
+                          "walks)",
+                          {"none", "rigidity", "d2min", "forces"}),
+              [](P& p, V v) { p.follow = v.text; }, [](const P& p) { return p.follow; }),
+    };
+}
+
+const std::vector<ParameterSpec>& parameter_table() {
+    static const std::vector<ParameterSpec> table = CommandTableBuilder::parameters();
     return table;
 }
 
 const std::vector<CommandSpec>& command_table() {
-    static const std::vector<CommandSpec> table = build_commands();
+    static const std::vector<CommandSpec> table = CommandTableBuilder::commands();
     return table;
+}
+
+const std::vector<std::string>& result_variable_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> v;
+        for (const CommandSpec& c : command_table())
+            for (const std::string& r : c.results)
+                if (std::find(v.begin(), v.end(), r) == v.end()) v.push_back(r);
+        return v;
+    }();
+    return names;
 }
 
 }  // namespace jam::tui

@@ -51,69 +51,9 @@ ScriptError::ScriptError(const std::string& msg, SourceLocation where, std::stri
       where_(std::move(where)),
       reason_(msg) {}
 
-const std::vector<std::string>& result_variable_names() {
-    static const std::vector<std::string> names = {
-        "phi_j0", "train_steps", "g_slope", "yield_stress", "sigma_xy", "pressure",
-        "gamma",  "strain", "phi_j_gamma", "g", "bulk"};
-    return names;
-}
-
-namespace {
-
-std::string lower_extension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    return ext;
-}
-
-// File names a command can write, checked before anything runs (and by --check).
-void file_name_problems(const Command& c, std::vector<std::string>& p) {
-    if (c.args.empty()) return;
-    const std::string& path = c.args[0].text;
-    const std::string ext = lower_extension(path);
-    if (c.name == "render" || (c.name == "plot" && c.args.size() > 1)) {
-        const std::string& file = c.name == "plot" ? c.args[1].text : path;
-        const std::string e = lower_extension(file);
-        if (e != ".png" && e != ".jpg" && e != ".jpeg")
-            p.push_back("'" + file + "' is not a picture file name (.png, or .jpg / .jpeg)");
-    } else if (c.name == "record" && path != "stop") {
-        static const std::vector<std::string> movies = {".mp4", ".webm", ".gif", ".mkv", ".apng",
-                                                        ".png"};
-        if (path.find('%') == std::string::npos &&
-            std::find(movies.begin(), movies.end(), ext) == movies.end())
-            p.push_back("'" + path +
-                        "' is not a movie file name (.mp4, .webm, .gif, .mkv, .apng) or a PNG "
-                        "frame pattern (frames/f_%04d.png)");
-    } else if (c.name == "dump" && path != "stop") {
-        if (ext != ".h5" && ext != ".h5md" && ext != ".hdf5")
-            p.push_back("'" + path + "' is not a run file name (.h5, .h5md or .hdf5)");
-    } else if ((c.name == "save" || c.name == "export" || c.name == "load") &&
-               (!c.has("format") || c.str("format") == "auto")) {
-        try {
-            (void)format_from_path(path, "auto", c.name);
-        } catch (const std::exception& e) {
-            std::string m = e.what();
-            const std::string prefix = c.name + ": ";
-            p.push_back(m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
-        }
-    }
-}
-
-}  // namespace
-
 std::vector<std::string> static_problems(const Command& c) {
     std::vector<std::string> p;
-    file_name_problems(c, p);
-    if (c.name == "shear" && !c.has("continue")) {  // a continued run takes all from its checkpoint
-        const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
-        if (cyclic && !c.has("amplitude")) p.push_back("cyclic shear needs amplitude=A");
-        if (cyclic && c.has("to")) p.push_back("cyclic: `to` does not apply (use cycles=)");
-        if (!cyclic && !c.has("to"))
-            p.push_back("needs to=STRAIN (the applied strain of the run), or `cyclic amplitude=A`");
-        if (!cyclic && c.has("amplitude")) p.push_back("amplitude= needs the word cyclic");
-    }
-    if (c.name == "inspect contact" && c.args.size() == 2 && c.args[0].integer == c.args[1].integer)
-        p.push_back("I and J must differ");
+    if (c.spec && c.spec->check) c.spec->check(c, p);
     return p;
 }
 
@@ -165,14 +105,12 @@ void Interpreter::run_statement(const Statement& st, const SourceLocation& where
     const Command& c = st.command;
     script_log_ += c.text + "\n";
     session_.set_script_text(script_log_);
-    const auto problems = static_problems(c);
-    throw_if_problems(problems, c.name);
-    static const std::vector<std::string> builtins = {"set var", "include", "check",     "echo",
-                                                      "help",    "demo",    "dashboard", "quit"};
-    const bool builtin = std::find(builtins.begin(), builtins.end(), c.name) != builtins.end() ||
-                         (c.name == "show" && !c.args.empty() && c.args[0].text == "vars");
-    if (builtin) return run_builtin(c, where);
-    session_.execute(c);
+    if (c.spec->builtin) {
+        throw_if_problems(static_problems(c), c.name);
+        (this->*c.spec->builtin)(c, where);
+        return;
+    }
+    session_.execute(c);  // runs the checks, then the session's executor
     // A foreground job stopped by Ctrl-C ends a script (the REPL, line 0, carries on).
     if (c.spec->long_running && !session_.async() && session_.last_job_stopped() && where.line > 0)
         throw InputError(c.name +
@@ -180,51 +118,61 @@ void Interpreter::run_statement(const Statement& st, const SourceLocation& where
                          "valid)");
 }
 
-void Interpreter::run_builtin(const Command& c, const SourceLocation& where) {
-    const std::string& n = c.name;
-    if (n == "set var") {
-        if (!is_identifier(c.args[0].text))
-            throw InputError("set var: bad variable name '" + c.args[0].text + "'");
-        vars_[c.args[0].text] = c.args[1].text;
-    } else if (n == "echo") {
-        session_.print((c.args.empty() ? std::string() : c.args[0].text) + "\n");
-    } else if (n == "help") {
-        session_.print(help_text(c.args.empty() ? "" : c.args[0].text));
-    } else if (n == "show") {  // show vars
-        std::ostringstream os;
-        for (const auto& [k, v] : visible_variables()) os << "  " << k << " = " << v << "\n";
-        if (vars_.empty() && session_.results().empty()) os << "  (no variables)\n";
-        session_.print(os.str());
-    } else if (n == "include") {
-        if (include_depth_ >= kMaxIncludeDepth)
-            throw InputError("include: nested more than " + std::to_string(kMaxIncludeDepth) +
-                             " deep (does a script include itself?)");
-        const std::string path = resolve_include(c.args[0].text, where);
-        ++include_depth_;
-        try {
-            run_text(read_file(path, "include"), path);
-        } catch (...) {
-            --include_depth_;
-            throw;
-        }
+void Interpreter::run_set_var(const Command& c, const SourceLocation&) {
+    if (!is_identifier(c.args[0].text))
+        throw InputError("set var: bad variable name '" + c.args[0].text + "'");
+    vars_[c.args[0].text] = c.args[1].text;
+}
+
+void Interpreter::run_echo(const Command& c, const SourceLocation&) {
+    session_.print((c.args.empty() ? std::string() : c.args[0].text) + "\n");
+}
+
+void Interpreter::run_help(const Command& c, const SourceLocation&) {
+    session_.print(help_text(c.args.empty() ? "" : c.args[0].text));
+}
+
+void Interpreter::run_show(const Command& c, const SourceLocation&) {
+    if (c.args.empty() || c.args[0].text != "vars") return session_.execute(c);
+    std::ostringstream os;
+    for (const auto& [k, v] : visible_variables()) os << "  " << k << " = " << v << "\n";
+    if (vars_.empty() && session_.results().empty()) os << "  (no variables)\n";
+    session_.print(os.str());
+}
+
+void Interpreter::run_include(const Command& c, const SourceLocation& where) {
+    if (include_depth_ >= kMaxIncludeDepth)
+        throw InputError("include: nested more than " + std::to_string(kMaxIncludeDepth) +
+                         " deep (does a script include itself?)");
+    const std::string path = resolve_include(c.args[0].text, where);
+    ++include_depth_;
+    try {
+        run_text(read_file(path, "include"), path);
+    } catch (...) {
         --include_depth_;
-    } else if (n == "check") {
-        const auto msgs = check_file(c.args[0].text);
-        std::string text;
-        for (const auto& m : msgs) text += m + "\n";
-        text += c.args[0].text + ": " + std::to_string(msgs.size()) + " problem" +
-                (msgs.size() == 1 ? "" : "s") + "\n";
-        session_.print(text);
-        if (!msgs.empty()) throw InputError("check: " + c.args[0].text + " has mistakes");
-    } else if (n == "demo") {
-        run_demo(c);
-    } else if (n == "dashboard") {
-        if (!on_dashboard) throw InputError("dashboard: needs an interactive terminal");
-        on_dashboard();
-    } else if (n == "quit") {
-        session_.execute(c);
-        quit_ = true;
+        throw;
     }
+    --include_depth_;
+}
+
+void Interpreter::run_check(const Command& c, const SourceLocation&) {
+    const auto msgs = check_file(c.args[0].text);
+    std::string text;
+    for (const auto& m : msgs) text += m + "\n";
+    text += c.args[0].text + ": " + std::to_string(msgs.size()) + " problem" +
+            (msgs.size() == 1 ? "" : "s") + "\n";
+    session_.print(text);
+    if (!msgs.empty()) throw InputError("check: " + c.args[0].text + " has mistakes");
+}
+
+void Interpreter::run_dashboard(const Command&, const SourceLocation&) {
+    if (!on_dashboard) throw InputError("dashboard: needs an interactive terminal");
+    on_dashboard();
+}
+
+void Interpreter::run_quit(const Command& c, const SourceLocation&) {
+    session_.execute(c);
+    quit_ = true;
 }
 
 std::string Interpreter::resolve_include(const std::string& path,
@@ -313,7 +261,7 @@ void Interpreter::check_lines(const std::string& text, const std::string& name, 
     }
 }
 
-void Interpreter::run_demo(const Command& c) {
+void Interpreter::run_demo(const Command& c, const SourceLocation&) {
     const std::string name = c.args.empty() ? "shear_jamming" : c.args[0].text;
     const std::string dir = c.str("out");
     std::error_code ec;

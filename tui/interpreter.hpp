@@ -32,12 +32,9 @@ private:
     std::string reason_;
 };
 
-// Semantic checks that need no state (shear needs to= or cyclic, ...); used by check and
-// before executing. Empty: fine.
+// Semantic checks that need no state (shear needs to= or cyclic, ...): the command table entry's
+// `check`; used by check and before executing. Empty: fine.
 std::vector<std::string> static_problems(const Command& c);
-
-// Names that commands define as variables (results), known to `check` before anything ran.
-const std::vector<std::string>& result_variable_names();
 
 class Interpreter {
 public:
@@ -60,9 +57,19 @@ public:
     Session& session() { return session_; }
 
 private:
+    friend struct CommandTableBuilder;  // the command table names the builtins below
+
     void run_statement(const Statement& st, const SourceLocation& where);
-    void run_builtin(const Command& c, const SourceLocation& where);
-    void run_demo(const Command& c);
+    // Builtins: the executors of the language's commands (CommandSpec::builtin).
+    void run_set_var(const Command& c, const SourceLocation& where);
+    void run_echo(const Command& c, const SourceLocation& where);
+    void run_help(const Command& c, const SourceLocation& where);
+    void run_show(const Command& c, const SourceLocation& where);  // vars; the rest: session
+    void run_include(const Command& c, const SourceLocation& where);
+    void run_check(const Command& c, const SourceLocation& where);
+    void run_demo(const Command& c, const SourceLocation& where);
+    void run_dashboard(const Command& c, const SourceLocation& where);
+    void run_quit(const Command& c, const SourceLocation& where);
     void check_lines(const std::string& text, const std::string& name, Variables& vars,
                      std::vector<std::string>& out, int depth);
     Variables visible_variables() const;  // vars_ + the session's results

@@ -23,7 +23,7 @@ PictureOptions picture_options(const Command& c) {
     PictureOptions o;
     o.width = static_cast<int>(c.integer("width"));
     o.height = static_cast<int>(c.integer("height"));
-    o.color = c.str("color");
+    o.color = coloring(c.str("color"));
     o.contacts = c.boolean("contacts");
     o.forces = c.boolean("forces");
     o.rattlers = c.boolean("rattlers");
@@ -88,20 +88,7 @@ viz::RenderStyle to_style(const PictureOptions& o) {
     viz::RenderStyle s;
     s.width = o.width;
     s.height = o.height;
-    if (o.color == "pressure")
-        s.color_by = viz::ColorBy::Pressure;
-    else if (o.color == "z")
-        s.color_by = viz::ColorBy::Coordination;
-    else if (o.color == "nonaffine")
-        s.color_by = viz::ColorBy::NonAffine;
-    else if (o.color == "fixed")
-        s.color_by = viz::ColorBy::Fixed;
-    else if (o.color == "rigid")
-        s.color_by = viz::ColorBy::Rigid;
-    else if (o.color == "d2min")
-        s.color_by = viz::ColorBy::D2min;
-    else
-        s.color_by = viz::ColorBy::Species;
+    s.color_by = o.color.by;
     s.contacts = o.forces     ? viz::ContactMode::ForceChains
                  : o.contacts ? viz::ContactMode::Network
                               : viz::ContactMode::None;
@@ -253,7 +240,7 @@ void Outputs::open_movie(const std::string& path, const PictureOptions& o, int f
     rp.style = to_style(o);
     rp.style.force_range = {0, 0};
     // Colourings against an earlier frame follow the run frame by frame.
-    if (o.color == "d2min" || o.color == "nonaffine") rp.reference = viz::ReferenceFrame::Previous;
+    if (o.color.against_previous) rp.reference = viz::ReferenceFrame::Previous;
     std::unique_ptr<FrameSink> sink;
     std::function<std::string()> summary;
     const bool sequence =

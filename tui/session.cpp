@@ -1,6 +1,7 @@
 // Session core: dispatch, printing, the worker hand-off and the live sink.
 #include "tui/session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <thread>
@@ -217,50 +218,36 @@ void Session::check_writable(const std::string& path, bool force, const std::str
 }
 
 void Session::execute(const Command& c) {
+    JAM_ASSERT(c.spec != nullptr, "Session::execute: a Command comes from parse_statement");
+    const CommandSpec& spec = *c.spec;
+    if (spec.run == nullptr) throw InputError(c.name + ": not available in this context");
+    if (spec.check) {
+        std::vector<std::string> problems;
+        spec.check(c, problems);
+        throw_if_problems(problems, c.name);
+    }
+    if (!spec.while_busy) require_idle(c.name);
+    (this->*spec.run)(c);
+}
+
+// ---- job control (works while busy) ----
+
+void Session::cmd_job_control(const Command& c) {
     const std::string& n = c.name;
-    // Job control works while busy.
-    if (n == "pause" || n == "resume" || n == "stop") {
-        if (!worker_.running()) {
-            print(n + ": nothing is running");
-            return;
-        }
-        if (n == "pause") worker_.control().pause();
-        if (n == "resume") worker_.control().resume();
-        if (n == "stop") worker_.control().request_stop();
-        print(n == "pause" ? "paused" : n == "resume" ? "resumed" : "stopping");
+    if (!worker_.running()) {
+        print(n + ": nothing is running");
         return;
     }
-    if (n == "wait") return wait();
-    if (n == "status" || (n == "show" && !c.args.empty() && c.args[0].text == "progress"))
-        return cmd_status(c);
-    if (n == "show") return cmd_show(c);
-    if (n == "quit") {
-        if (worker_.running()) worker_.control().request_stop();
-        return;
-    }
-    require_idle(n);
-    if (n == "packing random") return cmd_packing(c);
-    if (n == "inspect particle" || n == "inspect contact") return cmd_inspect(c);
-    if (n == "set") return cmd_set_param(c);
-    if (n == "frame") return cmd_frame(c);
-    if (n.rfind("analyze ", 0) == 0) return cmd_analyze(c);
-    if (n == "minimize") return cmd_minimize(c);
-    if (n == "set phi") return cmd_set_phi(c);
-    if (n == "train") return cmd_train(c, false);
-    if (n == "jam") return cmd_train(c, true);
-    if (n == "prepare") return cmd_prepare(c);
-    if (n == "shear") return cmd_shear(c);
-    if (n == "phij") return cmd_phij(c);
-    if (n == "modulus") return cmd_modulus(c);
-    if (n == "sweep") return cmd_sweep(c);
-    if (n == "load") return cmd_load(c);
-    if (n == "save") return cmd_save(c, false);
-    if (n == "export") return cmd_save(c, true);
-    if (n == "dump") return cmd_dump(c);
-    if (n == "record") return cmd_record(c);
-    if (n == "render") return cmd_render(c);
-    if (n == "plot") return cmd_plot(c);
-    throw InputError(n + ": not available in this context");
+    if (n == "pause") worker_.control().pause();
+    if (n == "resume") worker_.control().resume();
+    if (n == "stop") worker_.control().request_stop();
+    print(n == "pause" ? "paused" : n == "resume" ? "resumed" : "stopping");
+}
+
+void Session::cmd_wait(const Command&) { wait(); }
+
+void Session::cmd_quit(const Command&) {
+    if (worker_.running()) worker_.control().request_stop();
 }
 
 // ---- jobs ----
@@ -284,9 +271,15 @@ void Session::launch(const Command& c, std::function<void(Job&)> body, bool need
     live_->begin();
     last_stopped_ = false;
     const bool async = async_;
-    worker_.start(c.name, [this, job, async, name = c.name, body = std::move(body)] {
+    worker_.start(c.name, [this, job, async, name = c.name, spec = c.spec,
+                           body = std::move(body)] {
         try {
             body(*job);
+            for (const auto& [k, v] : job->results)  // `check` knows only the declared ones
+                JAM_ASSERT(std::find(spec->results.begin(), spec->results.end(), k) !=
+                               spec->results.end(),
+                           "a result variable must be declared in its command's .results "
+                           "(tui/commands.cpp)");
         } catch (const std::exception& e) {
             live_->take_frames();
             {

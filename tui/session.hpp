@@ -59,8 +59,9 @@ public:
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
 
-    // Executes one parsed command. Input errors throw jam::InputError (or ParseError) with a
-    // message naming the command; the caller adds file:line.
+    // Executes one parsed command through its table entry (CommandSpec::run), after its value
+    // checks. Input errors throw jam::InputError (or ParseError) with a message naming the
+    // command; the caller adds file:line.
     void execute(const Command& cmd);
 
     // Long commands return at once when async (dashboard; REPL lines ending in '&').
@@ -104,7 +105,14 @@ public:
 private:
     friend class LiveSink;
 
-    // Command groups (session_state.cpp, session_run.cpp, session_files.cpp).
+    // The command table (commands.cpp) names the executors and checks below.
+    friend struct CommandTableBuilder;
+
+    // Executors, one per command table entry (session_state.cpp, session_run.cpp,
+    // session_files.cpp, session_analysis.cpp, session_sweep.cpp; job control here).
+    void cmd_job_control(const Command& c);  // pause, resume, stop
+    void cmd_wait(const Command& c);
+    void cmd_quit(const Command& c);
     void cmd_packing(const Command& c);
     void cmd_show(const Command& c);
     void cmd_inspect(const Command& c);
@@ -114,9 +122,31 @@ private:
     void cmd_analyze(const Command& c);  // analyze rigidity|d2min|forces (session_analysis.cpp)
     void cmd_minimize(const Command& c);
     void cmd_set_phi(const Command& c);
-    void cmd_train(const Command& c, bool jam_only);
+    void cmd_train(const Command& c) { train_or_jam(c, false); }
+    void cmd_jam(const Command& c) { train_or_jam(c, true); }
     void cmd_prepare(const Command& c);
     void cmd_shear(const Command& c);
+    void cmd_phij(const Command& c);
+    void cmd_modulus(const Command& c);
+    void cmd_sweep(const Command& c);
+    void cmd_load(const Command& c);
+    void cmd_save(const Command& c) { save_or_export(c, false); }
+    void cmd_export(const Command& c) { save_or_export(c, true); }
+    void cmd_dump(const Command& c);
+    void cmd_record(const Command& c);
+    void cmd_render(const Command& c);
+    void cmd_plot(const Command& c);
+
+    // Value checks (CommandCheck), beside their executors.
+    static void check_shear(const Command& c, std::vector<std::string>& p);
+    static void check_inspect_contact(const Command& c, std::vector<std::string>& p);
+    static void check_picture_file(const Command& c, std::vector<std::string>& p);  // render, plot
+    static void check_movie_file(const Command& c, std::vector<std::string>& p);    // record
+    static void check_run_file(const Command& c, std::vector<std::string>& p);      // dump
+    static void check_file_format(const Command& c, std::vector<std::string>& p);   // load, save
+
+    void train_or_jam(const Command& c, bool jam_only);
+    void save_or_export(const Command& c, bool export_form);
     void shear_continue(const Command& c);
     // `train|shear continue=FILE`: the checkpoint, after refusing the keys that come from it
     // and checking it is one of `protocol`; then the state, frame counter and run file it
@@ -126,15 +156,6 @@ private:
                                             std::initializer_list<const char*> from_file);
     void restore_checkpoint(const io::Checkpoint& ck, const std::string& protocol);
     void run_shear(const Command& c, const ShearParams& p, bool cyclic);
-    void cmd_phij(const Command& c);
-    void cmd_modulus(const Command& c);
-    void cmd_sweep(const Command& c);
-    void cmd_load(const Command& c);
-    void cmd_save(const Command& c, bool export_form);
-    void cmd_dump(const Command& c);
-    void cmd_record(const Command& c);
-    void cmd_render(const Command& c);
-    void cmd_plot(const Command& c);
 
     // Runs `body` on the worker with a copy of the configuration (committed at the end).
     void launch(const Command& c, std::function<void(Job&)> body, bool needs_config = true);

@@ -1,5 +1,7 @@
 // Executors that read and write files or pictures: load, save, export, dump, record, render,
 // plot. The formats themselves live in jam_io and jam_viz (outputs_*.cpp).
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -9,6 +11,58 @@
 #include "tui/session_internal.hpp"
 
 namespace jam::tui {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return ext;
+}
+
+}  // namespace
+
+// ---- checks of the file names a command writes (before anything runs, and by --check) ----
+
+void Session::check_picture_file(const Command& c, std::vector<std::string>& p) {
+    const size_t at = c.name == "plot" ? 1 : 0;  // plot Y [FILE]; render FILE
+    if (c.args.size() <= at) return;
+    const std::string& file = c.args[at].text;
+    const std::string e = lower_extension(file);
+    if (e != ".png" && e != ".jpg" && e != ".jpeg")
+        p.push_back("'" + file + "' is not a picture file name (.png, or .jpg / .jpeg)");
+}
+
+void Session::check_movie_file(const Command& c, std::vector<std::string>& p) {
+    if (c.args.empty() || c.args[0].text == "stop") return;
+    const std::string& path = c.args[0].text;
+    static const std::vector<std::string> movies = {".mp4", ".webm", ".gif", ".mkv", ".apng",
+                                                    ".png"};
+    if (path.find('%') == std::string::npos &&
+        std::find(movies.begin(), movies.end(), lower_extension(path)) == movies.end())
+        p.push_back("'" + path +
+                    "' is not a movie file name (.mp4, .webm, .gif, .mkv, .apng) or a PNG "
+                    "frame pattern (frames/f_%04d.png)");
+}
+
+void Session::check_run_file(const Command& c, std::vector<std::string>& p) {
+    if (c.args.empty() || c.args[0].text == "stop") return;
+    const std::string& path = c.args[0].text;
+    const std::string ext = lower_extension(path);
+    if (ext != ".h5" && ext != ".h5md" && ext != ".hdf5")
+        p.push_back("'" + path + "' is not a run file name (.h5, .h5md or .hdf5)");
+}
+
+void Session::check_file_format(const Command& c, std::vector<std::string>& p) {
+    if (c.args.empty() || (c.has("format") && c.str("format") != "auto")) return;
+    try {
+        (void)format_from_path(c.args[0].text, "auto", c.name);
+    } catch (const std::exception& e) {
+        std::string m = e.what();
+        const std::string prefix = c.name + ": ";
+        p.push_back(m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
+    }
+}
 
 Metadata Session::metadata() const {
     Metadata m;
@@ -81,7 +135,7 @@ void Session::cmd_load(const Command& c) {
     }
 }
 
-void Session::cmd_save(const Command& c, bool export_form) {
+void Session::save_or_export(const Command& c, bool export_form) {
     const std::string& path = c.args[0].text;
     const std::string what = export_form ? "export" : "save";
     const FramePtr f = current_frame();
@@ -161,10 +215,10 @@ void Session::cmd_render(const Command& c) {
     const PictureOptions o = picture_options(c);
     // color=d2min|nonaffine compare with the frame before the current one of the run.
     FramePtr reference;
-    if (o.color == "d2min" || o.color == "nonaffine") {
+    if (o.color.against_previous) {
         std::lock_guard lock(state_mutex_);
         if (!frames_ || frame_pos_ < 1)
-            throw InputError("render: color=" + o.color +
+            throw InputError("render: color=" + std::string(o.color.name) +
                              " compares with the previous frame of a run: load a run file (or "
                              "run shear) and pick a frame after the first with `frame N`");
         reference = frames_->get(frame_pos_ - 1);

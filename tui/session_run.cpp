@@ -394,7 +394,7 @@ void Session::restore_checkpoint(const io::Checkpoint& ck, const std::string& pr
 }
 #endif
 
-void Session::cmd_train(const Command& c, bool jam_only) {
+void Session::train_or_jam(const Command& c, bool jam_only) {
     TrainingParams p;
     if (!jam_only && c.has("continue")) {
 #if JAM_TUI_HAVE_IO
@@ -498,25 +498,36 @@ void Session::cmd_prepare(const Command& c) {
     });
 }
 
+namespace {
+bool is_cyclic(const Command& c) {
+    return c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
+}
+}  // namespace
+
+void Session::check_shear(const Command& c, std::vector<std::string>& p) {
+    if (c.has("continue")) return;  // a continued run takes all from its checkpoint
+    const bool cyclic = is_cyclic(c);
+    if (cyclic && !c.has("amplitude")) p.push_back("cyclic shear needs amplitude=A");
+    if (cyclic && c.has("to")) p.push_back("cyclic: `to` does not apply (use cycles=)");
+    if (!cyclic && !c.has("to"))
+        p.push_back("needs to=STRAIN (the applied strain of the run), or `cyclic amplitude=A`");
+    if (!cyclic && c.has("amplitude")) p.push_back("amplitude= needs the word cyclic");
+}
+
 void Session::cmd_shear(const Command& c) {
     if (c.has("continue")) return shear_continue(c);
     ShearParams p;
-    const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
+    const bool cyclic = is_cyclic(c);
     auto& s = p.schedule;
     if (c.has("dgamma")) s.fixed_dgamma = c.number("dgamma");
     s.dgamma_first = c.number("dgamma_first");
     s.gamma_switch = c.number("gamma_switch");
     s.dgamma_max = c.number("dgamma_max");
     s.per_decade = static_cast<int>(c.integer("per_decade"));
-    if (cyclic) {
-        if (!c.has("amplitude")) throw InputError("shear cyclic: needs amplitude=A");
+    if (cyclic) {  // check_shear: amplitude given, to not
         s.amplitude = c.number("amplitude");
         s.cycles = static_cast<int>(c.integer("cycles"));
-        if (c.has("to")) throw InputError("shear cyclic: `to` does not apply (use cycles=)");
-    } else {
-        if (!c.has("to"))
-            throw InputError("shear: needs to=GAMMA (the strain to add), or `cyclic amplitude=A`");
-        if (c.has("amplitude")) throw InputError("shear: amplitude= needs the word cyclic");
+    } else {  // check_shear: to given, amplitude not
         s.gamma_max = c.number("to");
     }
     if (c.has("pressure")) p.pressure = c.number("pressure");

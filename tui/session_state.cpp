@@ -1,4 +1,5 @@
 // Executors that read or set the state directly: packing, show, inspect, set, status, frame.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -61,29 +62,16 @@ void Session::cmd_packing(const Command& c) {
 
 void Session::cmd_show(const Command& c) {
     const std::string what = c.args.empty() ? "state" : c.args[0].text;
+    if (what == "progress") return cmd_status(c);
     const bool json = c.flag("json");
     std::ostringstream os;
     JsonWriter w(os);
     if (what == "params") {
-        const auto& fp = params_.fire;
-        const std::vector<std::pair<std::string, std::string>> rows = {
-            {"ftol", num(fp.ftol)},
-            {"box_tol", num(fp.box_tol)},
-            {"algorithm", fp.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
-            {"minimizer", minimizer_name(params_.newton)},
-            {"max_iterations", std::to_string(fp.max_iterations)},
-            {"alpha", num(params_.alpha)},
-            {"eps", num(params_.eps)},
-            {"skin", num(params_.skin)},
-            {"progress", params_.progress ? "on" : "off"},
-            {"overwrite", params_.overwrite ? "on" : "off"},
-            {"color", params_.color},
-            {"plot_log", params_.plot_log},
-            {"follow", params_.follow}};
         if (json) w.begin_object();
-        for (const auto& [k, v] : rows) {
-            if (json) w.field(k, v);
-            else os << "  " << k << " = " << v << "\n";
+        for (const ParameterSpec& p : parameter_table()) {
+            const std::string v = p.show(params_);
+            if (json) w.field(p.name, v);
+            else os << "  " << p.name << " = " << v << "\n";
         }
         if (json) w.end_object();
         print(os.str());
@@ -155,6 +143,11 @@ void Session::cmd_show(const Command& c) {
         if (phi_j0_) os << "  phi_j0       " << num(*phi_j0_) << "\n";
     }
     print(os.str());
+}
+
+void Session::check_inspect_contact(const Command& c, std::vector<std::string>& p) {
+    if (c.args.size() == 2 && c.args[0].integer == c.args[1].integer)
+        p.push_back("I and J must differ");
 }
 
 void Session::cmd_inspect(const Command& c) {
@@ -232,29 +225,19 @@ void Session::cmd_inspect(const Command& c) {
 }
 
 void Session::cmd_set_param(const Command& c) {
-    const std::string& p = c.args[0].text;
     const Value& v = c.args[1];
-    if (p == "ftol") params_.fire.ftol = v.number;
-    else if (p == "box_tol") params_.fire.box_tol = v.number;
-    else if (p == "algorithm")
-        params_.fire.variant = v.text == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
-    else if (p == "max_iterations") params_.fire.max_iterations = v.integer;
-    else if (p == "minimizer") params_.newton.enabled = v.text == "fire+newton";
-    else if (p == "alpha") params_.alpha = v.number;
-    else if (p == "eps") params_.eps = v.number;
-    else if (p == "skin") params_.skin = v.number;
-    else if (p == "progress") params_.progress = v.boolean;
-    else if (p == "overwrite") params_.overwrite = v.boolean;
-    else if (p == "color") params_.color = v.text;
-    else if (p == "plot_log") params_.plot_log = v.text;
-    else if (p == "follow") params_.follow = v.text;
-    else throw InputError("set: parameter '" + p + "' is not handled");  // table out of sync
-    explicit_params_.insert(p);
-    if (p == "alpha" || p == "eps" || p == "skin") {
+    const auto& table = parameter_table();
+    // The parser accepted the name from this table (the PARAM choices).
+    const auto p = std::find_if(table.begin(), table.end(),
+                                [&](const ParameterSpec& q) { return q.name == c.args[0].text; });
+    JAM_ASSERT(p != table.end(), "set: PARAM choices come from parameter_table()");
+    p->assign(params_, v);
+    explicit_params_.insert(p->name);
+    if (p->energy_model) {
         std::lock_guard lock(state_mutex_);
         current_.reset();  // the energy model changed: re-measure
     }
-    print(p + " = " + v.text);
+    print(p->name + " = " + v.text);
 }
 
 void Session::cmd_status(const Command& c) {
