@@ -1,39 +1,34 @@
-// The benchmark programs' CSV reader: a table with a header line, rows as column -> text.
-// An unreadable file ends the program with a message (these are command-line tools).
+// The benchmark programs' view of a CSV table: rows as column -> text. An unreadable or
+// malformed file ends the program with a message (these are command-line tools).
 #pragma once
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <exception>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "engine/csv_table.hpp"
 
 namespace jam::bench {
 
 using CsvRow = std::map<std::string, std::string>;
 
-// Rows of a CSV file; a row shorter than the header lacks the missing columns.
+// Rows of a CSV file, read with the engine's CSV reader (engine/csv_table.hpp).
 inline std::vector<CsvRow> read_csv(const std::string& path) {
-    std::ifstream f(path);
-    std::string line;
-    if (!f || !std::getline(f, line)) {
-        std::fprintf(stderr, "cannot read a header line from %s\n", path.c_str());
+    CsvTable t;
+    try {
+        t = CsvTable::read(path);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
         std::exit(2);
     }
-    std::vector<std::string> head;
-    std::stringstream hs(line);
-    for (std::string h; std::getline(hs, h, ',');) head.push_back(h);
-    std::vector<CsvRow> rows;
-    while (std::getline(f, line)) {
-        if (line.empty()) continue;
-        CsvRow row;
-        std::stringstream ls(line);
-        size_t k = 0;
-        for (std::string v; k < head.size() && std::getline(ls, v, ','); ++k) row[head[k]] = v;
-        rows.push_back(row);
+    std::vector<CsvRow> rows(t.rows());
+    for (const std::string& c : t.columns()) {
+        const std::vector<std::string>& cells = t.text(c);
+        for (size_t i = 0; i < rows.size(); ++i) rows[i][c] = cells[i];
     }
     return rows;
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "bench/csv_rows.hpp"
+#include "engine/mean_error.hpp"
 #include "engine/protocols/ensemble.hpp"
 
 using namespace jam;
@@ -33,13 +34,12 @@ struct MeanSe {
 };
 
 MeanSe mean_se(const std::vector<double>& v) {
+    const MeanError e = mean_error(v);
     MeanSe m;
-    double s = 0, s2 = 0;
-    for (double x : v)
-        if (std::isfinite(x)) s += x, s2 += x * x, ++m.n;
+    m.n = e.count();
     if (m.n == 0) return m;
-    m.mean = s / m.n;
-    if (m.n > 1) m.se = std::sqrt(std::max(0.0, s2 / m.n - m.mean * m.mean) / (m.n - 1));
+    m.mean = e.mean();
+    m.se = e.err();
     return m;
 }
 
@@ -283,13 +283,11 @@ int main(int argc, char** argv) {
     std::printf("Source: %s (%zu rows)\n\n", file.c_str(), rows.size());
     std::printf("| phi_MAX | seeds | phi_J0 (mean +- s.e.) | min | max |\n|---|---|---|---|---|\n");
     for (const auto& [pm, m] : pj) {
-        double s = 0, s2 = 0, lo = 1, hi = 0;
-        for (const auto& [rep, v] : m)
-            s += v, s2 += v * v, lo = std::min(lo, v), hi = std::max(hi, v);
-        const double n = m.size(), mean = s / n;
-        const double se = n > 1 ? std::sqrt(std::max(0.0, s2 / n - mean * mean) / (n - 1)) : NAN;
-        std::printf("| %.4f | %zu | %.5f +- %.5f | %.5f | %.5f |\n", pm, m.size(), mean, se, lo,
-                    hi);
+        MeanError e;
+        double lo = 1, hi = 0;
+        for (const auto& [rep, v] : m) e.add(v), lo = std::min(lo, v), hi = std::max(hi, v);
+        std::printf("| %.4f | %zu | %.5f +- %.5f | %.5f | %.5f |\n", pm, m.size(), e.mean(),
+                    e.err(), lo, hi);
     }
     std::printf("\nFits of seed-averaged values, %g <= dphi <= %g:\n\n", fit_min, fit_max);
     std::printf(

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "engine/errors.hpp"
+#include "engine/mean_error.hpp"
 #include "engine/measure.hpp"
 #include "engine/protocols/analysis.hpp"
 #include "engine/protocols/linear_response.hpp"
@@ -215,27 +216,6 @@ std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const Ru
     return out;
 }
 
-namespace {
-
-struct MeanErr {
-    double sum = 0, sum2 = 0;
-    int n = 0;
-    void add(double x) {
-        if (!std::isfinite(x)) return;
-        sum += x;
-        sum2 += x * x;
-        ++n;
-    }
-    double mean() const { return n ? sum / n : NAN; }
-    double err() const {
-        if (n < 2) return NAN;
-        const double m = mean();
-        return std::sqrt(std::max(0.0, (sum2 / n - m * m)) * n / (n - 1) / n);
-    }
-};
-
-}  // namespace
-
 std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
     std::map<std::pair<double, double>, std::vector<const StatePoint*>> groups;
     std::map<std::pair<double, double>, std::vector<double>> phij0;
@@ -252,7 +232,7 @@ std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
         a.phi_max = key.first;
         a.dphi = key.second;
         a.count = static_cast<int>(pts.size());
-        MeanErr pj, pr, gh, gs, en, z, sy, gx;
+        MeanError pj, pr, gh, gs, en, z, sy, gx;
         for (double v : phij0[key]) pj.add(v);
         for (const StatePoint* s : pts) {
             pr.add(s->pressure);
