@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "engine/errors.hpp"
 
@@ -61,28 +62,26 @@ class Reader {
 
 constexpr std::uint32_t kMagic = 0x4A414D32;  // "JAM2"
 
+// Field by field in shear_record_fields() order, each as its member's type (the wire layout).
 void put_records(Writer& w, const std::vector<ShearRecord>& recs) {
     w.put<std::uint64_t>(recs.size());
-    for (const ShearRecord& k : recs) {
-        w.put(k.step), w.put(k.gamma), w.put(k.dgamma), w.put(k.sigma_xy), w.put(k.pressure);
-        w.put(k.energy), w.put(k.phi), w.put(k.z), w.put(k.n_contacts), w.put(k.n_rattlers);
-        w.put(k.contacts_made), w.put(k.contacts_broken), w.put(k.plastic), w.put(k.iterations);
-        w.put_str(k.stop_reason);
-        w.put(k.newton_solves);
-    }
+    for (const ShearRecord& k : recs)
+        for (const ShearRecordField& f : shear_record_fields())
+            visit_field(k, f, [&](const auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>) w.put_str(v);
+                else w.put(v);
+            });
 }
 
 std::vector<ShearRecord> get_records(Reader& rd) {
     std::vector<ShearRecord> recs(rd.count());
-    for (ShearRecord& k : recs) {
-        k.step = rd.get<long>(), k.gamma = rd.get<double>(), k.dgamma = rd.get<double>();
-        k.sigma_xy = rd.get<double>(), k.pressure = rd.get<double>(), k.energy = rd.get<double>();
-        k.phi = rd.get<double>(), k.z = rd.get<double>(), k.n_contacts = rd.get<int>();
-        k.n_rattlers = rd.get<int>(), k.contacts_made = rd.get<int>();
-        k.contacts_broken = rd.get<int>(), k.plastic = rd.get<bool>();
-        k.iterations = rd.get<long>(), k.stop_reason = rd.get_str();
-        k.newton_solves = rd.get<long>();
-    }
+    for (ShearRecord& k : recs)
+        for (const ShearRecordField& f : shear_record_fields())
+            visit_field(k, f, [&](auto& v) {
+                using T = std::decay_t<decltype(v)>;
+                if constexpr (std::is_same_v<T, std::string>) v = rd.get_str();
+                else v = rd.get<T>();
+            });
     return recs;
 }
 

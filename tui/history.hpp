@@ -5,17 +5,21 @@
 #include <string>
 
 #include "engine/frame.hpp"
+#include "engine/protocols/shear_record.hpp"
 
 namespace jam::tui {
 
-// One point of the live stress-strain history (dashboard plots, `plot`, the movie panel).
-struct HistoryPoint {
+// One point of the live stress-strain history (dashboard plots, `plot`, the movie panel): a
+// shear step's record (its fields are shear_record_fields()) and where it lies in its run.
+struct HistoryPoint : ShearRecord {
     // strain: the applied strain of the run (box strain minus the run's origin), the paper's
-    // gamma and the x axis of every plot; gamma: the box strain (Lees-Edwards offset / L_y).
-    double strain = 0, gamma = 0;
-    double sigma_xy = 0, pressure = 0, energy = 0, z = 0, phi = 0;
-    int n_contacts = 0;
-    bool plastic = false;
+    // gamma and the x axis of every plot; gamma (ShearRecord): the box strain (Lees-Edwards
+    // offset / L_y).
+    double strain = 0;
+
+    HistoryPoint() = default;
+    HistoryPoint(const ShearRecord& r, double strain_origin)
+        : ShearRecord(r), strain(r.gamma - strain_origin) {}
 };
 
 // Frames that `frame N` moves through: the loaded run file, or the frames of the last run.

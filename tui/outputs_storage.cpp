@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <type_traits>
 
 #include "engine/errors.hpp"
 #include "tui/outputs.hpp"
@@ -164,9 +165,8 @@ LoadedState load_run(const std::string& path, long frame) {
         return std::find(names.begin(), names.end(), n) != names.end() ? reader->series(n)
                                                                        : std::vector<double>{};
     };
-    const auto g = series("gamma"), sxy = series("sigma_xy"), p = series("pressure"),
-               u = series("energy"), z = series("z"), phi = series("phi"),
-               origin = series("strain_origin");  // absent in files written before it existed
+    const auto g = series("gamma");
+    const auto origin = series("strain_origin");  // absent in files written before it existed
     size_t first = 0;
     {
         const auto protocols = reader->text_series("protocol");
@@ -181,16 +181,20 @@ LoadedState load_run(const std::string& path, long frame) {
                 --first;
         }
     }
+    // Every numeric record field the file has a series of (run_layout names them alike).
+    std::vector<std::pair<const ShearRecordField*, std::vector<double>>> columns;
+    for (const ShearRecordField& f : shear_record_fields())
+        if (!std::holds_alternative<std::string ShearRecord::*>(f.member))
+            if (auto v = series(f.name); !v.empty()) columns.emplace_back(&f, std::move(v));
     for (size_t i = first; i < g.size(); ++i) {
-        HistoryPoint h;
-        h.strain = g[i] - (i < origin.size() ? origin[i] : 0.0);  // applied strain
-        h.gamma = g[i];
-        if (i < sxy.size()) h.sigma_xy = sxy[i];
-        if (i < p.size()) h.pressure = p[i];
-        if (i < u.size()) h.energy = u[i];
-        if (i < z.size()) h.z = z[i];
-        if (i < phi.size()) h.phi = phi[i];
-        s.history.push_back(h);
+        ShearRecord r;
+        for (const auto& [f, v] : columns)
+            if (i < v.size())
+                visit_field(r, *f, [&](auto& x) {
+                    if constexpr (!std::is_same_v<std::decay_t<decltype(x)>, std::string>)
+                        x = static_cast<std::decay_t<decltype(x)>>(v[i]);
+                });
+        s.history.emplace_back(r, i < origin.size() ? origin[i] : 0.0);  // applied strain
     }
     s.description = frames->describe() + "; at particle frame " + std::to_string(pos);
     s.frames = std::move(frames);

@@ -19,17 +19,8 @@ bool is_shear_protocol(const std::string& p) {
 }
 
 HistoryPoint history_point(const Frame& f) {
-    HistoryPoint h;
-    h.strain = f.obs.gamma - f.strain_origin;  // applied strain, what plots put on the x axis
-    h.gamma = f.obs.gamma;
-    h.sigma_xy = f.obs.sigma_xy;
-    h.pressure = f.obs.pressure;
-    h.energy = f.obs.energy;
-    h.z = f.obs.z;
-    h.phi = f.obs.phi;
-    h.n_contacts = f.obs.n_contacts;
-    h.plastic = f.plastic_event;
-    return h;
+    // Applied strain: what plots put on the x axis.
+    return HistoryPoint(record_of(f, f.dgamma, f.step), f.strain_origin);
 }
 
 void MemoryFrames::add(FramePtr f) {

@@ -576,19 +576,7 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
         job.stopped = r.stopped;
         const double origin = r.strain_origin;
         job.strain_origin = origin;
-        for (const ShearRecord& rec : r.records) {
-            HistoryPoint h;
-            h.strain = rec.gamma - origin;  // applied strain
-            h.gamma = rec.gamma;
-            h.sigma_xy = rec.sigma_xy;
-            h.pressure = rec.pressure;
-            h.energy = rec.energy;
-            h.z = rec.z;
-            h.phi = rec.phi;
-            h.n_contacts = rec.n_contacts;
-            h.plastic = rec.plastic;
-            job.history.push_back(h);
-        }
+        for (const ShearRecord& rec : r.records) job.history.emplace_back(rec, origin);
         int plastic = 0;
         for (const auto& rec : r.records) plastic += rec.plastic;
         const ShearRecord* last = r.records.empty() ? nullptr : &r.records.back();

@@ -112,26 +112,6 @@ std::set<std::pair<int, int>> contact_set(const ContactList& cl) {
     return s;
 }
 
-ShearRecord record_of(const Frame& f, double dgamma, long step) {
-    const Observables& o = f.obs;
-    return {step,
-            o.gamma,
-            dgamma,
-            o.sigma_xy,
-            o.pressure,
-            o.energy,
-            o.phi,
-            o.z,
-            o.n_contacts,
-            o.n_rattlers,
-            f.contacts_made,
-            f.contacts_broken,
-            f.plastic_event,
-            o.iterations,
-            o.stop_reason,
-            o.newton_solves};
-}
-
 }  // namespace
 
 ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) {

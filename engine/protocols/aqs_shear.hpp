@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/protocols/protocol.hpp"
+#include "engine/protocols/shear_record.hpp"
 
 namespace jam {
 
@@ -54,17 +55,6 @@ struct ShearParams {
     // phi_J(gamma) probes). May be empty.
     std::function<void(const Configuration&, long step, double strain)> on_step;
     std::vector<std::string> problems() const;
-};
-
-struct ShearRecord {
-    long step;
-    double gamma, dgamma;
-    double sigma_xy, pressure, energy, phi, z;
-    int n_contacts, n_rattlers, contacts_made, contacts_broken;
-    bool plastic;
-    long iterations;  // FIRE iterations
-    std::string stop_reason;
-    long newton_solves = 0;
 };
 
 struct ShearResult {

@@ -318,18 +318,18 @@ void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {
 }
 
 void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi_j0,dphi,step,gamma,dgamma,sigma_xy,pressure,energy,phi,z,"
-          "n_contacts,n_rattlers,contacts_made,contacts_broken,plastic,iterations,stop_reason\n";
-    os << std::setprecision(17);
+    os << "replica,phi_max,phi_j0,dphi";
+    for (const ShearRecordField& f : shear_record_fields())
+        if (f.in_csv) os << ',' << f.name;
+    os << '\n' << std::setprecision(17);
     for (const ReplicaResult& r : results)
         for (const StatePoint& s : r.points)
-            for (const ShearRecord& k : s.shear)
-                os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << s.dphi << ','
-                   << k.step << ',' << k.gamma << ',' << k.dgamma << ',' << k.sigma_xy << ','
-                   << k.pressure << ',' << k.energy << ',' << k.phi << ',' << k.z << ','
-                   << k.n_contacts << ',' << k.n_rattlers << ',' << k.contacts_made << ','
-                   << k.contacts_broken << ',' << k.plastic << ',' << k.iterations << ','
-                   << k.stop_reason << '\n';
+            for (const ShearRecord& k : s.shear) {
+                os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << s.dphi;
+                for (const ShearRecordField& f : shear_record_fields())
+                    if (f.in_csv) visit_field(k, f, [&](const auto& v) { os << ',' << v; });
+                os << '\n';
+            }
 }
 
 void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
@@ -350,13 +350,18 @@ void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& resu
 }
 
 void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi_j0,step,gamma,phi,pressure,sigma_xy,energy,z,iterations\n"
-       << std::setprecision(17);
+    static const char* const columns[] = {"step",     "gamma",  "phi", "pressure",
+                                          "sigma_xy", "energy", "z",   "iterations"};
+    os << "replica,phi_max,phi_j0";
+    for (const char* c : columns) os << ',' << c;
+    os << '\n' << std::setprecision(17);
     for (const ReplicaResult& r : results)
-        for (const ShearRecord& k : r.np_shear)
-            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << k.step << ','
-               << k.gamma << ',' << k.phi << ',' << k.pressure << ',' << k.sigma_xy << ','
-               << k.energy << ',' << k.z << ',' << k.iterations << '\n';
+        for (const ShearRecord& k : r.np_shear) {
+            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0;
+            for (const char* c : columns)
+                visit_field(k, shear_record_field(c), [&](const auto& v) { os << ',' << v; });
+            os << '\n';
+        }
 }
 
 }  // namespace jam

@@ -1,6 +1,7 @@
 // Ensembles across MPI ranks equal the serial run; the replica codec round-trips exactly.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +39,40 @@ TEST(ReplicaCodec, RoundTripsExactly) {
     EXPECT_EQ(back.points[0].shear.size(), r.points[0].shear.size());
     EXPECT_THROW(par::decode(bytes.substr(0, bytes.size() / 2)), InputError);
     EXPECT_THROW(par::decode("garbage"), InputError);
+}
+
+// The records travel field by field in shear_record_fields() order, each as its member's type:
+// the same bytes as the hand-written layout the codec had before the table (wire format "JAM2").
+TEST(ReplicaCodec, ShearRecordsTravelThroughTheFieldTable) {
+    ShearRecord k;
+    k.step = 7, k.gamma = 0.1 / 3, k.dgamma = 1e-7 / 3, k.sigma_xy = -1e-5 / 7;
+    k.pressure = 2e-3 / 9, k.energy = 1e-9 / 11, k.phi = 0.84312, k.z = 4.0625;
+    k.n_contacts = 901, k.n_rattlers = 13, k.contacts_made = 2, k.contacts_broken = 5;
+    k.plastic = true, k.iterations = 123456789012L, k.stop_reason = "converged";
+    k.newton_solves = 4;
+    std::string expect;
+    auto put = [&](const auto& v) {
+        expect.append(reinterpret_cast<const char*>(&v), sizeof v);
+    };
+    put(k.step), put(k.gamma), put(k.dgamma), put(k.sigma_xy), put(k.pressure);
+    put(k.energy), put(k.phi), put(k.z), put(k.n_contacts), put(k.n_rattlers);
+    put(k.contacts_made), put(k.contacts_broken), put(k.plastic), put(k.iterations);
+    put(std::uint64_t(k.stop_reason.size())), expect += k.stop_reason;
+    put(k.newton_solves);
+    ReplicaResult r;
+    StatePoint sp;
+    sp.shear = {k};
+    r.points = {sp};
+    r.np_shear = {k, k};
+    const std::string bytes = par::encode(r);
+    EXPECT_NE(bytes.find(expect), std::string::npos);
+    const ReplicaResult back = par::decode(bytes);
+    ASSERT_EQ(back.points.size(), 1u);
+    ASSERT_EQ(back.points[0].shear.size(), 1u);
+    ASSERT_EQ(back.np_shear.size(), 2u);
+    for (const ShearRecord* b : {&back.points[0].shear[0], &back.np_shear[1]})
+        for (const ShearRecordField& f : shear_record_fields())
+            EXPECT_EQ(field_text(*b, f), field_text(k, f)) << f.name;
 }
 
 TEST(MpiSweep, TwoRanksEqualSerial) {

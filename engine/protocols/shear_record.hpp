@@ -1,0 +1,58 @@
+// ShearRecord: the observables of one AQS shear step, and its fields declared once. The sweep's
+// shear CSV (ensemble.cpp), the MPI replica codec (mpi/replica_codec.cpp) and the console history
+// (tui/history.hpp) read and write records through shear_record_fields(), so a new per-step
+// observable is a member here and one line in the table (shear_record.cpp).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "engine/frame.hpp"
+
+namespace jam {
+
+struct ShearRecord {
+    long step = 0;
+    double gamma = 0, dgamma = 0;  // box strain; the step's strain increment
+    double sigma_xy = 0, pressure = 0, energy = 0, phi = 0, z = 0;
+    int n_contacts = 0, n_rattlers = 0, contacts_made = 0, contacts_broken = 0;
+    bool plastic = false;
+    long iterations = 0;  // FIRE iterations
+    std::string stop_reason;
+    long newton_solves = 0;
+};
+
+// One field of ShearRecord. The table's order is the MPI wire order and the shear CSV's column
+// order; the member's type is its wire type.
+struct ShearRecordField {
+    using Member = std::variant<long ShearRecord::*, int ShearRecord::*, double ShearRecord::*,
+                                bool ShearRecord::*, std::string ShearRecord::*>;
+    const char* name;  // CSV column name
+    Member member;
+    // Fills the field from the frame a step emitted; null: the protocol sets it (step, dgamma).
+    void (*from_frame)(ShearRecord&, const Frame&) = nullptr;
+    bool in_csv = true;  // a column of the sweep's shear.csv
+};
+
+const std::vector<ShearRecordField>& shear_record_fields();
+// The field called `name`; JAM_ASSERT if there is none.
+const ShearRecordField& shear_record_field(std::string_view name);
+
+// Calls fn(value) with a reference to the field's member of r (long&, int&, double&, bool& or
+// std::string&; const for a const record).
+template <class Record, class Fn>
+void visit_field(Record& r, const ShearRecordField& f, Fn&& fn) {
+    std::visit([&](auto m) { fn(r.*m); }, f.member);
+}
+
+// The record of a step from the frame it emitted.
+ShearRecord record_of(const Frame& f, double dgamma, long step);
+
+// A field as CSV text (doubles at the stream's precision, bool as 0/1) and back. from_text
+// throws InputError naming the field for text that is not a value of its type.
+std::string field_text(const ShearRecord& r, const ShearRecordField& f, int precision = 17);
+void set_field_from_text(ShearRecord& r, const ShearRecordField& f, const std::string& text);
+
+}  // namespace jam
