@@ -152,7 +152,7 @@ FramePtr Session::current_frame() {
     std::lock_guard lock(state_mutex_);
     if (!config_) return nullptr;
     if (!current_) {
-        EnergyModel model(make_potential(params_.alpha, params_.eps), params_.skin);
+        EnergyModel model = make_energy_model(params_.model);
         Configuration c = *config_;
         auto fr = build_frame(c, model, last_protocol_, frame_counter_, last_step_);
         fr->strain_origin = strain_origin_;
@@ -250,7 +250,7 @@ void Session::launch(const Command& c, std::function<void(Job&)> body, bool need
         std::lock_guard lock(state_mutex_);
         if (config_) job->config = *config_;
         job->start_gamma = job->config.box.strain();
-        job->ctx.model = EnergyModel(make_potential(params_.alpha, params_.eps), params_.skin);
+        job->ctx.model = make_energy_model(params_.model);
         job->ctx.frame_counter = frame_counter_;
     }
     job->ctx.fire = params_.fire;

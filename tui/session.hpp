@@ -23,6 +23,7 @@
 
 #include "engine/configuration.hpp"
 #include "engine/fire.hpp"
+#include "engine/model_params.hpp"
 #include "engine/frame.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "tui/command.hpp"
@@ -39,7 +40,7 @@ namespace jam::tui {
 struct SessionParams {
     FireParams fire;
     NewtonParams newton;  // `set minimizer fire` disables the Newton finish
-    double alpha = 2.0, eps = 1.0, skin = 0.2;
+    ModelParams model;    // potential (alpha, eps) and Verlet skin of every command
     bool progress = true;
     bool overwrite = false;
     std::string color = "auto";

@@ -68,8 +68,8 @@ Metadata Session::metadata() const {
     Metadata m;
     m.script = script_text_;
     m.numbers = {{"ftol", params_.fire.ftol},       {"box_tol", params_.fire.box_tol},
-                 {"alpha", params_.alpha},          {"eps", params_.eps},
-                 {"skin", params_.skin},
+                 {"alpha", params_.model.alpha},    {"eps", params_.model.eps},
+                 {"skin", params_.model.skin},
                  {"max_iterations", static_cast<double>(params_.fire.max_iterations)}};
     m.texts = {{"algorithm", params_.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
                {"minimizer", minimizer_name(params_.newton)},

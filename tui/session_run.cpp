@@ -59,12 +59,12 @@ std::string minimizer_text(double v) { return v != 0 ? "fire+newton" : "fire"; }
 
 const std::vector<PhysicsSetting>& physics_settings() {
     static const std::vector<PhysicsSetting> table = {
-        {"alpha", [](const SessionParams& s) { return s.alpha; },
-         [](SessionParams& s, double v) { s.alpha = v; }, plain},
-        {"eps", [](const SessionParams& s) { return s.eps; },
-         [](SessionParams& s, double v) { s.eps = v; }, plain},
-        {"skin", [](const SessionParams& s) { return s.skin; },
-         [](SessionParams& s, double v) { s.skin = v; }, plain},
+        {"alpha", [](const SessionParams& s) { return s.model.alpha; },
+         [](SessionParams& s, double v) { s.model.alpha = v; }, plain},
+        {"eps", [](const SessionParams& s) { return s.model.eps; },
+         [](SessionParams& s, double v) { s.model.eps = v; }, plain},
+        {"skin", [](const SessionParams& s) { return s.model.skin; },
+         [](SessionParams& s, double v) { s.model.skin = v; }, plain},
         {"ftol", [](const SessionParams& s) { return s.fire.ftol; },
          [](SessionParams& s, double v) { s.fire.ftol = v; }, plain},
         {"box_tol", [](const SessionParams& s) { return s.fire.box_tol; },

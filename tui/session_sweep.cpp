@@ -36,9 +36,7 @@ void Session::cmd_sweep(const Command& c) {
     p.packing.seed = static_cast<std::uint64_t>(c.integer("seed"));
     p.fire = params_.fire;
     p.newton = params_.newton;
-    p.alpha = params_.alpha;
-    p.eps = params_.eps;  // the session's whole pair model, as the single commands use it
-    p.skin = params_.skin;
+    p.model = params_.model;  // the session's whole pair model, as the single commands use it
     p.phi_maxes = parse_list(c.str("phimax"), "phimax");
     p.dphis = parse_list(c.str("dphi"), "dphi");
     p.seeds = static_cast<int>(c.integer("seeds"));

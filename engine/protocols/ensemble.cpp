@@ -39,9 +39,7 @@ std::vector<std::string> SweepParams::problems() const {
         for (auto& s : shear.problems()) out.push_back(s);
     for (double g : phij_gammas)
         if (!(g >= 0)) out.push_back("phi_J(gamma) strains must be >= 0");
-    if (!(alpha > 1)) out.push_back("alpha must be > 1");
-    if (!(eps > 0)) out.push_back("eps must be > 0");
-    if (!(skin > 0)) out.push_back("skin must be > 0");
+    for (auto& s : model.problems()) out.push_back(s);
     if (np_pressure && !(*np_pressure > 0)) out.push_back("np pressure must be positive");
     return out;
 }
@@ -89,7 +87,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
     res.seed = spec.seed;
     res.phi_max = spec.phi_max;
     ProtocolContext ctx;
-    ctx.model = EnergyModel(make_potential(p.alpha, p.eps), p.skin);
+    ctx.model = make_energy_model(p.model);
     ctx.fire = p.fire;
     ctx.newton = p.newton;
     ctx.control = control;

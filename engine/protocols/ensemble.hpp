@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model_params.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/phi_j_gamma.hpp"
 #include "engine/protocols/training.hpp"
@@ -26,9 +27,7 @@ struct SweepParams {
     TrainingParams training;      // phi_max is overwritten per point
     FireParams fire;
     NewtonParams newton;  // the Newton finish of every relaxation (enabled: FIRE+Newton)
-    double alpha = 2.0;  // pair potential exponent (2 = harmonic)
-    double eps = 1.0;    // pair energy scale
-    double skin = 0.2;   // Verlet skin (sigma_S)
+    ModelParams model;    // the pair model every replica uses (potential, eps, skin)
     std::vector<double> phi_maxes{1.2};
     std::vector<double> dphis{1e-3};  // states at phi_J0 + dphi (negative allowed)
     int seeds = 1;

@@ -498,8 +498,8 @@ TEST(Ensemble, ReplicaUsesTheWholePairModel) {
     sp.phi_maxes = {0.86};
     sp.dphis = {1e-2};
     sp.linear_response = false;
-    sp.eps = 2.0;
-    sp.skin = 0.3;
+    sp.model.eps = 2.0;
+    sp.model.skin = 0.3;
     const ReplicaSpec spec = sweep_replicas(sp).front();
     const ReplicaResult rr = run_replica(sp, spec, nullptr);
     ASSERT_EQ(rr.points.size(), 1u);
@@ -516,8 +516,8 @@ TEST(Ensemble, ReplicaUsesTheWholePairModel) {
     prepare_at_phi(s, tr.phi_j0 + 1e-2, true, ctx);
     EXPECT_EQ(rr.points[0].pressure, measure(s, ctx.model).pressure);
     SweepParams plain = sp;
-    plain.eps = 1.0;
-    plain.skin = 0.2;
+    plain.model.eps = 1.0;
+    plain.model.skin = 0.2;
     const ReplicaResult r1 = run_replica(plain, spec, nullptr);
     ASSERT_EQ(r1.points.size(), 1u);
     EXPECT_GT(rr.points[0].pressure, 1.5 * r1.points[0].pressure);  // P scales with eps

@@ -89,9 +89,9 @@ TEST(ParameterTable, EveryParameterIsStoredAndShownThroughItsEntry) {
     EXPECT_EQ(q.fire.variant, FireVariant::Bitzek);
     EXPECT_TRUE(q.newton.enabled);
     EXPECT_EQ(q.fire.max_iterations, 77);
-    EXPECT_EQ(q.alpha, 2.5);
-    EXPECT_EQ(q.eps, 3.0);
-    EXPECT_EQ(q.skin, 0.3);
+    EXPECT_EQ(q.model.alpha, 2.5);
+    EXPECT_EQ(q.model.eps, 3.0);
+    EXPECT_EQ(q.model.skin, 0.3);
     EXPECT_FALSE(q.progress);
     EXPECT_TRUE(q.overwrite);
     EXPECT_EQ(q.color, "off");
