@@ -426,7 +426,11 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
     add({.name = "plot",
          .summary = "plot a recorded quantity against the applied strain (terminal, or PNG)",
          .args = {word("Y", T::Enum, "sigma_xy", "quantity",
-                       {"sigma_xy", "pressure", "energy", "z", "phi", "contacts"}),
+                       [] {
+                           std::vector<std::string> words;
+                           for (const PlotQuantity& q : plot_quantities()) words.push_back(q.name);
+                           return words;
+                       }()),
                   word("FILE", T::Path, "",
                        "picture file, .png or .jpg (default: draw in the terminal)")},
          .keys = {enumeration("log", "none", "logarithmic axes", {"none", "x", "y", "xy"}),

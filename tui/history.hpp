@@ -3,7 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "engine/errors.hpp"
 #include "engine/frame.hpp"
 #include "engine/protocols/shear_record.hpp"
 
@@ -21,6 +23,26 @@ struct HistoryPoint : ShearRecord {
     HistoryPoint(const ShearRecord& r, double strain_origin)
         : ShearRecord(r), strain(r.gamma - strain_origin) {}
 };
+
+// The quantities `plot Y` draws against the applied strain, one entry each: the word and the
+// record field it reads. The Y argument's choices are these words, in this order.
+struct PlotQuantity {
+    const char* name;
+    const char* field;  // a name in shear_record_fields()
+};
+inline const std::vector<PlotQuantity>& plot_quantities() {
+    static const std::vector<PlotQuantity> table = {
+        {"sigma_xy", "sigma_xy"}, {"pressure", "pressure"}, {"energy", "energy"},
+        {"z", "z"},               {"phi", "phi"},           {"contacts", "n_contacts"}};
+    return table;
+}
+// The value of quantity `y` (a plot_quantities() word) at h.
+inline double plot_value(const HistoryPoint& h, const std::string& y) {
+    for (const PlotQuantity& q : plot_quantities())
+        if (y == q.name) return field_number(h, shear_record_field(q.field));
+    JAM_ASSERT(false, "plot_value: the Y choices come from plot_quantities()");
+    return 0;
+}
 
 // Frames that `frame N` moves through: the loaded run file, or the frames of the last run.
 class FrameSource {

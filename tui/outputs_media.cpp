@@ -198,12 +198,7 @@ void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::
     s.name = y;
     for (const auto& h : history) {
         s.x.push_back(h.strain);
-        s.y.push_back(y == "sigma_xy"   ? h.sigma_xy
-                      : y == "pressure" ? h.pressure
-                      : y == "energy"   ? h.energy
-                      : y == "z"        ? h.z
-                      : y == "phi"      ? h.phi
-                                        : static_cast<double>(h.n_contacts));
+        s.y.push_back(plot_value(h, y));
     }
     // Noise shown as zero: on a linear axis the y range contains 0 and spans at least the
     // quantity's floor, and a plot of noise only says so in its title.

@@ -245,12 +245,7 @@ void Session::cmd_plot(const Command& c) {
     std::vector<double> xs, ys;
     for (const auto& p : h) {
         xs.push_back(p.strain);
-        ys.push_back(y == "sigma_xy"   ? p.sigma_xy
-                     : y == "pressure" ? p.pressure
-                     : y == "energy"   ? p.energy
-                     : y == "z"        ? p.z
-                     : y == "phi"      ? p.phi
-                                       : static_cast<double>(p.n_contacts));
+        ys.push_back(plot_value(p, y));
     }
     BrailleOptions o;
     o.cols = static_cast<int>(c.integer("width"));

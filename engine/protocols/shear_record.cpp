@@ -1,5 +1,6 @@
 #include "engine/protocols/shear_record.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <type_traits>
@@ -49,6 +50,15 @@ ShearRecord record_of(const Frame& f, double dgamma, long step) {
     for (const ShearRecordField& k : shear_record_fields())
         if (k.from_frame) k.from_frame(r, f);
     return r;
+}
+
+double field_number(const ShearRecord& r, const ShearRecordField& f) {
+    double out = NAN;
+    visit_field(r, f, [&](const auto& v) {
+        if constexpr (!std::is_same_v<std::decay_t<decltype(v)>, std::string>)
+            out = static_cast<double>(v);
+    });
+    return out;
 }
 
 std::string field_text(const ShearRecord& r, const ShearRecordField& f, int precision) {

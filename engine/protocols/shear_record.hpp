@@ -50,6 +50,9 @@ void visit_field(Record& r, const ShearRecordField& f, Fn&& fn) {
 // The record of a step from the frame it emitted.
 ShearRecord record_of(const Frame& f, double dgamma, long step);
 
+// A numeric field as a double (exact for the integers involved); NaN for stop_reason.
+double field_number(const ShearRecord& r, const ShearRecordField& f);
+
 // A field as CSV text (doubles at the stream's precision, bool as 0/1) and back. from_text
 // throws InputError naming the field for text that is not a value of its type.
 std::string field_text(const ShearRecord& r, const ShearRecordField& f, int precision = 17);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tui/command.hpp"
+#include "tui/history.hpp"
 #include "tui/interpreter.hpp"
 #include "tui/outputs.hpp"
 #include "tui/session.hpp"
@@ -120,6 +121,19 @@ TEST(Colorings, EveryChoiceOfTheColorKeyMaps) {
     EXPECT_TRUE(coloring("d2min").against_previous);
     EXPECT_TRUE(coloring("nonaffine").against_previous);
     EXPECT_FALSE(coloring("pressure").against_previous);
+}
+
+TEST(PlotQuantities, EveryChoiceOfPlotYReadsARecordField) {
+    const ValueSpec& y = find_command("plot")->args.at(0);
+    ASSERT_EQ(y.choices.size(), plot_quantities().size());
+    HistoryPoint h;
+    h.sigma_xy = 1, h.pressure = 2, h.energy = 3, h.z = 4, h.phi = 5, h.n_contacts = 6;
+    std::vector<double> got;
+    for (size_t i = 0; i < y.choices.size(); ++i) {
+        EXPECT_EQ(y.choices[i], plot_quantities()[i].name);
+        got.push_back(plot_value(h, y.choices[i]));
+    }
+    EXPECT_EQ(got, (std::vector<double>{1, 2, 3, 4, 5, 6}));  // sigma_xy ... contacts
 }
 
 TEST(Results, ResultVariablesAreTheEntriesOwn) {
