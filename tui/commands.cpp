@@ -392,7 +392,7 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
          .flags = {force_flag()},
          .example = "render state.png color=pressure",
          .run = &Session::cmd_render,
-         .check = &Session::check_picture_file});
+         .check = &Session::check_render_file});
     {
         CommandSpec s{
             .name = "record",
@@ -439,17 +439,17 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
          .flags = {force_flag()},
          .example = "plot sigma_xy log=xy",
          .run = &Session::cmd_plot,
-         .check = &Session::check_picture_file});
+         .check = &Session::check_plot_file});
 
     // ---- job control ----
     add({.name = "pause", .summary = "pause the running command",
-         .run = &Session::cmd_job_control,
+         .run = &Session::cmd_pause,
          .while_busy = true});
     add({.name = "resume", .summary = "resume a paused command",
-         .run = &Session::cmd_job_control,
+         .run = &Session::cmd_resume,
          .while_busy = true});
     add({.name = "stop", .summary = "stop the running command (files stay valid)",
-         .run = &Session::cmd_job_control,
+         .run = &Session::cmd_stop,
          .while_busy = true});
     add({.name = "wait", .summary = "wait until the running command ends",
          .run = &Session::cmd_wait,

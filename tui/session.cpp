@@ -223,16 +223,27 @@ void Session::execute(const Command& c) {
 
 // ---- job control (works while busy) ----
 
-void Session::cmd_job_control(const Command& c) {
-    const std::string& n = c.name;
-    if (!worker_.running()) {
-        print(n + ": nothing is running");
-        return;
-    }
-    if (n == "pause") worker_.control().pause();
-    if (n == "resume") worker_.control().resume();
-    if (n == "stop") worker_.control().request_stop();
-    print(n == "pause" ? "paused" : n == "resume" ? "resumed" : "stopping");
+bool Session::job_running(const Command& c) {
+    if (!worker_.running()) print(c.name + ": nothing is running");
+    return worker_.running();
+}
+
+void Session::cmd_pause(const Command& c) {
+    if (!job_running(c)) return;
+    worker_.control().pause();
+    print("paused");
+}
+
+void Session::cmd_resume(const Command& c) {
+    if (!job_running(c)) return;
+    worker_.control().resume();
+    print("resumed");
+}
+
+void Session::cmd_stop(const Command& c) {
+    if (!job_running(c)) return;
+    worker_.control().request_stop();
+    print("stopping");
 }
 
 void Session::cmd_wait(const Command&) { wait(); }

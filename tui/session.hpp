@@ -111,7 +111,9 @@ private:
 
     // Executors, one per command table entry (session_state.cpp, session_run.cpp,
     // session_files.cpp, session_analysis.cpp, session_sweep.cpp; job control here).
-    void cmd_job_control(const Command& c);  // pause, resume, stop
+    void cmd_pause(const Command& c);
+    void cmd_resume(const Command& c);
+    void cmd_stop(const Command& c);
     void cmd_wait(const Command& c);
     void cmd_quit(const Command& c);
     void cmd_packing(const Command& c);
@@ -141,11 +143,13 @@ private:
     // Value checks (CommandCheck), beside their executors.
     static void check_shear(const Command& c, std::vector<std::string>& p);
     static void check_inspect_contact(const Command& c, std::vector<std::string>& p);
-    static void check_picture_file(const Command& c, std::vector<std::string>& p);  // render, plot
+    static void check_render_file(const Command& c, std::vector<std::string>& p);
+    static void check_plot_file(const Command& c, std::vector<std::string>& p);
     static void check_movie_file(const Command& c, std::vector<std::string>& p);    // record
     static void check_run_file(const Command& c, std::vector<std::string>& p);      // dump
     static void check_file_format(const Command& c, std::vector<std::string>& p);   // load, save
 
+    bool job_running(const Command& c);  // else prints "NAME: nothing is running"
     void train_or_jam(const Command& c, bool jam_only);
     void save_or_export(const Command& c, bool export_form);
     void shear_continue(const Command& c);

@@ -24,13 +24,20 @@ std::string lower_extension(const std::string& path) {
 
 // ---- checks of the file names a command writes (before anything runs, and by --check) ----
 
-void Session::check_picture_file(const Command& c, std::vector<std::string>& p) {
-    const size_t at = c.name == "plot" ? 1 : 0;  // plot Y [FILE]; render FILE
-    if (c.args.size() <= at) return;
-    const std::string& file = c.args[at].text;
+namespace {
+void picture_file_problems(const std::string& file, std::vector<std::string>& p) {
     const std::string e = lower_extension(file);
     if (e != ".png" && e != ".jpg" && e != ".jpeg")
         p.push_back("'" + file + "' is not a picture file name (.png, or .jpg / .jpeg)");
+}
+}  // namespace
+
+void Session::check_render_file(const Command& c, std::vector<std::string>& p) {
+    if (!c.args.empty()) picture_file_problems(c.args[0].text, p);  // render FILE
+}
+
+void Session::check_plot_file(const Command& c, std::vector<std::string>& p) {
+    if (c.args.size() > 1) picture_file_problems(c.args[1].text, p);  // plot Y [FILE]
 }
 
 void Session::check_movie_file(const Command& c, std::vector<std::string>& p) {
