@@ -68,8 +68,10 @@ void put_records(Writer& w, const std::vector<ShearRecord>& recs) {
     for (const ShearRecord& k : recs)
         for (const ShearRecordField& f : shear_record_fields())
             visit_field(k, f, [&](const auto& v) {
-                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>) w.put_str(v);
-                else w.put(v);
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>)
+                    w.put_str(v);
+                else
+                    w.put(v);
             });
 }
 
@@ -79,8 +81,10 @@ std::vector<ShearRecord> get_records(Reader& rd) {
         for (const ShearRecordField& f : shear_record_fields())
             visit_field(k, f, [&](auto& v) {
                 using T = std::decay_t<decltype(v)>;
-                if constexpr (std::is_same_v<T, std::string>) v = rd.get_str();
-                else v = rd.get<T>();
+                if constexpr (std::is_same_v<T, std::string>)
+                    v = rd.get_str();
+                else
+                    v = rd.get<T>();
             });
     return recs;
 }

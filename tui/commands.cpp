@@ -1,7 +1,8 @@
-// The command and parameter tables: the one registry. Each entry names its executor and its value
-// checks, which live beside the other executors of their group (session_*.cpp, interpreter.cpp);
-// each parameter its assignment. Defaults are the paper's (Kawasaki & Miyazaki) unless a comment says otherwise. Users' scripts depend on
-// these names: add, alias, but do not rename.
+// The command and parameter tables: the one registry. Each command entry names its executor and
+// its value checks, which live beside the other executors of their group (session_*.cpp,
+// interpreter.cpp); each parameter entry its assignment. Defaults are the paper's (Kawasaki &
+// Miyazaki) unless a comment says otherwise. Users' scripts depend on these names: add, alias,
+// but do not rename.
 #include "tui/command_table.hpp"
 
 #include <algorithm>
@@ -442,19 +443,25 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
          .check = &Session::check_plot_file});
 
     // ---- job control ----
-    add({.name = "pause", .summary = "pause the running command",
+    add({.name = "pause",
+         .summary = "pause the running command",
          .run = &Session::cmd_pause,
          .while_busy = true});
-    add({.name = "resume", .summary = "resume a paused command",
+    add({.name = "resume",
+         .summary = "resume a paused command",
          .run = &Session::cmd_resume,
          .while_busy = true});
-    add({.name = "stop", .summary = "stop the running command (files stay valid)",
+    add({.name = "stop",
+         .summary = "stop the running command (files stay valid)",
          .run = &Session::cmd_stop,
          .while_busy = true});
-    add({.name = "wait", .summary = "wait until the running command ends",
+    add({.name = "wait",
+         .summary = "wait until the running command ends",
          .run = &Session::cmd_wait,
          .while_busy = true});
-    add({.name = "status", .summary = "what is running, progress and ETA", .flags = {json_flag()},
+    add({.name = "status",
+         .summary = "what is running, progress and ETA",
+         .flags = {json_flag()},
          .run = &Session::cmd_status,
          .while_busy = true});
 
@@ -510,9 +517,12 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
          .keys = {word("out", T::Path, "jamscope-demo", "output directory"),
                   integer("n", "", "override the number of disks", 16, 1e6)},
          .builtin = &Interpreter::run_demo});
-    add({.name = "dashboard", .summary = "open the full-screen dashboard (interactive only)",
+    add({.name = "dashboard",
+         .summary = "open the full-screen dashboard (interactive only)",
          .builtin = &Interpreter::run_dashboard});
-    add({.name = "quit", .aliases = {"exit"}, .summary = "leave jamscope (stops a running job)",
+    add({.name = "quit",
+         .aliases = {"exit"},
+         .summary = "leave jamscope (stops a running job)",
          .run = &Session::cmd_quit,
          .builtin = &Interpreter::run_quit,
          .while_busy = true});
@@ -540,55 +550,65 @@ std::vector<ParameterSpec> CommandTableBuilder::parameters() {
     using P = SessionParams;
     using V = const Value&;
     return {
-        param(pos("ftol", "1e-14", "default FIRE tolerance on mean |f_j| (eps/sigma_S)"),
-              [](P& p, V v) { p.fire.ftol = v.number; },
-              [](const P& p) { return format_number(p.fire.ftol); }),
-        param(pos("box_tol", "1e-14", "tolerance on |sigma_xy| and |P - P0| with box dofs"),
-              [](P& p, V v) { p.fire.box_tol = v.number; },
-              [](const P& p) { return format_number(p.fire.box_tol); }),
-        param(enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
-              [](P& p, V v) {
-                  p.fire.variant = v.text == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
-              },
-              [](const P& p) {
-                  return std::string(p.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek");
-              }),
-        param(enumeration("minimizer", "fire",
-                          "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish "
-                          "once FIRE has chosen the basin (fire+newton; not yet faster, see "
-                          "issue 10)",
-                          {"fire+newton", "fire"}),
-              [](P& p, V v) { p.newton.enabled = v.text == "fire+newton"; },
-              [](const P& p) { return minimizer_name(p.newton); }),
-        param(integer("max_iterations", "20000000", "default FIRE iteration cap", 1),
-              [](P& p, V v) { p.fire.max_iterations = v.integer; },
-              [](const P& p) { return std::to_string(p.fire.max_iterations); }),
-        param(num("alpha", "2", "pair exponent: U = eps/alpha (1 - r/s)^alpha (2.5: Hertz)", 1,
-                  10),
-              [](P& p, V v) { p.model.alpha = v.number; },
-              [](const P& p) { return format_number(p.model.alpha); }, true),
-        param(pos("eps", "1", "energy scale eps"), [](P& p, V v) { p.model.eps = v.number; },
-              [](const P& p) { return format_number(p.model.eps); }, true),
-        param(pos("skin", "0.2", "Verlet skin (sigma_S)"),
-              [](P& p, V v) { p.model.skin = v.number; },
-              [](const P& p) { return format_number(p.model.skin); }, true),
-        param(word("progress", T::Bool, "on", "print progress lines with ETA"),
-              [](P& p, V v) { p.progress = v.boolean; },
-              [](const P& p) { return on_off(p.progress); }),
-        param(word("overwrite", T::Bool, "off",
-                   "allow writing over existing files without --force"),
-              [](P& p, V v) { p.overwrite = v.boolean; },
-              [](const P& p) { return on_off(p.overwrite); }),
-        param(enumeration("color", "auto", "colour in the terminal", {"auto", "on", "off"}),
-              [](P& p, V v) { p.color = v.text; }, [](const P& p) { return p.color; }),
-        param(enumeration("plot_log", "none", "dashboard plots: logarithmic axes",
-                          {"none", "x", "y", "xy"}),
-              [](P& p, V v) { p.plot_log = v.text; }, [](const P& p) { return p.plot_log; }),
-        param(enumeration("follow", "none",
-                          "analysis printed again after every `frame` move (frame next|prev "
-                          "walks)",
-                          {"none", "rigidity", "d2min", "forces"}),
-              [](P& p, V v) { p.follow = v.text; }, [](const P& p) { return p.follow; }),
+        param(
+            pos("ftol", "1e-14", "default FIRE tolerance on mean |f_j| (eps/sigma_S)"),
+            [](P& p, V v) { p.fire.ftol = v.number; },
+            [](const P& p) { return format_number(p.fire.ftol); }),
+        param(
+            pos("box_tol", "1e-14", "tolerance on |sigma_xy| and |P - P0| with box dofs"),
+            [](P& p, V v) { p.fire.box_tol = v.number; },
+            [](const P& p) { return format_number(p.fire.box_tol); }),
+        param(
+            enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
+            [](P& p, V v) {
+                p.fire.variant = v.text == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
+            },
+            [](const P& p) {
+                return std::string(p.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek");
+            }),
+        param(
+            enumeration("minimizer", "fire",
+                        "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish "
+                        "once FIRE has chosen the basin (fire+newton; not yet faster, see "
+                        "issue 10)",
+                        {"fire+newton", "fire"}),
+            [](P& p, V v) { p.newton.enabled = v.text == "fire+newton"; },
+            [](const P& p) { return minimizer_name(p.newton); }),
+        param(
+            integer("max_iterations", "20000000", "default FIRE iteration cap", 1),
+            [](P& p, V v) { p.fire.max_iterations = v.integer; },
+            [](const P& p) { return std::to_string(p.fire.max_iterations); }),
+        param(
+            num("alpha", "2", "pair exponent: U = eps/alpha (1 - r/s)^alpha (2.5: Hertz)", 1, 10),
+            [](P& p, V v) { p.model.alpha = v.number; },
+            [](const P& p) { return format_number(p.model.alpha); }, true),
+        param(
+            pos("eps", "1", "energy scale eps"), [](P& p, V v) { p.model.eps = v.number; },
+            [](const P& p) { return format_number(p.model.eps); }, true),
+        param(
+            pos("skin", "0.2", "Verlet skin (sigma_S)"), [](P& p, V v) { p.model.skin = v.number; },
+            [](const P& p) { return format_number(p.model.skin); }, true),
+        param(
+            word("progress", T::Bool, "on", "print progress lines with ETA"),
+            [](P& p, V v) { p.progress = v.boolean; },
+            [](const P& p) { return on_off(p.progress); }),
+        param(
+            word("overwrite", T::Bool, "off", "allow writing over existing files without --force"),
+            [](P& p, V v) { p.overwrite = v.boolean; },
+            [](const P& p) { return on_off(p.overwrite); }),
+        param(
+            enumeration("color", "auto", "colour in the terminal", {"auto", "on", "off"}),
+            [](P& p, V v) { p.color = v.text; }, [](const P& p) { return p.color; }),
+        param(
+            enumeration("plot_log", "none", "dashboard plots: logarithmic axes",
+                        {"none", "x", "y", "xy"}),
+            [](P& p, V v) { p.plot_log = v.text; }, [](const P& p) { return p.plot_log; }),
+        param(
+            enumeration("follow", "none",
+                        "analysis printed again after every `frame` move (frame next|prev "
+                        "walks)",
+                        {"none", "rigidity", "d2min", "forces"}),
+            [](P& p, V v) { p.follow = v.text; }, [](const P& p) { return p.follow; }),
     };
 }
 

@@ -51,9 +51,7 @@ TEST(ReplicaCodec, ShearRecordsTravelThroughTheFieldTable) {
     k.plastic = true, k.iterations = 123456789012L, k.stop_reason = "converged";
     k.newton_solves = 4;
     std::string expect;
-    auto put = [&](const auto& v) {
-        expect.append(reinterpret_cast<const char*>(&v), sizeof v);
-    };
+    auto put = [&](const auto& v) { expect.append(reinterpret_cast<const char*>(&v), sizeof v); };
     put(k.step), put(k.gamma), put(k.dgamma), put(k.sigma_xy), put(k.pressure);
     put(k.energy), put(k.phi), put(k.z), put(k.n_contacts), put(k.n_rattlers);
     put(k.contacts_made), put(k.contacts_broken), put(k.plastic), put(k.iterations);
