@@ -191,8 +191,11 @@ LoadedState load_run(const std::string& path, long frame) {
         for (const auto& [f, v] : columns)
             if (i < v.size())
                 visit_field(r, *f, [&](auto& x) {
-                    if constexpr (!std::is_same_v<std::decay_t<decltype(x)>, std::string>)
-                        x = static_cast<std::decay_t<decltype(x)>>(v[i]);
+                    using T = std::decay_t<decltype(x)>;
+                    if constexpr (std::is_same_v<T, double>)
+                        x = v[i];
+                    else if constexpr (!std::is_same_v<T, std::string>)
+                        if (std::isfinite(v[i])) x = static_cast<T>(v[i]);  // integer columns
                 });
         s.history.emplace_back(r, i < origin.size() ? origin[i] : 0.0);  // applied strain
     }
