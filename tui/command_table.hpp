@@ -63,9 +63,10 @@ struct CommandSpec {
     std::string details;               // extra help text (may span lines)
     std::string example;               // one example line
 
-    // Execution. Exactly one of `run` and `builtin` is the command's executor; a builtin may
-    // hand the command on to `run` (show: `show vars` is the interpreter's, the rest the
-    // session's; quit: both stop).
+    // Execution. The interpreter runs `builtin` if there is one, else hands the command to
+    // Session::execute, which runs `run`. A builtin may hand on to `run` itself (show: `show
+    // vars` is the interpreter's, the rest the session's; quit: the session stops its job, the
+    // interpreter stops reading).
     SessionExecutor run = nullptr;
     BuiltinExecutor builtin = nullptr;
     bool while_busy = false;           // runs while a job runs (job control, show, status)
