@@ -475,7 +475,8 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
                       return v;
                   }()},
          .example = "set var phimax 1.2",
-         .builtin = &Interpreter::run_set_var});
+         .builtin = &Interpreter::run_set_var,
+         .check = &Interpreter::check_set_var});
     {
         CommandSpec s{.name = "set",
                       .summary = "set a session parameter (see `show params`)",

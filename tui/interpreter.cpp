@@ -118,10 +118,13 @@ void Interpreter::run_statement(const Statement& st, const SourceLocation& where
                          "valid)");
 }
 
+void Interpreter::check_set_var(const Command& c, std::vector<std::string>& p) {
+    if (!c.args.empty() && !is_identifier(c.args[0].text))
+        p.push_back("bad variable name '" + c.args[0].text + "'");
+}
+
 void Interpreter::run_set_var(const Command& c, const SourceLocation&) {
-    if (!is_identifier(c.args[0].text))
-        throw InputError("set var: bad variable name '" + c.args[0].text + "'");
-    vars_[c.args[0].text] = c.args[1].text;
+    vars_[c.args[0].text] = c.args[1].text;  // check_set_var: a valid name
 }
 
 void Interpreter::run_echo(const Command& c, const SourceLocation&) {

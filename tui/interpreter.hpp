@@ -62,6 +62,7 @@ private:
     void run_statement(const Statement& st, const SourceLocation& where);
     // Builtins: the executors of the language's commands (CommandSpec::builtin).
     void run_set_var(const Command& c, const SourceLocation& where);
+    static void check_set_var(const Command& c, std::vector<std::string>& p);
     void run_echo(const Command& c, const SourceLocation& where);
     void run_help(const Command& c, const SourceLocation& where);
     void run_show(const Command& c, const SourceLocation& where);  // vars; the rest: session

@@ -55,6 +55,7 @@ TEST(CommandTable, ChecksRunWithoutExecuting) {
     EXPECT_TRUE(problems("dump stop").empty());
     EXPECT_EQ(problems("save x.unknown").size(), 1u);
     EXPECT_TRUE(problems("save x.unknown format=xyz").empty());
+    EXPECT_EQ(problems("set var 1x 2").front(), "bad variable name '1x'");
 }
 
 TEST(CommandTable, ExecuteIsRefusedForTheInterpretersCommands) {
