@@ -3,20 +3,46 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "engine/errors.hpp"
 #include "engine/frame.hpp"
+#include "engine/protocols/shear_record.hpp"
 
 namespace jam::tui {
 
-// One point of the live stress-strain history (dashboard plots, `plot`, the movie panel).
-struct HistoryPoint {
+// One point of the live stress-strain history (dashboard plots, `plot`, the movie panel): a
+// shear step's record (its fields are shear_record_fields()) and where it lies in its run.
+struct HistoryPoint : ShearRecord {
     // strain: the applied strain of the run (box strain minus the run's origin), the paper's
-    // gamma and the x axis of every plot; gamma: the box strain (Lees-Edwards offset / L_y).
-    double strain = 0, gamma = 0;
-    double sigma_xy = 0, pressure = 0, energy = 0, z = 0, phi = 0;
-    int n_contacts = 0;
-    bool plastic = false;
+    // gamma and the x axis of every plot; gamma (ShearRecord): the box strain (Lees-Edwards
+    // offset / L_y).
+    double strain = 0;
+
+    HistoryPoint() = default;
+    HistoryPoint(const ShearRecord& r, double strain_origin)
+        : ShearRecord(r), strain(r.gamma - strain_origin) {}
 };
+
+// The quantities `plot Y` draws against the applied strain, one entry each: the word and the
+// record field it reads. The Y argument's choices are these words, in this order.
+struct PlotQuantity {
+    const char* name;
+    const char* field;  // a name in shear_record_fields()
+};
+inline const std::vector<PlotQuantity>& plot_quantities() {
+    static const std::vector<PlotQuantity> table = {
+        {"sigma_xy", "sigma_xy"}, {"pressure", "pressure"}, {"energy", "energy"},
+        {"z", "z"},               {"phi", "phi"},           {"contacts", "n_contacts"}};
+    return table;
+}
+// The value of quantity `y` (a plot_quantities() word) at h.
+inline double plot_value(const HistoryPoint& h, const std::string& y) {
+    for (const PlotQuantity& q : plot_quantities())
+        if (y == q.name) return field_number(h, shear_record_field(q.field));
+    JAM_ASSERT(false, "plot_value: the Y choices come from plot_quantities()");
+    return 0;
+}
 
 // Frames that `frame N` moves through: the loaded run file, or the frames of the last run.
 class FrameSource {

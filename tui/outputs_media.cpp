@@ -23,7 +23,7 @@ PictureOptions picture_options(const Command& c) {
     PictureOptions o;
     o.width = static_cast<int>(c.integer("width"));
     o.height = static_cast<int>(c.integer("height"));
-    o.color = c.str("color");
+    o.color = coloring(c.str("color"));
     o.contacts = c.boolean("contacts");
     o.forces = c.boolean("forces");
     o.rattlers = c.boolean("rattlers");
@@ -88,20 +88,7 @@ viz::RenderStyle to_style(const PictureOptions& o) {
     viz::RenderStyle s;
     s.width = o.width;
     s.height = o.height;
-    if (o.color == "pressure")
-        s.color_by = viz::ColorBy::Pressure;
-    else if (o.color == "z")
-        s.color_by = viz::ColorBy::Coordination;
-    else if (o.color == "nonaffine")
-        s.color_by = viz::ColorBy::NonAffine;
-    else if (o.color == "fixed")
-        s.color_by = viz::ColorBy::Fixed;
-    else if (o.color == "rigid")
-        s.color_by = viz::ColorBy::Rigid;
-    else if (o.color == "d2min")
-        s.color_by = viz::ColorBy::D2min;
-    else
-        s.color_by = viz::ColorBy::Species;
+    s.color_by = o.color.by;
     s.contacts = o.forces     ? viz::ContactMode::ForceChains
                  : o.contacts ? viz::ContactMode::Network
                               : viz::ContactMode::None;
@@ -211,12 +198,7 @@ void plot_png(Renderer& r, const std::vector<HistoryPoint>& history, const std::
     s.name = y;
     for (const auto& h : history) {
         s.x.push_back(h.strain);
-        s.y.push_back(y == "sigma_xy"   ? h.sigma_xy
-                      : y == "pressure" ? h.pressure
-                      : y == "energy"   ? h.energy
-                      : y == "z"        ? h.z
-                      : y == "phi"      ? h.phi
-                                        : static_cast<double>(h.n_contacts));
+        s.y.push_back(plot_value(h, y));
     }
     // Noise shown as zero: on a linear axis the y range contains 0 and spans at least the
     // quantity's floor, and a plot of noise only says so in its title.
@@ -253,7 +235,7 @@ void Outputs::open_movie(const std::string& path, const PictureOptions& o, int f
     rp.style = to_style(o);
     rp.style.force_range = {0, 0};
     // Colourings against an earlier frame follow the run frame by frame.
-    if (o.color == "d2min" || o.color == "nonaffine") rp.reference = viz::ReferenceFrame::Previous;
+    if (o.color.against_previous) rp.reference = viz::ReferenceFrame::Previous;
     std::unique_ptr<FrameSink> sink;
     std::function<std::string()> summary;
     const bool sequence =

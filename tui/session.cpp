@@ -1,6 +1,7 @@
 // Session core: dispatch, printing, the worker hand-off and the live sink.
 #include "tui/session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <thread>
@@ -18,17 +19,8 @@ bool is_shear_protocol(const std::string& p) {
 }
 
 HistoryPoint history_point(const Frame& f) {
-    HistoryPoint h;
-    h.strain = f.obs.gamma - f.strain_origin;  // applied strain, what plots put on the x axis
-    h.gamma = f.obs.gamma;
-    h.sigma_xy = f.obs.sigma_xy;
-    h.pressure = f.obs.pressure;
-    h.energy = f.obs.energy;
-    h.z = f.obs.z;
-    h.phi = f.obs.phi;
-    h.n_contacts = f.obs.n_contacts;
-    h.plastic = f.plastic_event;
-    return h;
+    // Applied strain: what plots put on the x axis.
+    return HistoryPoint(record_of(f, f.dgamma, f.step), f.strain_origin);
 }
 
 void MemoryFrames::add(FramePtr f) {
@@ -160,7 +152,7 @@ FramePtr Session::current_frame() {
     std::lock_guard lock(state_mutex_);
     if (!config_) return nullptr;
     if (!current_) {
-        EnergyModel model(make_potential(params_.alpha, params_.eps), params_.skin);
+        EnergyModel model = make_energy_model(params_.model);
         Configuration c = *config_;
         auto fr = build_frame(c, model, last_protocol_, frame_counter_, last_step_);
         fr->strain_origin = strain_origin_;
@@ -217,50 +209,47 @@ void Session::check_writable(const std::string& path, bool force, const std::str
 }
 
 void Session::execute(const Command& c) {
-    const std::string& n = c.name;
-    // Job control works while busy.
-    if (n == "pause" || n == "resume" || n == "stop") {
-        if (!worker_.running()) {
-            print(n + ": nothing is running");
-            return;
-        }
-        if (n == "pause") worker_.control().pause();
-        if (n == "resume") worker_.control().resume();
-        if (n == "stop") worker_.control().request_stop();
-        print(n == "pause" ? "paused" : n == "resume" ? "resumed" : "stopping");
-        return;
+    JAM_ASSERT(c.spec != nullptr, "Session::execute: a Command comes from parse_statement");
+    const CommandSpec& spec = *c.spec;
+    if (spec.run == nullptr) throw InputError(c.name + ": not available in this context");
+    if (spec.check) {
+        std::vector<std::string> problems;
+        spec.check(c, problems);
+        throw_if_problems(problems, c.name);
     }
-    if (n == "wait") return wait();
-    if (n == "status" || (n == "show" && !c.args.empty() && c.args[0].text == "progress"))
-        return cmd_status(c);
-    if (n == "show") return cmd_show(c);
-    if (n == "quit") {
-        if (worker_.running()) worker_.control().request_stop();
-        return;
-    }
-    require_idle(n);
-    if (n == "packing random") return cmd_packing(c);
-    if (n == "inspect particle" || n == "inspect contact") return cmd_inspect(c);
-    if (n == "set") return cmd_set_param(c);
-    if (n == "frame") return cmd_frame(c);
-    if (n.rfind("analyze ", 0) == 0) return cmd_analyze(c);
-    if (n == "minimize") return cmd_minimize(c);
-    if (n == "set phi") return cmd_set_phi(c);
-    if (n == "train") return cmd_train(c, false);
-    if (n == "jam") return cmd_train(c, true);
-    if (n == "prepare") return cmd_prepare(c);
-    if (n == "shear") return cmd_shear(c);
-    if (n == "phij") return cmd_phij(c);
-    if (n == "modulus") return cmd_modulus(c);
-    if (n == "sweep") return cmd_sweep(c);
-    if (n == "load") return cmd_load(c);
-    if (n == "save") return cmd_save(c, false);
-    if (n == "export") return cmd_save(c, true);
-    if (n == "dump") return cmd_dump(c);
-    if (n == "record") return cmd_record(c);
-    if (n == "render") return cmd_render(c);
-    if (n == "plot") return cmd_plot(c);
-    throw InputError(n + ": not available in this context");
+    if (!spec.while_busy) require_idle(c.name);
+    (this->*spec.run)(c);
+}
+
+// ---- job control (works while busy) ----
+
+bool Session::job_running(const Command& c) {
+    if (!worker_.running()) print(c.name + ": nothing is running");
+    return worker_.running();
+}
+
+void Session::cmd_pause(const Command& c) {
+    if (!job_running(c)) return;
+    worker_.control().pause();
+    print("paused");
+}
+
+void Session::cmd_resume(const Command& c) {
+    if (!job_running(c)) return;
+    worker_.control().resume();
+    print("resumed");
+}
+
+void Session::cmd_stop(const Command& c) {
+    if (!job_running(c)) return;
+    worker_.control().request_stop();
+    print("stopping");
+}
+
+void Session::cmd_wait(const Command&) { wait(); }
+
+void Session::cmd_quit(const Command&) {
+    if (worker_.running()) worker_.control().request_stop();
 }
 
 // ---- jobs ----
@@ -272,7 +261,7 @@ void Session::launch(const Command& c, std::function<void(Job&)> body, bool need
         std::lock_guard lock(state_mutex_);
         if (config_) job->config = *config_;
         job->start_gamma = job->config.box.strain();
-        job->ctx.model = EnergyModel(make_potential(params_.alpha, params_.eps), params_.skin);
+        job->ctx.model = make_energy_model(params_.model);
         job->ctx.frame_counter = frame_counter_;
     }
     job->ctx.fire = params_.fire;
@@ -284,9 +273,15 @@ void Session::launch(const Command& c, std::function<void(Job&)> body, bool need
     live_->begin();
     last_stopped_ = false;
     const bool async = async_;
-    worker_.start(c.name, [this, job, async, name = c.name, body = std::move(body)] {
+    worker_.start(c.name, [this, job, async, name = c.name, spec = c.spec,
+                           body = std::move(body)] {
         try {
             body(*job);
+            for (const auto& [k, v] : job->results)  // `check` knows only the declared ones
+                JAM_ASSERT(std::find(spec->results.begin(), spec->results.end(), k) !=
+                               spec->results.end(),
+                           "a result variable must be declared in its command's .results "
+                           "(tui/commands.cpp)");
         } catch (const std::exception& e) {
             live_->take_frames();
             {

@@ -1,5 +1,7 @@
 // Executors that read and write files or pictures: load, save, export, dump, record, render,
 // plot. The formats themselves live in jam_io and jam_viz (outputs_*.cpp).
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -10,12 +12,71 @@
 
 namespace jam::tui {
 
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return ext;
+}
+
+}  // namespace
+
+// ---- checks of the file names a command writes (before anything runs, and by --check) ----
+
+namespace {
+void picture_file_problems(const std::string& file, std::vector<std::string>& p) {
+    const std::string e = lower_extension(file);
+    if (e != ".png" && e != ".jpg" && e != ".jpeg")
+        p.push_back("'" + file + "' is not a picture file name (.png, or .jpg / .jpeg)");
+}
+}  // namespace
+
+void Session::check_render_file(const Command& c, std::vector<std::string>& p) {
+    if (!c.args.empty()) picture_file_problems(c.args[0].text, p);  // render FILE
+}
+
+void Session::check_plot_file(const Command& c, std::vector<std::string>& p) {
+    if (c.args.size() > 1) picture_file_problems(c.args[1].text, p);  // plot Y [FILE]
+}
+
+void Session::check_movie_file(const Command& c, std::vector<std::string>& p) {
+    if (c.args.empty() || c.args[0].text == "stop") return;
+    const std::string& path = c.args[0].text;
+    static const std::vector<std::string> movies = {".mp4", ".webm", ".gif", ".mkv", ".apng",
+                                                    ".png"};
+    if (path.find('%') == std::string::npos &&
+        std::find(movies.begin(), movies.end(), lower_extension(path)) == movies.end())
+        p.push_back("'" + path +
+                    "' is not a movie file name (.mp4, .webm, .gif, .mkv, .apng) or a PNG "
+                    "frame pattern (frames/f_%04d.png)");
+}
+
+void Session::check_run_file(const Command& c, std::vector<std::string>& p) {
+    if (c.args.empty() || c.args[0].text == "stop") return;
+    const std::string& path = c.args[0].text;
+    const std::string ext = lower_extension(path);
+    if (ext != ".h5" && ext != ".h5md" && ext != ".hdf5")
+        p.push_back("'" + path + "' is not a run file name (.h5, .h5md or .hdf5)");
+}
+
+void Session::check_file_format(const Command& c, std::vector<std::string>& p) {
+    if (c.args.empty() || (c.has("format") && c.str("format") != "auto")) return;
+    try {
+        (void)format_from_path(c.args[0].text, "auto", c.name);
+    } catch (const std::exception& e) {
+        std::string m = e.what();
+        const std::string prefix = c.name + ": ";
+        p.push_back(m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
+    }
+}
+
 Metadata Session::metadata() const {
     Metadata m;
     m.script = script_text_;
     m.numbers = {{"ftol", params_.fire.ftol},       {"box_tol", params_.fire.box_tol},
-                 {"alpha", params_.alpha},          {"eps", params_.eps},
-                 {"skin", params_.skin},
+                 {"alpha", params_.model.alpha},    {"eps", params_.model.eps},
+                 {"skin", params_.model.skin},
                  {"max_iterations", static_cast<double>(params_.fire.max_iterations)}};
     m.texts = {{"algorithm", params_.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
                {"minimizer", minimizer_name(params_.newton)},
@@ -81,7 +142,7 @@ void Session::cmd_load(const Command& c) {
     }
 }
 
-void Session::cmd_save(const Command& c, bool export_form) {
+void Session::save_or_export(const Command& c, bool export_form) {
     const std::string& path = c.args[0].text;
     const std::string what = export_form ? "export" : "save";
     const FramePtr f = current_frame();
@@ -161,10 +222,10 @@ void Session::cmd_render(const Command& c) {
     const PictureOptions o = picture_options(c);
     // color=d2min|nonaffine compare with the frame before the current one of the run.
     FramePtr reference;
-    if (o.color == "d2min" || o.color == "nonaffine") {
+    if (o.color.against_previous) {
         std::lock_guard lock(state_mutex_);
         if (!frames_ || frame_pos_ < 1)
-            throw InputError("render: color=" + o.color +
+            throw InputError("render: color=" + std::string(o.color.name) +
                              " compares with the previous frame of a run: load a run file (or "
                              "run shear) and pick a frame after the first with `frame N`");
         reference = frames_->get(frame_pos_ - 1);
@@ -191,12 +252,7 @@ void Session::cmd_plot(const Command& c) {
     std::vector<double> xs, ys;
     for (const auto& p : h) {
         xs.push_back(p.strain);
-        ys.push_back(y == "sigma_xy"   ? p.sigma_xy
-                     : y == "pressure" ? p.pressure
-                     : y == "energy"   ? p.energy
-                     : y == "z"        ? p.z
-                     : y == "phi"      ? p.phi
-                                       : static_cast<double>(p.n_contacts));
+        ys.push_back(plot_value(p, y));
     }
     BrailleOptions o;
     o.cols = static_cast<int>(c.integer("width"));

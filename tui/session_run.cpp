@@ -59,12 +59,12 @@ std::string minimizer_text(double v) { return v != 0 ? "fire+newton" : "fire"; }
 
 const std::vector<PhysicsSetting>& physics_settings() {
     static const std::vector<PhysicsSetting> table = {
-        {"alpha", [](const SessionParams& s) { return s.alpha; },
-         [](SessionParams& s, double v) { s.alpha = v; }, plain},
-        {"eps", [](const SessionParams& s) { return s.eps; },
-         [](SessionParams& s, double v) { s.eps = v; }, plain},
-        {"skin", [](const SessionParams& s) { return s.skin; },
-         [](SessionParams& s, double v) { s.skin = v; }, plain},
+        {"alpha", [](const SessionParams& s) { return s.model.alpha; },
+         [](SessionParams& s, double v) { s.model.alpha = v; }, plain},
+        {"eps", [](const SessionParams& s) { return s.model.eps; },
+         [](SessionParams& s, double v) { s.model.eps = v; }, plain},
+        {"skin", [](const SessionParams& s) { return s.model.skin; },
+         [](SessionParams& s, double v) { s.model.skin = v; }, plain},
         {"ftol", [](const SessionParams& s) { return s.fire.ftol; },
          [](SessionParams& s, double v) { s.fire.ftol = v; }, plain},
         {"box_tol", [](const SessionParams& s) { return s.fire.box_tol; },
@@ -394,7 +394,7 @@ void Session::restore_checkpoint(const io::Checkpoint& ck, const std::string& pr
 }
 #endif
 
-void Session::cmd_train(const Command& c, bool jam_only) {
+void Session::train_or_jam(const Command& c, bool jam_only) {
     TrainingParams p;
     if (!jam_only && c.has("continue")) {
 #if JAM_TUI_HAVE_IO
@@ -498,25 +498,36 @@ void Session::cmd_prepare(const Command& c) {
     });
 }
 
+namespace {
+bool is_cyclic(const Command& c) {
+    return c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
+}
+}  // namespace
+
+void Session::check_shear(const Command& c, std::vector<std::string>& p) {
+    if (c.has("continue")) return;  // a continued run takes all from its checkpoint
+    const bool cyclic = is_cyclic(c);
+    if (cyclic && !c.has("amplitude")) p.push_back("cyclic shear needs amplitude=A");
+    if (cyclic && c.has("to")) p.push_back("cyclic: `to` does not apply (use cycles=)");
+    if (!cyclic && !c.has("to"))
+        p.push_back("needs to=STRAIN (the applied strain of the run), or `cyclic amplitude=A`");
+    if (!cyclic && c.has("amplitude")) p.push_back("amplitude= needs the word cyclic");
+}
+
 void Session::cmd_shear(const Command& c) {
     if (c.has("continue")) return shear_continue(c);
     ShearParams p;
-    const bool cyclic = c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
+    const bool cyclic = is_cyclic(c);
     auto& s = p.schedule;
     if (c.has("dgamma")) s.fixed_dgamma = c.number("dgamma");
     s.dgamma_first = c.number("dgamma_first");
     s.gamma_switch = c.number("gamma_switch");
     s.dgamma_max = c.number("dgamma_max");
     s.per_decade = static_cast<int>(c.integer("per_decade"));
-    if (cyclic) {
-        if (!c.has("amplitude")) throw InputError("shear cyclic: needs amplitude=A");
+    if (cyclic) {  // check_shear: amplitude given, to not
         s.amplitude = c.number("amplitude");
         s.cycles = static_cast<int>(c.integer("cycles"));
-        if (c.has("to")) throw InputError("shear cyclic: `to` does not apply (use cycles=)");
-    } else {
-        if (!c.has("to"))
-            throw InputError("shear: needs to=GAMMA (the strain to add), or `cyclic amplitude=A`");
-        if (c.has("amplitude")) throw InputError("shear: amplitude= needs the word cyclic");
+    } else {  // check_shear: to given, amplitude not
         s.gamma_max = c.number("to");
     }
     if (c.has("pressure")) p.pressure = c.number("pressure");
@@ -565,19 +576,7 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
         job.stopped = r.stopped;
         const double origin = r.strain_origin;
         job.strain_origin = origin;
-        for (const ShearRecord& rec : r.records) {
-            HistoryPoint h;
-            h.strain = rec.gamma - origin;  // applied strain
-            h.gamma = rec.gamma;
-            h.sigma_xy = rec.sigma_xy;
-            h.pressure = rec.pressure;
-            h.energy = rec.energy;
-            h.z = rec.z;
-            h.phi = rec.phi;
-            h.n_contacts = rec.n_contacts;
-            h.plastic = rec.plastic;
-            job.history.push_back(h);
-        }
+        for (const ShearRecord& rec : r.records) job.history.emplace_back(rec, origin);
         int plastic = 0;
         long fire_iterations = 0, newton_solves = 0;  // the relaxation of the start included
         for (size_t k = 0; k < r.records.size(); ++k) {

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "engine/errors.hpp"
+#include "engine/mean_error.hpp"
 #include "engine/measure.hpp"
 #include "engine/protocols/analysis.hpp"
 #include "engine/protocols/linear_response.hpp"
@@ -38,9 +39,7 @@ std::vector<std::string> SweepParams::problems() const {
         for (auto& s : shear.problems()) out.push_back(s);
     for (double g : phij_gammas)
         if (!(g >= 0)) out.push_back("phi_J(gamma) strains must be >= 0");
-    if (!(alpha > 1)) out.push_back("alpha must be > 1");
-    if (!(eps > 0)) out.push_back("eps must be > 0");
-    if (!(skin > 0)) out.push_back("skin must be > 0");
+    for (auto& s : model.problems()) out.push_back(s);
     if (np_pressure && !(*np_pressure > 0)) out.push_back("np pressure must be positive");
     return out;
 }
@@ -88,7 +87,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
     res.seed = spec.seed;
     res.phi_max = spec.phi_max;
     ProtocolContext ctx;
-    ctx.model = EnergyModel(make_potential(p.alpha, p.eps), p.skin);
+    ctx.model = make_energy_model(p.model);
     ctx.fire = p.fire;
     ctx.newton = p.newton;
     ctx.control = control;
@@ -215,27 +214,6 @@ std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const Ru
     return out;
 }
 
-namespace {
-
-struct MeanErr {
-    double sum = 0, sum2 = 0;
-    int n = 0;
-    void add(double x) {
-        if (!std::isfinite(x)) return;
-        sum += x;
-        sum2 += x * x;
-        ++n;
-    }
-    double mean() const { return n ? sum / n : NAN; }
-    double err() const {
-        if (n < 2) return NAN;
-        const double m = mean();
-        return std::sqrt(std::max(0.0, (sum2 / n - m * m)) * n / (n - 1) / n);
-    }
-};
-
-}  // namespace
-
 std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
     std::map<std::pair<double, double>, std::vector<const StatePoint*>> groups;
     std::map<std::pair<double, double>, std::vector<double>> phij0;
@@ -252,7 +230,7 @@ std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
         a.phi_max = key.first;
         a.dphi = key.second;
         a.count = static_cast<int>(pts.size());
-        MeanErr pj, pr, gh, gs, en, z, sy, gx;
+        MeanError pj, pr, gh, gs, en, z, sy, gx;
         for (double v : phij0[key]) pj.add(v);
         for (const StatePoint* s : pts) {
             pr.add(s->pressure);
@@ -338,18 +316,18 @@ void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {
 }
 
 void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi_j0,dphi,step,gamma,dgamma,sigma_xy,pressure,energy,phi,z,"
-          "n_contacts,n_rattlers,contacts_made,contacts_broken,plastic,iterations,stop_reason\n";
-    os << std::setprecision(17);
+    os << "replica,phi_max,phi_j0,dphi";
+    for (const ShearRecordField& f : shear_record_fields())
+        if (f.in_csv) os << ',' << f.name;
+    os << '\n' << std::setprecision(17);
     for (const ReplicaResult& r : results)
         for (const StatePoint& s : r.points)
-            for (const ShearRecord& k : s.shear)
-                os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << s.dphi << ','
-                   << k.step << ',' << k.gamma << ',' << k.dgamma << ',' << k.sigma_xy << ','
-                   << k.pressure << ',' << k.energy << ',' << k.phi << ',' << k.z << ','
-                   << k.n_contacts << ',' << k.n_rattlers << ',' << k.contacts_made << ','
-                   << k.contacts_broken << ',' << k.plastic << ',' << k.iterations << ','
-                   << k.stop_reason << '\n';
+            for (const ShearRecord& k : s.shear) {
+                os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << s.dphi;
+                for (const ShearRecordField& f : shear_record_fields())
+                    if (f.in_csv) visit_field(k, f, [&](const auto& v) { os << ',' << v; });
+                os << '\n';
+            }
 }
 
 void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
@@ -370,13 +348,18 @@ void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& resu
 }
 
 void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi_j0,step,gamma,phi,pressure,sigma_xy,energy,z,iterations\n"
-       << std::setprecision(17);
+    static const char* const columns[] = {"step",     "gamma",  "phi", "pressure",
+                                          "sigma_xy", "energy", "z",   "iterations"};
+    os << "replica,phi_max,phi_j0";
+    for (const char* c : columns) os << ',' << c;
+    os << '\n' << std::setprecision(17);
     for (const ReplicaResult& r : results)
-        for (const ShearRecord& k : r.np_shear)
-            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << k.step << ','
-               << k.gamma << ',' << k.phi << ',' << k.pressure << ',' << k.sigma_xy << ','
-               << k.energy << ',' << k.z << ',' << k.iterations << '\n';
+        for (const ShearRecord& k : r.np_shear) {
+            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0;
+            for (const char* c : columns)
+                visit_field(k, shear_record_field(c), [&](const auto& v) { os << ',' << v; });
+            os << '\n';
+        }
 }
 
 }  // namespace jam
