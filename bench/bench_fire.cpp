@@ -1,7 +1,10 @@
 // Benchmark of the engine core (issue 2): FIRE from random starts at phi = 0.85 and 0.90 to mean
 // |f| < 1e-14, N = 1156, one core. Prints per-iteration cost, iterations (median over seeds), and
 // the cost per particle at larger N.
-//   bench_fire [--seeds K] [--dt DT] [--large]      (--large adds N = 1e4 and 1e5)
+//   bench_fire [--seeds K] [--dt DT] [--bitzek] [--style jamscope|lammps] [--norm mean|two]
+//              [--ftol X] [--large]      (--large adds N = 1e4 and 1e5)
+// --style lammps is FireParams::lammps() (LAMMPS `min_style fire` step for step); --norm two
+// --ftol X stops where LAMMPS' `minimize 0 X ...` does. bench/lammps_reference/ has LAMMPS' side.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,6 +24,7 @@ struct Run {
     long iterations;
     double us_per_iter;
     double mean_force;
+    double energy;
     std::string reason;
     long builds;
 };
@@ -44,8 +48,14 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
         std::printf("    force kernel: %.2f us per call, %zu pairs in list\n", us,
                     model.neighbor_list().pairs().size());
     }
-    return {r.iterations, 1e6 * s / std::max(1L, r.iterations), r.mean_force, to_string(r.reason),
-            r.list_builds};
+    Run out;
+    out.iterations = r.iterations;
+    out.us_per_iter = 1e6 * s / std::max(1L, r.iterations);
+    out.mean_force = r.mean_force;
+    out.energy = r.energy;
+    out.reason = to_string(r.reason);
+    out.builds = r.list_builds;
+    return out;
 }
 
 static double median(std::vector<double> v) {
@@ -59,23 +69,42 @@ int main(int argc, char** argv) {
     int seeds = 5;
     bool large = false;
     FireParams fp;
+    auto usage = [] {
+        std::fprintf(stderr,
+                     "usage: bench_fire [--seeds K] [--dt DT] [--bitzek] [--style jamscope|lammps] "
+                     "[--norm mean|two] [--ftol X] [--large]\n");
+        return 2;
+    };
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
+        const std::string a = argv[i];
+        const bool has_value = i + 1 < argc;
+        if (a == "--seeds" && has_value) {
             seeds = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--dt") && i + 1 < argc)
+        } else if (a == "--dt" && has_value) {
             fp.dt = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--bitzek"))
+        } else if (a == "--ftol" && has_value) {
+            fp.ftol = std::atof(argv[++i]);
+        } else if (a == "--style" && has_value) {
+            const std::string v = argv[++i];
+            if (v != "lammps" && v != "jamscope") return usage();
+            fp.step = v == "lammps" ? FireStep::Lammps : FireStep::Jamscope;
+        } else if (a == "--norm" && has_value) {
+            const std::string v = argv[++i];
+            if (v != "two" && v != "mean") return usage();
+            fp.ftol_norm = v == "two" ? ForceNorm::Two : ForceNorm::Mean;
+        } else if (a == "--bitzek") {
             fp.variant = FireVariant::Bitzek;
-        else if (!std::strcmp(argv[i], "--large"))
+        } else if (a == "--large") {
             large = true;
-        else {
-            std::fprintf(stderr, "usage: bench_fire [--seeds K] [--dt DT] [--bitzek] [--large]\n");
-            return 2;
+        } else {
+            return usage();
         }
     }
-    std::printf("FIRE %s, dt = %g, dt_max = %g, ftol = %g\n",
-                fp.variant == FireVariant::Fire2 ? "2.0" : "Bitzek", fp.dt,
-                fp.dt * fp.dt_max_factor, fp.ftol);
+    std::printf("FIRE %s%s, dt = %g, dt_max = %g, ftol = %g (%s)\n",
+                fp.variant == FireVariant::Fire2 ? "2.0" : "Bitzek",
+                fp.step == FireStep::Lammps ? " (LAMMPS step)" : "", fp.dt,
+                fp.dt * fp.dt_max_factor, fp.ftol,
+                fp.ftol_norm == ForceNorm::Two ? "|F|_2" : "mean |f|");
     double us_n1156 = 0;
     for (double phi : {0.90, 0.85}) {
         std::vector<double> its, us;
@@ -84,9 +113,10 @@ int main(int argc, char** argv) {
             its.push_back(r.iterations);
             us.push_back(r.us_per_iter);
             std::printf(
-                "  N=1156 phi=%.2f seed=%d: %ld iterations, %.2f us/iter, mean|f| = %.2e, %s, %ld "
-                "list builds\n",
-                phi, s, r.iterations, r.us_per_iter, r.mean_force, r.reason.c_str(), r.builds);
+                "  N=1156 phi=%.2f seed=%d: %ld iterations, %.2f us/iter, mean|f| = %.2e, U = "
+                "%.15g, %s, %ld list builds\n",
+                phi, s, r.iterations, r.us_per_iter, r.mean_force, r.energy, r.reason.c_str(),
+                r.builds);
         }
         std::printf(
             "N=1156 phi=%.2f: median %.0f iterations, median %.2f us/iteration (CPU time)\n", phi,

@@ -39,6 +39,8 @@ std::vector<std::string> FireParams::problems() const {
     if (n_neg_max < 1) out.push_back("n_neg_max must be >= 1");
     if (!(max_step > 0)) out.push_back("max_step must be positive");
     if (max_iterations < 0) out.push_back("max_iterations must be >= 0");
+    if (step == FireStep::Lammps && variant != FireVariant::Fire2)
+        out.push_back("the LAMMPS step is FIRE 2.0's: variant must be Fire2");
     return out;
 }
 
@@ -169,6 +171,57 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
 
     double* const vp = v.data();
     double* const fpp = f.data();
+    // FireStep::Lammps (fire.hpp): the step of LAMMPS' MinFire::iterate, integrator
+    // eulerimplicit, from the reductions P = F.v, |F|^2, |v|^2 of this iteration. Leaves the
+    // positions displaced (the caller evaluates the forces); false: too many P <= 0 in a row.
+    const bool lammps = prm.step == FireStep::Lammps;
+    auto lammps_step = [&](double power, double f2, double v2, long iter) {
+        bool mix = false;
+        double scale1 = 1, scale2 = 0;
+        const bool reset = !(power > 0);
+        if (!reset) {
+            ++n_pos;
+            n_neg = 0;
+            mix = true;  // the mixing factors use alpha and |v| from before this step
+            scale1 = 1.0 - alpha;
+            scale2 = f2 <= 1e-20 ? 0.0 : alpha * std::sqrt(v2 / f2);
+            if (n_pos > prm.n_delay) {  // LAMMPS: ntimestep - last_negative > delaystep
+                dt = std::min(dt * prm.f_inc, dt_max);
+                alpha *= prm.f_alpha;
+            }
+        } else {
+            n_pos = 0;
+            // LAMMPS counts steps from 1: no shrink while ntimestep - start < delaystep.
+            if (!(prm.initial_delay && iter + 1 < prm.n_delay)) {
+                alpha = prm.alpha0;
+                if (dt * prm.f_dec >= dt_min) dt *= prm.f_dec;
+            }
+            if (++n_neg > prm.n_neg_max) return false;
+            if (v2 > 0) {  // half step back with the new dt; v = 0 would not move anything
+                dx = -0.5 * dt * v;
+                sys.displace(dx);
+                energy = sys.forces(f);  // LAMMPS evaluates afresh after every reset (flagv0)
+            }
+            v.setZero();
+        }
+        // dmax: the largest |component| of the velocity before the update (after a reset, of
+        // the first velocity dt F) limits this step's time step dtv; dt itself is kept.
+        double vmax = 0;
+        if (reset)
+            for (Eigen::Index j = 0; j < ndof; ++j) vmax = std::max(vmax, std::abs(dt * fpp[j]));
+        else
+            for (Eigen::Index j = 0; j < ndof; ++j) vmax = std::max(vmax, std::abs(vp[j]));
+        double dtv = dt;
+        if (dtv * vmax > prm.max_step) dtv = prm.max_step / vmax;
+        double* const dxp = dx.data();
+        for (Eigen::Index j = 0; j < ndof; ++j) {
+            vp[j] += dtv * fpp[j];
+            if (mix) vp[j] = scale1 * vp[j] + scale2 * fpp[j];
+            dxp[j] = dtv * vp[j];
+        }
+        sys.displace(dx);
+        return true;
+    };
     for (;; ++it) {
         // One pass for every reduction this iteration needs, in kLanes interleaved partial sums
         // added in a fixed order: the same bits on every run, and no single chain of dependent
@@ -203,11 +256,16 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
             res.reason = StopReason::NonFinite;
             break;
         }
-        if (fp2 < ftol2n * n && sys.box_converged(prm.box_tol)) {
-            if (fp2 <= ftol2n || exact_mean() < prm.ftol) {
-                res.reason = StopReason::Converged;
-                break;
+        if (prm.ftol_norm == ForceNorm::Mean) {
+            if (fp2 < ftol2n * n && sys.box_converged(prm.box_tol)) {
+                if (fp2 <= ftol2n || exact_mean() < prm.ftol) {
+                    res.reason = StopReason::Converged;
+                    break;
+                }
             }
+        } else if (f2 < prm.ftol * prm.ftol && sys.box_converged(prm.box_tol)) {
+            res.reason = StopReason::Converged;
+            break;
         }
         if (handover > 0 && handover_reached(fp2)) {
             res.handed_over = true;
@@ -234,6 +292,14 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
             break;
         }
 
+        if (lammps) {
+            if (!lammps_step(power, f2, v2, it)) {
+                res.reason = StopReason::Stalled;
+                break;
+            }
+            energy = sys.forces(f);
+            continue;
+        }
         if (power > 0) {
             ++n_pos;
             n_neg = 0;

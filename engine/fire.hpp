@@ -11,8 +11,8 @@
 //   moves particles affinely. Removes residual shear stress.
 // - constant pressure P0: coordinate L_x (isotropic scaling), minimising H = U + P0 A; force
 //   -dH/dL_x = (2A/L_x)(P - P0).
-// Convergence: mean |f_j| < ftol (paper: 1e-14) and, per box dof, |sigma_xy| < box_tol and
-// |P - P0| < box_tol.
+// Convergence: mean |f_j| < ftol (paper: 1e-14; or |F|_2 < ftol, see ForceNorm) and, per box
+// dof, |sigma_xy| < box_tol and |P - P0| < box_tol.
 #pragma once
 
 #include <functional>
@@ -31,9 +31,33 @@ const char* to_string(StopReason r);
 
 enum class FireVariant { Fire2, Bitzek };
 
+// How a FIRE 2.0 step is taken.
+// - Jamscope (default; the project's tests and stored reproduction data depend on its bits):
+//   mixing with |v| after the velocity update, alpha shrunk before it is used, dt = max(dt f_dec,
+//   dt_min), forces after a half step back taken from before it, the displacement cap scales the
+//   step dt v to a Euclidean length max_step per particle.
+// - Lammps: LAMMPS `min_style fire` (src/min_fire.cpp, Guenole and Bitzek's FIRE 2.0 as shipped
+//   in LAMMPS 2020-2022, Debian 12's 20220106) with integrator eulerimplicit, halfstepback yes:
+//   * mixing v <- (1 - alpha) v + alpha |v| F/|F| with |v| and alpha from before this step's
+//     velocity update and dt growth (scale1, scale2), no mixing term when |F|^2 <= 1e-20
+//     (the (1 - alpha) damping stays), no mixing on a reset step;
+//   * on P = F.v <= 0: dt *= f_dec only if the result stays >= dt_min (else dt is kept), no
+//     shrink during the first n_delay - 1 steps (initial_delay), half step back by dt/2 v with
+//     the new dt, then v = 0 and the forces evaluated afresh at the stepped-back positions;
+//   * dmax (= max_step): this step's dt_v = min(dt, max_step / v_max), v_max the largest
+//     |component| of the velocity before the update (of dt F after a reset), and dt_v is used
+//     for both the velocity and the position update (x += dt_v v); dt itself is not changed.
+enum class FireStep { Jamscope, Lammps };
+
+// The force measure `ftol` bounds. Mean: mean per-particle |f_j| (the paper's, 1e-14); Two: the
+// 2-norm of the whole force vector (box forces included), LAMMPS' `min_modify norm two` default.
+enum class ForceNorm { Mean, Two };
+
 struct FireParams {
     FireVariant variant = FireVariant::Fire2;
-    double ftol = 1e-14;     // mean per-particle |f| (eps/sigma_S) to stop at
+    FireStep step = FireStep::Jamscope;  // FIRE 2.0 only (see FireStep)
+    ForceNorm ftol_norm = ForceNorm::Mean;
+    double ftol = 1e-14;     // force (eps/sigma_S, in ftol_norm) to stop at
     double box_tol = 1e-14;  // |sigma_xy| and |P - P0| (eps/sigma_S^2) with box dofs
     long max_iterations = 20'000'000;
     double dt = 0.05;             // initial time step (tuned, see bench/bench_fire)
@@ -49,6 +73,18 @@ struct FireParams {
     double max_step = 0.1;        // displacement cap per particle and step (sigma_S)
     long stall_window = 500'000;  // iterations without a 1% improvement of |F| -> Stalled
     std::vector<std::string> problems() const;
+
+    // LAMMPS `min_style fire` with all its defaults (integrator eulerimplicit, dmax 0.1,
+    // delaystep 20, dtgrow 1.1, dtshrink 0.5, alpha0 0.25, alphashrink 0.99, tmax 10, tmin 0.02,
+    // halfstepback yes, initialdelay yes, vdfmax 2000) and `timestep` dt: the numbers are the
+    // defaults above, the step is FireStep::Lammps. The stop rule stays mean |f_j| < ftol; set
+    // ftol_norm = Two and ftol to LAMMPS' `minimize` ftol to stop where LAMMPS does (with etol 0;
+    // LAMMPS also never stops before its first step, jamscope does on a converged start).
+    static FireParams lammps() {
+        FireParams p;
+        p.step = FireStep::Lammps;
+        return p;
+    }
 };
 
 struct BoxDofs {
