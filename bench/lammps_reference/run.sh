@@ -7,7 +7,8 @@
 # unit masses, timestep 0.05 (jamscope's dt), `minimize 0 FTOL ...` with FTOL = 1e-14 sqrt(N) on
 # the force 2-norm (so rms, hence mean, |f_j| < 1e-14: jamscope's tolerance is implied).
 # One file per start: the start (id species diameter x y), LAMMPS' minimum (x y, wrapped into
-# the box), its energy, force norm, virial pressure tensor, iterations and force evaluations.
+# the box), its energy, force norm, virial pressure tensor, iterations and force evaluations, and
+# the energy and force 2-norm every 25 steps (trace step U |F|_2).
 # Extra starts: STARTS="n:phi:seed ..." run.sh DIR (the N = 1156 comparison of the report).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -43,6 +44,8 @@ for s in $starts; do
         echo "iterations $iters"
         echo "force_evaluations $evals"
         cat "$work/$name.values"
+        # the energy every 25 steps (thermo): how far the trajectories agree step for step
+        awk '/^ *Step PotEng/ {on = 1; next} /^Loop time/ {on = 0} on && NF >= 3 {print "trace", $1, $2, $3}' "$log"
         echo "atoms $n"
         # start atoms (data file) joined with the minimum (dump) by id
         awk 'FNR == 1 {file++} file == 1 && /^Atoms/ {atoms = 1; next}

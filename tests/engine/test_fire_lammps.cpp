@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,6 +17,7 @@
 
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
+#include "engine/observables.hpp"
 #include "support/fixtures.hpp"
 
 using namespace jam;
@@ -33,6 +35,11 @@ struct LammpsMinimum {
     double pxx = 0, pyy = 0, pxy = 0;  // virial pressure tensor (LAMMPS sign: positive = pushing)
     Configuration start;
     Positions minimum;
+    struct TracePoint {
+        long step;
+        double energy, fnorm;
+    };
+    std::vector<TracePoint> trace;  // every 25 steps (LAMMPS thermo) and the last
 };
 
 LammpsMinimum read_reference(const std::filesystem::path& path) {
@@ -62,7 +69,11 @@ LammpsMinimum read_reference(const std::filesystem::path& path) {
             s >> r.fnorm;
         else if (key == "pressure_virial")
             s >> r.pxx >> r.pyy >> r.pxy;
-        else if (key == "atoms") {
+        else if (key == "trace") {
+            LammpsMinimum::TracePoint t{};
+            s >> t.step >> t.energy >> t.fnorm;
+            r.trace.push_back(t);
+        } else if (key == "atoms") {
             s >> r.n;
             Configuration& c = r.start;
             c.box = Box(r.lx, r.ly);
@@ -86,10 +97,13 @@ LammpsMinimum read_reference(const std::filesystem::path& path) {
     return r;
 }
 
+// JAM_LAMMPS_MINIMA (a directory run.sh wrote) replaces the committed references, e.g. for
+// the N = 1156 comparison: STARTS="1156:0.90:1" bench/lammps_reference/run.sh /tmp/m.
 std::vector<LammpsMinimum> references() {
+    const char* dir = std::getenv("JAM_LAMMPS_MINIMA");
     std::vector<std::filesystem::path> files;
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::string(JAM_TEST_DATA_DIR) + "/lammps_minima"))
+    for (const auto& e : std::filesystem::directory_iterator(
+             dir ? std::string(dir) : std::string(JAM_TEST_DATA_DIR) + "/lammps_minima"))
         if (e.path().extension() == ".txt") files.push_back(e.path());
     std::sort(files.begin(), files.end());
     std::vector<LammpsMinimum> out;
@@ -97,24 +111,41 @@ std::vector<LammpsMinimum> references() {
     return out;
 }
 
-// Largest distance between the two packings' disks after removing their mean displacement
-// (FIRE keeps the centre of mass, but the two codes may differ by a drift), minimum image.
-double max_deviation(const Configuration& c, const Positions& other) {
+// Largest distance between the two packings' disks (those with skip[j] false) after removing
+// their mean displacement (FIRE keeps the centre of mass, but the two codes may differ by a
+// drift), minimum image.
+double max_deviation(const Configuration& c, const Positions& other,
+                     const std::vector<bool>& skip = {}) {
     std::vector<Vec2> d(c.size());
     Vec2 mean = Vec2::Zero();
+    int m = 0;
     for (int j = 0; j < c.size(); ++j) {
         d[j] = c.box.minimum_image(Vec2(c.positions.col(j) - other.col(j)));
-        mean += d[j] / c.size();
+        if (skip.empty() || !skip[j]) {
+            mean += d[j];
+            ++m;
+        }
     }
+    mean /= std::max(m, 1);
     double worst = 0;
     for (int j = 0; j < c.size(); ++j)
-        worst = std::max(worst, c.box.minimum_image(Vec2(d[j] - mean)).norm());
+        if (skip.empty() || !skip[j])
+            worst = std::max(worst, c.box.minimum_image(Vec2(d[j] - mean)).norm());
     return worst;
+}
+
+// Rattlers of the packing c (no force holds them: where they stop depends on the path, not on
+// the minimum).
+std::vector<bool> rattlers(Configuration c) {
+    EnergyModel m;
+    return find_rattlers(c.size(), m.contacts(c));
 }
 
 // State tolerances. Two minima of the same basin found to |F|_2 ~ 1e-13 differ by about |F|
 // over the softest stiffness; different basins of a phi = 0.90 packing differ by 1e-3 or more.
-constexpr double kPositionTol = 1e-8;    // sigma_S
+constexpr long kTraceEvery = 25;         // LAMMPS thermo interval in run.sh
+constexpr long kStepForStep = 1000;      // steps over which the energies must agree to 1e-8
+constexpr double kPositionTol = 1e-8;    // sigma_S, rattlers left out
 constexpr double kEnergyRelTol = 1e-11;  // relative
 constexpr double kStressRelTol = 1e-9;   // relative to the pressure
 
@@ -128,22 +159,65 @@ TEST(FireLammps, ReferencesArePresent) {
     }
 }
 
+// A minimisation from the reference's start with the reference's stop rule, and how far its
+// energy follows LAMMPS' every 25 steps: the first step at which they differ by more than
+// 1e-8 (relative), -1 if never.
+struct TracedRun {
+    Configuration c;
+    FireResult result;
+    long first_apart = -1;
+    double worst = 0;  // largest relative energy difference at a common trace step
+};
+
+TracedRun run_traced(const LammpsMinimum& ref, FireParams p) {
+    TracedRun out;
+    out.c = ref.start;
+    EnergyModel model;
+    p.ftol_norm = ForceNorm::Two;
+    p.ftol = ref.ftol_two;
+    std::vector<std::pair<long, double>> energies;  // (iteration, U) every 25 iterations
+    out.result = minimize_fire(
+        out.c, model, p, {}, nullptr,
+        [&](long it, double, double u) {
+            energies.emplace_back(it, u);
+            return true;
+        },
+        kTraceEvery);
+    for (const auto& t : ref.trace) {
+        const auto at = std::find_if(energies.begin(), energies.end(),
+                                     [&](const auto& e) { return e.first == t.step; });
+        if (at == energies.end()) continue;
+        const double rel = std::abs(at->second - t.energy) / t.energy;
+        out.worst = std::max(out.worst, rel);
+        if (out.first_apart < 0 && rel > 1e-8) out.first_apart = t.step;
+    }
+    return out;
+}
+
 TEST(FireLammps, ReachesTheMinimumLammpsReaches) {
     for (const LammpsMinimum& ref : references()) {
         SCOPED_TRACE(ref.name);
-        Configuration c = ref.start;
-        EnergyModel model;
-        FireParams p = FireParams::lammps();
-        p.ftol_norm = ForceNorm::Two;
-        p.ftol = ref.ftol_two;
-        const FireResult r = minimize_fire(c, model, p);
+        const TracedRun run = run_traced(ref, FireParams::lammps());
+        const Configuration& c = run.c;
+        const FireResult& r = run.result;
         ASSERT_EQ(r.reason, StopReason::Converged);
-        const double dev = max_deviation(c, ref.minimum);
+        std::printf(
+            "  %s: energy every 25 steps agrees to %.2g (relative) worst, first apart by "
+            "> 1e-8 at step %ld\n",
+            ref.name.c_str(), run.worst, run.first_apart);
+        // Step for step: measured, the energies agree to 1e-8 through step 1475 (N = 1156) to
+        // 1650 or the end (N <= 256), then the round-off of different summation orders grows
+        // (the end point stays the same minimum).
+        EXPECT_TRUE(run.first_apart < 0 || run.first_apart > kStepForStep) << run.first_apart;
+        const std::vector<bool> ratt = rattlers(c);
+        const double dev = max_deviation(c, ref.minimum, ratt);
+        const double dev_all = max_deviation(c, ref.minimum);
         const double pressure = 0.5 * (ref.pxx + ref.pyy);
         std::printf(
             "  %s: jamscope-LAMMPS %ld iterations, LAMMPS %ld; U %.17g vs %.17g; max "
-            "|dx| %.3g\n",
-            ref.name.c_str(), r.iterations, ref.iterations, r.energy, ref.energy, dev);
+            "|dx| %.3g (%d rattlers left out; with them %.3g)\n",
+            ref.name.c_str(), r.iterations, ref.iterations, r.energy, ref.energy, dev,
+            static_cast<int>(std::count(ratt.begin(), ratt.end(), true)), dev_all);
         EXPECT_LT(dev, kPositionTol);
         EXPECT_NEAR(r.energy, ref.energy, kEnergyRelTol * ref.energy);
         // jamscope's stress is virial / area with U'(r) < 0 for a repulsive contact: the
@@ -160,17 +234,13 @@ TEST(FireLammps, ReachesTheMinimumLammpsReaches) {
 TEST(FireLammps, JamscopeStepReachesOtherMinima) {
     int differ = 0;
     for (const LammpsMinimum& ref : references()) {
-        Configuration c = ref.start;
-        EnergyModel model;
-        FireParams p;
-        p.ftol_norm = ForceNorm::Two;
-        p.ftol = ref.ftol_two;
-        const FireResult r = minimize_fire(c, model, p);
-        const double dev = max_deviation(c, ref.minimum);
+        const TracedRun run = run_traced(ref, FireParams{});
+        const double dev = max_deviation(run.c, ref.minimum, rattlers(run.c));
         std::printf(
-            "  %s: jamscope step %ld iterations, LAMMPS %ld; U %.17g vs %.17g; max "
-            "|dx| %.3g\n",
-            ref.name.c_str(), r.iterations, ref.iterations, r.energy, ref.energy, dev);
+            "  %s: jamscope step %ld iterations, LAMMPS %ld; U %.17g vs %.17g; max |dx| %.3g; "
+            "energies apart from step %ld\n",
+            ref.name.c_str(), run.result.iterations, ref.iterations, run.result.energy, ref.energy,
+            dev, run.first_apart);
         if (dev > kPositionTol) ++differ;
     }
     EXPECT_GE(differ, 1);
