@@ -17,6 +17,7 @@
 
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
+#include "engine/measure.hpp"
 #include "engine/observables.hpp"
 #include "support/fixtures.hpp"
 
@@ -258,6 +259,43 @@ TEST(FireLammps, ReachesPaperToleranceFromRandomStart) {
     EnergyModel fresh;
     fresh.compute(c, f);
     EXPECT_LT(mean_force(f), 1e-14);
+}
+
+TEST(FireLammps, ShearStabilisedAndConstantPressure) {
+    // Box dofs take part in the LAMMPS step like particle components (LAMMPS' fire has none).
+    Configuration c = test::random_config(200, 0.88, 5);
+    EnergyModel m;
+    BoxDofs shear;
+    shear.shear = true;
+    const FireResult r = minimize_fire(c, m, FireParams::lammps(), shear);
+    ASSERT_EQ(r.reason, StopReason::Converged);
+    const Observables o = measure(c, m);
+    EXPECT_LT(std::abs(o.sigma_xy), 1e-14);
+    EXPECT_LT(o.mean_force, 1e-14);
+    EXPECT_NE(c.box.strain(), 0.0);
+
+    Configuration d = test::random_config(200, 0.88, 9);
+    EnergyModel md;
+    BoxDofs pressure;
+    pressure.pressure = 1e-2;
+    const FireResult rp = minimize_fire(d, md, FireParams::lammps(), pressure);
+    ASSERT_EQ(rp.reason, StopReason::Converged);
+    EXPECT_NEAR(pressure_from_stress(rp.stress), 1e-2, 1e-14);
+}
+
+TEST(FireLammps, ResumedRunContinuesExactly) {
+    // FireState carries the LAMMPS step's dynamics too: stopping at the hand-over test and
+    // resuming gives the uninterrupted run's bits.
+    Configuration a = test::random_config(128, 0.9, 9), b = a;
+    EnergyModel ma, mb;
+    const FireParams p = FireParams::lammps();
+    const FireResult ra = minimize_fire(a, ma, p);
+    FireState st;
+    const FireResult h = minimize_fire_handover(b, mb, p, {}, nullptr, {}, 10000, 1e-4, &st);
+    ASSERT_TRUE(h.handed_over);
+    const FireResult rb = minimize_fire_handover(b, mb, p, {}, nullptr, {}, 10000, 0.0, &st);
+    EXPECT_EQ(h.iterations + rb.iterations, ra.iterations);
+    EXPECT_EQ(a, b);
 }
 
 TEST(FireLammps, TwoNormStopRule) {
