@@ -35,9 +35,9 @@ enum class FireVariant { Fire2, Bitzek };
 // - Jamscope (default; the project's tests and stored reproduction data depend on its bits):
 //   mixing with |v| after the velocity update, alpha shrunk before it is used, dt = max(dt f_dec,
 //   dt_min), forces after a half step back taken from before it, the displacement cap scales the
-//   step dt v to a Euclidean length max_step per particle.
-// - Lammps: LAMMPS `min_style fire` (src/min_fire.cpp, Guenole and Bitzek's FIRE 2.0 as shipped
-//   in LAMMPS 2020-2022, Debian 12's 20220106) with integrator eulerimplicit, halfstepback yes:
+//   step dt v to a Euclidean length max_step per particle, mixing guarded by |F|^2 > 1e-300.
+// - Lammps: LAMMPS `min_style fire` (src/min_fire.cpp, Guenole and Bitzek's FIRE 2.0 in LAMMPS
+//   29 Sep 2021, Debian 12's 20220106) with integrator eulerimplicit, halfstepback yes:
 //   * mixing v <- (1 - alpha) v + alpha |v| F/|F| with |v| and alpha from before this step's
 //     velocity update and dt growth (scale1, scale2), no mixing term when |F|^2 <= 1e-20
 //     (the (1 - alpha) damping stays), no mixing on a reset step;
@@ -47,6 +47,11 @@ enum class FireVariant { Fire2, Bitzek };
 //   * dmax (= max_step): this step's dt_v = min(dt, max_step / v_max), v_max the largest
 //     |component| of the velocity before the update (of dt F after a reset), and dt_v is used
 //     for both the velocity and the position update (x += dt_v v); dt itself is not changed.
+// Neither is a bug: both are FIRE 2.0, and they reach different minima from the same start
+// (tests/engine/test_fire_lammps.cpp). Measured one at a time on LAMMPS' references, the mixing
+// magnitude, the order of alpha's shrink and the dmax rule each change the minimum; the fresh
+// forces after a half step back change the path (not the minimum there); LAMMPS' 1e-20 guard
+// costs 5-17% more iterations at the end; the dt_min and initial-delay rules did not act.
 enum class FireStep { Jamscope, Lammps };
 
 // The force measure `ftol` bounds. Mean: mean per-particle |f_j| (the paper's, 1e-14); Two: the
