@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
                 const double c0 = bench::thread_cpu_seconds();
                 c.box.shear_affine(c.positions, 1e-3);
                 const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, {}, nullptr, {},
-                                                10000, &ctx.newton_cache);
+                                              10000, &ctx.newton_cache);
                 cpu_ms.push_back(1e3 * (bench::thread_cpu_seconds() - c0));
                 ms.push_back(1e3 * seconds_since(t0));
                 its += r.iterations;
@@ -171,9 +171,9 @@ int main(int argc, char** argv) {
                 "per step %.0f FIRE iterations, %.2f Newton solves, %.2f factorisations "
                 "(%.2f ms), %.2f analyses, Newton %.2f ms, %d fallbacks in 21\n",
                 n, label(np), cpu_total / 21, cpu_ms[cpu_ms.size() / 2], ms[ms.size() / 2],
-                1e3 * cpu_total / std::max(1L, its), its / 21.0,
-                st.solves / 21.0, st.factorizations / 21.0, 1e3 * st.factor_seconds / 21,
-                st.analyses / 21.0, 1e3 * st.seconds / 21, st.fallbacks);
+                1e3 * cpu_total / std::max(1L, its), its / 21.0, st.solves / 21.0,
+                st.factorizations / 21.0, 1e3 * st.factor_seconds / 21, st.analyses / 21.0,
+                1e3 * st.seconds / 21, st.fallbacks);
             std::fflush(stdout);
         }
     }

@@ -145,8 +145,7 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
             for (int t = t0; t < t1; ++t)
                 for (int q = seg[t - t0], i = order[t]; q < seg[t - t0 + 1]; ++q) {
                     const double r = std::sqrt(br2[q]);
-                    out->push_back(
-                        {i, bj[q], Vec2(bdx[q], bdy[q]), 1.0 - r * binv[q], -fr[q] * r});
+                    out->push_back({i, bj[q], Vec2(bdx[q], bdy[q]), 1.0 - r * binv[q], -fr[q] * r});
                 }
         total += m;
         t0 = t1;

@@ -110,6 +110,29 @@ class System {
 
 }  // namespace
 
+std::string FireParams::algorithm() const {
+    if (variant == FireVariant::Bitzek) return "bitzek";
+    return step == FireStep::Lammps ? "lammps" : "fire2";
+}
+
+bool FireParams::set_algorithm(const std::string& name) {
+    if (name == "fire2" || name == "lammps") {
+        variant = FireVariant::Fire2;
+        step = name == "lammps" ? FireStep::Lammps : FireStep::Jamscope;
+    } else if (name == "bitzek") {
+        variant = FireVariant::Bitzek;
+        step = FireStep::Jamscope;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+const std::vector<std::string>& FireParams::algorithms() {
+    static const std::vector<std::string> names = {"fire2", "lammps", "bitzek"};
+    return names;
+}
+
 FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& prm,
                          const BoxDofs& box, const RunControl* control,
                          const FireObserver& observer, long observe_every) {

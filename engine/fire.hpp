@@ -78,6 +78,12 @@ struct FireParams {
     double max_step = 0.1;        // displacement cap per particle and step (sigma_S)
     long stall_window = 500'000;  // iterations without a 1% improvement of |F| -> Stalled
     std::vector<std::string> problems() const;
+    // The minimiser as the console names it and run files and checkpoints record it: "fire2"
+    // (FIRE 2.0, jamscope's step), "lammps" (FIRE 2.0, LAMMPS' step) or "bitzek".
+    std::string algorithm() const;
+    // Sets variant and step from such a name; false (and no change) for another word.
+    bool set_algorithm(const std::string& name);
+    static const std::vector<std::string>& algorithms();
 
     // LAMMPS `min_style fire` with all its defaults (integrator eulerimplicit, dmax 0.1,
     // delaystep 20, dtgrow 1.1, dtshrink 0.5, alpha0 0.25, alphashrink 0.99, tmax 10, tmin 0.02,

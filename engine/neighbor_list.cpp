@@ -198,7 +198,8 @@ void NeighborList::build_cells(const Configuration& c) {
                 if (buffer_.size < used + static_cast<size_t>(q1 - q0)) {
                     const size_t grown = 2 * (used + static_cast<size_t>(q1 - q0)) + 64;
                     auto bigger = std::make_unique_for_overwrite<NeighborPair[]>(grown);
-                    if (used) std::copy(buffer_.data.get(), buffer_.data.get() + used, bigger.get());
+                    if (used)
+                        std::copy(buffer_.data.get(), buffer_.data.get() + used, bigger.get());
                     buffer_.data = std::move(bigger);
                     buffer_.size = grown;
                 }
@@ -212,8 +213,13 @@ void NeighborList::build_cells(const Configuration& c) {
                     const double dyy = b.y + oy - yi;
                     const double s = 0.5 * (si + b.diameter);
                     const double rcp = s + skin_;
-                    out[used] = {i, b.index, static_cast<std::int16_t>(nx),
-                                 static_cast<std::int16_t>(ny), code, s, 1.0 / s};
+                    out[used] = {i,
+                                 b.index,
+                                 static_cast<std::int16_t>(nx),
+                                 static_cast<std::int16_t>(ny),
+                                 code,
+                                 s,
+                                 1.0 / s};
                     used += (b.index > i) & (dxx * dxx + dyy * dyy < rcp * rcp);
                 }
             }

@@ -236,8 +236,7 @@ class Finisher {
         h_ = assemble_hessian(c_, contacts, model_.potential(), model);
         if (h_.particle_dofs() == 0) return false;
         if (!cache_.model.factorize(h_.particles, st_)) return false;
-        if (h_.box_dofs() > 0 && !schur_positive(cache_.model.ldlt, h_, &y_, schur_))
-            return false;
+        if (h_.box_dofs() > 0 && !schur_positive(cache_.model.ldlt, h_, &y_, schur_)) return false;
         return true;
     }
 

@@ -71,8 +71,10 @@ FlagSpec force_flag() { return {"force", "overwrite an existing file"}; }
 std::vector<ValueSpec> fire_keys() {
     return {
         pos("tolerance", "1e-14", "stop when the mean |f_j| is below this (eps/sigma_S)"),
-        enumeration("algorithm", "fire2", "minimiser: FIRE 2.0 (Guenole 2020) or Bitzek 2006",
-                    {"fire2", "bitzek"}),
+        enumeration("algorithm", "",
+                    "FIRE 2.0 (Guenole 2020) with jamscope's step (fire2) or LAMMPS' min_style "
+                    "fire step (lammps), or Bitzek 2006 (default: the `set algorithm` value)",
+                    FireParams::algorithms()),
         enumeration("stabilize", "none",
                     "shear: relax the box strain too, removing residual sigma_xy "
                     "(Dagois-Bohy 2012)",
@@ -560,13 +562,12 @@ std::vector<ParameterSpec> CommandTableBuilder::parameters() {
             [](P& p, V v) { p.fire.box_tol = v.number; },
             [](const P& p) { return format_number(p.fire.box_tol); }),
         param(
-            enumeration("algorithm", "fire2", "default minimiser", {"fire2", "bitzek"}),
-            [](P& p, V v) {
-                p.fire.variant = v.text == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
-            },
-            [](const P& p) {
-                return std::string(p.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek");
-            }),
+            enumeration("algorithm", "fire2",
+                        "default minimiser: FIRE 2.0 with jamscope's step (fire2), FIRE 2.0 step "
+                        "for step as LAMMPS' min_style fire (lammps), or Bitzek 2006 (bitzek)",
+                        FireParams::algorithms()),
+            [](P& p, V v) { p.fire.set_algorithm(v.text); },
+            [](const P& p) { return p.fire.algorithm(); }),
         param(
             enumeration("minimizer", "fire",
                         "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish "

@@ -78,7 +78,7 @@ Metadata Session::metadata() const {
                  {"alpha", params_.model.alpha},    {"eps", params_.model.eps},
                  {"skin", params_.model.skin},
                  {"max_iterations", static_cast<double>(params_.fire.max_iterations)}};
-    m.texts = {{"algorithm", params_.fire.variant == FireVariant::Fire2 ? "fire2" : "bitzek"},
+    m.texts = {{"algorithm", params_.fire.algorithm()},
                {"minimizer", minimizer_name(params_.newton)},
                {"program", "jamscope " JAM_VERSION}};
     std::lock_guard lock(state_mutex_);

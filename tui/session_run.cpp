@@ -54,7 +54,17 @@ struct PhysicsSetting {
 };
 
 std::string plain(double v) { return format_number(v); }
-std::string algorithm_name(double v) { return v == 0 ? "fire2" : "bitzek"; }
+// Checkpoints keep the algorithm as its index in FireParams::algorithms() (before "lammps" was
+// added, 0 was fire2 and 1 bitzek: kept readable below).
+std::string algorithm_name(double v) {
+    if (v == 0) return "fire2";
+    if (v == 1) return "bitzek";
+    return v == 2 ? "lammps" : "?";
+}
+double algorithm_code(const FireParams& f) {
+    const std::string a = f.algorithm();
+    return a == "fire2" ? 0.0 : a == "bitzek" ? 1.0 : 2.0;
+}
 std::string minimizer_text(double v) { return v != 0 ? "fire+newton" : "fire"; }
 
 const std::vector<PhysicsSetting>& physics_settings() {
@@ -71,13 +81,9 @@ const std::vector<PhysicsSetting>& physics_settings() {
          [](SessionParams& s, double v) { s.fire.box_tol = v; }, plain},
         {"max_iterations",
          [](const SessionParams& s) { return static_cast<double>(s.fire.max_iterations); },
-         [](SessionParams& s, double v) { s.fire.max_iterations = static_cast<long>(v); },
-         plain},
-        {"algorithm",
-         [](const SessionParams& s) { return s.fire.variant == FireVariant::Fire2 ? 0.0 : 1.0; },
-         [](SessionParams& s, double v) {
-             s.fire.variant = v == 0 ? FireVariant::Fire2 : FireVariant::Bitzek;
-         },
+         [](SessionParams& s, double v) { s.fire.max_iterations = static_cast<long>(v); }, plain},
+        {"algorithm", [](const SessionParams& s) { return algorithm_code(s.fire); },
+         [](SessionParams& s, double v) { s.fire.set_algorithm(algorithm_name(v)); },
          algorithm_name},
         // A run is exact only with the minimiser that started it.
         {"minimizer", [](const SessionParams& s) { return s.newton.enabled ? 1.0 : 0.0; },
@@ -206,8 +212,7 @@ TrainingParams get_training(const io::Checkpoint& ck, const std::string& path) {
     const auto& its = f.array("curve_iterations");
     const auto& comp = f.array("curve_compressing");
     const std::size_t n = phi.size();
-    if (e.size() != n || pr.size() != n || sxy.size() != n || its.size() != n ||
-        comp.size() != n)
+    if (e.size() != n || pr.size() != n || sxy.size() != n || its.size() != n || comp.size() != n)
         throw InputError(where + ": the curve arrays differ in length");
     if (n == 0 || static_cast<long>(n) != st.step)
         throw InputError(where + ": the curve has " + std::to_string(n) + " points for " +
@@ -297,7 +302,7 @@ struct FireProgress {
 void Session::cmd_minimize(const Command& c) {
     FireParams fp = params_.fire;
     if (c.given("tolerance")) fp.ftol = c.number("tolerance");
-    fp.variant = c.str("algorithm") == "bitzek" ? FireVariant::Bitzek : FireVariant::Fire2;
+    if (c.has("algorithm")) fp.set_algorithm(c.str("algorithm"));
     if (c.given("max_iterations")) fp.max_iterations = c.integer("max_iterations");
     throw_if_problems(fp.problems(), c.name);
     NewtonParams np = params_.newton;
@@ -340,12 +345,11 @@ io::Checkpoint Session::read_continue_checkpoint(const Command& c, const std::st
     const std::string path = c.str("continue");
     for (const char* k : from_file)
         if (c.given(k))
-            throw InputError(protocol + " continue: " + k +
-                             "= comes from the checkpoint; drop it");
+            throw InputError(protocol + " continue: " + k + "= comes from the checkpoint; drop it");
     io::Checkpoint ck = io::read_checkpoint(path);
     if (ck.protocol != protocol)
-        throw InputError(protocol + " continue: " + path + " is a checkpoint of '" +
-                         ck.protocol + "', not of " + run_kind);
+        throw InputError(protocol + " continue: " + path + " is a checkpoint of '" + ck.protocol +
+                         "', not of " + run_kind);
     // The continued run uses the settings it started with. One the user set explicitly in this
     // session to something else is a conflict, not something to override silently.
     SessionParams adopted = params_;
@@ -399,10 +403,10 @@ void Session::train_or_jam(const Command& c, bool jam_only) {
     if (!jam_only && c.has("continue")) {
 #if JAM_TUI_HAVE_IO
         const std::string path = c.str("continue");
-        const io::Checkpoint ck = read_continue_checkpoint(
-            c, "train", "a training run",
-            {"phimax", "dphi_up", "dphi_down", "dphi_fine", "u_fine", "u_jam", "stabilize",
-             "frame_every"});
+        const io::Checkpoint ck =
+            read_continue_checkpoint(c, "train", "a training run",
+                                     {"phimax", "dphi_up", "dphi_down", "dphi_fine", "u_fine",
+                                      "u_jam", "stabilize", "frame_every"});
         p = get_training(ck, path);
         throw_if_problems(p.problems(), "train continue (" + path + ")");
         restore_checkpoint(ck, "train");
@@ -436,12 +440,12 @@ void Session::train_or_jam(const Command& c, bool jam_only) {
 #endif
     const long ckpt_every = ckpt_path.empty() ? 0 : c.integer("checkpoint_every");
     Outputs* outputs = outputs_.get();
-    launch(c, [c, p, jam_only, ckpt_path, ckpt_every, outputs, settings = params_](Job& job) mutable {
+    launch(c, [c, p, jam_only, ckpt_path, ckpt_every, outputs,
+               settings = params_](Job& job) mutable {
 #if JAM_TUI_HAVE_IO
         if (!ckpt_path.empty()) {
             p.checkpoint_every = ckpt_every;
-            p.on_checkpoint =
-                training_checkpoint_writer(p, ckpt_path, outputs, &job.ctx, settings);
+            p.on_checkpoint = training_checkpoint_writer(p, ckpt_path, outputs, &job.ctx, settings);
         }
 #else
         (void)outputs, (void)ckpt_every;

@@ -103,9 +103,11 @@ TEST(ParserErrors, Values) {
     EXPECT_EQ(error_of("packing random n=1"), "packing random: key 'n' must be [6, 1e+07], got 1");
     EXPECT_EQ(error_of("packing random n=2.5"),
               "packing random: key 'n' expects an integer, got '2.5'");
-    EXPECT_EQ(error_of("minimize algorithm=fire3"),
-              "minimize: key 'algorithm' must be one of fire2, bitzek, got 'fire3' (did you mean "
-              "'fire2'?)");
+    EXPECT_EQ(
+        error_of("minimize algorithm=fire3"),
+        "minimize: key 'algorithm' must be one of fire2, lammps, bitzek, got 'fire3' (did you "
+        "mean "
+        "'fire2'?)");
     EXPECT_EQ(parse("render a.png color=p").str("color"), "pressure");
     EXPECT_EQ(error_of("save a.x format=c"),
               "save: key 'format': ambiguous 'c': could be checkpoint, csv");
@@ -235,8 +237,9 @@ TEST(Completion, CommandsKeysChoicesFiles) {
     EXPECT_EQ(words("packing "), (std::vector<std::string>{"random"}));
     EXPECT_EQ(words("shear dg"),
               (std::vector<std::string>{"dgamma=", "dgamma_first=", "dgamma_max="}));
-    EXPECT_EQ(words("minimize algorithm="),
-              (std::vector<std::string>{"algorithm=fire2", "algorithm=bitzek"}));
+    EXPECT_EQ(
+        words("minimize algorithm="),
+        (std::vector<std::string>{"algorithm=fire2", "algorithm=lammps", "algorithm=bitzek"}));
     EXPECT_EQ(words("show --"), (std::vector<std::string>{"--json"}));
     EXPECT_EQ(words("frame n"), (std::vector<std::string>{"next"}));
     EXPECT_TRUE(complete("load ").files);

@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "console_util.hpp"
+#include "engine/configuration.hpp"
+#include "engine/energy_model.hpp"
+#include "engine/fire.hpp"
 #include "json_reader.hpp"
 #include "tui/interpreter.hpp"
 #include "tui/session.hpp"
@@ -43,8 +46,8 @@ TEST(Session, ShowJsonHasTheContractKeys) {
     EXPECT_LT(j["mean_force"].number, 1e-14);
     EXPECT_GT(j["iterations"].number, 0);
     // P = -(sxx + syy)/2 as the engine defines it.
-    EXPECT_NEAR(j["pressure"].number,
-                -0.5 * (j["stress"][0][0].number + j["stress"][1][1].number), 1e-15);
+    EXPECT_NEAR(j["pressure"].number, -0.5 * (j["stress"][0][0].number + j["stress"][1][1].number),
+                1e-15);
 }
 
 TEST(Session, ErrorsNameCommandFileAndLine) {
@@ -71,14 +74,14 @@ TEST(Session, CheckReportsEveryMistakeOnce) {
     Console c;
     const std::string script =
         "packing random n=64\n"
-        "shaer to=1\n"                    // unknown command
-        "shear to=1 dgama=1e-3\n"         // unknown key
+        "shaer to=1\n"             // unknown command
+        "shear to=1 dgama=1e-3\n"  // unknown key
         "phimax = 1.2\n"
-        "train phimax=${phimax}\n"        // fine
-        "train phimax=${phimx}\n"         // undefined variable
-        "shear\n"                         // missing to=
-        "echo ${phi_j0}\n"                // a result variable: fine
-        "inspect particle x\n";           // not an integer
+        "train phimax=${phimax}\n"  // fine
+        "train phimax=${phimx}\n"   // undefined variable
+        "shear\n"                   // missing to=
+        "echo ${phi_j0}\n"          // a result variable: fine
+        "inspect particle x\n";     // not an integer
     const auto msgs = c.interp.check_text(script, "bad.jam");
     ASSERT_EQ(msgs.size(), 5u);
     EXPECT_EQ(msgs[0].rfind("bad.jam:2: unknown command 'shaer'", 0), 0u) << msgs[0];
@@ -126,7 +129,7 @@ TEST(Session, TrainPrepareShearAndFrames) {
     EXPECT_EQ(h.front().strain, 0.0);
     EXPECT_NEAR(h.back().strain, 0.005, 1e-12);
     EXPECT_GT(std::abs(box_gamma - 0.005), 1e-9);  // the check means something: they differ
-    EXPECT_EQ(h.back().gamma, box_gamma);  // and the box strain beside it
+    EXPECT_EQ(h.back().gamma, box_gamma);          // and the box strain beside it
     // Frames of the last run: 6 (start + 5 steps).
     EXPECT_EQ(c.json("frame first --json")["frame"].number, 0);
     EXPECT_EQ(c.json("frame next --json")["frame"].number, 1);
@@ -275,6 +278,35 @@ TEST(Session, SaveLoadRoundTrips) {
     }
 }
 #endif
+
+// `set algorithm lammps` runs FIRE 2.0 with LAMMPS' step (FireParams::lammps()), the console's
+// `minimize algorithm=` picks one for a single relaxation, and each lands where the engine's
+// own run of that algorithm lands.
+TEST(Session, AlgorithmChoosesTheFireStep) {
+    RandomPackingParams rp;
+    rp.n = 128;
+    rp.phi = 0.90;
+    rp.seed = 2;
+    long engine_its[2];
+    double engine_u[2];
+    for (int k = 0; k < 2; ++k) {
+        Configuration c = random_packing(rp);
+        EnergyModel m;
+        const FireResult r = minimize_fire(c, m, k ? FireParams::lammps() : FireParams{});
+        engine_its[k] = r.iterations;
+        engine_u[k] = r.energy / c.size();
+    }
+    ASSERT_NE(engine_its[0], engine_its[1]);  // the two steps take different paths here
+    Console con;
+    const std::string start = "packing random n=128 phi=0.9 seed=2; ";
+    const test::Json a = con.json(start + "set algorithm lammps; minimize --json");
+    EXPECT_EQ(static_cast<long>(a["iterations"].number), engine_its[1]);
+    EXPECT_DOUBLE_EQ(a["energy"].number, engine_u[1]);
+    const test::Json b = con.json(start + "minimize algorithm=fire2 --json");
+    EXPECT_EQ(static_cast<long>(b["iterations"].number), engine_its[0]);
+    EXPECT_DOUBLE_EQ(b["energy"].number, engine_u[0]);
+    EXPECT_NE(con.run("show params").find("algorithm = lammps"), std::string::npos);
+}
 
 }  // namespace
 }  // namespace jam::tui
