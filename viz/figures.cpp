@@ -556,6 +556,55 @@ Plot gamma_s_plot(const std::vector<StateStats>& stats) {
     return p;
 }
 
+Plot finite_size_g_plot(const std::vector<SizedStats>& sizes) {
+    Plot p;
+    p.title = "G N against δφ N² (finite-size scaling of G)";
+    p.x = {"δφ N²", true};
+    p.y = {"G N (Hessian, ε/σ_S²)", true};
+    p.legend = LegendPos::TopLeft;
+    int k = 0;
+    double x_lo = INFINITY, x_hi = 0;
+    for (const SizedStats& sz : sizes) {
+        const double n = sz.n;
+        for (const auto& [pm, v] : by_phi_max(sz.stats)) {
+            const Rgba c = color_of(k++);
+            Series s = line("N = " + std::to_string(sz.n) + ", " + phi_max_name(pm), c,
+                            SeriesStyle::LineAndMarkers);
+            std::vector<double> x;
+            std::vector<Stat> y;
+            for (const StateStats& st : v) {
+                if (!(st.dphi > 0)) continue;
+                x.push_back(st.dphi * n * n);
+                Stat g = st.g_hessian;
+                g.mean *= n;
+                g.err *= n;
+                y.push_back(g);
+                x_lo = std::min(x_lo, x.back());
+                x_hi = std::max(x_hi, x.back());
+            }
+            s.x = x;
+            s.y = means(y);
+            p.series.push_back(error_bars(x, y, c, true));
+            p.series.push_back(s);
+        }
+    }
+    // The paper's law G = 0.2811 dphi^0.487 at the smallest N: G N = 0.2811 N^(1 - 2 b) x^b.
+    if (!sizes.empty() && x_hi > 0) {
+        const double n = sizes.front().n, b = 0.487, a = 0.2811 * std::pow(n, 1.0 - 2.0 * b);
+        Series law =
+            line("paper: G = 0.2811 δφ^0.487 (N = " + std::to_string(sizes.front().n) + ")",
+                 Rgba{0, 0, 0, 160});
+        for (int q = 0; q <= 40; ++q) {
+            const double x = x_lo * std::pow(x_hi / x_lo, q / 40.0);
+            law.x.push_back(x);
+            law.y.push_back(a * std::pow(x, b));
+        }
+        p.series.push_back(law);
+    }
+    fit_axes_to_named(p, 10);
+    return p;
+}
+
 Plot friction_collapse_plot(const std::vector<ShearCurve>& curves) {
     Plot p;
     const double pm = curves.empty() ? NAN : curves.front().phi_max;

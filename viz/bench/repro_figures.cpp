@@ -1,11 +1,16 @@
 // repro_figures: the paper's figure types as PNGs from a sweep directory's CSV tables.
 // Usage: repro_figures DIR [--out OUTDIR]   (OUTDIR defaults to DIR/figures)
+//        repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR
+//          (G N against dphi N^2 from sweeps at several N: fig6b_finite_size.png)
 // Writes every figure the tables have data for and prints one line per figure: the PNG written,
 // or why it was skipped. Exit status 0 unless the tables cannot be read or a PNG not written.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/errors.hpp"
 #include "viz/figures.hpp"
@@ -14,12 +19,28 @@
 int main(int argc, char** argv) {
     using namespace jam::viz;
     std::string dir, out;
+    std::vector<std::pair<int, std::string>> sized;
+    bool finite_size = false;
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
-        if (a == "--out" && k + 1 < argc) {
+        if (a == "--finite-size") {
+            finite_size = true;
+        } else if (finite_size && a.rfind("--", 0) != 0) {
+            const auto colon = a.find(':');
+            char* end = nullptr;
+            const long n = colon == std::string::npos ? 0 : std::strtol(a.c_str(), &end, 10);
+            if (n <= 0 || end != a.c_str() + colon) {
+                std::fprintf(stderr, "repro_figures: --finite-size takes N:DIR, got '%s'\n",
+                             a.c_str());
+                return 2;
+            }
+            sized.emplace_back(static_cast<int>(n), a.substr(colon + 1));
+        } else if (a == "--out" && k + 1 < argc) {
             out = argv[++k];
         } else if (a == "-h" || a == "--help") {
-            std::printf("usage: repro_figures DIR [--out OUTDIR]\n");
+            std::printf(
+                "usage: repro_figures DIR [--out OUTDIR]\n"
+                "       repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR\n");
             return 0;
         } else if (dir.empty() && a.rfind("--", 0) != 0) {
             dir = a;
@@ -27,6 +48,32 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "repro_figures: unexpected argument '%s'\n", a.c_str());
             return 2;
         }
+    }
+    if (finite_size) {
+        if (sized.empty() || out.empty()) {
+            std::fprintf(stderr,
+                         "usage: repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR\n");
+            return 2;
+        }
+        try {
+            std::vector<SizedStats> sizes;
+            for (const auto& [n, d] : sized) {
+                const SweepTables t = load_sweep_tables(d);
+                sizes.push_back({n, state_stats(t)});
+                std::printf("N = %d: %zu state points from %s\n", n, sizes.back().stats.size(),
+                            d.c_str());
+            }
+            std::filesystem::create_directories(out);
+            Renderer renderer;
+            const std::string path =
+                (std::filesystem::path(out) / "fig6b_finite_size.png").string();
+            write_png(render_plot(finite_size_g_plot(sizes), renderer), path);
+            std::printf("wrote %s\n", path.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "repro_figures: %s\n", e.what());
+            return 1;
+        }
+        return 0;
     }
     if (dir.empty()) {
         std::fprintf(stderr, "usage: repro_figures DIR [--out OUTDIR]\n");
