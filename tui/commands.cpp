@@ -571,8 +571,8 @@ std::vector<ParameterSpec> CommandTableBuilder::parameters() {
         param(
             enumeration("minimizer", "fire",
                         "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish "
-                        "once FIRE has chosen the basin (fire+newton; not yet faster, see "
-                        "issue 10)",
+                        "once FIRE has chosen the basin (fire+newton: faster far above jamming, "
+                        "slower near it; see README)",
                         {"fire+newton", "fire"}),
             [](P& p, V v) { p.newton.enabled = v.text == "fire+newton"; },
             [](const P& p) { return minimizer_name(p.newton); }),
