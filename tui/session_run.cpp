@@ -54,16 +54,19 @@ struct PhysicsSetting {
 };
 
 std::string plain(double v) { return format_number(v); }
-// Checkpoints keep the algorithm as its index in FireParams::algorithms() (before "lammps" was
-// added, 0 was fire2 and 1 bitzek: kept readable below).
+// Checkpoints keep the algorithm as its index here (0 fire2 and 1 bitzek from before "lammps"
+// was added; old files stay readable).
+constexpr const char* kAlgorithmCodes[] = {"fire2", "bitzek", "lammps"};
 std::string algorithm_name(double v) {
-    if (v == 0) return "fire2";
-    if (v == 1) return "bitzek";
-    return v == 2 ? "lammps" : "?";
+    for (size_t k = 0; k < std::size(kAlgorithmCodes); ++k)
+        if (v == static_cast<double>(k)) return kAlgorithmCodes[k];
+    return "?";
 }
 double algorithm_code(const FireParams& f) {
     const std::string a = f.algorithm();
-    return a == "fire2" ? 0.0 : a == "bitzek" ? 1.0 : 2.0;
+    for (size_t k = 0; k < std::size(kAlgorithmCodes); ++k)
+        if (a == kAlgorithmCodes[k]) return static_cast<double>(k);
+    return -1;
 }
 std::string minimizer_text(double v) { return v != 0 ? "fire+newton" : "fire"; }
 

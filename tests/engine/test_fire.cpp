@@ -1,6 +1,8 @@
 // Minimiser postconditions (not trajectories): tolerances reached, energy decreased, stop reasons.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "engine/errors.hpp"
 #include "engine/fire.hpp"
 #include "engine/measure.hpp"
@@ -12,12 +14,13 @@ using namespace jam;
 namespace {
 
 TEST(Fire, ReachesPaperToleranceFromRandomStart) {
-    for (FireVariant var : {FireVariant::Fire2, FireVariant::Bitzek}) {
+    for (const std::string& name : FireParams::algorithms()) {  // fire2, lammps, bitzek
+        SCOPED_TRACE(name);
         Configuration c = test::random_config(128, 0.9, 3);
         EnergyModel m;
         const double e0 = test::total_energy(c);
         FireParams p;
-        p.variant = var;
+        ASSERT_TRUE(p.set_algorithm(name));
         const FireResult r = minimize_fire(c, m, p);
         EXPECT_EQ(r.reason, StopReason::Converged);
         EXPECT_LT(r.mean_force, 1e-14);

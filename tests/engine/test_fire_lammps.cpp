@@ -247,20 +247,6 @@ TEST(FireLammps, JamscopeStepReachesOtherMinima) {
     EXPECT_GE(differ, 1);
 }
 
-TEST(FireLammps, ReachesPaperToleranceFromRandomStart) {
-    Configuration c = test::random_config(128, 0.9, 3);
-    EnergyModel m;
-    const double e0 = test::total_energy(c);
-    const FireResult r = minimize_fire(c, m, FireParams::lammps());
-    EXPECT_EQ(r.reason, StopReason::Converged);
-    EXPECT_LT(r.mean_force, 1e-14);
-    EXPECT_LT(r.energy, e0);
-    Positions f(2, c.size());
-    EnergyModel fresh;
-    fresh.compute(c, f);
-    EXPECT_LT(mean_force(f), 1e-14);
-}
-
 TEST(FireLammps, ShearStabilisedAndConstantPressure) {
     // Box dofs take part in the LAMMPS step like particle components (LAMMPS' fire has none).
     Configuration c = test::random_config(200, 0.88, 5);

@@ -178,7 +178,6 @@ TEST(Newton, KeptCacheChangesNoBit) {
     Configuration a = c, b = c;
     EnergyModel ma, mb;
     NewtonCache kept;
-    NewtonStats st;
     long solves = 0, factorizations = 0, analyses_kept = 0, analyses_fresh = 0;
     for (int k = 0; k < 40; ++k) {
         ma.neighbor_list().build(a);
