@@ -188,15 +188,17 @@ LoadedState load_run(const std::string& path, long frame) {
             if (auto v = series(f.name); !v.empty()) columns.emplace_back(&f, std::move(v));
     for (size_t i = first; i < g.size(); ++i) {
         ShearRecord r;
-        for (const auto& [f, v] : columns)
-            if (i < v.size())
-                visit_field(r, *f, [&](auto& x) {
+        for (const auto& column : columns) {
+            const std::vector<double>& v = column.second;  // a named reference: clang 14 cannot
+            if (i < v.size())                               // capture a structured binding
+                visit_field(r, *column.first, [&](auto& x) {
                     using T = std::decay_t<decltype(x)>;
                     if constexpr (std::is_same_v<T, double>)
                         x = v[i];
                     else if constexpr (!std::is_same_v<T, std::string>)
                         if (std::isfinite(v[i])) x = static_cast<T>(v[i]);  // integer columns
                 });
+        }
         s.history.emplace_back(r, i < origin.size() ? origin[i] : 0.0);  // applied strain
     }
     s.description = frames->describe() + "; at particle frame " + std::to_string(pos);
