@@ -40,7 +40,7 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     const double* __restrict x = c.positions.data();
     double ox[NeighborList::kImages], oy[NeighborList::kImages];
     NeighborList::image_offsets(c.box, ox, oy);
-    const std::vector<NeighborPair>& pairs = list_.pairs();
+    const std::span<const NeighborPair> pairs = list_.pairs();
     const NeighborPair* __restrict pp = pairs.data();
     const int* __restrict starts = list_.starts().data();
     const int* __restrict order = list_.order().data();  // particle at visiting position t

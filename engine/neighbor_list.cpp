@@ -94,7 +94,7 @@ std::vector<NeighborPair> NeighborList::brute_force(const Configuration& c, doub
     const int n = c.size();
     for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) tmp.add_if_close(c, i, j, skin);
-    return tmp.pairs_;
+    return {tmp.pairs_.begin(), tmp.pairs_.end()};
 }
 
 void NeighborList::build(Configuration& c) {
@@ -168,13 +168,15 @@ void NeighborList::build_cells(const Configuration& c) {
     // image offsets, so no minimum-image rounding is needed (rc < L/3 makes the image unique).
     const double shift = c.box.shift();
     const Binned* __restrict bins = bin_.data();
-    size_t used = 0;  // the first `used` entries of buffer_ are the list
+    size_t used = 0;  // the first `used` entries of pairs_ are the list; the rest is scratch
     for (int t = 0; t < n; ++t) {
+        // i's own data: from the bins in the spatial order (contiguous there), else by index.
         const int i = order_[t];
+        const double xi = spatial_ ? bins[t].x : c.positions(0, i);
+        const double yi = spatial_ ? bins[t].y : c.positions(1, i);
+        const double si = spatial_ ? bins[t].diameter : c.diameters[i];
         const size_t first = used;
-        const double xi = c.positions(0, i), yi = c.positions(1, i);
-        const double si = c.diameters[i];
-        const int cy = cell_of_[i] / ncx;
+        const int cy = cell_y(yi);
         for (int dy = -1; dy <= 1; ++dy) {
             int row = cy + dy, ny = 0;
             if (row >= ncy) {
@@ -189,21 +191,18 @@ void NeighborList::build_cells(const Configuration& c) {
             const int lo = static_cast<int>(std::floor((xi - xs - rc) / csx));
             const int hi = static_cast<int>(std::floor((xi - xs + rc) / csx));
             const int count = std::min(hi - lo + 1, ncx);
-            for (int k = 0; k < count; ++k) {
-                const int colu = lo + k;
-                const int nx = colu >= 0 ? colu / ncx : -((-colu + ncx - 1) / ncx);
-                const int col = colu - nx * ncx;
+            // The first column's cell and image column (lo lies within two box widths).
+            int col = lo, nx = 0;
+            while (col < 0) col += ncx, --nx;
+            while (col >= ncx) col -= ncx, ++nx;
+            const int* row_start = cell_start_.data() + static_cast<size_t>(row) * ncx;
+            for (int k = 0; k < count; ++k, ++col) {
+                if (col == ncx) col = 0, ++nx;
                 const double ox = nx * lx + xs, oy = ny * ly;
-                const int q0 = cell_start_[row * ncx + col], q1 = cell_start_[row * ncx + col + 1];
-                if (buffer_.size < used + static_cast<size_t>(q1 - q0)) {
-                    const size_t grown = 2 * (used + static_cast<size_t>(q1 - q0)) + 64;
-                    auto bigger = std::make_unique_for_overwrite<NeighborPair[]>(grown);
-                    if (used)
-                        std::copy(buffer_.data.get(), buffer_.data.get() + used, bigger.get());
-                    buffer_.data = std::move(bigger);
-                    buffer_.size = grown;
-                }
-                NeighborPair* __restrict out = buffer_.data.get();
+                const int q0 = row_start[col], q1 = row_start[col + 1];
+                if (pairs_.size() < used + static_cast<size_t>(q1 - q0))
+                    pairs_.resize(2 * (used + static_cast<size_t>(q1 - q0)) + 64);
+                NeighborPair* __restrict out = pairs_.data();
                 const auto code = image_code(nx, ny);
                 // Branch-free: every candidate is written, the count advances for the kept
                 // ones (which candidates are kept is unpredictable).
@@ -226,7 +225,7 @@ void NeighborList::build_cells(const Configuration& c) {
         }
         // j increasing within the group (a few pairs: insertion sort). A pair (i, j) appears
         // once: rc < L/3 makes its image unique.
-        NeighborPair* __restrict pb = buffer_.data.get();
+        NeighborPair* __restrict pb = pairs_.data();
         for (size_t a = first + 1; a < used; ++a) {
             const NeighborPair p = pb[a];
             size_t b = a;
@@ -235,7 +234,7 @@ void NeighborList::build_cells(const Configuration& c) {
         }
         starts_[t + 1] = static_cast<int>(used);
     }
-    if (used) pairs_.assign(buffer_.data.get(), buffer_.data.get() + used);
+    pairs_.resize(used);
 }
 
 }  // namespace jam

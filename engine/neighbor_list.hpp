@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -57,7 +58,7 @@ class NeighborList {
     // cell above, so that consecutive particles share neighbours in cache (the particles'
     // own order is never changed; only which bits of a large system's sums come first).
     static constexpr int kSpatialOrderMin = 8192;
-    const std::vector<NeighborPair>& pairs() const { return pairs_; }
+    std::span<const NeighborPair> pairs() const { return pairs_; }
     const std::vector<int>& starts() const { return starts_; }
     const std::vector<int>& order() const { return order_; }
     bool spatially_ordered() const { return spatial_; }
@@ -83,7 +84,27 @@ class NeighborList {
     double skin_;
     bool built_ = false;
     long builds_ = 0;
-    std::vector<NeighborPair> pairs_;
+    // An allocator whose resize leaves new pairs uninitialised: the build writes the list in
+    // place, candidates included, and trims it (no zeroing pass, no copy).
+    template <class T>
+    struct Uninitialised : std::allocator<T> {
+        template <class U>
+        struct rebind {
+            using other = Uninitialised<U>;
+        };
+        Uninitialised() = default;
+        template <class U>
+        Uninitialised(const Uninitialised<U>&) noexcept {}
+        template <class U>
+        void construct(U* p) noexcept {
+            ::new (static_cast<void*>(p)) U;
+        }
+        template <class U, class... A>
+        void construct(U* p, A&&... a) {
+            ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+        }
+    };
+    std::vector<NeighborPair, Uninitialised<NeighborPair>> pairs_;
     std::vector<int> starts_;
     std::vector<int> order_;
     bool spatial_ = false;
@@ -100,17 +121,6 @@ class NeighborList {
     };
     std::vector<int> cell_of_, cell_start_, cell_fill_;
     std::vector<Binned> bin_;
-    // The list as it is built (not initialised; scratch, so a copy starts without one).
-    struct Buffer {
-        std::unique_ptr<NeighborPair[]> data;
-        size_t size = 0;
-        Buffer() = default;
-        Buffer(const Buffer&) {}
-        Buffer& operator=(const Buffer&) { return *this; }
-        Buffer(Buffer&&) noexcept = default;
-        Buffer& operator=(Buffer&&) noexcept = default;
-    };
-    Buffer buffer_;
 };
 
 }  // namespace jam

@@ -12,7 +12,7 @@ using namespace jam;
 
 namespace {
 
-std::set<std::tuple<int, int, int, int>> as_set(const std::vector<NeighborPair>& v) {
+std::set<std::tuple<int, int, int, int>> as_set(std::span<const NeighborPair> v) {
     std::set<std::tuple<int, int, int, int>> s;
     for (const auto& p : v) s.insert({p.i, p.j, p.nx, p.ny});
     return s;
