@@ -2,7 +2,7 @@
 // |f| < 1e-14, N = 1156, one core. Prints per-iteration cost, iterations (median over seeds), and
 // the cost per particle at larger N.
 //   bench_fire [--seeds K] [--dt DT] [--bitzek] [--style jamscope|lammps] [--norm mean|two]
-//              [--ftol X] [--large]      (--large adds N = 1e4 and 1e5)
+//              [--ftol X] [--skin X] [--large]      (--large adds N = 1e4 and 1e5)
 // --style lammps is FireParams::lammps() (LAMMPS `min_style fire` step for step); --norm two
 // --ftol X stops where LAMMPS' `minimize 0 X ...` does. bench/lammps_reference/ has LAMMPS' side.
 #include <algorithm>
@@ -29,6 +29,8 @@ struct Run {
     long builds;
 };
 
+static double g_skin = 0;  // --skin: the neighbour-list skin (0: the model's default)
+
 static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
     RandomPackingParams p;
     p.n = n;
@@ -36,6 +38,7 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
     p.seed = seed;
     Configuration c = random_packing(p);
     EnergyModel model;
+    if (g_skin > 0) model.neighbor_list().set_skin(g_skin);
     const double t0 = bench::thread_cpu_seconds();
     const FireResult r = minimize_fire(c, model, fp);
     const double s = bench::thread_cpu_seconds() - t0;
@@ -72,7 +75,7 @@ int main(int argc, char** argv) {
     auto usage = [] {
         std::fprintf(stderr,
                      "usage: bench_fire [--seeds K] [--dt DT] [--bitzek] [--style jamscope|lammps] "
-                     "[--norm mean|two] [--ftol X] [--large]\n");
+                     "[--norm mean|two] [--ftol X] [--skin X] [--large]\n");
         return 2;
     };
     for (int i = 1; i < argc; ++i) {
@@ -82,6 +85,8 @@ int main(int argc, char** argv) {
             seeds = std::atoi(argv[++i]);
         } else if (a == "--dt" && has_value) {
             fp.dt = std::atof(argv[++i]);
+        } else if (a == "--skin" && has_value) {
+            g_skin = std::atof(argv[++i]);
         } else if (a == "--ftol" && has_value) {
             fp.ftol = std::atof(argv[++i]);
         } else if (a == "--style" && has_value) {

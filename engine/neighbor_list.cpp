@@ -218,7 +218,7 @@ void NeighborList::build_cells(const Configuration& c) {
                                  static_cast<std::int16_t>(ny),
                                  code,
                                  s,
-                                 1.0 / s};
+                                 0.0};  // inv_s: below, for the kept pairs only
                     used += (b.index > i) & (dxx * dxx + dyy * dyy < rcp * rcp);
                 }
             }
@@ -232,6 +232,7 @@ void NeighborList::build_cells(const Configuration& c) {
             for (; b > first && pb[b - 1].j > p.j; --b) pb[b] = pb[b - 1];
             pb[b] = p;
         }
+        for (size_t a = first; a < used; ++a) pb[a].inv_s = 1.0 / pb[a].s;
         starts_[t + 1] = static_cast<int>(used);
     }
     pairs_.resize(used);
