@@ -2,7 +2,8 @@
 // |f| < 1e-14, N = 1156, one core. Prints per-iteration cost, iterations (median over seeds), and
 // the cost per particle at larger N.
 //   bench_fire [--seeds K] [--dt DT] [--bitzek] [--style jamscope|lammps] [--norm mean|two]
-//              [--ftol X] [--skin X] [--large]      (--large adds N = 1e4 and 1e5)
+//              [--ftol X] [--skin X] [--large] [--sizes N,N,...]
+//              (--large adds N = 1e4 and 1e5; --sizes those N instead)
 // --style lammps is FireParams::lammps() (LAMMPS `min_style fire` step for step); --norm two
 // --ftol X stops where LAMMPS' `minimize 0 X ...` does. bench/lammps_reference/ has LAMMPS' side.
 #include <algorithm>
@@ -44,12 +45,12 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
     const double s = bench::thread_cpu_seconds() - t0;
     if (std::getenv("JAM_BENCH_FORCES")) {  // the force kernel alone on the relaxed packing
         Positions f(2, n);
-        model.compute(c, f);
+        const int contacts = model.compute(c, f).n_contacts;
         const double t1 = bench::thread_cpu_seconds();
         for (int k = 0; k < 2000; ++k) model.compute(c, f);
         const double us = 1e6 * (bench::thread_cpu_seconds() - t1) / 2000;
-        std::printf("    force kernel: %.2f us per call, %zu pairs in list\n", us,
-                    model.neighbor_list().pairs().size());
+        std::printf("    force kernel: %.2f us per call, %zu pairs in list, %d in contact\n", us,
+                    model.neighbor_list().pairs().size(), contacts);
     }
     Run out;
     out.iterations = r.iterations;
@@ -71,11 +72,12 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
     int seeds = 5;
     bool large = false;
+    std::vector<int> large_sizes = {10000, 100000};
     FireParams fp;
     auto usage = [] {
         std::fprintf(stderr,
                      "usage: bench_fire [--seeds K] [--dt DT] [--bitzek] [--style jamscope|lammps] "
-                     "[--norm mean|two] [--ftol X] [--skin X] [--large]\n");
+                     "[--norm mean|two] [--ftol X] [--skin X] [--large] [--sizes N,N,...]\n");
         return 2;
     };
     for (int i = 1; i < argc; ++i) {
@@ -101,6 +103,14 @@ int main(int argc, char** argv) {
             fp.variant = FireVariant::Bitzek;
         } else if (a == "--large") {
             large = true;
+        } else if (a == "--sizes" && has_value) {  // --large with these N instead of 1e4, 1e5
+            large = true;
+            large_sizes.clear();
+            for (std::string v = argv[++i]; !v.empty();) {
+                const size_t comma = v.find(',');
+                large_sizes.push_back(std::atoi(v.substr(0, comma).c_str()));
+                v = comma == std::string::npos ? "" : v.substr(comma + 1);
+            }
         } else {
             return usage();
         }
@@ -137,13 +147,14 @@ int main(int argc, char** argv) {
         us_n1156 = small.us_per_iter;
         std::printf("N=1156 phi=0.90, first 3000 iterations: %.2f us/iteration, %ld list builds\n",
                     us_n1156, small.builds);
-        for (int n : {10000, 100000}) {
+        for (int n : large_sizes) {
             const Run r = run(n, 0.90, 1, capped);
             const double per = r.us_per_iter / n * 1156.0;
             std::printf(
                 "N=%d phi=0.90: %ld iterations, %.1f us/iter, per-particle cost %.2fx of N=1156, "
-                "%ld list builds, %s\n",
-                n, r.iterations, r.us_per_iter, per / us_n1156, r.builds, r.reason.c_str());
+                "%ld list builds, %s, U = %.15g\n",
+                n, r.iterations, r.us_per_iter, per / us_n1156, r.builds, r.reason.c_str(),
+                r.energy);
         }
     }
     return 0;
