@@ -15,16 +15,11 @@ struct Frame {
     long index = 0;            // frame number within the run (0, 1, ...)
     long step = 0;             // protocol step that produced it
     std::string protocol;      // "minimize", "train", "shear", "cyclic", "phij", "npshear", ...
-    double dgamma = 0;         // strain increment of the step that led here (shear protocols)
     double strain_origin = 0;  // box strain where the protocol started: the applied strain is
                                // obs.gamma - strain_origin (what the paper calls gamma)
     Configuration config;      // positions wrapped into the box
     ContactList contacts;      // with forces
-    Observables obs;
-    // Shear bookkeeping (zero elsewhere):
-    int contacts_made = 0;       // contacts present now but not in the previous frame
-    int contacts_broken = 0;     // contacts present in the previous frame but not now
-    bool plastic_event = false;  // stress drop beyond the elastic expectation
+    Observables obs;           // with the shear bookkeeping (dgamma, contacts made, ...)
 };
 
 using FramePtr = std::shared_ptr<const Frame>;

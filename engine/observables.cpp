@@ -2,6 +2,38 @@
 
 namespace jam {
 
+const std::vector<ObservableField>& observable_fields() {
+    using O = Observables;
+    using F = ObservableField;
+    constexpr unsigned kRecordCsv = F::kRecord | F::kShearCsv;
+    // The record fields come in the order of the sweep's shear.csv columns and the MPI wire
+    // (both fixed before this table; scripts read them). newton_solves came after the shear.csv
+    // columns were fixed: it travels over MPI only. stop_reason is text: run files keep it in a
+    // string dataset of its own (run_layout.hpp, kStopReason).
+    static const std::vector<ObservableField> table = {
+        {"n", &O::n, "", nullptr, F::kRunFile | F::kShow},
+        {"gamma", &O::gamma, "box strain (Lees-Edwards offset / L_y)"},
+        {"dgamma", &O::dgamma, "", nullptr, F::kRunFile | kRecordCsv},
+        {"sigma_xy", &O::sigma_xy, "eps/sigma_S^2", "sigma_xy"},
+        {"pressure", &O::pressure, "eps/sigma_S^2", "pressure"},
+        {"energy", &O::energy, "eps per particle", "energy"},
+        {"phi", &O::phi, "", "phi"},
+        {"z", &O::z, "contacts per non-rattler", "z"},
+        {"n_contacts", &O::n_contacts, "", "contacts"},
+        {"n_rattlers", &O::n_rattlers},
+        {"n_contacts_nr", &O::n_contacts_nr, "between non-rattlers", nullptr,
+         F::kRunFile | F::kShow},
+        {"contacts_made", &O::contacts_made, "", nullptr, F::kRunFile | kRecordCsv},
+        {"contacts_broken", &O::contacts_broken, "", nullptr, F::kRunFile | kRecordCsv},
+        {"plastic", &O::plastic, "", nullptr, F::kRunFile | kRecordCsv, "plastic_event"},
+        {"mean_force", &O::mean_force, "eps/sigma_S", nullptr, F::kRunFile | F::kShow},
+        {"iterations", &O::iterations},
+        {"stop_reason", &O::stop_reason, "", nullptr, kRecordCsv | F::kShow},
+        {"newton_solves", &O::newton_solves, "", nullptr, F::kRecord},
+    };
+    return table;
+}
+
 std::vector<int> contact_numbers(int n, const ContactList& contacts) {
     std::vector<int> z(n, 0);
     for (const Contact& k : contacts) {

@@ -88,6 +88,19 @@ struct ParameterSpec : ValueSpec {
     void (*assign)(SessionParams&, const Value&) = nullptr;
     std::string (*show)(const SessionParams&) = nullptr;
     bool energy_model = false;  // part of the energy model: the state is measured again
+    // A physics setting changes a protocol's result (pair potential, minimiser): checkpoints
+    // keep it as the number "setting.NAME", run files in their metadata, and a continued run
+    // adopts it. A number is kept as `exact` reads it, a word as its index in `codes` (append
+    // only: old checkpoints keep their indices).
+    double (*exact)(const SessionParams&) = nullptr;
+    std::vector<std::string> codes;
+
+    bool physics() const { return exact != nullptr || !codes.empty(); }
+    // Its value as a checkpoint stores it (a word not in `codes`: -1).
+    double number(const SessionParams& s) const;
+    // A stored value as `set NAME VALUE` takes it ("?" for an unknown code), and assigned.
+    std::string text(double v) const;
+    void set_number(SessionParams& s, double v) const;  // InputError for an unknown code
 };
 const std::vector<ParameterSpec>& parameter_table();
 

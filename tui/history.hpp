@@ -24,16 +24,24 @@ struct HistoryPoint : ShearRecord {
         : ShearRecord(r), strain(r.gamma - strain_origin) {}
 };
 
-// The quantities `plot Y` draws against the applied strain, one entry each: the word and the
-// record field it reads. The Y argument's choices are these words, in this order.
+// The quantities `plot Y` draws against the applied strain: the observable_fields() with a
+// `plot` word (engine/observables.hpp), in their order. The Y argument's choices are these words.
 struct PlotQuantity {
     const char* name;
     const char* field;  // a name in shear_record_fields()
 };
 inline const std::vector<PlotQuantity>& plot_quantities() {
-    static const std::vector<PlotQuantity> table = {
-        {"sigma_xy", "sigma_xy"}, {"pressure", "pressure"}, {"energy", "energy"},
-        {"z", "z"},               {"phi", "phi"},           {"contacts", "n_contacts"}};
+    static const std::vector<PlotQuantity> table = [] {
+        std::vector<PlotQuantity> t;
+        for (const ObservableField& o : observable_fields())
+            if (o.plot) {
+                JAM_ASSERT(o.views & ObservableField::kRecord,
+                           "plot_quantities: a plotted observable must be a record field "
+                           "(kRecord in its views): plots read the shear history");
+                t.push_back({o.plot, o.name});
+            }
+        return t;
+    }();
     return table;
 }
 // The value of quantity `y` (a plot_quantities() word) at h.

@@ -5,27 +5,6 @@
 
 namespace jam::tui {
 
-const std::vector<Coloring>& coloring_table() {
-    using viz::ColorBy;
-    static const std::vector<Coloring> table = {
-        {"species", ColorBy::Species},
-        {"pressure", ColorBy::Pressure},
-        {"z", ColorBy::Coordination},
-        {"nonaffine", ColorBy::NonAffine, true},
-        {"fixed", ColorBy::Fixed},
-        {"rigid", ColorBy::Rigid},
-        {"d2min", ColorBy::D2min, true},
-    };
-    return table;
-}
-
-const Coloring& coloring(const std::string& name) {
-    for (const Coloring& c : coloring_table())
-        if (name == c.name) return c;
-    JAM_ASSERT(false, "coloring: the `color` key's choices come from coloring_table()");
-    return coloring_table().front();
-}
-
 Outputs::Outputs() = default;
 
 Outputs::~Outputs() {

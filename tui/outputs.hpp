@@ -14,7 +14,7 @@
 #include "tui/command.hpp"
 #include "tui/history.hpp"
 #include "tui/preview.hpp"
-#include "viz/style.hpp"  // viz::ColorBy only (a plain enum; no renderer needed to name it)
+#include "viz/style.hpp"  // viz::ColorBy and its Coloring table (no renderer needed to name it)
 
 #ifndef JAM_TUI_HAVE_IO
 #define JAM_TUI_HAVE_IO 0
@@ -57,17 +57,10 @@ std::vector<std::string> save_state(const Frame& frame, const FrameSource* run,
                                     const std::string& path, const std::string& format,
                                     bool overwrite, const Metadata& meta);
 
-// The disk colourings of render and record (`color=`), one entry each: the word, the renderer's
-// value, and whether it compares with the previous frame of the run. The `color` key's choices
-// are these words, in this order.
-struct Coloring {
-    const char* name;
-    viz::ColorBy by;
-    bool against_previous = false;  // d2min, nonaffine: needs the frame before as reference
-};
-const std::vector<Coloring>& coloring_table();
-// The entry of a word the `color` key accepted.
-const Coloring& coloring(const std::string& name);
+// The disk colourings of render and record (`color=`): one table beside viz::ColorBy.
+using viz::Coloring;
+using viz::coloring;
+using viz::coloring_table;
 
 // Picture keys shared by render and record.
 struct PictureOptions {

@@ -20,7 +20,7 @@ bool is_shear_protocol(const std::string& p) {
 
 HistoryPoint history_point(const Frame& f) {
     // Applied strain: what plots put on the x axis.
-    return HistoryPoint(record_of(f, f.dgamma, f.step), f.strain_origin);
+    return HistoryPoint(record_of(f, f.obs.dgamma, f.step), f.strain_origin);
 }
 
 void MemoryFrames::add(FramePtr f) {

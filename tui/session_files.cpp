@@ -74,13 +74,15 @@ void Session::check_file_format(const Command& c, std::vector<std::string>& p) {
 Metadata Session::metadata() const {
     Metadata m;
     m.script = script_text_;
-    m.numbers = {{"ftol", params_.fire.ftol},       {"box_tol", params_.fire.box_tol},
-                 {"alpha", params_.model.alpha},    {"eps", params_.model.eps},
-                 {"skin", params_.model.skin},
-                 {"max_iterations", static_cast<double>(params_.fire.max_iterations)}};
-    m.texts = {{"algorithm", params_.fire.algorithm()},
-               {"minimizer", minimizer_name(params_.newton)},
-               {"program", "jamscope " JAM_VERSION}};
+    // The physics settings (ParameterSpec::physics): numbers as numbers, words as words.
+    for (const ParameterSpec& p : parameter_table()) {
+        if (!p.physics()) continue;
+        if (p.codes.empty())
+            m.numbers[p.name] = p.number(params_);
+        else
+            m.texts[p.name] = p.show(params_);
+    }
+    m.texts["program"] = "jamscope " JAM_VERSION;
     std::lock_guard lock(state_mutex_);
     if (phi_j0_) m.numbers["phi_j0"] = *phi_j0_;
     return m;

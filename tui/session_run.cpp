@@ -44,60 +44,11 @@ void stamp_run_position(const Outputs* outputs, io::Checkpoint& ck) {
     }
 }
 
-// The session parameters that change a protocol's result (pair potential, minimiser). A
-// checkpoint carries them ("setting.NAME"), so a continued run has the physics it started with.
-struct PhysicsSetting {
-    const char* name;
-    double (*get)(const SessionParams&);
-    void (*set)(SessionParams&, double);
-    std::string (*text)(double);  // as `set NAME VALUE` takes it
-};
-
-std::string plain(double v) { return format_number(v); }
-// Checkpoints keep the algorithm as its index here (0 fire2 and 1 bitzek from before "lammps"
-// was added; old files stay readable).
-constexpr const char* kAlgorithmCodes[] = {"fire2", "bitzek", "lammps"};
-std::string algorithm_name(double v) {
-    for (size_t k = 0; k < std::size(kAlgorithmCodes); ++k)
-        if (v == static_cast<double>(k)) return kAlgorithmCodes[k];
-    return "?";
-}
-double algorithm_code(const FireParams& f) {
-    const std::string a = f.algorithm();
-    for (size_t k = 0; k < std::size(kAlgorithmCodes); ++k)
-        if (a == kAlgorithmCodes[k]) return static_cast<double>(k);
-    return -1;
-}
-std::string minimizer_text(double v) { return v != 0 ? "fire+newton" : "fire"; }
-
-const std::vector<PhysicsSetting>& physics_settings() {
-    static const std::vector<PhysicsSetting> table = {
-        {"alpha", [](const SessionParams& s) { return s.model.alpha; },
-         [](SessionParams& s, double v) { s.model.alpha = v; }, plain},
-        {"eps", [](const SessionParams& s) { return s.model.eps; },
-         [](SessionParams& s, double v) { s.model.eps = v; }, plain},
-        {"skin", [](const SessionParams& s) { return s.model.skin; },
-         [](SessionParams& s, double v) { s.model.skin = v; }, plain},
-        {"ftol", [](const SessionParams& s) { return s.fire.ftol; },
-         [](SessionParams& s, double v) { s.fire.ftol = v; }, plain},
-        {"box_tol", [](const SessionParams& s) { return s.fire.box_tol; },
-         [](SessionParams& s, double v) { s.fire.box_tol = v; }, plain},
-        {"max_iterations",
-         [](const SessionParams& s) { return static_cast<double>(s.fire.max_iterations); },
-         [](SessionParams& s, double v) { s.fire.max_iterations = static_cast<long>(v); }, plain},
-        {"algorithm", [](const SessionParams& s) { return algorithm_code(s.fire); },
-         [](SessionParams& s, double v) { s.fire.set_algorithm(algorithm_name(v)); },
-         algorithm_name},
-        // A run is exact only with the minimiser that started it.
-        {"minimizer", [](const SessionParams& s) { return s.newton.enabled ? 1.0 : 0.0; },
-         [](SessionParams& s, double v) { s.newton.enabled = v != 0; }, minimizer_text},
-    };
-    return table;
-}
-
+// The session parameters that change a protocol's result (ParameterSpec::physics). A checkpoint
+// carries them ("setting.NAME"), so a continued run has the physics it started with.
 void put_physics_settings(const SessionParams& s, io::Checkpoint& ck) {
-    for (const PhysicsSetting& p : physics_settings())
-        ck.numbers[std::string("setting.") + p.name] = p.get(s);
+    for (const ParameterSpec& p : parameter_table())
+        if (p.physics()) ck.numbers["setting." + p.name] = p.number(s);
     ck.texts["minimizer"] = minimizer_name(s.newton);  // for a reader of the file
 }
 
@@ -358,17 +309,22 @@ io::Checkpoint Session::read_continue_checkpoint(const Command& c, const std::st
     SessionParams adopted = params_;
     std::string changed;
     bool recorded = false;
-    for (const PhysicsSetting& s : physics_settings()) {
-        const auto it = ck.numbers.find(std::string("setting.") + s.name);
+    for (const ParameterSpec& s : parameter_table()) {
+        if (!s.physics()) continue;
+        const auto it = ck.numbers.find("setting." + s.name);
         if (it == ck.numbers.end()) continue;
         recorded = true;
-        if (it->second == s.get(params_)) continue;
+        if (it->second == s.number(params_)) continue;
         if (explicit_params_.count(s.name))
             throw InputError(protocol + " continue: " + path + " was run with " + s.name + " = " +
                              s.text(it->second) + ", but `set " + s.name + " " +
-                             s.text(s.get(params_)) + "` is in force; `set " + s.name + " " +
+                             s.text(s.number(params_)) + "` is in force; `set " + s.name + " " +
                              s.text(it->second) + "` to continue it, or start a new run");
-        s.set(adopted, it->second);
+        try {
+            s.set_number(adopted, it->second);
+        } catch (const InputError& e) {
+            throw InputError(protocol + " continue: " + path + ": " + e.what());
+        }
         changed += std::string(changed.empty() ? "" : ", ") + s.name + " = " + s.text(it->second);
     }
     if (!recorded)

@@ -74,7 +74,7 @@ float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
     const float line = 1.3f * fpx;
     float name_w = 0;
     for (const Row& r : rows) name_w = std::max(name_w, text_size(r.name).x);
-    const float h = line * (rows.size() + (title.empty() ? 0 : 1) + (f.plastic_event ? 1 : 0));
+    const float h = line * (rows.size() + (title.empty() ? 0 : 1) + (f.obs.plastic ? 1 : 0));
     if (backing)
         dl->AddRectFilled({col.x0 - 0.4f * fpx, col.y0 - 0.3f * fpx},
                           {col.x1, col.y0 + h + 0.2f * fpx}, kBacking, 0.3f * fpx);
@@ -88,7 +88,7 @@ float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
         text(col.x0 + name_w + 0.8f * fpx, y, r.value, kInk);
         y += line;
     }
-    if (f.plastic_event) {
+    if (f.obs.plastic) {
         text(col.x0, y, "plastic event", IM_COL32(200, 30, 30, 255));
         y += line;
     }

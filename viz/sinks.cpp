@@ -69,7 +69,8 @@ void RenderSink::run() {
                 queue_.pop_front();
                 cv_.notify_all();
             }
-            history.push_back({f->obs.gamma - f->strain_origin, f->obs.sigma_xy, f->plastic_event});
+            const Observables& o = f->obs;
+            history.push_back({o.gamma - f->strain_origin, o.sigma_xy, o.plastic});
             if (!reference || params_.reference == ReferenceFrame::None) reference = f;
             const Frame* ref =
                 params_.reference == ReferenceFrame::None ? nullptr : reference.get();

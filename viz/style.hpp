@@ -5,6 +5,9 @@
 
 #include <array>
 #include <string>
+#include <vector>
+
+#include "engine/errors.hpp"
 
 #include "viz/colormap.hpp"
 #include "viz/image.hpp"
@@ -21,6 +24,34 @@ enum class ColorBy {
                    // >= 3 disks its categorical colour, largest first; floppy disks floppy_color
     D2min          // D2_min since the reference frame (Falk & Langer; needs one), colour_map
 };
+
+// The disk colourings of render and record (`color=`), one entry each: the word, the renderer's
+// value (how a disk gets its colour is in scene.cpp), and whether it compares with the previous
+// frame of the run. The `color` key's choices are these words, in this order.
+struct Coloring {
+    const char* name;
+    ColorBy by;
+    bool against_previous = false;  // d2min, nonaffine: needs the frame before as reference
+};
+inline const std::vector<Coloring>& coloring_table() {
+    static const std::vector<Coloring> table = {
+        {"species", ColorBy::Species},
+        {"pressure", ColorBy::Pressure},
+        {"z", ColorBy::Coordination},
+        {"nonaffine", ColorBy::NonAffine, true},
+        {"fixed", ColorBy::Fixed},
+        {"rigid", ColorBy::Rigid},
+        {"d2min", ColorBy::D2min, true},
+    };
+    return table;
+}
+// The entry of a word the `color` key accepted.
+inline const Coloring& coloring(const std::string& name) {
+    for (const Coloring& c : coloring_table())
+        if (name == c.name) return c;
+    JAM_ASSERT(false, "coloring: the `color` key's choices come from coloring_table()");
+    return coloring_table().front();
+}
 enum class RattlerStyle { AsOthers, Grey, Hollow, Hide };
 enum class BoxFrame {
     Sheared,  // the cell drawn as the Lees-Edwards parallelogram (lattice vectors (L_x, 0) and

@@ -1,48 +1,52 @@
 #include "engine/io/run_layout.hpp"
 
+#include <type_traits>
+
+#include "engine/errors.hpp"
+
 namespace jam::io::layout {
 
+namespace {
+
+// The scalar of one observable_fields() entry: bool as an I32 0/1.
+Scalar observable_scalar(const ObservableField& o) {
+    Scalar s{o.run_file_name(), Scalar::F64, nullptr, nullptr};
+    std::visit(
+        [&](auto m) {
+            using T = std::remove_reference_t<decltype(std::declval<Observables&>().*m)>;
+            JAM_ASSERT((!std::is_same_v<T, std::string>),
+                       "run_layout: a text observable cannot be a run-file scalar; drop kRunFile "
+                       "from its views (stop_reason has a string dataset of its own)");
+            if constexpr (!std::is_same_v<T, std::string>) {
+                s.kind = std::is_same_v<T, double> ? Scalar::F64
+                         : std::is_same_v<T, long> ? Scalar::I64
+                                                   : Scalar::I32;
+                s.get = [m](const Frame& f) { return static_cast<double>(f.obs.*m); };
+                if constexpr (std::is_same_v<T, bool>)
+                    s.set = [m](Frame& f, double v) { f.obs.*m = v != 0; };
+                else
+                    s.set = [m](Frame& f, double v) { f.obs.*m = static_cast<T>(v); };
+            }
+        },
+        o.member);
+    return s;
+}
+
+}  // namespace
+
 const std::vector<Scalar>& scalars() {
-    // Order is the CSV column order. "gamma" is the observable; time is the box strain.
-    static const std::vector<Scalar> table = {
-        {"gamma", Scalar::F64, [](const Frame& f) { return f.obs.gamma; },
-         [](Frame& f, double v) { f.obs.gamma = v; }},
-        {"dgamma", Scalar::F64, [](const Frame& f) { return f.dgamma; },
-         [](Frame& f, double v) { f.dgamma = v; }},
-        {"phi", Scalar::F64, [](const Frame& f) { return f.obs.phi; },
-         [](Frame& f, double v) { f.obs.phi = v; }},
-        {"energy", Scalar::F64, [](const Frame& f) { return f.obs.energy; },
-         [](Frame& f, double v) { f.obs.energy = v; }},
-        {"pressure", Scalar::F64, [](const Frame& f) { return f.obs.pressure; },
-         [](Frame& f, double v) { f.obs.pressure = v; }},
-        {"sigma_xy", Scalar::F64, [](const Frame& f) { return f.obs.sigma_xy; },
-         [](Frame& f, double v) { f.obs.sigma_xy = v; }},
-        {"z", Scalar::F64, [](const Frame& f) { return f.obs.z; },
-         [](Frame& f, double v) { f.obs.z = v; }},
-        {"n", Scalar::I32, [](const Frame& f) { return double(f.obs.n); },
-         [](Frame& f, double v) { f.obs.n = int(v); }},
-        {"n_rattlers", Scalar::I32, [](const Frame& f) { return double(f.obs.n_rattlers); },
-         [](Frame& f, double v) { f.obs.n_rattlers = int(v); }},
-        {"n_contacts", Scalar::I32, [](const Frame& f) { return double(f.obs.n_contacts); },
-         [](Frame& f, double v) { f.obs.n_contacts = int(v); }},
-        {"n_contacts_nr", Scalar::I32, [](const Frame& f) { return double(f.obs.n_contacts_nr); },
-         [](Frame& f, double v) { f.obs.n_contacts_nr = int(v); }},
-        {"mean_force", Scalar::F64, [](const Frame& f) { return f.obs.mean_force; },
-         [](Frame& f, double v) { f.obs.mean_force = v; }},
-        {"iterations", Scalar::I64, [](const Frame& f) { return double(f.obs.iterations); },
-         [](Frame& f, double v) { f.obs.iterations = long(v); }},
-        {"contacts_made", Scalar::I32, [](const Frame& f) { return double(f.contacts_made); },
-         [](Frame& f, double v) { f.contacts_made = int(v); }},
-        {"contacts_broken", Scalar::I32, [](const Frame& f) { return double(f.contacts_broken); },
-         [](Frame& f, double v) { f.contacts_broken = int(v); }},
-        {"plastic_event", Scalar::I32, [](const Frame& f) { return f.plastic_event ? 1.0 : 0.0; },
-         [](Frame& f, double v) { f.plastic_event = v != 0; }},
-        {"protocol_step", Scalar::I64, [](const Frame& f) { return double(f.step); },
-         [](Frame& f, double v) { f.step = long(v); }},
+    // "gamma" is the observable; time is the box strain.
+    static const std::vector<Scalar> table = [] {
+        std::vector<Scalar> t;
+        for (const ObservableField& o : observable_fields())
+            if (o.views & ObservableField::kRunFile) t.push_back(observable_scalar(o));
+        t.push_back({"protocol_step", Scalar::I64, [](const Frame& f) { return double(f.step); },
+                     [](Frame& f, double v) { f.step = long(v); }});
         // Box strain where the frame's protocol started: applied strain = gamma - this.
-        {"strain_origin", Scalar::F64, [](const Frame& f) { return f.strain_origin; },
-         [](Frame& f, double v) { f.strain_origin = v; }},
-    };
+        t.push_back({"strain_origin", Scalar::F64, [](const Frame& f) { return f.strain_origin; },
+                     [](Frame& f, double v) { f.strain_origin = v; }});
+        return t;
+    }();
     return table;
 }
 

@@ -1,6 +1,7 @@
 // Names and per-frame extractors shared by RunWriter, RunReader and the CSV export. Internal.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,12 @@ inline constexpr size_t kStringWidth = 32;  // fixed width of stop_reason / prot
 struct Scalar {
     const char* name;
     enum Kind { F64, I32, I64 } kind;
-    double (*get)(const Frame&);
-    void (*set)(Frame&, double);
+    std::function<double(const Frame&)> get;
+    std::function<void(Frame&, double)> set;
 };
 
+// The kRunFile entries of observable_fields() (engine/observables.hpp), then the frame's
+// protocol step and strain origin. Their order is the CSV export's column order.
 const std::vector<Scalar>& scalars();
 
 // Optional per-frame series of the rigidity analysis (RunWriterOptions::rigidity), beside the

@@ -184,17 +184,17 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         if (!r.converged() && res.failure.empty())
             res.failure = "step " + std::to_string(step) + ": " + to_string(r.reason);
         auto fr = build_frame(c, ctx.model, name, 0, step, &r);
-        fr->dgamma = inc[k];
+        fr->obs.dgamma = inc[k];
         fr->strain_origin = origin;
         const auto now = contact_set(fr->contacts);
-        for (const auto& pr : now) fr->contacts_made += !prev_set.count(pr);
-        for (const auto& pr : prev_set) fr->contacts_broken += !now.count(pr);
+        for (const auto& pr : now) fr->obs.contacts_made += !prev_set.count(pr);
+        for (const auto& pr : prev_set) fr->obs.contacts_broken += !now.count(pr);
         // Plastic event: the stress moves against the strain increment by more than the
         // tolerance (an elastic branch has d sigma_xy / d gamma > 0). Below p_floor the packing
         // is unjammed and the stress is noise, not a yielding event.
         const double scale = std::max(fr->obs.pressure, std::abs(fr->obs.sigma_xy));
         const double dsig = (fr->obs.sigma_xy - prev->obs.sigma_xy) * (inc[k] > 0 ? 1 : -1);
-        fr->plastic_event = scale > p.plastic_floor && dsig < -p.plastic_drop * scale;
+        fr->obs.plastic = scale > p.plastic_floor && dsig < -p.plastic_drop * scale;
         res.records.push_back(record_of(*fr, inc[k], step));
         const bool emit = p.frame_every > 0 && (step % p.frame_every == 0 || k + 1 == inc.size());
         if (emit) {

@@ -9,30 +9,33 @@
 
 namespace jam {
 
+namespace {
+// T of a pointer to a member of type T.
+template <class M>
+struct MemberType;
+template <class T, class C>
+struct MemberType<T C::*> {
+    using type = T;
+};
+template <class M>
+using member_type_t = typename MemberType<M>::type;
+}  // namespace
+
 const std::vector<ShearRecordField>& shear_record_fields() {
-    using R = ShearRecord;
-    using F = const Frame&;
-    // newton_solves came after the shear.csv columns were fixed: it travels over MPI only.
-    static const std::vector<ShearRecordField> table = {
-        {"step", &R::step},
-        {"gamma", &R::gamma, [](R& r, F f) { r.gamma = f.obs.gamma; }},
-        {"dgamma", &R::dgamma},
-        {"sigma_xy", &R::sigma_xy, [](R& r, F f) { r.sigma_xy = f.obs.sigma_xy; }},
-        {"pressure", &R::pressure, [](R& r, F f) { r.pressure = f.obs.pressure; }},
-        {"energy", &R::energy, [](R& r, F f) { r.energy = f.obs.energy; }},
-        {"phi", &R::phi, [](R& r, F f) { r.phi = f.obs.phi; }},
-        {"z", &R::z, [](R& r, F f) { r.z = f.obs.z; }},
-        {"n_contacts", &R::n_contacts, [](R& r, F f) { r.n_contacts = f.obs.n_contacts; }},
-        {"n_rattlers", &R::n_rattlers, [](R& r, F f) { r.n_rattlers = f.obs.n_rattlers; }},
-        {"contacts_made", &R::contacts_made, [](R& r, F f) { r.contacts_made = f.contacts_made; }},
-        {"contacts_broken", &R::contacts_broken,
-         [](R& r, F f) { r.contacts_broken = f.contacts_broken; }},
-        {"plastic", &R::plastic, [](R& r, F f) { r.plastic = f.plastic_event; }},
-        {"iterations", &R::iterations, [](R& r, F f) { r.iterations = f.obs.iterations; }},
-        {"stop_reason", &R::stop_reason, [](R& r, F f) { r.stop_reason = f.obs.stop_reason; }},
-        {"newton_solves", &R::newton_solves,
-         [](R& r, F f) { r.newton_solves = f.obs.newton_solves; }, false},
-    };
+    static const std::vector<ShearRecordField> table = [] {
+        std::vector<ShearRecordField> t = {{"step", &ShearRecord::step}};
+        for (const ObservableField& o : observable_fields()) {
+            if (!(o.views & ObservableField::kRecord)) continue;
+            // A member of the base Observables is a member of the record.
+            const auto member = std::visit(
+                [](auto m) -> ShearRecordField::Member {
+                    return static_cast<member_type_t<decltype(m)> ShearRecord::*>(m);
+                },
+                o.member);
+            t.push_back({o.name, member, (o.views & ObservableField::kShearCsv) != 0});
+        }
+        return t;
+    }();
     return table;
 }
 
@@ -45,10 +48,9 @@ const ShearRecordField& shear_record_field(std::string_view name) {
 
 ShearRecord record_of(const Frame& f, double dgamma, long step) {
     ShearRecord r;
+    static_cast<Observables&>(r) = f.obs;
     r.step = step;
     r.dgamma = dgamma;
-    for (const ShearRecordField& k : shear_record_fields())
-        if (k.from_frame) k.from_frame(r, f);
     return r;
 }
 

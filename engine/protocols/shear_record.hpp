@@ -1,7 +1,7 @@
-// ShearRecord: the observables of one AQS shear step, and its fields declared once. The sweep's
-// shear CSV (ensemble.cpp), the MPI replica codec (mpi/replica_codec.cpp) and the console history
-// (tui/history.hpp) read and write records through shear_record_fields(), so a new per-step
-// observable is a member here and one line in the table (shear_record.cpp).
+// ShearRecord: the observables of one AQS shear step. The sweep's shear CSV (ensemble.cpp), the
+// MPI replica codec (mpi/replica_codec.cpp) and the console history (tui/history.hpp) read and
+// write records through shear_record_fields(): the step, then the observable_fields()
+// (engine/observables.hpp) marked kRecord. A new per-step observable is an entry there.
 #pragma once
 
 #include <string>
@@ -13,15 +13,10 @@
 
 namespace jam {
 
-struct ShearRecord {
+// The frame's observables (gamma: box strain; dgamma: the step's strain increment) and the
+// protocol step. Only the kRecord fields travel and are stored.
+struct ShearRecord : Observables {
     long step = 0;
-    double gamma = 0, dgamma = 0;  // box strain; the step's strain increment
-    double sigma_xy = 0, pressure = 0, energy = 0, phi = 0, z = 0;
-    int n_contacts = 0, n_rattlers = 0, contacts_made = 0, contacts_broken = 0;
-    bool plastic = false;
-    long iterations = 0;  // FIRE iterations
-    std::string stop_reason;
-    long newton_solves = 0;
 };
 
 // One field of ShearRecord. The table's order is the MPI wire order and the shear CSV's column
@@ -31,8 +26,6 @@ struct ShearRecordField {
                                 bool ShearRecord::*, std::string ShearRecord::*>;
     const char* name;  // CSV column name
     Member member;
-    // Fills the field from the frame a step emitted; null: the protocol sets it (step, dgamma).
-    void (*from_frame)(ShearRecord&, const Frame&) = nullptr;
     bool in_csv = true;  // a column of the sweep's shear.csv
 };
 
@@ -47,7 +40,8 @@ void visit_field(Record& r, const ShearRecordField& f, Fn&& fn) {
     std::visit([&](auto m) { fn(r.*m); }, f.member);
 }
 
-// The record of a step from the frame it emitted.
+// The record of a step from the frame it emitted: its observables, with the protocol's step and
+// strain increment.
 ShearRecord record_of(const Frame& f, double dgamma, long step);
 
 // A numeric field as a double (exact for the integers involved); NaN for stop_reason.

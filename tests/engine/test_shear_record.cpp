@@ -57,9 +57,10 @@ TEST(ShearRecordTable, RecordOfFillsEveryObservableFromTheFrame) {
     f.obs.z = 4.1;
     f.obs.n_contacts = 500;
     f.obs.n_rattlers = 12;
-    f.contacts_made = 7;
-    f.contacts_broken = 8;
-    f.plastic_event = true;
+    f.obs.dgamma = 2e-5;  // the protocol's increment wins
+    f.obs.contacts_made = 7;
+    f.obs.contacts_broken = 8;
+    f.obs.plastic = true;
     f.obs.iterations = 999;
     f.obs.stop_reason = "force";
     f.obs.newton_solves = 3;
@@ -80,11 +81,6 @@ TEST(ShearRecordTable, RecordOfFillsEveryObservableFromTheFrame) {
     EXPECT_EQ(r.iterations, 999);
     EXPECT_EQ(r.stop_reason, "force");
     EXPECT_EQ(r.newton_solves, 3);
-    // Only step and dgamma come from the protocol.
-    for (const ShearRecordField& k : shear_record_fields())
-        EXPECT_EQ(k.from_frame == nullptr,
-                  std::string(k.name) == "step" || std::string(k.name) == "dgamma")
-            << k.name;
 }
 
 TEST(ShearRecordTable, ShearCsvKeepsItsColumnsAndRoundTrips) {

@@ -29,7 +29,7 @@ Frame make_frame(long index, double gamma, int n, std::uint64_t seed) {
     f.index = index;
     f.step = 10 * index + 3;
     f.protocol = index % 2 ? "shear" : "train";
-    f.dgamma = 1e-7 * (index + 1);
+    f.obs.dgamma = 1e-7 * (index + 1);
     f.config = random_config(n, 0.92, seed + static_cast<std::uint64_t>(index), gamma);
     // Non-trivial image counters so they are really round-tripped.
     for (int j = 0; j < n; ++j) f.config.images(0, j) += (j % 5) - 2;
@@ -49,9 +49,9 @@ Frame make_frame(long index, double gamma, int n, std::uint64_t seed) {
     f.obs.mean_force = 1e-15 * (index + 1);
     f.obs.iterations = 123456789012L + index;
     f.obs.stop_reason = index % 3 ? "converged" : "max iterations";
-    f.contacts_made = static_cast<int>(index);
-    f.contacts_broken = static_cast<int>(2 * index);
-    f.plastic_event = index % 2 == 1;
+    f.obs.contacts_made = static_cast<int>(index);
+    f.obs.contacts_broken = static_cast<int>(2 * index);
+    f.obs.plastic = index % 2 == 1;
     return f;
 }
 
@@ -67,7 +67,7 @@ void expect_same_observables(const Frame& a, const Frame& b) {
     EXPECT_EQ(a.index, b.index);
     EXPECT_EQ(a.step, b.step);
     EXPECT_EQ(a.protocol, b.protocol);
-    same_double(a.dgamma, b.dgamma, "dgamma");
+    same_double(a.obs.dgamma, b.obs.dgamma, "dgamma");
     EXPECT_EQ(a.obs.n, b.obs.n);
     same_double(a.obs.phi, b.obs.phi, "phi");
     same_double(a.obs.gamma, b.obs.gamma, "gamma");
@@ -82,9 +82,9 @@ void expect_same_observables(const Frame& a, const Frame& b) {
     same_double(a.obs.mean_force, b.obs.mean_force, "mean_force");
     EXPECT_EQ(a.obs.iterations, b.obs.iterations);
     EXPECT_EQ(a.obs.stop_reason, b.obs.stop_reason);
-    EXPECT_EQ(a.contacts_made, b.contacts_made);
-    EXPECT_EQ(a.contacts_broken, b.contacts_broken);
-    EXPECT_EQ(a.plastic_event, b.plastic_event);
+    EXPECT_EQ(a.obs.contacts_made, b.obs.contacts_made);
+    EXPECT_EQ(a.obs.contacts_broken, b.obs.contacts_broken);
+    EXPECT_EQ(a.obs.plastic, b.obs.plastic);
 }
 
 void expect_same_frame(const Frame& a, const Frame& b) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 #include "tui/command.hpp"
@@ -129,12 +130,14 @@ TEST(PlotQuantities, EveryChoiceOfPlotYReadsARecordField) {
     ASSERT_EQ(y.choices.size(), plot_quantities().size());
     HistoryPoint h;
     h.sigma_xy = 1, h.pressure = 2, h.energy = 3, h.z = 4, h.phi = 5, h.n_contacts = 6;
-    std::vector<double> got;
+    const std::map<std::string, double> want = {{"sigma_xy", 1}, {"pressure", 2}, {"energy", 3},
+                                                {"z", 4},        {"phi", 5},      {"contacts", 6}};
+    ASSERT_EQ(y.choices.size(), want.size());
     for (size_t i = 0; i < y.choices.size(); ++i) {
         EXPECT_EQ(y.choices[i], plot_quantities()[i].name);
-        got.push_back(plot_value(h, y.choices[i]));
+        ASSERT_EQ(want.count(y.choices[i]), 1u) << y.choices[i];
+        EXPECT_EQ(plot_value(h, y.choices[i]), want.at(y.choices[i])) << y.choices[i];
     }
-    EXPECT_EQ(got, (std::vector<double>{1, 2, 3, 4, 5, 6}));  // sigma_xy ... contacts
 }
 
 TEST(Results, ResultVariablesAreTheEntriesOwn) {
