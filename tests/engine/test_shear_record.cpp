@@ -47,6 +47,24 @@ TEST(ShearRecordTable, NamesAreUniqueAndLookedUp) {
     }
 }
 
+// The record's fields are the step, then the table's kRecord entries in its order.
+TEST(ShearRecordTable, FieldsAreTheStepAndTheObservableTablesRecordEntries) {
+    std::vector<std::string> want = {"step"}, csv = {"step"}, got, got_csv;
+    for (const ObservableField& o : observable_fields()) {
+        if (o.views & ObservableField::kRecord) want.push_back(o.name);
+        if (o.views & ObservableField::kShearCsv) {
+            EXPECT_TRUE(o.views & ObservableField::kRecord) << o.name;
+            csv.push_back(o.name);
+        }
+    }
+    for (const ShearRecordField& f : shear_record_fields()) {
+        got.push_back(f.name);
+        if (f.in_csv) got_csv.push_back(f.name);
+    }
+    EXPECT_EQ(got, want);
+    EXPECT_EQ(got_csv, csv);
+}
+
 TEST(ShearRecordTable, RecordOfFillsEveryObservableFromTheFrame) {
     Frame f;
     f.obs.gamma = 0.25;

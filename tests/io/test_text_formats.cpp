@@ -1,5 +1,6 @@
 // LAMMPS data/dump, extended XYZ and CSV: hand-written imports, export-then-import identity,
 // and bad input (malformed lines, existing targets, a full device).
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "engine/io/run_reader.hpp"
 #include "engine/io/text_io.hpp"
 #include "engine/io/xyz.hpp"
+#include "engine/observables.hpp"
 #include "io/io_test_util.hpp"
 #include "support/fixtures.hpp"
 
@@ -247,6 +249,12 @@ TEST(Csv, ObservablesFromFramesAndFromARunFile) {
     std::string joined;
     for (size_t k = 0; k < cols.size(); ++k) joined += (k ? "," : "") + cols[k];
     EXPECT_EQ(header, joined);
+    // Every run-file observable of the one table is a column, under its run-file name.
+    for (const ObservableField& o : observable_fields()) {
+        if (o.views & ObservableField::kRunFile) {
+            EXPECT_NE(std::find(cols.begin(), cols.end(), o.run_file_name()), cols.end()) << o.name;
+        }
+    }
     int rows = 0;
     std::string last_line;
     while (std::getline(in, line)) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "engine/errors.hpp"
 #include "tui/command.hpp"
 #include "tui/history.hpp"
 #include "tui/interpreter.hpp"
@@ -104,6 +105,36 @@ TEST(ParameterTable, EveryParameterIsStoredAndShownThroughItsEntry) {
     in.run_line("show params", {});
     EXPECT_NE(out.str().find("  ftol = 1e-09\n"), std::string::npos) << out.str();
     EXPECT_NE(out.str().find("  minimizer = fire+newton\n"), std::string::npos) << out.str();
+}
+
+TEST(ParameterTable, PhysicsSettingsRoundTripThroughTheirCheckpointNumber) {
+    SessionParams a;
+    a.fire.ftol = 1e-9 / 3, a.fire.box_tol = 2e-13, a.fire.max_iterations = 123456789;
+    a.fire.set_algorithm("lammps"), a.newton.enabled = true;
+    a.model.alpha = 2.5, a.model.eps = 1.0 / 7, a.model.skin = 0.3;
+    std::vector<std::string> names;
+    SessionParams b;
+    for (const ParameterSpec& p : parameter_table()) {
+        if (!p.physics()) continue;
+        names.push_back(p.name);
+        p.set_number(b, p.number(a));
+        EXPECT_EQ(p.show(b), p.show(a)) << p.name;
+        EXPECT_EQ(p.number(b), p.number(a)) << p.name;
+    }
+    // Checkpoints and run files carry these (and their old checkpoint codes stay fixed).
+    EXPECT_EQ(names, (std::vector<std::string>{"ftol", "box_tol", "algorithm", "minimizer",
+                                               "max_iterations", "alpha", "eps", "skin"}));
+    auto spec = [](const char* n) {
+        return *std::find_if(parameter_table().begin(), parameter_table().end(),
+                             [&](const ParameterSpec& p) { return p.name == n; });
+    };
+    EXPECT_EQ(spec("algorithm").text(0), "fire2");
+    EXPECT_EQ(spec("algorithm").text(1), "bitzek");
+    EXPECT_EQ(spec("algorithm").text(2), "lammps");
+    EXPECT_EQ(spec("minimizer").text(0), "fire");
+    EXPECT_EQ(spec("minimizer").text(1), "fire+newton");
+    EXPECT_EQ(spec("algorithm").text(7), "?");
+    EXPECT_THROW(spec("algorithm").set_number(b, 7), InputError);
 }
 
 TEST(Colorings, EveryChoiceOfTheColorKeyMaps) {

@@ -12,6 +12,7 @@
 #include "engine/configuration.hpp"
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
+#include "engine/observables.hpp"
 #include "json_reader.hpp"
 #include "tui/interpreter.hpp"
 #include "tui/session.hpp"
@@ -38,6 +39,13 @@ TEST(Session, ShowJsonHasTheContractKeys) {
     for (const char* k : {"n", "phi", "gamma", "energy", "pressure", "sigma_xy", "stress", "z",
                           "n_rattlers", "n_contacts", "mean_force", "iterations", "stop_reason"})
         EXPECT_TRUE(j.has(k)) << k;
+    // Every `show` observable of the one table is a JSON field and a row of the text form.
+    const std::string text = c.run("show");
+    for (const ObservableField& o : observable_fields())
+        if (o.views & ObservableField::kShow) {
+            EXPECT_TRUE(j.has(o.name)) << o.name;
+            EXPECT_NE(text.find("  " + std::string(o.name) + " "), std::string::npos) << o.name;
+        }
     EXPECT_EQ(j["n"].number, 64);
     EXPECT_NEAR(j["phi"].number, 0.85, 1e-12);
     EXPECT_EQ(j["stress"].array.size(), 2u);
