@@ -9,18 +9,6 @@
 
 namespace jam {
 
-namespace {
-// T of a pointer to a member of type T.
-template <class M>
-struct MemberType;
-template <class T, class C>
-struct MemberType<T C::*> {
-    using type = T;
-};
-template <class M>
-using member_type_t = typename MemberType<M>::type;
-}  // namespace
-
 const std::vector<ShearRecordField>& shear_record_fields() {
     static const std::vector<ShearRecordField> table = [] {
         std::vector<ShearRecordField> t = {{"step", &ShearRecord::step}};
@@ -29,7 +17,8 @@ const std::vector<ShearRecordField>& shear_record_fields() {
             // A member of the base Observables is a member of the record.
             const auto member = std::visit(
                 [](auto m) -> ShearRecordField::Member {
-                    return static_cast<member_type_t<decltype(m)> ShearRecord::*>(m);
+                    using T = std::remove_reference_t<decltype(std::declval<Observables&>().*m)>;
+                    return static_cast<T ShearRecord::*>(m);
                 },
                 o.member);
             t.push_back({o.name, member, (o.views & ObservableField::kShearCsv) != 0});
