@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
+#include "engine/errors.hpp"
 #include "tui/command.hpp"
 #include "tui/history.hpp"
 #include "tui/interpreter.hpp"
@@ -105,6 +107,36 @@ TEST(ParameterTable, EveryParameterIsStoredAndShownThroughItsEntry) {
     EXPECT_NE(out.str().find("  minimizer = fire+newton\n"), std::string::npos) << out.str();
 }
 
+TEST(ParameterTable, PhysicsSettingsRoundTripThroughTheirCheckpointNumber) {
+    SessionParams a;
+    a.fire.ftol = 1e-9 / 3, a.fire.box_tol = 2e-13, a.fire.max_iterations = 123456789;
+    a.fire.set_algorithm("lammps"), a.newton.enabled = true;
+    a.model.alpha = 2.5, a.model.eps = 1.0 / 7, a.model.skin = 0.3;
+    std::vector<std::string> names;
+    SessionParams b;
+    for (const ParameterSpec& p : parameter_table()) {
+        if (!p.physics()) continue;
+        names.push_back(p.name);
+        p.set_number(b, p.number(a));
+        EXPECT_EQ(p.show(b), p.show(a)) << p.name;
+        EXPECT_EQ(p.number(b), p.number(a)) << p.name;
+    }
+    // Checkpoints and run files carry these (and their old checkpoint codes stay fixed).
+    EXPECT_EQ(names, (std::vector<std::string>{"ftol", "box_tol", "algorithm", "minimizer",
+                                               "max_iterations", "alpha", "eps", "skin"}));
+    auto spec = [](const char* n) {
+        return *std::find_if(parameter_table().begin(), parameter_table().end(),
+                             [&](const ParameterSpec& p) { return p.name == n; });
+    };
+    EXPECT_EQ(spec("algorithm").text(0), "fire2");
+    EXPECT_EQ(spec("algorithm").text(1), "bitzek");
+    EXPECT_EQ(spec("algorithm").text(2), "lammps");
+    EXPECT_EQ(spec("minimizer").text(0), "fire");
+    EXPECT_EQ(spec("minimizer").text(1), "fire+newton");
+    EXPECT_EQ(spec("algorithm").text(7), "?");
+    EXPECT_THROW(spec("algorithm").set_number(b, 7), InputError);
+}
+
 TEST(Colorings, EveryChoiceOfTheColorKeyMaps) {
     const ValueSpec* key = find_command("render")->find_key("color");
     ASSERT_NE(key, nullptr);
@@ -129,12 +161,14 @@ TEST(PlotQuantities, EveryChoiceOfPlotYReadsARecordField) {
     ASSERT_EQ(y.choices.size(), plot_quantities().size());
     HistoryPoint h;
     h.sigma_xy = 1, h.pressure = 2, h.energy = 3, h.z = 4, h.phi = 5, h.n_contacts = 6;
-    std::vector<double> got;
+    const std::map<std::string, double> want = {{"sigma_xy", 1}, {"pressure", 2}, {"energy", 3},
+                                                {"z", 4},        {"phi", 5},      {"contacts", 6}};
+    ASSERT_EQ(y.choices.size(), want.size());
     for (size_t i = 0; i < y.choices.size(); ++i) {
         EXPECT_EQ(y.choices[i], plot_quantities()[i].name);
-        got.push_back(plot_value(h, y.choices[i]));
+        ASSERT_EQ(want.count(y.choices[i]), 1u) << y.choices[i];
+        EXPECT_EQ(plot_value(h, y.choices[i]), want.at(y.choices[i])) << y.choices[i];
     }
-    EXPECT_EQ(got, (std::vector<double>{1, 2, 3, 4, 5, 6}));  // sigma_xy ... contacts
 }
 
 TEST(Results, ResultVariablesAreTheEntriesOwn) {
