@@ -168,6 +168,29 @@ ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces)
         pot_);
 }
 
+namespace {
+void sort_contacts(ContactList& out) {  // the documented order, (i, j)
+    std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) {
+        return a.i != b.i ? a.i < b.i : a.j < b.j;
+    });
+}
+}  // namespace
+
+ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces,
+                                 ContactList& contacts) {
+    list_.update(c);
+    forces.setZero();
+    contacts.clear();
+    double* f = forces.data();
+    const ForceResult r = std::visit(
+        [&](const auto& pot) {
+            return pair_loop<std::decay_t<decltype(pot)>, true>(pot, c, f, &contacts);
+        },
+        pot_);
+    if (list_.spatially_ordered()) sort_contacts(contacts);
+    return r;
+}
+
 ForceResult EnergyModel::energy(Configuration& c) {
     list_.update(c);
     return std::visit(
@@ -185,10 +208,7 @@ ContactList EnergyModel::contacts(Configuration& c) {
             pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, &out);
         },
         pot_);
-    if (list_.spatially_ordered())  // the documented order, (i, j)
-        std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) {
-            return a.i != b.i ? a.i < b.i : a.j < b.j;
-        });
+    if (list_.spatially_ordered()) sort_contacts(out);
     return out;
 }
 

@@ -28,6 +28,8 @@ class EnergyModel {
     // Energy, virial and forces (2 x N, written to `forces`; may be a Map into a larger vector).
     // Updates the neighbour list first, which may wrap c's positions.
     ForceResult compute(Configuration& c, Eigen::Ref<Positions> forces);
+    // The same, and the contact list (as contacts() gives it) from the same pass.
+    ForceResult compute(Configuration& c, Eigen::Ref<Positions> forces, ContactList& contacts);
     // Energy and virial only.
     ForceResult energy(Configuration& c);
     // The contact list (i < j, ordered) with forces and overlaps.

@@ -5,8 +5,8 @@ namespace jam {
 Observables measure(Configuration& c, EnergyModel& model, ContactList* contacts_out) {
     Observables o;
     Positions f(2, c.size());
-    const ForceResult r = model.compute(c, f);
-    ContactList contacts = model.contacts(c);
+    ContactList contacts;
+    const ForceResult r = model.compute(c, f, contacts);  // one pass of the pair loop
     o.n = c.size();
     o.phi = c.packing_fraction();
     o.gamma = c.box.strain();

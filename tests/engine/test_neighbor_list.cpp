@@ -120,3 +120,30 @@ TEST(CoincidentPairs, FindsDisksAtOnePositionAcrossTheEdgeAndNothingElse) {
 }
 
 }  // namespace
+
+// measure() takes forces and contacts from one pass of the pair loop: the same bits as the
+// force pass and the contact pass apart, by index (small) and in the spatial order (large).
+TEST(EnergyModel, ForcesWithContactsInOnePassEqualTheTwoPasses) {
+    for (int n : {300, NeighborList::kSpatialOrderMin + 100}) {
+        Configuration c = test::random_config(n, 0.9, 11, 0.2);
+        EnergyModel model;
+        Positions f1(2, n), f2(2, n);
+        const ForceResult r1 = model.compute(c, f1);
+        const ContactList k1 = model.contacts(c);
+        ContactList k2;
+        const ForceResult r2 = model.compute(c, f2, k2);
+        EXPECT_EQ(r1.energy, r2.energy) << n;
+        EXPECT_EQ(r1.virial, r2.virial) << n;
+        EXPECT_EQ(r1.n_contacts, r2.n_contacts) << n;
+        EXPECT_TRUE((f1.array() == f2.array()).all()) << n;
+        ASSERT_EQ(k1.size(), k2.size()) << n;
+        ASSERT_GT(k1.size(), 0u);
+        for (size_t k = 0; k < k1.size(); ++k) {
+            EXPECT_EQ(k1[k].i, k2[k].i);
+            EXPECT_EQ(k1[k].j, k2[k].j);
+            EXPECT_EQ(k1[k].rij, k2[k].rij);
+            EXPECT_EQ(k1[k].overlap, k2[k].overlap);
+            EXPECT_EQ(k1[k].force, k2[k].force);
+        }
+    }
+}
