@@ -568,8 +568,9 @@ Plot finite_size_g_plot(const std::vector<SizedStats>& sizes) {
         const double n = sz.n;
         for (const auto& [pm, v] : by_phi_max(sz.stats)) {
             const Rgba c = color_of(k++);
-            Series s = line("N = " + std::to_string(sz.n) + ", " + phi_max_name(pm), c,
-                            SeriesStyle::LineAndMarkers);
+            Series s = line("N = " + std::to_string(sz.n) + ", " + phi_max_name(pm) +
+                                (sz.label.empty() ? "" : " (" + sz.label + ")"),
+                            c, SeriesStyle::LineAndMarkers);
             std::vector<double> x;
             std::vector<Stat> y;
             for (const StateStats& st : v) {

@@ -65,6 +65,7 @@ Plot gamma_s_plot(const std::vector<StateStats>& stats);
 struct SizedStats {
     int n = 0;
     std::vector<StateStats> stats;
+    std::string label;  // appended to its series' legend entries, if not empty
 };
 Plot finite_size_g_plot(const std::vector<SizedStats>& sizes);
 // Fig. 9c: mu / dphi^0.5 vs gamma / dphi per dphi > 0 (curves averaged with the "mu" column).

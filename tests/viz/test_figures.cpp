@@ -319,5 +319,33 @@ TEST(Figures, ATableWithoutAColumnSkipsItsFiguresOnly) {
     EXPECT_TRUE(fig6);
 }
 
+TEST(Figures, FiniteSizePlotScalesByNAndLabelsEachSeries) {
+    auto point = [](double dphi, double g) {
+        StateStats s;
+        s.phi_max = 0.86;
+        s.dphi = dphi;
+        s.count = 3;
+        s.g_hessian.mean = g;
+        s.g_hessian.err = 0.1 * g;
+        return s;
+    };
+    const std::vector<SizedStats> sizes = {
+        {256, {point(1e-4, 0.007), point(1e-3, 0.015)}, ""},
+        {1156, {point(1e-6, 0.0013)}, "new training"}};
+    const Plot p = finite_size_g_plot(sizes);
+    EXPECT_TRUE(p.x.log && p.y.log);
+    std::vector<const Series*> named;
+    for (const Series& s : p.series)
+        if (!s.name.empty() && s.name.rfind("paper", 0) != 0) named.push_back(&s);
+    ASSERT_EQ(named.size(), 2u);
+    EXPECT_EQ(named[0]->name, "N = 256, φ_MAX = 0.86");
+    EXPECT_EQ(named[1]->name, "N = 1156, φ_MAX = 0.86 (new training)");
+    ASSERT_EQ(named[0]->x.size(), 2u);
+    EXPECT_DOUBLE_EQ(named[0]->x[1], 1e-3 * 256 * 256);  // dphi N^2
+    EXPECT_DOUBLE_EQ(named[0]->y[1], 0.015 * 256);       // G N
+    EXPECT_DOUBLE_EQ(named[1]->x[0], 1e-6 * 1156 * 1156);
+    EXPECT_DOUBLE_EQ(named[1]->y[0], 0.0013 * 1156);
+}
+
 }  // namespace
 }  // namespace jam::viz

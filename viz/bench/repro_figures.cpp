@@ -19,7 +19,11 @@
 int main(int argc, char** argv) {
     using namespace jam::viz;
     std::string dir, out;
-    std::vector<std::pair<int, std::string>> sized;
+    struct Sized {
+        int n;
+        std::string dir, label;
+    };
+    std::vector<Sized> sized;
     bool finite_size = false;
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
@@ -30,17 +34,21 @@ int main(int argc, char** argv) {
             char* end = nullptr;
             const long n = colon == std::string::npos ? 0 : std::strtol(a.c_str(), &end, 10);
             if (n <= 0 || end != a.c_str() + colon) {
-                std::fprintf(stderr, "repro_figures: --finite-size takes N:DIR, got '%s'\n",
+                std::fprintf(stderr,
+                             "repro_figures: --finite-size takes N:DIR or N:DIR:LABEL, got '%s'\n",
                              a.c_str());
                 return 2;
             }
-            sized.emplace_back(static_cast<int>(n), a.substr(colon + 1));
+            const std::string rest = a.substr(colon + 1);
+            const auto second = rest.find(':');  // an optional legend label after the directory
+            sized.push_back({static_cast<int>(n), rest.substr(0, second),
+                             second == std::string::npos ? "" : rest.substr(second + 1)});
         } else if (a == "--out" && k + 1 < argc) {
             out = argv[++k];
         } else if (a == "-h" || a == "--help") {
             std::printf(
                 "usage: repro_figures DIR [--out OUTDIR]\n"
-                "       repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR\n");
+                "       repro_figures --finite-size N:DIR[:LABEL] [N:DIR[:LABEL] ...] --out OUTDIR\n");
             return 0;
         } else if (dir.empty() && a.rfind("--", 0) != 0) {
             dir = a;
@@ -52,16 +60,16 @@ int main(int argc, char** argv) {
     if (finite_size) {
         if (sized.empty() || out.empty()) {
             std::fprintf(stderr,
-                         "usage: repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR\n");
+                         "usage: repro_figures --finite-size N:DIR[:LABEL] ... --out OUTDIR\n");
             return 2;
         }
         try {
             std::vector<SizedStats> sizes;
-            for (const auto& [n, d] : sized) {
-                const SweepTables t = load_sweep_tables(d);
-                sizes.push_back({n, state_stats(t)});
-                std::printf("N = %d: %zu state points from %s\n", n, sizes.back().stats.size(),
-                            d.c_str());
+            for (const Sized& z : sized) {
+                const SweepTables t = load_sweep_tables(z.dir);
+                sizes.push_back({z.n, state_stats(t), z.label});
+                std::printf("N = %d: %zu state points from %s\n", z.n,
+                            sizes.back().stats.size(), z.dir.c_str());
             }
             std::filesystem::create_directories(out);
             Renderer renderer;
