@@ -157,17 +157,6 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     return res;
 }
 
-ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces) {
-    list_.update(c);
-    forces.setZero();
-    double* f = forces.data();
-    return std::visit(
-        [&](const auto& pot) {
-            return pair_loop<std::decay_t<decltype(pot)>, true>(pot, c, f, nullptr);
-        },
-        pot_);
-}
-
 namespace {
 void sort_contacts(ContactList& out) {  // the documented order, (i, j)
     std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) {
@@ -176,19 +165,28 @@ void sort_contacts(ContactList& out) {  // the documented order, (i, j)
 }
 }  // namespace
 
-ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces,
-                                 ContactList& contacts) {
+ForceResult EnergyModel::force_pass(Configuration& c, Eigen::Ref<Positions> forces,
+                                    ContactList* contacts) {
     list_.update(c);
     forces.setZero();
-    contacts.clear();
     double* f = forces.data();
     const ForceResult r = std::visit(
         [&](const auto& pot) {
-            return pair_loop<std::decay_t<decltype(pot)>, true>(pot, c, f, &contacts);
+            return pair_loop<std::decay_t<decltype(pot)>, true>(pot, c, f, contacts);
         },
         pot_);
-    if (list_.spatially_ordered()) sort_contacts(contacts);
+    if (contacts && list_.spatially_ordered()) sort_contacts(*contacts);
     return r;
+}
+
+ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces) {
+    return force_pass(c, forces, nullptr);
+}
+
+ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces,
+                                 ContactList& contacts) {
+    contacts.clear();
+    return force_pass(c, forces, &contacts);
 }
 
 ForceResult EnergyModel::energy(Configuration& c) {

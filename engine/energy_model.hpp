@@ -36,6 +36,7 @@ class EnergyModel {
     ContactList contacts(Configuration& c);
 
   private:
+    ForceResult force_pass(Configuration& c, Eigen::Ref<Positions> forces, ContactList* contacts);
     template <class Pot, bool kForces>
     ForceResult pair_loop(const Pot& pot, const Configuration& c, double* f, ContactList* out);
 
