@@ -153,7 +153,6 @@ int main(int argc, char** argv) {
                 st.solves += r.newton_stats.solves;
                 st.factorizations += r.newton_stats.factorizations;
                 st.analyses += r.newton_stats.analyses;
-                st.analyses += r.newton_stats.analyses;
                 st.fallbacks += r.newton_stats.fallbacks;
                 st.seconds += r.newton_stats.seconds;
                 st.factor_seconds += r.newton_stats.factor_seconds;

@@ -165,9 +165,17 @@ void sort_contacts(ContactList& out) {  // the documented order, (i, j)
 }
 }  // namespace
 
-ForceResult EnergyModel::force_pass(Configuration& c, Eigen::Ref<Positions> forces,
+const Configuration& EnergyModel::readable(const Configuration& c,
+                                           std::optional<Configuration>& copy) {
+    if (!list_.needs_rebuild(c)) return c;
+    copy.emplace(c);
+    list_.build(*copy);
+    return *copy;
+}
+
+// The pair loop with forces on a list that is fresh for c.
+ForceResult EnergyModel::force_pass(const Configuration& c, Eigen::Ref<Positions> forces,
                                     ContactList* contacts) {
-    list_.update(c);
     forces.setZero();
     double* f = forces.data();
     const ForceResult r = std::visit(
@@ -180,30 +188,34 @@ ForceResult EnergyModel::force_pass(Configuration& c, Eigen::Ref<Positions> forc
 }
 
 ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces) {
+    list_.update(c);
     return force_pass(c, forces, nullptr);
 }
 
-ForceResult EnergyModel::compute(Configuration& c, Eigen::Ref<Positions> forces,
-                                 ContactList& contacts) {
+ForceResult EnergyModel::evaluate(const Configuration& c, Eigen::Ref<Positions> forces,
+                                  ContactList& contacts) {
+    std::optional<Configuration> copy;
     contacts.clear();
-    return force_pass(c, forces, &contacts);
+    return force_pass(readable(c, copy), forces, &contacts);
 }
 
-ForceResult EnergyModel::energy(Configuration& c) {
-    list_.update(c);
+ForceResult EnergyModel::energy(const Configuration& c) {
+    std::optional<Configuration> copy;
+    const Configuration& r = readable(c, copy);
     return std::visit(
         [&](const auto& pot) {
-            return pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, nullptr);
+            return pair_loop<std::decay_t<decltype(pot)>, false>(pot, r, nullptr, nullptr);
         },
         pot_);
 }
 
-ContactList EnergyModel::contacts(Configuration& c) {
-    list_.update(c);
+ContactList EnergyModel::contacts(const Configuration& c) {
+    std::optional<Configuration> copy;
+    const Configuration& r = readable(c, copy);
     ContactList out;
     std::visit(
         [&](const auto& pot) {
-            pair_loop<std::decay_t<decltype(pot)>, false>(pot, c, nullptr, &out);
+            pair_loop<std::decay_t<decltype(pot)>, false>(pot, r, nullptr, &out);
         },
         pot_);
     if (list_.spatially_ordered()) sort_contacts(out);

@@ -2,6 +2,7 @@
 // Verlet pairs. It owns the neighbour list and its rebuild policy; the potential is a value.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "engine/configuration.hpp"
@@ -25,18 +26,29 @@ class EnergyModel {
     NeighborList& neighbor_list() { return list_; }
     const NeighborList& neighbor_list() const { return list_; }
 
+    // Two sides. The minimiser owns the configuration it moves: compute() updates the
+    // neighbour list first, which may wrap c's positions (and so its images). Measurement only
+    // reads: evaluate(), energy() and contacts() use the list as it is when it is fresh for c,
+    // and otherwise rebuild it from a wrapped copy of c (forces, energy, stress and contacts do
+    // not depend on which image a particle is stored at); c itself is never changed.
+
     // Energy, virial and forces (2 x N, written to `forces`; may be a Map into a larger vector).
-    // Updates the neighbour list first, which may wrap c's positions.
     ForceResult compute(Configuration& c, Eigen::Ref<Positions> forces);
-    // The same, and the contact list (as contacts() gives it) from the same pass.
-    ForceResult compute(Configuration& c, Eigen::Ref<Positions> forces, ContactList& contacts);
+    // The same for a configuration that is only read, and the contact list (as contacts()
+    // gives it) from the same pass.
+    ForceResult evaluate(const Configuration& c, Eigen::Ref<Positions> forces,
+                         ContactList& contacts);
     // Energy and virial only.
-    ForceResult energy(Configuration& c);
+    ForceResult energy(const Configuration& c);
     // The contact list (i < j, ordered) with forces and overlaps.
-    ContactList contacts(Configuration& c);
+    ContactList contacts(const Configuration& c);
 
   private:
-    ForceResult force_pass(Configuration& c, Eigen::Ref<Positions> forces, ContactList* contacts);
+    // c itself when the list is fresh for it; otherwise `copy`, wrapped, with the list built
+    // on it.
+    const Configuration& readable(const Configuration& c, std::optional<Configuration>& copy);
+    ForceResult force_pass(const Configuration& c, Eigen::Ref<Positions> forces,
+                           ContactList* contacts);
     template <class Pot, bool kForces>
     ForceResult pair_loop(const Pot& pot, const Configuration& c, double* f, ContactList* out);
 

@@ -2,11 +2,11 @@
 
 namespace jam {
 
-Observables measure(Configuration& c, EnergyModel& model, ContactList* contacts_out) {
+Observables measure(const Configuration& c, EnergyModel& model, ContactList* contacts_out) {
     Observables o;
     Positions f(2, c.size());
     ContactList contacts;
-    const ForceResult r = model.compute(c, f, contacts);  // one pass of the pair loop
+    const ForceResult r = model.evaluate(c, f, contacts);  // one pass of the pair loop
     o.n = c.size();
     o.phi = c.packing_fraction();
     o.gamma = c.box.strain();
@@ -20,12 +20,12 @@ Observables measure(Configuration& c, EnergyModel& model, ContactList* contacts_
     return o;
 }
 
-FramePtr make_frame(Configuration& c, EnergyModel& model, const std::string& protocol, long index,
-                    long step, const FireResult* fire) {
+FramePtr make_frame(const Configuration& c, EnergyModel& model, const std::string& protocol,
+                    long index, long step, const FireResult* fire) {
     return build_frame(c, model, protocol, index, step, fire);
 }
 
-std::shared_ptr<Frame> build_frame(Configuration& c, EnergyModel& model,
+std::shared_ptr<Frame> build_frame(const Configuration& c, EnergyModel& model,
                                    const std::string& protocol, long index, long step,
                                    const FireResult* fire) {
     auto fr = std::make_shared<Frame>();

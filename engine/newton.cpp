@@ -329,12 +329,13 @@ class Finisher {
 
 }  // namespace
 
-bool hessian_positive_definite(Configuration& c, EnergyModel& model, const BoxDofs& box) {
+bool hessian_positive_definite(const Configuration& c, EnergyModel& model, const BoxDofs& box) {
     NewtonStats st;
     const FireParams fp;
     const NewtonParams np;
     NewtonCache cache;
-    Finisher fin(c, model, fp, np, box, st, cache.impl());
+    Configuration w = c;  // the finisher's state; the check itself only reads it
+    Finisher fin(w, model, fp, np, box, st, cache.impl());
     return fin.positive_definite();
 }
 

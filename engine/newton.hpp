@@ -76,7 +76,7 @@ struct NewtonParams {
     // a slower one, a changed contact count or a failed line search refactorises at the current
     // state.
     double chord_rate = 0.25;
-    int max_fallbacks = 2;       // Newton finishes abandoned before FIRE alone finishes
+    int max_fallbacks = 2;  // Newton finishes abandoned before FIRE alone finishes
     std::vector<std::string> problems() const;
 };
 
@@ -92,6 +92,6 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
 
 // Is the Hessian of c (rattlers out, one disk pinned, with the box dofs of `box`) positive
 // definite? Empty backbone: false.
-bool hessian_positive_definite(Configuration& c, EnergyModel& model, const BoxDofs& box = {});
+bool hessian_positive_definite(const Configuration& c, EnergyModel& model, const BoxDofs& box = {});
 
 }  // namespace jam

@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "engine/errors.hpp"
+#include "engine/io/hdf5_handles.hpp"
 
 namespace jam::io::layout {
 
@@ -63,6 +64,25 @@ const std::vector<RigidityScalar>& rigidity_scalars() {
         {"redundant_bonds", Scalar::I32, [](const R& r) { return double(r.redundant_bonds); }},
     };
     return table;
+}
+
+std::vector<std::string> absent_scalars(hid_t root) {
+    std::vector<std::string> out;
+    const auto& t = scalars();
+    for (size_t k = 1; k < t.size(); ++k)
+        if (!h5::exists(root, std::string(kObservables) + "/" + t[k].name))
+            out.emplace_back(t[k].name);
+    return out;
+}
+
+void require_scalars(hid_t root, const std::string& path, const std::string& action) {
+    const std::vector<std::string> absent = absent_scalars(root);
+    if (absent.empty()) return;
+    std::string names;
+    for (const std::string& a : absent) names += (names.empty() ? "" : ", ") + a;
+    throw InputError(path + ": written by an older jamscope (no /" + kObservables + " series " +
+                     names + "); it can be read but not " + action +
+                     ": write a new run file instead");
 }
 
 }  // namespace jam::io::layout

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <hdf5.h>
+
 #include "engine/analysis/rigidity.hpp"
 #include "engine/frame.hpp"
 
@@ -43,5 +45,15 @@ const std::vector<RigidityScalar>& rigidity_scalars();
 inline constexpr const char* kStopReason = "stop_reason";
 inline constexpr const char* kProtocol = "protocol";
 inline constexpr const char* kStress = "stress";
+
+// The scalars() series a run file lacks (no group /observables/NAME; a group without its value
+// is a damaged file, not an older one): observables added to jamscope after the file was
+// written (the first scalar, whose step and time every series links to, is never among them).
+// RunReader reads such a file, and its missing series read as NaN (integers keep the
+// Observables default); RunWriter::append and truncate_run_file refuse it (require_scalars),
+// since rows appended to it would have no earlier rows in the new series.
+std::vector<std::string> absent_scalars(hid_t root);
+// Throws InputError naming `path` and the absent series (what `action` cannot do) if any are.
+void require_scalars(hid_t root, const std::string& path, const std::string& action);
 
 }  // namespace jam::io::layout

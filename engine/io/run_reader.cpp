@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "engine/errors.hpp"
@@ -21,6 +22,10 @@ struct RunReader::Impl {
     int n_particles = 0;
     std::int64_t contact_rows = 0;
     bool rigidity = false;  // the optional rigidity series are present
+    std::vector<std::string> absent;  // scalars the file predates (layout::absent_scalars)
+    bool has(const char* scalar) const {
+        return std::find(absent.begin(), absent.end(), scalar) == absent.end();
+    }
 
     std::string obs_path(const std::string& name, const char* leaf) const {
         return std::string(layout::kObservables) + "/" + name + "/" + leaf;
@@ -52,7 +57,9 @@ void RunReader::Impl::load() {
     // Visible rows: the commit counter, capped by every observable dataset's length.
     hsize_t n = rows(obs_path(layout::scalars()[0].name, "step"));
     n = std::min(n, rows(obs_path(layout::scalars()[0].name, "time")));
-    for (const auto& s : layout::scalars()) n = std::min(n, rows(obs_path(s.name, "value")));
+    absent = layout::absent_scalars(root);
+    for (const auto& s : layout::scalars())
+        if (has(s.name)) n = std::min(n, rows(obs_path(s.name, "value")));
     for (const char* s : {layout::kStress, layout::kStopReason, layout::kProtocol})
         n = std::min(n, rows(obs_path(s, "value")));
     for (const auto& s : layout::rigidity_scalars())
@@ -128,6 +135,10 @@ void RunReader::Impl::fill_observables(long row, Frame& f) const {
     const auto r = static_cast<hsize_t>(row);
     f.index = static_cast<long>(steps[r]);
     for (const auto& s : layout::scalars()) {
+        if (!has(s.name)) {
+            if (s.kind == layout::Scalar::F64) s.set(f, std::numeric_limits<double>::quiet_NaN());
+            continue;
+        }
         h5::Dataset d = open(obs_path(s.name, "value"));
         s.set(f, h5::read_rows<double>(d.get(), r, 1, path)[0]);
     }
@@ -252,7 +263,8 @@ Configuration RunReader::last_configuration() const {
 
 std::vector<std::string> RunReader::observable_names() const {
     std::vector<std::string> out;
-    for (const auto& s : layout::scalars()) out.emplace_back(s.name);
+    for (const auto& s : layout::scalars())
+        if (impl_->has(s.name)) out.emplace_back(s.name);
     if (impl_->rigidity)
         for (const auto& s : layout::rigidity_scalars()) out.emplace_back(s.name);
     return out;
@@ -276,6 +288,9 @@ std::vector<double> RunReader::series(const std::string& name) const {
                              (!m.rigidity && name.rfind("rigid", 0) == 0
                                   ? " (the rigidity series is written by `dump ... rigidity=on`)"
                                   : ""));
+        if (std::find(m.absent.begin(), m.absent.end(), name) != m.absent.end())
+            throw InputError(m.path + ": no '" + name +
+                             "' series: the file was written by a jamscope that did not record it");
         rel = m.obs_path(name, "value");
     }
     h5::Dataset d = m.open(rel);

@@ -15,6 +15,7 @@ void truncate_run_file(const std::string& path, long n_frames) {
     if (v.size() != 1 || v[0] != kRunSchemaVersion)
         throw InputError(path + ": unsupported run-file schema version " +
                          (v.empty() ? std::string("?") : std::to_string(v[0])));
+    layout::require_scalars(root, path, "resumed (cut back and appended to)");
     const std::string obs = std::string(layout::kObservables) + "/";
     std::vector<std::string> obs_sets = {obs + layout::scalars()[0].name + "/step",
                                          obs + layout::scalars()[0].name + "/time"};

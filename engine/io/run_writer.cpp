@@ -205,6 +205,7 @@ void RunWriter::Impl::open_existing() {
                          " (this jamscope writes version " + std::to_string(kRunSchemaVersion) +
                          ")");
     h5::Group obs = h5::open_group(root(), layout::kObservables, p);
+    layout::require_scalars(root(), p, "appended to");
     const std::string first = layout::scalars()[0].name;
     obs_step = h5::open_dataset(obs.get(), first + "/step", p, true);
     obs_time = h5::open_dataset(obs.get(), first + "/time", p, true);

@@ -7,7 +7,7 @@
 
 namespace jam {
 
-LinearResponse linear_response(Configuration& c, EnergyModel& model) {
+LinearResponse linear_response(const Configuration& c, EnergyModel& model) {
     LinearResponse out;
     const ContactList contacts = model.contacts(c);
     // Unpinned (translations are projected out below) and with the affine mixed columns

@@ -19,6 +19,6 @@ struct LinearResponse {
     double cg_error = 0;
 };
 
-LinearResponse linear_response(Configuration& c, EnergyModel& model);
+LinearResponse linear_response(const Configuration& c, EnergyModel& model);
 
 }  // namespace jam

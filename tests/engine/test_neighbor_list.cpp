@@ -131,7 +131,7 @@ TEST(EnergyModel, ForcesWithContactsInOnePassEqualTheTwoPasses) {
         const ForceResult r1 = model.compute(c, f1);
         const ContactList k1 = model.contacts(c);
         ContactList k2;
-        const ForceResult r2 = model.compute(c, f2, k2);
+        const ForceResult r2 = model.evaluate(c, f2, k2);
         EXPECT_EQ(r1.energy, r2.energy) << n;
         EXPECT_EQ(r1.virial, r2.virial) << n;
         EXPECT_EQ(r1.n_contacts, r2.n_contacts) << n;
@@ -145,5 +145,43 @@ TEST(EnergyModel, ForcesWithContactsInOnePassEqualTheTwoPasses) {
             EXPECT_EQ(k1[k].overlap, k2[k].overlap);
             EXPECT_EQ(k1[k].force, k2[k].force);
         }
+    }
+}
+
+// Measurement only reads: a configuration stored partly outside the box (as a minimiser leaves
+// it between rebuilds, or a loaded file gives it) is measured on a wrapped copy; its positions
+// and images stay as they were, the results equal those of the wrapped configuration, and a
+// later minimiser evaluation of it is still right (the list built on the copy is not reused
+// for the unwrapped positions).
+TEST(EnergyModel, MeasurementLeavesTheConfigurationUnchanged) {
+    for (int n : {300, NeighborList::kSpatialOrderMin + 100}) {
+        Configuration c = test::random_config(n, 0.9, 12, 0.2);
+        for (int j = 0; j < n; j += 7) c.positions(0, j) += 2.0 * c.box.lx();
+        for (int j = 3; j < n; j += 11) c.positions(1, j) -= c.box.ly();
+        const Configuration before = c;
+        Configuration wrapped = c;
+        wrapped.wrap();
+        ASSERT_FALSE(wrapped.positions == c.positions);
+
+        EnergyModel model, reference;
+        Positions f(2, n), fw(2, n);
+        ContactList k, kw;
+        const ForceResult r = model.evaluate(c, f, k);
+        const ForceResult rw = reference.evaluate(wrapped, fw, kw);
+        EXPECT_TRUE(c == before) << n;
+        EXPECT_EQ(r.energy, rw.energy) << n;
+        EXPECT_EQ(r.virial, rw.virial) << n;
+        EXPECT_TRUE((f.array() == fw.array()).all()) << n;
+        ASSERT_EQ(k.size(), kw.size()) << n;
+        EXPECT_EQ(model.energy(c).energy, rw.energy) << n;
+        EXPECT_EQ(model.contacts(c).size(), kw.size()) << n;
+        EXPECT_TRUE(c == before) << n;
+
+        // The minimiser's side wraps c and evaluates it on its own list: the same forces.
+        Positions fm(2, n);
+        const ForceResult rm = model.compute(c, fm);
+        EXPECT_TRUE(c.positions == wrapped.positions) << n;
+        EXPECT_EQ(rm.energy, rw.energy) << n;
+        EXPECT_TRUE((fm.array() == fw.array()).all()) << n;
     }
 }

@@ -236,5 +236,39 @@ TEST(RunFileErrors, FullDiskIsAnInputError) {
     EXPECT_THROW(r.read_observables(r.frame_count()), InputError);
 }
 
+// A run file written before an observable existed (here: dgamma and contacts_made removed, as
+// a file from before they were recorded lacks them) still reads: the series it lacks are not
+// listed, read as NaN in frames, and asking for one says why. Appending to it or cutting it back
+// for a resume is refused before anything in it changes.
+TEST(RunFileErrors, OlderFileWithoutALaterSeriesReadsButIsNotAppendedTo) {
+    TempDir dir;
+    const std::string p = dir.file("old.h5");
+    small_run(p);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    {
+        const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        ASSERT_GE(H5Ldelete(f, "observables/dgamma", H5P_DEFAULT), 0);
+        ASSERT_GE(H5Ldelete(f, "observables/contacts_made", H5P_DEFAULT), 0);
+        H5Fclose(f);
+    }
+    const std::string bytes = test::read_text(p);
+    {
+        RunReader r(p);
+        EXPECT_EQ(r.frame_count(), 3);
+        const auto names = r.observable_names();
+        EXPECT_EQ(std::count(names.begin(), names.end(), "dgamma"), 0);
+        EXPECT_EQ(std::count(names.begin(), names.end(), "energy"), 1);
+        const Frame f = r.read_frame(2);
+        EXPECT_TRUE(std::isnan(f.obs.dgamma));
+        EXPECT_EQ(f.obs.energy, make_frame(2, 0.02).obs.energy);
+        EXPECT_EQ(r.series("energy").size(), 3u);
+        expect_input_error([&] { r.series("dgamma"); }, {p, "'dgamma'", "did not record"});
+    }
+    expect_input_error([&] { RunWriter::append(p, 1, {}); },
+                       {p, "older jamscope", "dgamma, contacts_made", "appended"});
+    expect_input_error([&] { truncate_run_file(p, 1); }, {p, "older jamscope", "resumed"});
+    EXPECT_EQ(test::read_text(p), bytes);
+}
+
 }  // namespace
 }  // namespace jam::io
