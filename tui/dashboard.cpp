@@ -42,13 +42,18 @@ struct Log {
     }
 };
 
+std::string preview_mode_list() {
+    std::string s;
+    for (const std::string& m : preview_colorings()) s += (s.empty() ? "" : ", ") + m;
+    return s;
+}
+
 std::string fmt(const char* f, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, f, v);
     return buf;
 }
 
-const char* const kColorModes[] = {"species", "pressure", "z", "forces"};
 
 class Dashboard {
 public:
@@ -139,8 +144,8 @@ int Dashboard::run() {
              "pause/resume/stop act on the running command; quit or Ctrl-D leaves.");
     log_.add("keys: PgUp/PgDn (or the wheel) scroll this log, End jumps back; F2 switches "
              "sigma_xy/P/preview on small screens; F3/F4 previous/next run in the plots; preview: "
-             "F5/F6 zoom in/out, Shift+arrows pan, F7 colour (species, pressure, z, forces), "
-             "F8 whole cell.");
+             "F5/F6 zoom in/out, Shift+arrows pan, F7 colour (" + preview_mode_list() +
+             "), F8 whole cell.");
     while (!quit_ && !interp_.quit_requested()) {
         draw();
         const int ch = getch();
@@ -312,7 +317,7 @@ void Dashboard::draw_preview(const Layout& L, const FramePtr& f) {
         return;
     }
     const int prev_rows = L.top_h - 1;
-    std::string title = std::string("Preview  ") + kColorModes[color_mode_] + " (F7)";
+    std::string title = "Preview  " + preview_colorings()[color_mode_] + " (F7)";
     if (zoom_ > 1) title += "  zoom " + fmt("%g", zoom_) + "x";
     mvaddnstr(0, L.prev_c0, title.c_str(), L.prev_w);
     if (!f || prev_rows < 2) return;
@@ -324,7 +329,7 @@ void Dashboard::draw_preview(const Layout& L, const FramePtr& f) {
     const bool changed = f != shown_ || preview_dirty_;
     if (changed && due) {
         PreviewView v;
-        v.color = kColorModes[color_mode_];
+        v.color = preview_colorings()[color_mode_];
         v.zoom = zoom_, v.cx = cx_, v.cy = cy_;
         RgbImage img;
         if (renderer_) {
@@ -510,7 +515,7 @@ void Dashboard::handle_key(int ch) {
             zoom_by(0.5);
             return;
         case KEY_F(7):
-            color_mode_ = (color_mode_ + 1) % 4;
+            color_mode_ = (color_mode_ + 1) % static_cast<int>(preview_colorings().size());
             preview_dirty_ = true;
             return;
         case KEY_F(8):

@@ -79,13 +79,16 @@ std::shared_ptr<Renderer> make_renderer();  // shared_ptr: the deleter is bound 
 void render_png(Renderer& r, const Frame& frame, const std::vector<HistoryPoint>& history,
                 const PictureOptions& o, const std::string& path, const Frame* reference = nullptr);
 // The dashboard's preview: the same renderer as `render` (no overlay), supersampled and
-// box-filtered down to width x height pixels (RGB, row 0 at the top). color: species,
-// pressure, z or forces (force chains over pale disks). zoom >= 1 magnifies around the world
+// box-filtered down to width x height pixels (RGB, row 0 at the top), in one of
+// preview_colorings(). zoom >= 1 magnifies around the world
 // point (cx, cy); zoom 1 shows the whole cell. Without jam_viz: the terminal rasteriser.
 struct PreviewView {
-    std::string color = "species";
+    std::string color = "species";  // one of preview_colorings()
     double zoom = 1, cx = 0, cy = 0;
 };
+// The preview's colour modes (the dashboard's F7 cycle): the colourings of coloring_table() that
+// need no earlier frame, in its order, then "forces" (pale disks under the force chains).
+const std::vector<std::string>& preview_colorings();
 RgbImage render_preview(Renderer& r, const Frame& frame, const PreviewView& view, int width,
                         int height);
 // A plot of y against gamma as a PNG (viz plots).

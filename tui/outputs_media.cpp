@@ -19,6 +19,17 @@ namespace jam::tui {
 
 bool have_renderer() { return JAM_TUI_HAVE_VIZ; }
 
+const std::vector<std::string>& preview_colorings() {
+    static const std::vector<std::string> modes = [] {
+        std::vector<std::string> m;
+        for (const Coloring& c : coloring_table())
+            if (!c.against_previous) m.emplace_back(c.name);
+        m.emplace_back("forces");
+        return m;
+    }();
+    return modes;
+}
+
 PictureOptions picture_options(const Command& c) {
     PictureOptions o;
     o.width = static_cast<int>(c.integer("width"));
@@ -129,14 +140,14 @@ RgbImage render_preview(Renderer& r, const Frame& frame, const PreviewView& view
     s.margin = 0.01;
     s.outline_width = 0.06;
     s.rattlers = viz::RattlerStyle::Grey;
-    if (view.color == "pressure") s.color_by = viz::ColorBy::Pressure;
-    else if (view.color == "z") s.color_by = viz::ColorBy::Coordination;
     if (view.color == "forces") {
         s.color_by = viz::ColorBy::Fixed;
         s.fixed_color = {225, 230, 238, 255};
         s.rattler_color = {240, 240, 240, 255};
         s.contacts = viz::ContactMode::ForceChains;
         s.chain_width = 0.3;
+    } else {
+        s.color_by = coloring(view.color).by;
     }
     if (view.zoom > 1) {
         const Box& b = frame.config.box;

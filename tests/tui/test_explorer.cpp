@@ -261,8 +261,19 @@ TEST(Explorer, DashboardPreviewIsTheRendererWithZoomAndColourings) {
     EXPECT_NE(zoomed, whole);
     t.keys("F7");  // pressure
     ASSERT_TRUE(t.wait_for("Preview  pressure", 3)) << t.screen();
-    t.keys("F7 F7");  // z, then force chains
-    ASSERT_TRUE(t.wait_for("Preview  forces", 3)) << t.screen();
+    // Then the other single-frame colourings of `render`, in its table's order, and force
+    // chains; each redraws the preview.
+    std::string before = t.screen(true);
+    for (const char* mode : {"z", "fixed", "rigid", "forces"}) {
+        t.keys("F7");
+        ASSERT_TRUE(t.wait_for(std::string("Preview  ") + mode, 3)) << t.screen();
+        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        const std::string now = t.screen(true);
+        EXPECT_NE(now, before) << mode;
+        before = now;
+    }
+    t.keys("F7");  // back to the first
+    ASSERT_TRUE(t.wait_for("Preview  species", 3)) << t.screen();
     t.keys("F8");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     EXPECT_EQ(t.screen().find("zoom 2x"), std::string::npos);
