@@ -10,3 +10,12 @@ if(TARGET jam_io)
   target_link_libraries(repro_sweep PRIVATE jam_io)
   target_compile_definitions(repro_sweep PRIVATE JAM_BENCH_HAVE_IO=1)
 endif()
+# bench_factor compares CHOLMOD with Eigen's factorisations when SuiteSparse is installed (it is
+# not a dependency of jamscope).
+find_path(JAM_CHOLMOD_INCLUDE cholmod.h PATH_SUFFIXES suitesparse)
+find_library(JAM_CHOLMOD_LIB cholmod)
+if(JAM_CHOLMOD_INCLUDE AND JAM_CHOLMOD_LIB)
+  target_include_directories(bench_factor PRIVATE ${JAM_CHOLMOD_INCLUDE})
+  target_link_libraries(bench_factor PRIVATE ${JAM_CHOLMOD_LIB})
+  target_compile_definitions(bench_factor PRIVATE JAM_BENCH_HAVE_CHOLMOD=1)
+endif()
