@@ -263,6 +263,40 @@ Plot phi_j0_plot(const std::vector<StateStats>& stats) {
     return p;
 }
 
+Plot phi_j0_depths_plot(const std::vector<LabelledStats>& tables) {
+    constexpr double kStart = 0.8395;  // the paper's training starts at phi = 0.8395
+    Plot p;
+    p.title = "Fig. 1b  jamming density vs training depth";
+    p.x = {"φ_MAX − 0.8395 (training depth above the start density)", true};
+    p.y = {"φ_J0 (mean ± s.e.)"};
+    p.legend = LegendPos::BottomRight;
+    double x_hi = 0;
+    for (size_t k = 0; k < tables.size(); ++k) {
+        std::vector<double> x;
+        std::vector<Stat> y;
+        for (const auto& [pm, v] : by_phi_max(tables[k].stats)) {
+            if (!(pm > kStart)) continue;
+            x.push_back(pm - kStart);
+            y.push_back(v.front().phi_j0);  // a property of the replica, not of dphi
+            x_hi = std::max(x_hi, x.back());
+        }
+        const Rgba c = color_of(static_cast<int>(k));
+        p.series.push_back(error_bars(x, y, c, false));
+        Series s = line(tables[k].label.empty() ? "φ_J0" : "φ_J0, " + tables[k].label, c,
+                        SeriesStyle::LineAndMarkers);
+        s.x = x;
+        s.y = means(y);
+        s.marker_px = 7;
+        p.series.push_back(std::move(s));
+    }
+    // Paper, Sec. 3.1: phi_J0 rises up to phi_MAX ~ 1.2, then slightly decreases towards ~0.846.
+    if (x_hi > 1.2 - kStart)
+        p.series.push_back(
+            hline(0.846, 1.2 - kStart, x_hi, "paper: tends to ~0.846 beyond φ_MAX = 1.2", kFitInk));
+    fit_axes_to_named(p, 10);
+    return p;
+}
+
 Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q) {
     static const char* const kColumn[] = {"sigma_xy", "pressure", "energy", "mu"};
     static const char* const kLabel[] = {"σ_xy (ε/σ_S²)", "P (ε/σ_S²)",

@@ -24,6 +24,14 @@ Plot training_energy_plot(const Table& training);
 
 // Fig. 1b: phi_J0 vs phi_MAX, mean +- s.e. over seeds.
 Plot phi_j0_plot(const std::vector<StateStats>& stats);
+// The same from several tables (e.g. depths run at different times), one series each, labelled
+// in the legend; x is phi_MAX - 0.8395 (the paper's start density) on a log axis, which spreads
+// depths from 0.8415 to 2 and beyond. A table's phi_MAX may also appear in another.
+struct LabelledStats {
+    std::vector<StateStats> stats;
+    std::string label;
+};
+Plot phi_j0_depths_plot(const std::vector<LabelledStats>& tables);
 
 // Figs. 2 and 3 (and 9a): a seed-averaged shear observable vs the applied strain, log-log, one
 // series per dphi at one phi_MAX, with +- s.e. bands as thin lines.

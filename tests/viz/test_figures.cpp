@@ -347,5 +347,47 @@ TEST(Figures, FiniteSizePlotScalesByNAndLabelsEachSeries) {
     EXPECT_DOUBLE_EQ(named[1]->y[0], 0.0013 * 1156);
 }
 
+// Fig. 1b from several tables: one labelled series each, x = phi_MAX - 0.8395 on a log axis,
+// phi_J0 of each depth as its mean with error bars, and the paper's large-depth value drawn
+// only when a depth beyond 1.2 is there.
+TEST(Figures, DepthsPlotDrawsEachTableAgainstTheDepthAboveTheStart) {
+    auto point = [](double phi_max, double phi_j0, double dphi) {
+        StateStats s;
+        s.phi_max = phi_max;
+        s.dphi = dphi;
+        s.count = 4;
+        s.phi_j0.mean = phi_j0;
+        s.phi_j0.err = 1e-4;
+        return s;
+    };
+    const std::vector<LabelledStats> kept = {
+        {{point(0.8415, 0.8406, 1e-5), point(0.8415, 0.8406, 1e-3), point(1.2, 0.8464, 1e-5)},
+         "kept"}};
+    const Plot a = phi_j0_depths_plot(kept);
+    EXPECT_TRUE(a.x.log);
+    EXPECT_FALSE(a.y.log);
+    std::vector<const Series*> named;
+    for (const Series& s : a.series)
+        if (!s.name.empty()) named.push_back(&s);
+    ASSERT_EQ(named.size(), 1u);  // no depth beyond 1.2: no paper line
+    EXPECT_EQ(named[0]->name, "φ_J0, kept");
+    ASSERT_EQ(named[0]->x.size(), 2u);  // one point per depth, not per dphi
+    EXPECT_NEAR(named[0]->x[0], 0.8415 - 0.8395, 1e-15);
+    EXPECT_NEAR(named[0]->x[1], 1.2 - 0.8395, 1e-15);
+    EXPECT_DOUBLE_EQ(named[0]->y[1], 0.8464);
+
+    std::vector<LabelledStats> two = kept;
+    two.push_back({{point(2.0, 0.8456, 1e-5)}, "new"});
+    const Plot b = phi_j0_depths_plot(two);
+    named.clear();
+    for (const Series& s : b.series)
+        if (!s.name.empty()) named.push_back(&s);
+    ASSERT_EQ(named.size(), 3u);
+    EXPECT_EQ(named[1]->name, "φ_J0, new");
+    EXPECT_NEAR(named[1]->x[0], 2.0 - 0.8395, 1e-15);
+    EXPECT_EQ(named[2]->name.rfind("paper", 0), 0u);
+    EXPECT_DOUBLE_EQ(named[2]->y[0], 0.846);
+}
+
 }  // namespace
 }  // namespace jam::viz

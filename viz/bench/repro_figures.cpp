@@ -2,6 +2,8 @@
 // Usage: repro_figures DIR [--out OUTDIR]   (OUTDIR defaults to DIR/figures)
 //        repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR
 //          (G N against dphi N^2 from sweeps at several N: fig6b_finite_size.png)
+//        repro_figures --depths DIR[:LABEL] [DIR[:LABEL] ...] --out OUTDIR
+//          (phi_J0 against phi_MAX from several sweeps' tables: fig1b_phi_j0_depths.png)
 // Writes every figure the tables have data for and prints one line per figure: the PNG written,
 // or why it was skipped. Exit status 0 unless the tables cannot be read or a PNG not written.
 #include <cstdio>
@@ -24,11 +26,18 @@ int main(int argc, char** argv) {
         std::string dir, label;
     };
     std::vector<Sized> sized;
-    bool finite_size = false;
+    std::vector<std::pair<std::string, std::string>> depth_dirs;  // directory, label
+    bool finite_size = false, depths = false;
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
         if (a == "--finite-size") {
             finite_size = true;
+        } else if (a == "--depths") {
+            depths = true;
+        } else if (depths && a.rfind("--", 0) != 0) {
+            const auto colon = a.find(':');
+            depth_dirs.emplace_back(a.substr(0, colon),
+                                    colon == std::string::npos ? "" : a.substr(colon + 1));
         } else if (finite_size && a.rfind("--", 0) != 0) {
             const auto colon = a.find(':');
             char* end = nullptr;
@@ -48,7 +57,9 @@ int main(int argc, char** argv) {
         } else if (a == "-h" || a == "--help") {
             std::printf(
                 "usage: repro_figures DIR [--out OUTDIR]\n"
-                "       repro_figures --finite-size N:DIR[:LABEL] [N:DIR[:LABEL] ...] --out OUTDIR\n");
+                "       repro_figures --finite-size N:DIR[:LABEL] [N:DIR[:LABEL] ...] --out "
+                "OUTDIR\n"
+                "       repro_figures --depths DIR[:LABEL] [DIR[:LABEL] ...] --out OUTDIR\n");
             return 0;
         } else if (dir.empty() && a.rfind("--", 0) != 0) {
             dir = a;
@@ -56,6 +67,33 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "repro_figures: unexpected argument '%s'\n", a.c_str());
             return 2;
         }
+    }
+    if (depths && finite_size) {
+        std::fprintf(stderr, "repro_figures: --depths and --finite-size are separate runs\n");
+        return 2;
+    }
+    if (depths) {
+        if (depth_dirs.empty() || out.empty()) {
+            std::fprintf(stderr, "usage: repro_figures --depths DIR[:LABEL] ... --out OUTDIR\n");
+            return 2;
+        }
+        try {
+            std::vector<LabelledStats> tables;
+            for (const auto& [d, label] : depth_dirs) {
+                tables.push_back({state_stats(load_sweep_tables(d)), label});
+                std::printf("%zu state points from %s\n", tables.back().stats.size(), d.c_str());
+            }
+            std::filesystem::create_directories(out);
+            Renderer renderer;
+            const std::string path =
+                (std::filesystem::path(out) / "fig1b_phi_j0_depths.png").string();
+            write_png(render_plot(phi_j0_depths_plot(tables), renderer), path);
+            std::printf("wrote %s\n", path.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "repro_figures: %s\n", e.what());
+            return 1;
+        }
+        return 0;
     }
     if (finite_size) {
         if (sized.empty() || out.empty()) {
@@ -68,8 +106,8 @@ int main(int argc, char** argv) {
             for (const Sized& z : sized) {
                 const SweepTables t = load_sweep_tables(z.dir);
                 sizes.push_back({z.n, state_stats(t), z.label});
-                std::printf("N = %d: %zu state points from %s\n", z.n,
-                            sizes.back().stats.size(), z.dir.c_str());
+                std::printf("N = %d: %zu state points from %s\n", z.n, sizes.back().stats.size(),
+                            z.dir.c_str());
             }
             std::filesystem::create_directories(out);
             Renderer renderer;
