@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -50,16 +49,7 @@ Timing median_of(int reps, const std::function<void()>& f) {
 int main(int argc, char** argv) {
     int n = 1156;
     std::uint64_t seed = 1;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--n") && i + 1 < argc)
-            n = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
-            seed = std::strtoull(argv[++i], nullptr, 10);
-        else {
-            std::fprintf(stderr, "usage: bench_analysis [--n N] [--seed S]\n");
-            return 2;
-        }
-    }
+    if (!bench::parse_n_seed(argc, argv, "bench_analysis [--n N] [--seed S]", n, seed)) return 2;
     for (double phi : {0.845, 0.90}) {
         Timing aqs{};
         Configuration c = random_packing({.n = n, .phi = phi, .seed = seed});

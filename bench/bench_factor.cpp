@@ -10,9 +10,9 @@
 #include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <functional>
 
+#include "bench/bench_clock.hpp"
 #include "engine/fire.hpp"
 #include "engine/hessian.hpp"
 #include "engine/measure.hpp"
@@ -60,16 +60,7 @@ void cholmod_row(const char* name, int ordering, const SpMat& a) {
 int main(int argc, char** argv) {
     int n = 1156;
     std::uint64_t seed = 1;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--n") && i + 1 < argc)
-            n = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
-            seed = std::strtoull(argv[++i], nullptr, 10);
-        else {
-            std::fprintf(stderr, "usage: bench_factor [--n N] [--seed S]\n");
-            return 2;
-        }
-    }
+    if (!bench::parse_n_seed(argc, argv, "bench_factor [--n N] [--seed S]", n, seed)) return 2;
     for (double phi : {0.85, 0.90}) {
         Configuration c = random_packing({.n = n, .phi = phi, .seed = seed});
         EnergyModel model;
