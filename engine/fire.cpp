@@ -140,6 +140,47 @@ FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams&
                                   nullptr);
 }
 
+namespace {
+
+// FIRE itself on a valid configuration, in its storage order.
+FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm,
+                     const BoxDofs& box, const RunControl* control, const FireObserver& observer,
+                     long observe_every, double handover, FireState* state);
+
+// The per-particle columns of c in the order `order` (order[t]: the particle stored at t).
+Configuration reordered(const Configuration& c, const std::vector<int>& order) {
+    Configuration w;
+    const auto n = static_cast<Eigen::Index>(order.size());
+    w.box = c.box;
+    w.positions.resize(2, n);
+    w.images.resize(2, n);
+    w.diameters.resize(n);
+    w.species.resize(n);
+    for (Eigen::Index t = 0; t < n; ++t) {
+        const int j = order[static_cast<size_t>(t)];
+        w.positions.col(t) = c.positions.col(j);
+        w.images.col(t) = c.images.col(j);
+        w.diameters[t] = c.diameters[j];
+        w.species[t] = c.species[j];
+    }
+    return w;
+}
+
+// The particle dofs (the first 2N) of v from the particles' order into the stored one, or back;
+// box dofs stay where they are.
+void reorder_dofs(VecX& v, const std::vector<int>& order, bool back) {
+    const VecX u = v;
+    for (size_t t = 0; t < order.size(); ++t) {
+        const auto j = static_cast<Eigen::Index>(order[t]), k = static_cast<Eigen::Index>(t);
+        if (back)
+            v.segment<2>(2 * j) = u.segment<2>(2 * k);
+        else
+            v.segment<2>(2 * k) = u.segment<2>(2 * j);
+    }
+}
+
+}  // namespace
+
 FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& prm,
                                   const BoxDofs& box, const RunControl* control,
                                   const FireObserver& observer, long observe_every, double handover,
@@ -148,6 +189,60 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
     if (box.pressure && !(*box.pressure > 0))
         throw InputError("minimize: target pressure must be positive");
     c.validate();
+    // A large system is minimised with its particles stored in the neighbour list's cell
+    // order, so that a particle's neighbours, and its entries in the FIRE vectors, are near it
+    // in memory (the list's spatial order only visits the particles so; their positions and
+    // forces stay scattered). Outside, the particles keep their order: c, the state's
+    // velocities and the result are in it. The list, built on the reordered copy, is kept in
+    // the state for a resumed run and invalidated in the model on the way out.
+    if (c.size() < NeighborList::kSpatialOrderMin)
+        return fire_loop(c, model, prm, box, control, observer, observe_every, handover, state);
+    NeighborList& list = model.neighbor_list();
+    const long b0 = list.builds();
+    const bool resume = state && state->started && state->list &&
+                        state->order.size() == static_cast<size_t>(c.size());
+    std::vector<int> order;
+    if (resume) {
+        order = state->order;
+    } else {
+        if (list.needs_rebuild(c)) list.build(c);  // wraps c, as the first evaluation would
+        if (!list.spatially_ordered())
+            return fire_loop(c, model, prm, box, control, observer, observe_every, handover, state);
+        order = list.order();
+    }
+    Configuration work = reordered(c, order);
+    struct Invalidate {
+        NeighborList& l;
+        ~Invalidate() { l.invalidate(); }  // its pairs name the reordered particles
+    } guard{list};
+    if (resume)
+        list.restore(*state->list);
+    else
+        list.build(work);
+    const long own = list.builds() - b0;
+    if (state && state->started) reorder_dofs(state->v, order, false);
+    FireResult r =
+        fire_loop(work, model, prm, box, control, observer, observe_every, handover, state);
+    if (state) {
+        reorder_dofs(state->v, order, true);
+        state->order = order;
+        state->list = list;
+    }
+    c.box = work.box;
+    for (size_t t = 0; t < order.size(); ++t) {
+        const auto k = static_cast<Eigen::Index>(t);
+        c.positions.col(order[t]) = work.positions.col(k);
+        c.images.col(order[t]) = work.images.col(k);
+    }
+    r.list_builds += own;
+    return r;
+}
+
+namespace {
+
+FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm,
+                     const BoxDofs& box, const RunControl* control, const FireObserver& observer,
+                     long observe_every, double handover, FireState* state) {
     const bool fire2 = prm.variant == FireVariant::Fire2;
     System sys(c, model, box);
     const Eigen::Index ndof = sys.dof(), n2 = sys.particle_dof();
@@ -412,5 +507,7 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
     // wrapped copy for output.
     return res;
 }
+
+}  // namespace
 
 }  // namespace jam

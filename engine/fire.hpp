@@ -154,6 +154,11 @@ struct FireState {
     double best_f2 = 0;  // stall detection
     long best_at = 0;
     long it = 0;  // iterations so far (max_iterations counts them all)
+    // A large system (N >= NeighborList::kSpatialOrderMin) is minimised with its particles
+    // stored in cell order: the order (order[t], the particle stored at t) and the neighbour
+    // list at the stop, so that a resumed run goes on in the same storage and list, exactly.
+    std::vector<int> order;
+    std::optional<NeighborList> list;
 };
 FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& params,
                                   const BoxDofs& box, const RunControl* control,

@@ -44,6 +44,12 @@ class NeighborList {
         invalidate();
     }
     void invalidate() { built_ = false; }
+    // Becomes a copy of `saved` (a list kept from earlier), its build counter going on.
+    void restore(const NeighborList& saved) {
+        const long b = builds_;
+        *this = saved;
+        builds_ = b;
+    }
 
     // Rebuilds if needed (wrapping c's positions first, which updates its images). Returns true
     // if it rebuilt.

@@ -132,6 +132,53 @@ TEST(Newton, HandoverDoesNotChangeFiresPath) {
     EXPECT_EQ(a, b);
 }
 
+// A large system (N >= kSpatialOrderMin) is minimised with its particles stored in cell order
+// (fire.cpp): the particles keep their order outside, the result is a minimum of c as it is
+// (a fresh model finds the forces and energy FIRE reported), the model's list is not left
+// naming the reordered particles, and a run handed over and resumed continues exactly.
+TEST(Newton, LargeSystemInCellOrderKeepsParticlesAndResumesExactly) {
+    const int n = NeighborList::kSpatialOrderMin + 500;
+    Configuration a = start(n, 0.9, 10), b = a;
+    const Configuration before = a;
+    EnergyModel ma, mb;
+    const FireResult ra = minimize_fire(a, ma, FireParams{});
+    ASSERT_EQ(ra.reason, StopReason::Converged);
+    EXPECT_EQ(a.diameters, before.diameters);
+    EXPECT_EQ(a.species, before.species);
+    // Particles keep their places: nudged off the minimum by 1e-3, each relaxes back by about
+    // that much (a particle put in another's place would move by a diameter).
+    Configuration nudged = a;
+    for (int j = 0; j < n; ++j)
+        nudged.positions.col(j) += 1e-3 * Vec2(std::cos(0.7 * j), std::sin(1.3 * j));
+    const Configuration start_nudged = nudged;
+    EnergyModel mn;
+    minimize_fire(nudged, mn, FireParams{});
+    double moved = 0;
+    for (int j = 0; j < n; ++j)
+        moved = std::max(
+            moved,
+            nudged.box.minimum_image(Vec2(nudged.positions.col(j) - start_nudged.positions.col(j)))
+                .norm());
+    EXPECT_LT(moved, 0.05);
+    EXPECT_TRUE(ma.neighbor_list().needs_rebuild(a));
+    EnergyModel fresh;
+    Positions f(2, n);
+    ContactList contacts;
+    const ForceResult r = fresh.evaluate(a, f, contacts);
+    EXPECT_LT(mean_force(f), 1.01 * FireParams{}.ftol);
+    EXPECT_NEAR(r.energy, ra.energy, 1e-12 * ra.energy);
+    EXPECT_GT(contacts.size(), static_cast<size_t>(n));
+
+    FireState st;
+    const FireResult h =
+        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 1e-4, &st);
+    ASSERT_TRUE(h.handed_over);
+    const FireResult rb =
+        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 0.0, &st);
+    EXPECT_EQ(h.iterations + rb.iterations, ra.iterations);
+    EXPECT_EQ(a, b);
+}
+
 // AQS at phi = 0.90 with dgamma = 1e-3: the stress series and the plastic events both ways.
 void expect_same_shear_series(int n, std::uint64_t seed, int steps) {
     Configuration c = start(n, 0.90, seed);
