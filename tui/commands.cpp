@@ -635,7 +635,9 @@ std::vector<ParameterSpec> CommandTableBuilder::parameters() {
             [](const P& p) { return format_number(p.model.eps); },
             {.exact = [](const P& p) { return p.model.eps; }, .energy_model = true}),
         param(
-            pos("skin", "0.2", "Verlet skin (sigma_S)"), [](P& p, V v) { p.model.skin = v.number; },
+            pos("skin", "0.2",
+                "Verlet skin (sigma_S); 0.4 minimised 1e4-1e5 random disks ~20% faster"),
+            [](P& p, V v) { p.model.skin = v.number; },
             [](const P& p) { return format_number(p.model.skin); },
             {.exact = [](const P& p) { return p.model.skin; }, .energy_model = true}),
         param(
