@@ -11,12 +11,6 @@ namespace jam::tui {
 
 namespace {
 
-std::string join(const std::vector<std::string>& v, const std::string& sep = ", ") {
-    std::string s;
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-    return s;
-}
-
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& cands,
                          const std::string& prefix = "") {
     const std::string c = closest(word, cands);
@@ -525,6 +519,12 @@ std::vector<Statement> parse_line(const std::string& line, const Variables& vars
         if (out.back().is_assignment) local[out.back().assignment.name] = out.back().assignment.value;
     }
     return out;
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+    return s;
 }
 
 }  // namespace jam::tui

@@ -71,6 +71,9 @@ using Variables = std::map<std::string, std::string>;
 // (suggesting the closest defined one) or an unterminated ${.
 std::string expand_variables(const std::string& line, const Variables& vars);
 
+// The words of v separated by sep.
+std::string join(const std::vector<std::string>& v, const std::string& sep = ", ");
+
 // Splits a line into statements at ';' (outside quotes), dropping the '#' comment. Empty
 // statements are skipped.
 std::vector<std::string> split_statements(const std::string& line);

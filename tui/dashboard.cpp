@@ -42,12 +42,6 @@ struct Log {
     }
 };
 
-std::string preview_mode_list() {
-    std::string s;
-    for (const std::string& m : preview_colorings()) s += (s.empty() ? "" : ", ") + m;
-    return s;
-}
-
 std::string fmt(const char* f, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, f, v);
@@ -144,7 +138,7 @@ int Dashboard::run() {
              "pause/resume/stop act on the running command; quit or Ctrl-D leaves.");
     log_.add("keys: PgUp/PgDn (or the wheel) scroll this log, End jumps back; F2 switches "
              "sigma_xy/P/preview on small screens; F3/F4 previous/next run in the plots; preview: "
-             "F5/F6 zoom in/out, Shift+arrows pan, F7 colour (" + preview_mode_list() +
+             "F5/F6 zoom in/out, Shift+arrows pan, F7 colour (" + join(preview_colorings()) +
              "), F8 whole cell.");
     while (!quit_ && !interp_.quit_requested()) {
         draw();

@@ -241,25 +241,33 @@ Plot training_energy_plot(const Table& t) {
     return p;
 }
 
+// One Fig. 1b series: phi_J0 of each phi_MAX of `stats` (a property of the replica, not of dphi)
+// at x = phi_MAX - x0, with error bars; depths at or below x0 are left out. Returns the largest x.
+static double add_phi_j0_series(Plot& p, const std::vector<StateStats>& stats, double x0,
+                                const std::string& name, Rgba c) {
+    std::vector<double> x;
+    std::vector<Stat> y;
+    for (const auto& [pm, v] : by_phi_max(stats)) {
+        if (!(pm > x0)) continue;
+        x.push_back(pm - x0);
+        y.push_back(v.front().phi_j0);
+    }
+    p.series.push_back(error_bars(x, y, c, false));
+    Series s = line(name, c, SeriesStyle::LineAndMarkers);
+    s.x = x;
+    s.y = means(y);
+    s.marker_px = 7;
+    p.series.push_back(std::move(s));
+    return x.empty() ? 0.0 : x.back();
+}
+
 Plot phi_j0_plot(const std::vector<StateStats>& stats) {
     Plot p;
     p.title = "Fig. 1b  jamming density vs training depth";
     p.x = {"φ_MAX"};
     p.y = {"φ_J0 (mean ± s.e.)"};
     p.legend = LegendPos::BottomRight;
-    std::vector<double> x;
-    std::vector<Stat> y;
-    for (const auto& [pm, v] : by_phi_max(stats)) {
-        x.push_back(pm);
-        y.push_back(v.front().phi_j0);  // phi_J0 is a property of the replica, not of dphi
-    }
-    const Rgba c = color_of(0);
-    p.series.push_back(error_bars(x, y, c, false));
-    Series s = line("φ_J0", c, SeriesStyle::LineAndMarkers);
-    s.x = x;
-    s.y = means(y);
-    s.marker_px = 7;
-    p.series.push_back(std::move(s));
+    add_phi_j0_series(p, stats, 0.0, "φ_J0", color_of(0));
     return p;
 }
 
@@ -272,22 +280,10 @@ Plot phi_j0_depths_plot(const std::vector<LabelledStats>& tables) {
     p.legend = LegendPos::BottomRight;
     double x_hi = 0;
     for (size_t k = 0; k < tables.size(); ++k) {
-        std::vector<double> x;
-        std::vector<Stat> y;
-        for (const auto& [pm, v] : by_phi_max(tables[k].stats)) {
-            if (!(pm > kStart)) continue;
-            x.push_back(pm - kStart);
-            y.push_back(v.front().phi_j0);  // a property of the replica, not of dphi
-            x_hi = std::max(x_hi, x.back());
-        }
-        const Rgba c = color_of(static_cast<int>(k));
-        p.series.push_back(error_bars(x, y, c, false));
-        Series s = line(tables[k].label.empty() ? "φ_J0" : "φ_J0, " + tables[k].label, c,
-                        SeriesStyle::LineAndMarkers);
-        s.x = x;
-        s.y = means(y);
-        s.marker_px = 7;
-        p.series.push_back(std::move(s));
+        const std::string& label = tables[k].label;
+        x_hi = std::max(x_hi, add_phi_j0_series(p, tables[k].stats, kStart,
+                                                label.empty() ? "φ_J0" : "φ_J0, " + label,
+                                                color_of(static_cast<int>(k))));
     }
     // Paper, Sec. 3.1: phi_J0 rises up to phi_MAX ~ 1.2, then slightly decreases towards ~0.846.
     if (x_hi > 1.2 - kStart)

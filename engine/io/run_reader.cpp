@@ -23,7 +23,7 @@ struct RunReader::Impl {
     std::int64_t contact_rows = 0;
     bool rigidity = false;  // the optional rigidity series are present
     std::vector<std::string> absent;  // scalars the file predates (layout::absent_scalars)
-    bool has(const char* scalar) const {
+    bool has(const std::string& scalar) const {
         return std::find(absent.begin(), absent.end(), scalar) == absent.end();
     }
 
@@ -288,7 +288,7 @@ std::vector<double> RunReader::series(const std::string& name) const {
                              (!m.rigidity && name.rfind("rigid", 0) == 0
                                   ? " (the rigidity series is written by `dump ... rigidity=on`)"
                                   : ""));
-        if (std::find(m.absent.begin(), m.absent.end(), name) != m.absent.end())
+        if (!m.has(name))
             throw InputError(m.path + ": no '" + name +
                              "' series: the file was written by a jamscope that did not record it");
         rel = m.obs_path(name, "value");

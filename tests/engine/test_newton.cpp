@@ -115,12 +115,10 @@ TEST(Newton, DisabledIsExactlyFire) {
     EXPECT_EQ(minimizer_name(NewtonParams::on()), "fire+newton");
 }
 
-TEST(Newton, HandoverDoesNotChangeFiresPath) {
-    // A FIRE run handed over and resumed (FireState, same configuration and model) continues
-    // exactly as the uninterrupted run: the fallback path is FIRE's own.
-    Configuration a = start(128, 0.9, 9), b = a;
-    EnergyModel ma, mb;
-    const FireResult ra = minimize_fire(a, ma, FireParams{});
+// FIRE on b (from the same start as `a`) handed over at 1e-4 and resumed with its FireState and
+// model ends where the uninterrupted run `ra` left `a`, bit for bit, in as many iterations.
+void expect_handover_resumes_exactly(Configuration& b, EnergyModel& mb, const Configuration& a,
+                                     const FireResult& ra) {
     FireState st;
     const FireResult h =
         minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 1e-4, &st);
@@ -130,6 +128,15 @@ TEST(Newton, HandoverDoesNotChangeFiresPath) {
     EXPECT_FALSE(rb.handed_over);
     EXPECT_EQ(h.iterations + rb.iterations, ra.iterations);
     EXPECT_EQ(a, b);
+}
+
+TEST(Newton, HandoverDoesNotChangeFiresPath) {
+    // A FIRE run handed over and resumed (FireState, same configuration and model) continues
+    // exactly as the uninterrupted run: the fallback path is FIRE's own.
+    Configuration a = start(128, 0.9, 9), b = a;
+    EnergyModel ma, mb;
+    const FireResult ra = minimize_fire(a, ma, FireParams{});
+    expect_handover_resumes_exactly(b, mb, a, ra);
 }
 
 // A large system (N >= kSpatialOrderMin) is minimised with its particles stored in cell order
@@ -169,14 +176,7 @@ TEST(Newton, LargeSystemInCellOrderKeepsParticlesAndResumesExactly) {
     EXPECT_NEAR(r.energy, ra.energy, 1e-12 * ra.energy);
     EXPECT_GT(contacts.size(), static_cast<size_t>(n));
 
-    FireState st;
-    const FireResult h =
-        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 1e-4, &st);
-    ASSERT_TRUE(h.handed_over);
-    const FireResult rb =
-        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 0.0, &st);
-    EXPECT_EQ(h.iterations + rb.iterations, ra.iterations);
-    EXPECT_EQ(a, b);
+    expect_handover_resumes_exactly(b, mb, a, ra);
 }
 
 // AQS at phi = 0.90 with dgamma = 1e-3: the stress series and the plastic events both ways.
