@@ -253,6 +253,10 @@ FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm
     double dt = prm.dt, alpha = prm.alpha0;
     long n_pos = 0, n_neg = 0;
     const long builds0 = model.neighbor_list().builds();
+    // Every displacement below is reported to the list (an unknown one as -1), so that its
+    // rebuild test can skip the scan while the particles cannot have used up the skin.
+    NeighborList& list = model.neighbor_list();
+    const NeighborList::MoveTracking tracking(list);
 
     FireResult res;
     double energy = sys.forces(f);
@@ -318,6 +322,7 @@ FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm
             if (v2 > 0) {  // half step back with the new dt; v = 0 would not move anything
                 dx = -0.5 * dt * v;
                 sys.displace(dx);
+                list.moved(-1);
                 energy = sys.forces(f);  // LAMMPS evaluates afresh after every reset (flagv0)
             }
             v.setZero();
@@ -338,6 +343,7 @@ FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm
             dxp[j] = dtv * vp[j];
         }
         sys.displace(dx);
+        list.moved(-1);
         return true;
     };
     for (;; ++it) {
@@ -438,6 +444,7 @@ FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm
             if (fire2) {  // half step back
                 dx = -0.5 * dt * v;
                 sys.displace(dx);
+                list.moved(-1);
             }
             v.setZero();
             v2 = 0;
@@ -482,8 +489,13 @@ FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm
             for (int l = 0; l < kLanes; ++l) max2 = std::max(max2, m[l]);
         }
         // Displacement cap: the largest particle (or box) step is at most max_step.
-        if (max2 > prm.max_step * prm.max_step) dx *= prm.max_step / std::sqrt(max2);
+        double step = std::sqrt(max2);  // the largest particle (or box) step
+        if (max2 > prm.max_step * prm.max_step) {
+            dx *= prm.max_step / step;
+            step = prm.max_step * (1.0 + 1e-15);  // the scaled components round
+        }
         sys.displace(dx);
+        list.moved(step);
         energy = sys.forces(f);
     }
     if (state) {

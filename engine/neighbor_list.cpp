@@ -26,14 +26,28 @@ bool NeighborList::needs_rebuild(const Configuration& c) const {
     const double dg = b.strain() - ref_box_.strain();
     const double affine = (std::abs(s - 1.0) + std::abs(dg) * s) * (max_s_ + skin_);
     if (affine >= skin_) return true;
+    const double* __restrict r = c.positions.data();
+    Tracking& tr = track_;
+    const bool same = tr.on && tr.scanned && tr.data == r && tr.lx == b.lx() && tr.ly == b.ly() &&
+                      tr.strain == b.strain();
+    if (same) {
+        // A step moves a particle by its reported displacement plus the rounding of the
+        // addition, at most 2^-52 |x| per coordinate, and the scan's own result carries a few
+        // roundings of that size: |x| stays below 2 (lx + ly) (1 + |strain|) + 2 between builds
+        // (wrapped at a build, then moved by less than the skin).
+        const double x = 2.0 * (b.lx() + b.ly()) * (1.0 + std::abs(b.strain())) + 2.0;
+        const double slack = static_cast<double>(tr.steps + 8) * 4e-16 * x;
+        if (2.0 * (tr.scanned_max + tr.moved + slack) + affine < skin_ * (1.0 - 1e-12))
+            return false;
+    }
     // Largest squared non-affine displacement, in four independent maxima (exact in any order)
     // so no chain of dependent comparisons runs through all particles.
     constexpr int kLanes = 4;
     double m[kLanes] = {};
     const auto n = c.positions.cols();
     const double* __restrict r0 = ref_positions_.data();
-    const double* __restrict r = c.positions.data();
     const double sdg = dg * s;
+    ++scans_;
     Eigen::Index j = 0;
     for (; j + kLanes <= n; j += kLanes)
         for (int l = 0; l < kLanes; ++l) {
@@ -49,7 +63,9 @@ bool NeighborList::needs_rebuild(const Configuration& c) const {
         m[0] = std::max(m[0], dx * dx + dy * dy);
     }
     const double max_d2 = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
-    return 2.0 * std::sqrt(max_d2) + affine >= skin_;
+    const double d = std::sqrt(max_d2);
+    if (tr.on) tr = {true, true, r, b.lx(), b.ly(), b.strain(), d, 0.0, 0};
+    return 2.0 * d + affine >= skin_;
 }
 
 bool NeighborList::update(Configuration& c) {
@@ -123,6 +139,8 @@ void NeighborList::build(Configuration& c) {
     ref_positions_ = c.positions;
     ref_box_ = c.box;
     ref_n_ = c.size();
+    if (track_.on)  // the positions are the reference: nothing has moved
+        track_ = {true, true, c.positions.data(), c.box.lx(), c.box.ly(), c.box.strain(), 0.0, 0.0, 0};
     built_ = true;
     ++builds_;
 }

@@ -47,14 +47,41 @@ class NeighborList {
     // Becomes a copy of `saved` (a list kept from earlier), its build counter going on.
     void restore(const NeighborList& saved) {
         const long b = builds_;
+        const bool tracking = track_.on;
         *this = saved;
         builds_ = b;
+        track_ = {tracking};
     }
 
     // Rebuilds if needed (wrapping c's positions first, which updates its images). Returns true
     // if it rebuilt.
     bool update(Configuration& c);
     bool needs_rebuild(const Configuration& c) const;
+
+    // Move tracking, for a minimiser that moves one configuration step by step (FIRE): while it
+    // is on, the caller reports after each step an upper bound on how far any particle moved
+    // (moved(d); d < 0: not known), and needs_rebuild skips its O(N) scan while the sum of the
+    // bounds since the last scan cannot have closed the skin (the triangle inequality, with a
+    // round-off margin). The decision is then the scan's own, so nothing changes by a bit. Any
+    // change of the box, of the configuration's storage or of the list forces a scan.
+    class MoveTracking {
+      public:
+        explicit MoveTracking(NeighborList& l) : l_(l) { l_.track_ = {true}; }
+        ~MoveTracking() { l_.track_ = {}; }
+        MoveTracking(const MoveTracking&) = delete;
+        MoveTracking& operator=(const MoveTracking&) = delete;
+
+      private:
+        NeighborList& l_;
+    };
+    void moved(double max_step) {
+        if (max_step >= 0) {
+            track_.moved += max_step;
+            ++track_.steps;
+        } else {
+            track_.scanned = false;
+        }
+    }
     // Unconditional rebuild from c (c is wrapped first).
     void build(Configuration& c);
 
@@ -70,6 +97,7 @@ class NeighborList {
     bool spatially_ordered() const { return spatial_; }
     int most_pairs() const { return most_pairs_; }  // the most pairs of one particle
     long builds() const { return builds_; }
+    long scans() const { return scans_; }  // full displacement scans of needs_rebuild
 
     // The O(N^2) reference search for the same pairs (for tests): all pairs with minimum-image
     // distance below s + skin. Does not touch the list.
@@ -120,6 +148,18 @@ class NeighborList {
     Box ref_box_;
     int ref_n_ = -1;
     double max_s_ = 0;
+    // Move tracking (see MoveTracking): the last scan's largest non-affine displacement and the
+    // box and storage it was taken for, and the displacement bounds reported since.
+    struct Tracking {
+        bool on = false;
+        bool scanned = false;
+        const double* data = nullptr;
+        double lx = 0, ly = 0, strain = 0;
+        double scanned_max = 0, moved = 0;
+        long steps = 0;
+    };
+    mutable Tracking track_;
+    mutable long scans_ = 0;
     // Cell list scratch: particles binned by cell.
     struct Binned {
         double x, y, diameter;

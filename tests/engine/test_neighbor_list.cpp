@@ -1,6 +1,7 @@
 // The Verlet list built from the Lees-Edwards cell list equals the O(N^2) search.
 #include <gtest/gtest.h>
 
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -101,6 +102,60 @@ TEST(NeighborList, StaysCompleteUnderShearUntilRebuild) {
     }
     EXPECT_GT(list.builds(), 1);    // it did rebuild
     EXPECT_LT(list.builds(), 400);  // but not every step
+}
+
+// With move tracking on and every step's largest displacement reported, needs_rebuild answers
+// as the full scan does at every step (so FIRE's rebuilds, and its bits, do not change), while
+// scanning on only some steps; a change of the box forces a scan. A tracker told less than the
+// particles moved answers differently: the reports are what it relies on.
+TEST(NeighborList, MoveTrackingAnswersAsTheScanAndSkipsIt) {
+    for (const double under : {1.0, 0.1}) {  // 0.1: reports a tenth of each step (the control)
+        Configuration a = test::random_config(400, 0.88, 5);
+        Configuration b = a;
+        NeighborList tracked(0.2), plain(0.2);
+        tracked.build(a);
+        plain.build(b);
+        const NeighborList::MoveTracking scope(tracked);
+        // Each particle drifts along its own direction (as in a relaxation) with some noise.
+        std::mt19937_64 rng(9);
+        std::normal_distribution<double> step(0.0, 1.0);
+        Positions drift(2, a.size());
+        for (Eigen::Index i = 0; i < a.size(); ++i) {
+            const double angle = 6.283185307179586 * std::uniform_real_distribution<>(0, 1)(rng);
+            drift.col(i) << std::cos(angle), std::sin(angle);
+        }
+        int differ = 0, rebuilds = 0;
+        const long scans0 = tracked.scans();
+        const int kSteps = 600;
+        for (int k = 0; k < kSteps; ++k) {
+            Positions dx(2, a.size());
+            for (Eigen::Index q = 0; q < dx.size(); ++q)
+                dx.data()[q] = 1e-3 * drift.data()[q] + 1e-4 * step(rng);
+            if (k % 97 == 50) {  // now and then a box change too
+                a.box.shear_affine(a.positions, 1e-4);
+                b.box.shear_affine(b.positions, 1e-4);
+            }
+            a.positions += dx;
+            b.positions += dx;
+            tracked.moved(under * dx.colwise().norm().maxCoeff());
+            const bool t = tracked.needs_rebuild(a), p = plain.needs_rebuild(b);
+            differ += t != p;
+            if (p) {  // both rebuild when the scan says so, from the same positions
+                ++rebuilds;
+                tracked.build(a);
+                plain.build(b);
+                ASSERT_EQ(a.positions, b.positions);
+            }
+        }
+        EXPECT_GT(rebuilds, 3);
+        if (under == 1.0) {
+            EXPECT_EQ(differ, 0);
+            EXPECT_LT(tracked.scans() - scans0, kSteps / 2);  // skipped most scans
+            EXPECT_GT(tracked.scans() - scans0, rebuilds);    // and scanned before each rebuild
+        } else {
+            EXPECT_GT(differ, 0);
+        }
+    }
 }
 
 }  // namespace
