@@ -186,15 +186,24 @@ void NeighborList::build_cells(const Configuration& c) {
     // image offsets, so no minimum-image rounding is needed (rc < L/3 makes the image unique).
     const double shift = c.box.shift();
     const Binned* __restrict bins = bin_.data();
-    size_t used = 0;  // the first `used` entries of pairs_ are the list; the rest is scratch
+    size_t used = 0;  // pairs written so far
+    // Per particle: the stencil's (at most 3 x 3) cells with their image, and the candidates
+    // that are kept, as bin position << 4 | stencil entry (a few per particle, so the search
+    // itself stores 4 bytes per candidate, not a pair).
+    struct Stencil {
+        std::int16_t nx, ny;
+        std::uint8_t code;
+    };
+    Stencil stencil[9];
+    JAM_ASSERT(n < (1 << 27), "too many particles for the cell search's candidate codes");
     for (int t = 0; t < n; ++t) {
         // i's own data: from the bins in the spatial order (contiguous there), else by index.
         const int i = order_[t];
         const double xi = spatial_ ? bins[t].x : c.positions(0, i);
         const double yi = spatial_ ? bins[t].y : c.positions(1, i);
         const double si = spatial_ ? bins[t].diameter : c.diameters[i];
-        const size_t first = used;
         const int cy = cell_y(yi);
+        int kept = 0, entry = 0;
         for (int dy = -1; dy <= 1; ++dy) {
             int row = cy + dy, ny = 0;
             if (row >= ncy) {
@@ -214,43 +223,47 @@ void NeighborList::build_cells(const Configuration& c) {
             while (col < 0) col += ncx, --nx;
             while (col >= ncx) col -= ncx, ++nx;
             const int* row_start = cell_start_.data() + static_cast<size_t>(row) * ncx;
-            for (int k = 0; k < count; ++k, ++col) {
+            for (int k = 0; k < count; ++k, ++col, ++entry) {
                 if (col == ncx) col = 0, ++nx;
+                JAM_ASSERT(entry < 9, "a cell stencil of more than 3 x 3 cells");
+                stencil[entry] = {static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny),
+                                  image_code(nx, ny)};
                 const double ox = nx * lx + xs, oy = ny * ly;
                 const int q0 = row_start[col], q1 = row_start[col + 1];
-                if (pairs_.size() < used + static_cast<size_t>(q1 - q0))
-                    pairs_.resize(2 * (used + static_cast<size_t>(q1 - q0)) + 64);
-                NeighborPair* __restrict out = pairs_.data();
-                const auto code = image_code(nx, ny);
+                if (cand_.size() < static_cast<size_t>(kept + q1 - q0))
+                    cand_.resize(2 * static_cast<size_t>(kept + q1 - q0) + 64);
+                int* __restrict out = cand_.data();
                 // Branch-free: every candidate is written, the count advances for the kept
                 // ones (which candidates are kept is unpredictable).
                 for (int q = q0; q < q1; ++q) {
                     const Binned& b = bins[q];
                     const double dxx = b.x + ox - xi;
                     const double dyy = b.y + oy - yi;
-                    const double s = 0.5 * (si + b.diameter);
-                    const double rcp = s + skin_;
-                    out[used] = {i,
-                                 b.index,
-                                 static_cast<std::int16_t>(nx),
-                                 static_cast<std::int16_t>(ny),
-                                 code,
-                                 s,
-                                 0.0};  // inv_s: below, for the kept pairs only
-                    used += (b.index > i) & (dxx * dxx + dyy * dyy < rcp * rcp);
+                    const double rcp = 0.5 * (si + b.diameter) + skin_;
+                    out[kept] = q << 4 | entry;
+                    kept += (b.index > i) & (dxx * dxx + dyy * dyy < rcp * rcp);
                 }
             }
         }
         // j increasing within the group (a few pairs: insertion sort). A pair (i, j) appears
         // once: rc < L/3 makes its image unique.
-        NeighborPair* __restrict pb = pairs_.data();
-        for (size_t a = first + 1; a < used; ++a) {
-            const NeighborPair p = pb[a];
-            size_t b = a;
-            for (; b > first && pb[b - 1].j > p.j; --b) pb[b] = pb[b - 1];
-            pb[b] = p;
+        int* __restrict cd = cand_.data();
+        for (int a = 1; a < kept; ++a) {
+            const int v = cd[a];
+            const int jv = bins[v >> 4].index;
+            int b = a;
+            for (; b > 0 && bins[cd[b - 1] >> 4].index > jv; --b) cd[b] = cd[b - 1];
+            cd[b] = v;
         }
-        for (size_t a = first; a < used; ++a) pb[a].inv_s = 1.0 / pb[a].s;
+        if (pairs_.size() < used + static_cast<size_t>(kept))
+            pairs_.resize(2 * (used + static_cast<size_t>(kept)) + 64);
+        NeighborPair* __restrict pb = pairs_.data();
+        for (int a = 0; a < kept; ++a) {
+            const Binned& b = bins[cd[a] >> 4];
+            const Stencil& e = stencil[cd[a] & 15];
+            const double s = 0.5 * (si + b.diameter);
+            pb[used++] = {i, b.index, e.nx, e.ny, e.code, s, 1.0 / s};
+        }
         starts_[t + 1] = static_cast<int>(used);
     }
     pairs_.resize(used);

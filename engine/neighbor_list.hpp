@@ -167,6 +167,7 @@ class NeighborList {
     };
     std::vector<int> cell_of_, cell_start_, cell_fill_;
     std::vector<Binned> bin_;
+    std::vector<int> cand_;  // one particle's kept candidates during a build
 };
 
 }  // namespace jam
