@@ -5,14 +5,18 @@
 // Fig. 7b), the crossover strain gamma_s against dphi (Fig. 9b), and phi_J(gamma) (Fig. 5a)
 // from phij.csv or partial_phij.csv.
 //   repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] [--pressure [--n N]]
-//                [--probe CSV]...
+//                [--probe CSV]... [--hardening LO:HI]
 // --pressure adds the analysis of P's prefactor against the paper's (issue 14; N for the paper's
 // U read as a total energy, default 1156). --probe summarises a table written by
 // assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts, issue 14).
+// With shear.csv it adds the shear-hardening exponents of P and U in the strain window
+// --hardening LO:HI (default 0.01:0.1), and with phij.csv the Fig. 8 collapse fits.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,6 +24,7 @@
 #include "bench/csv_rows.hpp"
 #include "engine/mean_error.hpp"
 #include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/sweep_fits.hpp"
 
 using namespace jam;
 
@@ -239,16 +244,78 @@ void report_probe(const std::string& file) {
     }
 }
 
+// The first of DIR/NAME.csv and DIR/partial_NAME.csv that exists, read; nullopt if neither.
+std::optional<CsvTable> read_table(const std::string& dir, const std::string& name) {
+    for (const std::string& f : {dir + "/" + name + ".csv", dir + "/partial_" + name + ".csv"}) {
+        if (!std::ifstream(f)) continue;
+        try {
+            CsvTable t = CsvTable::read(f);
+            if (t.rows() == 0) return std::nullopt;
+            return t;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s\n", e.what());
+            std::exit(2);
+        }
+    }
+    return std::nullopt;
+}
+
+// Issue 14: from the shear records, the shear-hardening exponents of P and U (paper, Figs. 2b,
+// 2c: P ~ gamma^1.5, U ~ gamma^3) in the strain window [g_lo, g_hi], per replica then averaged;
+// with phij.csv, the Fig. 8 collapse fits P = P0 (phi - phi_J(gamma))^a over every gamma and
+// sigma_xy = sigma_0 (phi - phi_J(gamma))^b over gamma >= 0.01 (the figure's points and fit).
+void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
+    const std::optional<CsvTable> shear = read_table(dir, "shear");
+    if (!shear) return;
+    const std::optional<CsvTable> phij = read_table(dir, "phij");
+    std::set<double> depths;
+    for (double pm : shear->col("phi_max")) depths.insert(pm);
+    std::printf(
+        "\nShear hardening: exponent a of P = A gamma^a and of U = C gamma^a fitted per seed over "
+        "%g <= gamma <= %g (records with P or U > 1e-9), mean +- s.e. over seeds (paper, Figs. "
+        "2b and 2c: 1.5 and 3):\n\n| phi_MAX | dphi | seeds fitted / runs | a (P) | a (U) |\n"
+        "|---|---|---|---|---|\n",
+        g_lo, g_hi);
+    for (double pm : depths) {
+        const auto hp = hardening_exponents(*shear, pm, "pressure", g_lo, g_hi);
+        const auto hu = hardening_exponents(*shear, pm, "energy", g_lo, g_hi);
+        for (std::size_t k = 0; k < hp.size() && k < hu.size(); ++k)
+            std::printf("| %.4f | %g | %d / %d | %.3f +- %.3f | %.3f +- %.3f |\n", pm, hp[k].dphi,
+                        hp[k].exponent.count(), hp[k].runs, hp[k].exponent.mean(),
+                        hp[k].exponent.err(), hu[k].exponent.mean(), hu[k].exponent.err());
+    }
+    if (!phij) return;
+    std::printf(
+        "\nFig. 8 collapse: P and sigma_xy at strain gamma against phi - phi_J(gamma) (seed means "
+        "per (gamma, dphi); paper: P0 = 0.3885, exponent 1.05; sigma_0 = 0.0203, exponent 1.01 "
+        "for gamma >= 0.01):\n\n| phi_MAX | quantity | points (gammas) | prefactor | exponent |\n"
+        "|---|---|---|---|---|\n");
+    for (double pm : depths)
+        for (const bool sigma : {false, true}) {
+            std::vector<double> x, y;
+            std::set<double> gammas;
+            for (const JammingDistancePoint& q : jamming_distance_points(*shear, *phij, pm, sigma))
+                if (in_jamming_distance_fit(q, sigma))
+                    x.push_back(q.x.mean()), y.push_back(q.y.mean()), gammas.insert(q.gamma);
+            const PowerFit f = fit_power_law(x, y);
+            if (f.points < 3) continue;  // two points always fit exactly
+            std::printf("| %.4f | %s | %d (%zu) | %.4g +- %.0f%% | %.3f +- %.3f |\n", pm,
+                        sigma ? "sigma_xy" : "P", f.points, gammas.size(), f.prefactor,
+                        100 * f.prefactor_rel_err, f.exponent, f.exponent_err);
+        }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(stderr,
                      "usage: repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] "
-                     "[--pressure [--n N]] [--probe CSV]...\n");
+                     "[--pressure [--n N]] [--probe CSV]... [--hardening LO:HI]\n");
         return 2;
     }
     double fit_min = 0, fit_max = 1;
+    double hard_lo = 0.01, hard_hi = 0.1;  // the shear-hardening window
     double phi_js = 0.8426;  // the paper's value; --phi-js to use another
     bool pressure = false;
     std::vector<std::string> probe_files;
@@ -265,6 +332,11 @@ int main(int argc, char** argv) {
         if (std::string(argv[i]) == "--fit-min") fit_min = std::atof(argv[i + 1]);
         if (std::string(argv[i]) == "--fit-max") fit_max = std::atof(argv[i + 1]);
         if (std::string(argv[i]) == "--phi-js") phi_js = std::atof(argv[i + 1]);
+        if (std::string(argv[i]) == "--hardening" &&
+            std::sscanf(argv[i + 1], "%lf:%lf", &hard_lo, &hard_hi) != 2) {
+            std::fprintf(stderr, "repro_report: --hardening wants LO:HI, not %s\n", argv[i + 1]);
+            return 2;
+        }
     }
     const std::string dir = argv[1];
     std::string file = dir + "/replicas.csv";
@@ -316,5 +388,6 @@ int main(int argc, char** argv) {
     if (pressure) report_pressure(pts, n_particles);
     for (const auto& f : probe_files) report_probe(f);
     report_shear(rows, dir, phi_js);
+    report_shear_fits(dir, hard_lo, hard_hi);
     return 0;
 }

@@ -18,7 +18,6 @@ namespace {
 const Rgba kWhite{255, 255, 255, 255};
 const Rgba kFitInk{30, 30, 30, 255};
 const char* const kDphiJ0 = "φ − φ_J0";
-constexpr double kJammedFloor = 1e-9;  // stress below which a state counts as unjammed (Fig. 8)
 
 // "1.2", "0.8415", "10⁻³", "2×10⁻³", "−10⁻³": powers of ten as superscripts (the overlay font
 // carries U+2070..U+209F and Latin-1's ¹²³).
@@ -502,59 +501,20 @@ Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js) {
 }
 
 Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max, bool sigma) {
-    shear.require({"replica", "phi_max", "dphi", "step", "gamma", "phi", "pressure", "sigma_xy"});
-    phij.require({"replica", "phi_max", "gamma", "phi_j"});
     Plot p;
     p.title = std::string(sigma ? "Fig. 8b  σ_xy" : "Fig. 8a  P") + " vs φ − φ_J(γ), " +
               phi_max_name(phi_max);
     p.x = {"φ − φ_J(γ)", true};
     p.y = {sigma ? "σ_xy (ε/σ_S²)" : "P (ε/σ_S²)", true};
     p.legend = LegendPos::TopLeft;
-    // phi_J(gamma) of each replica.
-    std::map<long, std::vector<std::pair<double, double>>> pj;
-    {
-        const auto &r = phij.col("replica"), &pm = phij.col("phi_max"), &g = phij.col("gamma"),
-                   &v = phij.col("phi_j");
-        for (std::size_t k = 0; k < phij.rows(); ++k)
-            if (same_value(pm[k], phi_max) && std::isfinite(v[k]))
-                pj[long(r[k])].push_back({g[k], v[k]});
-    }
-    // (gamma, dphi) -> samples of x and y over replicas.
-    std::map<std::pair<double, double>, std::pair<std::vector<double>, std::vector<double>>> acc;
-    const auto &rep = shear.col("replica"), &pm = shear.col("phi_max"), &dp = shear.col("dphi"),
-               &step = shear.col("step"), &gam = shear.col("gamma"), &phi = shear.col("phi"),
-               &yv = shear.col(sigma ? "sigma_xy" : "pressure");
-    std::size_t k = 0;
-    while (k < shear.rows()) {  // one run per (replica, dphi): rows from a step-0 row on
-        std::size_t e = k + 1;
-        while (e < shear.rows() && step[e] != 0) ++e;
-        const auto it = pj.find(long(rep[k]));
-        if (same_value(pm[k], phi_max) && it != pj.end()) {
-            std::vector<double> g, y;
-            for (std::size_t r = k; r < e; ++r) {
-                g.push_back(gam[r] - gam[k]);
-                y.push_back(yv[r]);
-            }
-            for (const auto& [gq, phi_j] : it->second) {
-                const double yq = gq == 0 ? y.front() : interpolate(g, y, gq);
-                auto& slot = acc[{gq, dp[k]}];
-                slot.first.push_back(phi[k] - phi_j);
-                slot.second.push_back(yq);
-            }
-        }
-        k = e;
-    }
     std::map<double, Series> by_gamma;
     std::vector<double> fx, fy;
-    for (const auto& [key, xy] : acc) {
-        if (sigma && key.first == 0) continue;  // sigma_xy = 0 at gamma = 0 (shear-stabilised)
-        const double x = mean_and_error(xy.first).mean, y = mean_and_error(xy.second).mean;
-        Series& s = by_gamma[key.first];
-        s.x.push_back(x);
-        s.y.push_back(y);
-        // The fit takes jammed states only: P or sigma_xy at round-off level (< 1e-9) means
-        // this replica's state is unjammed at gamma although phi > its phi_J(gamma).
-        if ((!sigma || key.first >= 0.01) && y > kJammedFloor) fx.push_back(x), fy.push_back(y);
+    for (const JammingDistancePoint& q : jamming_distance_points(shear, phij, phi_max, sigma)) {
+        if (sigma && q.gamma == 0) continue;  // sigma_xy = 0 at gamma = 0 (shear-stabilised)
+        Series& s = by_gamma[q.gamma];
+        s.x.push_back(q.x.mean());
+        s.y.push_back(q.y.mean());
+        if (in_jamming_distance_fit(q, sigma)) fx.push_back(q.x.mean()), fy.push_back(q.y.mean());
     }
     int ci = 0;
     for (auto& [g, s] : by_gamma) {

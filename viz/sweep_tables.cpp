@@ -31,10 +31,6 @@ SweepTables load_sweep_tables(const std::string& dir) {
     return t;
 }
 
-bool same_value(double a, double b) {
-    return a == b || std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
-}
-
 std::vector<double> distinct_values(const Table& t, const std::string& column) {
     std::vector<double> v;
     for (double x : t.col(column))
@@ -244,16 +240,5 @@ std::vector<PhiJCurve> phi_j_curves(const Table& t) {
     return out;
 }
 
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq) {
-    for (std::size_t k = 0; k + 1 < std::min(x.size(), y.size()); ++k) {
-        const double a = x[k], b = x[k + 1];
-        if (!((xq >= a && xq <= b) || (xq <= a && xq >= b))) continue;
-        if (a == b) return y[k];
-        const bool lg = a > 0 && b > 0 && xq > 0;
-        const double t = lg ? std::log(xq / a) / std::log(b / a) : (xq - a) / (b - a);
-        return y[k] + t * (y[k + 1] - y[k]);
-    }
-    return NAN;
-}
 
 }  // namespace jam::viz

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/csv_table.hpp"
+#include "engine/protocols/sweep_fits.hpp"
 
 namespace jam::viz {
 
@@ -30,7 +31,7 @@ SweepTables load_sweep_tables(const std::string& dir);
 
 // Sorted distinct values of a column (values within a relative 1e-9 count as equal).
 std::vector<double> distinct_values(const Table& t, const std::string& column);
-bool same_value(double a, double b);
+using jam::same_value;  // engine/protocols/sweep_fits.hpp
 
 // Mean and standard error of the mean over seeds (err = 0 for one sample).
 struct Stat {
@@ -79,7 +80,6 @@ struct PhiJCurve {
 };
 std::vector<PhiJCurve> phi_j_curves(const Table& phij);
 
-// Linear interpolation of y(x) at xq on a monotone x (log-log when both positive); NaN outside.
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq);
+using jam::interpolate;  // engine/protocols/sweep_fits.hpp
 
 }  // namespace jam::viz

@@ -1,0 +1,116 @@
+#include "engine/protocols/sweep_fits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "engine/protocols/ensemble.hpp"
+
+namespace jam {
+
+namespace {
+
+// Calls f(begin, end) for each shear run of the table: one run per (replica, phi_MAX, dphi),
+// the rows from a step-0 row up to the next.
+template <class F>
+void for_each_run(const CsvTable& shear, F&& f) {
+    const auto& step = shear.col("step");
+    std::size_t k = 0;
+    while (k < shear.rows()) {
+        std::size_t e = k + 1;
+        while (e < shear.rows() && step[e] != 0) ++e;
+        f(k, e);
+        k = e;
+    }
+}
+
+}  // namespace
+
+bool same_value(double a, double b) {
+    return a == b || std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
+}
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq) {
+    for (std::size_t k = 0; k + 1 < std::min(x.size(), y.size()); ++k) {
+        const double a = x[k], b = x[k + 1];
+        if (!((xq >= a && xq <= b) || (xq <= a && xq >= b))) continue;
+        if (a == b) return y[k];
+        const bool lg = a > 0 && b > 0 && xq > 0;
+        const double t = lg ? std::log(xq / a) / std::log(b / a) : (xq - a) / (b - a);
+        return y[k] + t * (y[k + 1] - y[k]);
+    }
+    return NAN;
+}
+
+std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
+                                                          const CsvTable& phij, double phi_max,
+                                                          bool sigma) {
+    shear.require({"replica", "phi_max", "dphi", "step", "gamma", "phi", "pressure", "sigma_xy"});
+    phij.require({"replica", "phi_max", "gamma", "phi_j"});
+    // phi_J(gamma) of each replica.
+    std::map<long, std::vector<std::pair<double, double>>> pj;
+    {
+        const auto &r = phij.col("replica"), &pm = phij.col("phi_max"), &g = phij.col("gamma"),
+                   &v = phij.col("phi_j");
+        for (std::size_t k = 0; k < phij.rows(); ++k)
+            if (same_value(pm[k], phi_max) && std::isfinite(v[k]))
+                pj[long(r[k])].push_back({g[k], v[k]});
+    }
+    std::map<std::pair<double, double>, JammingDistancePoint> acc;  // (gamma, dphi)
+    const auto &rep = shear.col("replica"), &pm = shear.col("phi_max"), &dp = shear.col("dphi"),
+               &gam = shear.col("gamma"), &phi = shear.col("phi"),
+               &yv = shear.col(sigma ? "sigma_xy" : "pressure");
+    for_each_run(shear, [&](std::size_t k, std::size_t e) {
+        const auto it = pj.find(long(rep[k]));
+        if (!same_value(pm[k], phi_max) || it == pj.end()) return;
+        std::vector<double> g, y;
+        for (std::size_t r = k; r < e; ++r) {
+            g.push_back(gam[r] - gam[k]);
+            y.push_back(yv[r]);
+        }
+        for (const auto& [gq, phi_j] : it->second) {
+            const double yq = gq == 0 ? y.front() : interpolate(g, y, gq);
+            JammingDistancePoint& p = acc[{gq, dp[k]}];
+            p.gamma = gq;
+            p.dphi = dp[k];
+            p.x.add(phi[k] - phi_j);
+            p.y.add(yq);
+        }
+    });
+    std::vector<JammingDistancePoint> out;
+    for (auto& [key, p] : acc) out.push_back(p);
+    return out;
+}
+
+bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma) {
+    if (sigma && p.gamma < 0.01) return false;
+    return p.x.mean() > 0 && p.y.mean() > kJammedFloor;
+}
+
+std::vector<HardeningExponent> hardening_exponents(const CsvTable& shear, double phi_max,
+                                                   const std::string& column, double g_lo,
+                                                   double g_hi) {
+    shear.require({"phi_max", "dphi", "step", "gamma", column});
+    const auto &pm = shear.col("phi_max"), &dp = shear.col("dphi"), &gam = shear.col("gamma"),
+               &yv = shear.col(column);
+    std::map<double, HardeningExponent> by;
+    for_each_run(shear, [&](std::size_t k, std::size_t e) {
+        if (!same_value(pm[k], phi_max)) return;
+        HardeningExponent& h = by[dp[k]];
+        h.dphi = dp[k];
+        ++h.runs;
+        std::vector<double> x, y;
+        for (std::size_t r = k; r < e; ++r) {
+            const double g = gam[r] - gam[k];
+            if (g >= g_lo && g <= g_hi && yv[r] > kJammedFloor) x.push_back(g), y.push_back(yv[r]);
+        }
+        if (x.size() < 3) return;
+        h.exponent.add(fit_power_law(x, y).exponent);
+    });
+    std::vector<HardeningExponent> out;
+    for (auto& [d, h] : by) out.push_back(h);
+    return out;
+}
+
+}  // namespace jam

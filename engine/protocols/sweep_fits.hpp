@@ -1,0 +1,53 @@
+// Reductions of a sweep's shear and phi_J(gamma) tables (shear.csv, phij.csv; ensemble.hpp
+// writes them) that the figures (viz/figures.cpp) and the reproduction report
+// (bench/repro_report.cpp) share, so a figure and the number quoted beside it come from one
+// computation:
+//   - Fig. 8: P or sigma_xy at strain gamma against phi - phi_J(gamma);
+//   - Figs. 2b, 2c: the shear-hardening exponents of P and U in a strain window.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/csv_table.hpp"
+#include "engine/mean_error.hpp"
+
+namespace jam {
+
+// Equal within a relative 1e-9 (table values such as phi_MAX and dphi, written and read back).
+bool same_value(double a, double b);
+
+// Linear interpolation of y(x) at xq on a monotone x (in log-log when x, xq > 0); NaN outside.
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq);
+
+// Stress below which a sheared state counts as unjammed (round-off level).
+inline constexpr double kJammedFloor = 1e-9;
+
+// Fig. 8: one point per (gamma of phij.csv, dphi) at one phi_MAX, over the replicas that have
+// both a shear run at dphi and phi_J(gamma): x = phi - phi_J(gamma) of the replica, y = P (or
+// sigma_xy) at the applied strain gamma (interpolated in log gamma on the run's records). The
+// means and errors are over those replicas.
+struct JammingDistancePoint {
+    double gamma = 0, dphi = 0;
+    MeanError x, y;
+};
+std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
+                                                          const CsvTable& phij, double phi_max,
+                                                          bool sigma);
+// The points a Fig. 8 fit takes: jammed on average (y above kJammedFloor), x > 0, and for
+// sigma_xy gamma >= 0.01 (the paper's collapse holds there; sigma_xy = 0 at gamma = 0).
+bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma);
+
+// Figs. 2b, 2c: the exponent a of column = A gamma^a (column: "pressure" or "energy") fitted per
+// replica over the records with g_lo <= gamma - gamma_0 <= g_hi and a value above kJammedFloor
+// (at least 3 of them), then averaged over the replicas at each dphi of one phi_MAX.
+struct HardeningExponent {
+    double dphi = 0;
+    MeanError exponent;
+    int runs = 0;  // runs at this dphi (some may lack enough jammed records in the window)
+};
+std::vector<HardeningExponent> hardening_exponents(const CsvTable& shear, double phi_max,
+                                                   const std::string& column, double g_lo,
+                                                   double g_hi);
+
+}  // namespace jam

@@ -1,0 +1,92 @@
+// The reductions of sweep tables that the Fig. 8 figure and the reproduction report share
+// (engine/protocols/sweep_fits.hpp), on tables whose answers are known in closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/protocols/sweep_fits.hpp"
+
+using namespace jam;
+
+namespace {
+
+// shear.csv rows of one run: P = a_p gamma^1.5 (U = a_u gamma^3) on log-spaced strains from
+// gamma0 (step 0 carries the start strain, as a shear-stabilised state does).
+void add_run(std::ostringstream& os, int replica, double phi_max, double dphi, double phi,
+             double a_p, double a_u, double gamma0) {
+    os.precision(17);
+    for (int step = 0; step <= 40; ++step) {
+        const double g = step == 0 ? 0.0 : 1e-4 * std::pow(10.0, step / 10.0);  // 1e-4 .. 1
+        os << replica << ',' << phi_max << ',' << dphi << ',' << step << ',' << gamma0 + g << ','
+           << phi << ',' << a_p * std::pow(g, 1.5) << ',' << 0.1 * a_p * std::pow(g, 1.5) << ','
+           << a_u * std::pow(g, 3.0) << '\n';
+    }
+}
+
+CsvTable table(const std::string& text, const std::string& name) {
+    std::istringstream in(text);
+    return CsvTable::parse(in, name);
+}
+
+const char* kShearHeader = "replica,phi_max,dphi,step,gamma,phi,pressure,sigma_xy,energy\n";
+
+TEST(SweepFits, HardeningExponentsArePerSeedFitsInTheWindow) {
+    std::ostringstream os;
+    os << kShearHeader;
+    add_run(os, 0, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
+    add_run(os, 1, 1.2, 1e-3, 0.848, 3.0, 7.0, 0.25);  // a start strain: gamma is relative to it
+    add_run(os, 0, 0.8415, 1e-3, 0.842, 1.0, 1.0, 0.0);
+    const CsvTable t = table(os.str(), "shear.csv");
+    const auto p = hardening_exponents(t, 1.2, "pressure", 0.01, 0.1);
+    ASSERT_EQ(p.size(), 1u);
+    EXPECT_EQ(p[0].runs, 2);
+    EXPECT_EQ(p[0].exponent.count(), 2);
+    EXPECT_NEAR(p[0].exponent.mean(), 1.5, 1e-9);
+    const auto u = hardening_exponents(t, 1.2, "energy", 0.01, 0.1);
+    EXPECT_NEAR(u[0].exponent.mean(), 3.0, 1e-9);
+    // A window with fewer than 3 records fits nothing.
+    const auto none = hardening_exponents(t, 1.2, "pressure", 0.01, 0.012);
+    EXPECT_EQ(none[0].runs, 2);
+    EXPECT_EQ(none[0].exponent.count(), 0);
+}
+
+TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStrain) {
+    std::ostringstream os;
+    os << kShearHeader;
+    add_run(os, 0, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
+    add_run(os, 1, 1.2, 1e-3, 0.849, 4.0, 5.0, 0.0);
+    add_run(os, 2, 1.2, 1e-3, 0.850, 4.0, 5.0, 0.0);  // no phi_J(gamma): left out
+    const CsvTable shear = table(os.str(), "shear.csv");
+    const CsvTable phij = table(
+        "replica,phi_max,gamma,phi_j\n0,1.2,0,0.846\n0,1.2,0.1,0.845\n1,1.2,0,0.846\n"
+        "1,1.2,0.1,0.844\n",
+        "phij.csv");
+    const auto pts = jamming_distance_points(shear, phij, 1.2, false);
+    ASSERT_EQ(pts.size(), 2u);  // gamma 0 and 0.1 at the one dphi
+    const JammingDistancePoint& q = pts[1];
+    EXPECT_DOUBLE_EQ(q.gamma, 0.1);
+    EXPECT_EQ(q.x.count(), 2);
+    EXPECT_NEAR(q.x.mean(), 0.5 * ((0.847 - 0.845) + (0.849 - 0.844)), 1e-12);
+    // P at gamma = 0.1, a record of the schedule (log interpolation is exact on a power law).
+    EXPECT_NEAR(q.y.mean(), 0.5 * (2.0 + 4.0) * std::pow(0.1, 1.5), 1e-12);
+    EXPECT_TRUE(in_jamming_distance_fit(q, false));
+    EXPECT_TRUE(in_jamming_distance_fit(q, true));
+    // At gamma = 0 the stress is P(step 0) = 0: unjammed, not in a fit.
+    EXPECT_FALSE(in_jamming_distance_fit(pts[0], false));
+    // sigma_xy takes gamma >= 0.01 only.
+    JammingDistancePoint early = q;
+    early.gamma = 0.005;
+    EXPECT_FALSE(in_jamming_distance_fit(early, true));
+    EXPECT_TRUE(in_jamming_distance_fit(early, false));
+}
+
+TEST(SweepFits, InterpolateIsLogLogInsideAndNaNOutside) {
+    const std::vector<double> x{1e-3, 1e-2, 1e-1}, y{1.0, 10.0, 100.0};
+    EXPECT_NEAR(interpolate(x, y, std::sqrt(1e-3 * 1e-2)), 1.0 + 0.5 * 9.0, 1e-12);
+    EXPECT_TRUE(std::isnan(interpolate(x, y, 0.5)));
+    EXPECT_TRUE(same_value(1.2, 1.2 * (1 + 1e-12)));
+    EXPECT_FALSE(same_value(1.2, 1.2001));
+}
+
+}  // namespace
