@@ -7,7 +7,7 @@ foreach(src ${JAM_BENCH_SOURCES})
 endforeach()
 # repro_sweep --states writes each replica's phi_J0 state as a checkpoint (needs jam_io).
 if(TARGET jam_io)
-  target_link_libraries(repro_sweep PRIVATE jam_io)
+  target_link_libraries(repro_sweep PRIVATE jam_io jam_par)
   target_compile_definitions(repro_sweep PRIVATE JAM_BENCH_HAVE_IO=1)
 endif()
 # bench_factor compares CHOLMOD with Eigen's factorisations when SuiteSparse is installed (it is

@@ -96,35 +96,74 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return res;
     };
+    // Resumed: the saved result and phi_J0 state, and the stages still to run.
+    std::optional<ReplicaProgress> saved = p.load_progress ? p.load_progress(spec) : std::nullopt;
+    double seconds_before = 0;
+    if (saved) {
+        const double keep_seconds = saved->result.seconds;
+        res = std::move(saved->result);
+        res.replica = spec.replica;
+        res.seed_index = spec.seed_index;
+        res.seed = spec.seed;
+        res.phi_max = spec.phi_max;
+        res.stopped = false;
+        seconds_before = keep_seconds;
+    }
+    const int stage0 = saved ? saved->stage + 1 : 0;
+    ReplicaProgress kept;  // what save_progress gets after each stage
+    auto save = [&](int stage) {
+        if (!p.save_progress) return;
+        kept.stage = stage;
+        kept.result = res;
+        kept.result.seconds =
+            seconds_before +
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        p.save_progress(spec, kept);
+    };
+    const auto finish_resumed = [&] {
+        ReplicaResult r = finish();
+        r.seconds += seconds_before;
+        return r;
+    };
     try {
-        RandomPackingParams rp = p.packing;
-        rp.seed = spec.seed;
-        Configuration c = random_packing(rp);
-        TrainingParams tp = p.training;
-        tp.phi_max = spec.phi_max;
-        const TrainingResult tr = train(c, tp, ctx);
-        res.training_curve = tr.curve;
-        if (tr.stopped) {
-            res.stopped = true;
-            return finish();
-        }
-        if (!tr.failure.empty()) res.failure = "training: " + tr.failure;
-        res.phi_j0 = tr.phi_j0;
-        if (!std::isfinite(tr.phi_j0)) return finish();
-        if (p.on_trained) p.on_trained(spec, tr.at_phi_j0, tr.phi_j0);
-        for (double dphi : p.dphis) {
-            Configuration s = tr.at_phi_j0;
-            const FireResult fr = prepare_at_phi(s, tr.phi_j0 + dphi, true, ctx);
-            if (fr.reason == StopReason::Stopped) {
+        if (stage0 == 0) {
+            RandomPackingParams rp = p.packing;
+            rp.seed = spec.seed;
+            Configuration c = random_packing(rp);
+            TrainingParams tp = p.training;
+            tp.phi_max = spec.phi_max;
+            const TrainingResult tr = train(c, tp, ctx);
+            res.training_curve = tr.curve;
+            if (tr.stopped) {
                 res.stopped = true;
                 return finish();
+            }
+            if (!tr.failure.empty()) res.failure = "training: " + tr.failure;
+            res.phi_j0 = tr.phi_j0;
+            if (!std::isfinite(tr.phi_j0)) return finish();
+            if (p.on_trained) p.on_trained(spec, tr.at_phi_j0, tr.phi_j0);
+            kept.at_phi_j0 = tr.at_phi_j0;
+            save(0);
+        } else {
+            kept.at_phi_j0 = std::move(saved->at_phi_j0);
+        }
+        const Configuration& at_phi_j0 = kept.at_phi_j0;
+        const double phi_j0 = res.phi_j0;
+        const int n_dphi = static_cast<int>(p.dphis.size());
+        for (int k = std::max(0, stage0 - 1); k < n_dphi; ++k) {
+            const double dphi = p.dphis[static_cast<size_t>(k)];
+            Configuration s = at_phi_j0;
+            const FireResult fr = prepare_at_phi(s, phi_j0 + dphi, true, ctx);
+            if (fr.reason == StopReason::Stopped) {
+                res.stopped = true;
+                return finish_resumed();
             }
             StatePoint sp = measure_point(s, ctx, dphi, p.linear_response);
             if (p.do_shear) {
                 ShearResult sr = shear(s, p.shear, ctx);
                 if (sr.stopped) {
                     res.stopped = true;
-                    return finish();
+                    return finish_resumed();
                 }
                 sp.g_slope = sr.g_slope();
                 sp.yield_stress = sr.yield_stress();
@@ -132,24 +171,26 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
                 if (p.keep_shear_records) sp.shear = std::move(sr.records);
             }
             res.points.push_back(std::move(sp));
+            save(k + 1);
         }
-        if (p.np_pressure) {
-            Configuration s = tr.at_phi_j0;
+        if (p.np_pressure && stage0 <= n_dphi + 1) {
+            Configuration s = at_phi_j0;
             ShearParams sp = p.shear;
             sp.pressure = p.np_pressure;
             ShearResult sr = shear(s, sp, ctx);  // relaxes at P0 first (record 0), then shears
             if (sr.stopped) {
                 res.stopped = true;
-                return finish();
+                return finish_resumed();
             }
             res.np_shear = std::move(sr.records);
+            save(n_dphi + 1);
         }
-        if (!p.phij_gammas.empty()) {
-            Configuration s = tr.at_phi_j0;
+        if (!p.phij_gammas.empty() && stage0 <= n_dphi + 2) {
+            Configuration s = at_phi_j0;
             const FireResult fr = prepare_at_phi(s, p.phij_phi, true, ctx);
             if (fr.reason == StopReason::Stopped) {
                 res.stopped = true;
-                return finish();
+                return finish_resumed();
             }
             if (!fr.converged() && res.failure.empty())
                 res.failure = "phi_J(gamma): the state at phi = " + std::to_string(p.phij_phi) +
@@ -161,16 +202,17 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
             const PhiJGammaResult pr = phi_j_along_shear(s, pg, ctx);
             if (pr.stopped) {
                 res.stopped = true;
-                return finish();
+                return finish_resumed();
             }
             if (!pr.failure.empty() && res.failure.empty())
                 res.failure = "phi_J(gamma) shear: " + pr.failure;
             for (const PhiJGammaPoint& q : pr.points) res.phij_gamma.push_back({q.strain, q.phi_j});
         }
+        if (stage0 <= n_dphi + 2) save(n_dphi + 2);
     } catch (const std::exception& e) {
         res.failure = e.what();
     }
-    return finish();
+    return finish_resumed();
 }
 
 std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const RunControl* control,

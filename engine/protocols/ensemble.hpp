@@ -21,6 +21,7 @@
 namespace jam {
 
 struct ReplicaSpec;
+struct ReplicaProgress;
 
 struct SweepParams {
     RandomPackingParams packing;  // n, start phi (0.8395), composition; seed = base seed
@@ -46,6 +47,15 @@ struct SweepParams {
     // thread, so it must be thread-safe), e.g. to save the trained states for later runs.
     std::function<void(const ReplicaSpec&, const Configuration& at_phi_j0, double phi_j0)>
         on_trained;
+    // Resuming replicas cut short (repro_sweep --resume). A replica runs in stages: its training
+    // (stage 0), each state point of `dphis` in turn (stages 1..D), the constant-pressure run
+    // (D + 1), the phi_J(gamma) leg (D + 2, the last). save_progress gets the result after
+    // each stage with the phi_J0 state; a replica for which load_progress returns a saved
+    // progress continues after its stage. Every stage after the training starts from the
+    // phi_J0 state alone (each state point is prepared from it afresh), so a resumed replica
+    // ends on the uninterrupted one's bits. Both are called on the replica's worker thread.
+    std::function<void(const ReplicaSpec&, const ReplicaProgress&)> save_progress;
+    std::function<std::optional<ReplicaProgress>(const ReplicaSpec&)> load_progress;
     std::vector<std::string> problems() const;
 };
 
@@ -72,6 +82,14 @@ struct ReplicaResult {
     double seconds = 0;
     bool stopped = false;
     std::string failure;
+};
+
+// A replica's result after `stage` (see SweepParams::save_progress) and its phi_J0 state.
+struct ReplicaProgress {
+    int stage = 0;
+    ReplicaResult result;
+    Configuration at_phi_j0;
+    static int last_stage(const SweepParams& p) { return static_cast<int>(p.dphis.size()) + 2; }
 };
 
 // The replicas of a sweep in a fixed order (what each would run).

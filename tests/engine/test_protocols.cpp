@@ -175,6 +175,53 @@ TEST(Ensemble, SerialAndThreadedAreBitIdentical) {
     EXPECT_EQ(alone.phi_j0, a[1].phi_j0);
 }
 
+// A replica resumed from the progress saved after any of its stages (training, each state
+// point, the phi_J(gamma) leg) ends on the uninterrupted replica's bits, and saves only the
+// stages after the one it resumed from.
+TEST(Ensemble, ReplicaResumedAfterAnyStageEqualsTheUninterruptedOne) {
+    SweepParams p;
+    p.packing.n = 64;
+    p.seeds = 1;
+    p.phi_maxes = {0.86};
+    p.dphis = {1e-3, 1e-2};
+    p.do_shear = true;
+    p.shear.schedule.gamma_max = 0.01;
+    p.phij_gammas = {0, 0.005};
+    std::vector<ReplicaProgress> saved;
+    p.save_progress = [&](const ReplicaSpec&, const ReplicaProgress& g) { saved.push_back(g); };
+    const ReplicaSpec spec = sweep_replicas(p)[0];
+    const ReplicaResult whole = run_replica(p, spec, nullptr);
+    ASSERT_TRUE(std::isfinite(whole.phi_j0));
+    const int last = ReplicaProgress::last_stage(p);
+    ASSERT_EQ(saved.size(), 4u);  // training, two states, phi_J(gamma) (no constant-pressure run)
+    EXPECT_EQ(saved.back().stage, last);
+    ASSERT_EQ(whole.points.size(), 2u);
+    ASSERT_FALSE(whole.phij_gamma.empty());
+    const std::vector<ReplicaProgress> stages = saved;
+    for (size_t i = 0; i < stages.size(); ++i) {
+        const ReplicaProgress& from = stages[i];
+        saved.clear();
+        SweepParams q = p;
+        q.load_progress = [&](const ReplicaSpec&) { return std::optional<ReplicaProgress>(from); };
+        const ReplicaResult r = run_replica(q, spec, nullptr);
+        SCOPED_TRACE("resumed after stage " + std::to_string(from.stage));
+        EXPECT_TRUE(r.failure.empty()) << r.failure;
+        EXPECT_EQ(r.phi_j0, whole.phi_j0);
+        EXPECT_EQ(r.training_curve.size(), whole.training_curve.size());
+        ASSERT_EQ(r.points.size(), whole.points.size());
+        for (size_t k = 0; k < r.points.size(); ++k) {
+            EXPECT_EQ(r.points[k].pressure, whole.points[k].pressure);
+            EXPECT_EQ(r.points[k].g_hessian, whole.points[k].g_hessian);
+            ASSERT_EQ(r.points[k].shear.size(), whole.points[k].shear.size());
+            for (size_t s = 0; s < r.points[k].shear.size(); ++s)
+                EXPECT_EQ(r.points[k].shear[s].sigma_xy, whole.points[k].shear[s].sigma_xy);
+        }
+        EXPECT_EQ(r.phij_gamma, whole.phij_gamma);
+        // Only the later stages ran (and were saved); a finished replica runs nothing.
+        EXPECT_EQ(saved.size(), stages.size() - 1 - i);
+    }
+}
+
 TEST(FitPowerLaw, RecoversExponentAndPrefactor) {
     std::vector<double> x{1e-4, 1e-3, 1e-2, 1e-1}, y;
     for (double v : x) y.push_back(0.29 * std::pow(v, 1.03));
