@@ -240,6 +240,9 @@ FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const Fi
 
 namespace {
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(JAM_NO_CLONES)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm,
                      const BoxDofs& box, const RunControl* control, const FireObserver& observer,
                      long observe_every, double handover, FireState* state) {

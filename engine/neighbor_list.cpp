@@ -145,6 +145,9 @@ void NeighborList::build(Configuration& c) {
     ++builds_;
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(JAM_NO_CLONES)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 void NeighborList::build_cells(const Configuration& c) {
     const double rc = max_s_ + skin_;
     const double lx = c.box.lx(), ly = c.box.ly();
