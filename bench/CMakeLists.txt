@@ -5,9 +5,10 @@ foreach(src ${JAM_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE jam_engine jam_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
+target_link_libraries(repro_sweep PRIVATE jam_par)  # a sweep's saved progress (--resume)
 # repro_sweep --states writes each replica's phi_J0 state as a checkpoint (needs jam_io).
 if(TARGET jam_io)
-  target_link_libraries(repro_sweep PRIVATE jam_io jam_par)
+  target_link_libraries(repro_sweep PRIVATE jam_io)
   target_compile_definitions(repro_sweep PRIVATE JAM_BENCH_HAVE_IO=1)
 endif()
 # bench_factor compares CHOLMOD with Eigen's factorisations when SuiteSparse is installed (it is

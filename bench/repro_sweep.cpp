@@ -21,9 +21,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
-#include <optional>
-#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -33,7 +30,7 @@
 #include "engine/protocols/ensemble.hpp"
 #if JAM_BENCH_HAVE_IO
 #include "engine/io/checkpoint.hpp"
-#include "mpi/replica_codec.hpp"
+#include "mpi/sweep_progress.hpp"
 #endif
 
 using namespace jam;
@@ -62,112 +59,6 @@ static std::set<std::pair<int, double>> done_replicas(const std::string& path) {
     }
     return done;
 }
-
-#if JAM_BENCH_HAVE_IO
-// What decides a replica's results beyond its seed and phi_MAX: a progress file records it, and
-// --resume refuses a file written with another.
-static std::string sweep_signature(const SweepParams& p) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "n=" << p.packing.n << " phi0=" << p.packing.phi << " dphi=";
-    for (double d : p.dphis) os << d << ',';
-    os << " hessian=" << p.linear_response << " shear=" << (p.do_shear ? p.shear.schedule.gamma_max : 0)
-       << " phij=";
-    for (double g : p.phij_gammas) os << g << ',';
-    os << " np=" << p.np_pressure.value_or(0) << " minimizer=" << minimizer_name(p.newton);
-    return os.str();
-}
-
-static std::string progress_stem(const std::filesystem::path& dir, const ReplicaSpec& r) {
-    char name[96];
-    std::snprintf(name, sizeof name, "phimax-%.6g_seed-%d", r.phi_max, r.seed_index);
-    return (dir / name).string();
-}
-
-constexpr const char* kProgressMagic = "jamscope sweep progress 1";
-
-// OUTDIR/progress/<stem>.ckpt (the phi_J0 state, written once) and <stem>.result (magic,
-// signature, stage, the encoded result; replaced atomically after each stage).
-static void save_progress(const std::filesystem::path& dir, const std::string& signature,
-                          const ReplicaSpec& r, const ReplicaProgress& prog) {
-    static std::mutex mu;  // HDF5 may be built without thread safety
-    const std::string stem = progress_stem(dir, r);
-    if (prog.stage == 0) {
-        io::Checkpoint ck;
-        ck.config = prog.at_phi_j0;
-        ck.protocol = "sweep_progress";
-        ck.numbers["phi_j0"] = prog.result.phi_j0;
-        std::lock_guard lock(mu);
-        io::write_checkpoint(stem + ".ckpt", ck);
-    }
-    const std::string tmp = stem + ".result.tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << kProgressMagic << '\n' << signature << '\n' << prog.stage << '\n'
-          << par::encode(prog.result);
-        if (!f.flush()) {
-            std::fprintf(stderr, "repro_sweep: cannot write %s\n", tmp.c_str());
-            std::exit(1);
-        }
-    }
-    std::filesystem::rename(tmp, stem + ".result");
-}
-
-// With --resume, every replica's progress file is checked before anything is written: a file
-// of another sweep ends the program while partial*.csv still hold the earlier run's rows.
-static void check_progress(const std::filesystem::path& dir, const std::string& signature,
-                           const ReplicaSpec& r) {
-    const std::string path = progress_stem(dir, r) + ".result";
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return;
-    std::string magic, sig;
-    std::getline(f, magic);
-    std::getline(f, sig);
-    if (magic != kProgressMagic) {
-        std::fprintf(stderr, "repro_sweep --resume: %s: not a sweep progress file\n", path.c_str());
-        std::exit(2);
-    }
-    if (sig != signature) {
-        std::fprintf(stderr,
-                     "repro_sweep --resume: %s: written by a sweep with other parameters (%s; "
-                     "this one: %s): resume with those, or use another OUTDIR\n",
-                     path.c_str(), sig.c_str(), signature.c_str());
-        std::exit(2);
-    }
-}
-
-static std::optional<ReplicaProgress> load_progress(const std::filesystem::path& dir,
-                                                    const std::string& signature,
-                                                    const ReplicaSpec& r) {
-    static std::mutex mu;
-    const std::string stem = progress_stem(dir, r);
-    std::ifstream f(stem + ".result", std::ios::binary);
-    if (!f || !std::filesystem::exists(stem + ".ckpt")) return std::nullopt;
-    std::string magic, sig, stage;
-    std::getline(f, magic);
-    std::getline(f, sig);
-    std::getline(f, stage);
-    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    auto fail = [&](const std::string& why) {
-        std::fprintf(stderr, "repro_sweep --resume: %s.result: %s\n", stem.c_str(), why.c_str());
-        std::exit(2);
-    };
-    if (magic != kProgressMagic) fail("not a sweep progress file");
-    if (sig != signature)
-        fail("written by a sweep with other parameters (" + sig + "; this one: " + signature +
-             "): resume with those, or use another OUTDIR");
-    ReplicaProgress prog;
-    try {
-        prog.stage = std::stoi(stage);
-        prog.result = par::decode(bytes);
-        std::lock_guard lock(mu);
-        prog.at_phi_j0 = io::read_checkpoint(stem + ".ckpt").config;
-    } catch (const std::exception& e) {
-        fail(e.what());
-    }
-    return prog;
-}
-#endif
 
 static void usage(std::FILE* to) {
     std::fprintf(
@@ -235,12 +126,11 @@ int main(int argc, char** argv) {
             return 2;
 #endif
         } else if (a == "--resume") {
-#if JAM_BENCH_HAVE_IO
+            if (!par::sweep_progress_available()) {
+                std::fprintf(stderr, "--resume needs the storage library (built without HDF5)\n");
+                return 2;
+            }
             resume = true;
-#else
-            std::fprintf(stderr, "--resume needs the storage library (built without HDF5)\n");
-            return 2;
-#endif
         } else if (a == "--np")
             p.np_pressure = std::atof(next());
         else {
@@ -249,18 +139,6 @@ int main(int argc, char** argv) {
         }
     }
     std::filesystem::create_directories(out);
-#if JAM_BENCH_HAVE_IO
-    {
-        const std::filesystem::path dir = out / "progress";
-        std::filesystem::create_directories(dir);
-        const std::string sig = sweep_signature(p);
-        p.save_progress = [dir, sig](const ReplicaSpec& r, const ReplicaProgress& prog) {
-            save_progress(dir, sig, r, prog);
-        };
-        if (resume)
-            p.load_progress = [dir, sig](const ReplicaSpec& r) { return load_progress(dir, sig, r); };
-    }
-#endif
     const auto t0 = std::chrono::steady_clock::now();
     // Seed-major order, so a sweep cut short still covers every phi_MAX; each finished replica
     // is appended to partial.csv at once.
@@ -280,10 +158,14 @@ int main(int argc, char** argv) {
             return 0;
         }
     }
-#if JAM_BENCH_HAVE_IO
-    if (resume)
-        for (const ReplicaSpec& r : specs) check_progress(out / "progress", sweep_signature(p), r);
-#endif
+    if (par::sweep_progress_available()) {
+        try {
+            par::attach_sweep_progress(p, out / "progress", resume, specs);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "repro_sweep: %s\n", e.what());
+            return 2;
+        }
+    }
     std::printf("%zu replicas, N = %d, %d threads\n", specs.size(), p.packing.n, threads);
     std::fflush(stdout);
     // Every finished replica is appended at once to partial*.csv (same columns as the final

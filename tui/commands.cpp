@@ -298,7 +298,11 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
                        "directory for aggregate.csv, replicas.csv, shear.csv, phij.csv, ..."),
                   word("states", T::Bool, "off",
                        "save each replica's phi_J0 state to OUT/states/phimax-X_seed-K.ckpt "
-                       "(`load` it, then `prepare`)")},
+                       "(`load` it, then `prepare`)"),
+                  word("resume", T::Bool, "off",
+                       "continue a sweep cut short in OUT with the same parameters: finished "
+                       "replicas are read back, the others go on after their last finished "
+                       "stage (each replica's progress is kept in OUT/progress)")},
          .flags = {json_flag()},
          .long_running = true,
          .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256 out=sweep1",

@@ -6,6 +6,7 @@
 
 #include "engine/protocols/ensemble.hpp"
 #include "mpi/distributed_sweep.hpp"
+#include "mpi/sweep_progress.hpp"
 #include "tui/session_internal.hpp"
 #if JAM_TUI_HAVE_IO
 #include "engine/io/checkpoint.hpp"
@@ -74,6 +75,15 @@ void Session::cmd_sweep(const Command& c) {
         throw InputError("sweep: states=on needs the storage library (built without HDF5)");
 #endif
     }
+    // Each replica's progress goes to OUT/progress, so `resume=on` can continue the sweep.
+    const bool resume = c.boolean("resume");
+    if (resume && out_dir.empty())
+        throw InputError("sweep: resume=on continues the sweep in OUT: give out=DIR as well");
+    if (resume && !par::sweep_progress_available())
+        throw InputError("sweep: resume=on needs the storage library (built without HDF5)");
+    if (!out_dir.empty() && par::sweep_progress_available())
+        par::attach_sweep_progress(p, std::filesystem::path(out_dir) / "progress", resume,
+                                   sweep_replicas(p));
     int threads = static_cast<int>(c.integer("threads"));
     if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     launch(

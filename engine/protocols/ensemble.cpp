@@ -97,7 +97,13 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         return res;
     };
     // Resumed: the saved result and phi_J0 state, and the stages still to run.
-    std::optional<ReplicaProgress> saved = p.load_progress ? p.load_progress(spec) : std::nullopt;
+    std::optional<ReplicaProgress> saved;
+    try {
+        if (p.load_progress) saved = p.load_progress(spec);
+    } catch (const std::exception& e) {
+        res.failure = std::string("resuming: ") + e.what();
+        return finish();
+    }
     double seconds_before = 0;
     if (saved) {
         const double keep_seconds = saved->result.seconds;

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -13,7 +15,9 @@
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
 #include "engine/observables.hpp"
+#include "engine/protocols/ensemble.hpp"
 #include "json_reader.hpp"
+#include "mpi/sweep_progress.hpp"
 #include "tui/interpreter.hpp"
 #include "tui/session.hpp"
 
@@ -237,6 +241,66 @@ TEST(Session, SweepSavesTrainedStatesThatPrepareReproduces) {
     EXPECT_EQ(j["energy"].number, column("energy"));
     EXPECT_EQ(j["pressure"].number, column("pressure"));
     EXPECT_THROW(c.run("sweep seeds=1 n=64 states=on"), ScriptError);  // needs out=
+}
+
+// A sweep keeps each replica's progress in OUT/progress; `resume=on` with the same parameters
+// reads finished replicas back (the same tables, byte for byte) and goes on after the last
+// finished stage of an unfinished one; other parameters, or no out=, are refused before
+// anything is written.
+TEST(Session, SweepResumesFromItsProgressAndRefusesOtherParameters) {
+    const fs::path d = temp_dir("sweep_resume");
+    const std::string sweep = "sweep seeds=2 n=64 phimax=0.86 dphi=1e-3,1e-2 to=0.01 threads=1 out=";
+    auto text = [](const fs::path& p) {
+        std::ifstream f(p);
+        return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    };
+    Console c;
+    c.run(sweep + d.string());
+    const std::string replicas = text(d / "replicas.csv"), shear = text(d / "shear.csv");
+    ASSERT_FALSE(replicas.empty());
+    ASSERT_TRUE(fs::exists(d / "progress" / "phimax-0.86_seed-1.result"));
+    // Seed 1 as if cut short after its first state point: its progress rewound to stage 1.
+    {
+        SweepParams p;
+        p.packing.n = 64;
+        p.seeds = 2;
+        p.phi_maxes = {0.86};
+        p.dphis = {1e-3, 1e-2};
+        p.do_shear = true;
+        p.shear.schedule.gamma_max = 0.01;
+        std::optional<ReplicaProgress> at1;
+        p.save_progress = [&](const ReplicaSpec&, const ReplicaProgress& g) {
+            if (g.stage == 1) at1 = g;
+        };
+        run_replica(p, sweep_replicas(p)[1], nullptr);
+        ASSERT_TRUE(at1);
+        SweepParams q = p;
+        q.save_progress = {};
+        par::attach_sweep_progress(q, d / "progress", false, sweep_replicas(q));
+        q.save_progress(sweep_replicas(q)[1], *at1);
+    }
+    fs::remove(d / "replicas.csv");
+    const auto seed0 = d / "progress" / "phimax-0.86_seed-0.result";
+    const auto seed1 = d / "progress" / "phimax-0.86_seed-1.result";
+    auto stage_of = [&](const fs::path& f) {
+        std::istringstream in(text(f));
+        std::string line;
+        for (int k = 0; k < 3; ++k) std::getline(in, line);
+        return line;
+    };
+    ASSERT_EQ(stage_of(seed1), "1");
+    const auto seed0_written = fs::last_write_time(seed0);
+    c.run(sweep + d.string() + " resume=on");
+    EXPECT_EQ(text(d / "replicas.csv"), replicas);
+    EXPECT_EQ(text(d / "shear.csv"), shear);
+    EXPECT_EQ(fs::last_write_time(seed0), seed0_written);  // finished: read back, not rerun
+    EXPECT_EQ(stage_of(seed1), "4");                        // went on to its last stage
+    // Other parameters: refused, and the tables stay as they are.
+    EXPECT_THROW(c.run("sweep seeds=2 n=64 phimax=0.86 dphi=1e-3 to=0.01 threads=1 resume=on out=" +
+                       d.string()),
+                 ScriptError);
+    EXPECT_EQ(text(d / "replicas.csv"), replicas);
+    EXPECT_THROW(c.run("sweep seeds=2 n=64 resume=on"), ScriptError);  // needs out=
 }
 
 TEST(Session, StopDuringShearLeavesAValidRunFile) {

@@ -1,0 +1,133 @@
+#include "mpi/sweep_progress.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <optional>
+#include <sstream>
+
+#include "engine/errors.hpp"
+#include "engine/newton.hpp"
+#include "mpi/replica_codec.hpp"
+#if JAM_PAR_HAVE_IO
+#include "engine/io/checkpoint.hpp"
+#endif
+
+namespace jam::par {
+
+namespace {
+
+constexpr const char* kMagic = "jamscope sweep progress 1";
+
+std::string stem(const std::filesystem::path& dir, const ReplicaSpec& r) {
+    char name[96];
+    std::snprintf(name, sizeof name, "phimax-%.6g_seed-%d", r.phi_max, r.seed_index);
+    return (dir / name).string();
+}
+
+// The header of a progress file: magic, signature, stage; InputError naming the file if it is
+// not a progress file of this signature.
+int read_header(std::istream& f, const std::string& path, const std::string& signature) {
+    std::string magic, sig, stage;
+    std::getline(f, magic);
+    std::getline(f, sig);
+    std::getline(f, stage);
+    if (magic != kMagic) throw InputError(path + ": not a sweep progress file");
+    if (sig != signature)
+        throw InputError(path + ": written by a sweep with other parameters (" + sig +
+                         "; this one: " + signature + "): resume with those, or use another "
+                         "output directory");
+    try {
+        return std::stoi(stage);
+    } catch (const std::exception&) {
+        throw InputError(path + ": damaged progress file (stage '" + stage + "')");
+    }
+}
+
+std::mutex& hdf5_mutex() {  // HDF5 may be built without thread safety
+    static std::mutex mu;
+    return mu;
+}
+
+}  // namespace
+
+bool sweep_progress_available() {
+#if JAM_PAR_HAVE_IO
+    return true;
+#else
+    return false;
+#endif
+}
+
+std::string sweep_signature(const SweepParams& p) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "n=" << p.packing.n << " phi0=" << p.packing.phi << " dphi=";
+    for (double d : p.dphis) os << d << ',';
+    os << " hessian=" << p.linear_response
+       << " shear=" << (p.do_shear || p.np_pressure ? p.shear.schedule.gamma_max : 0);
+    if (p.shear.schedule.fixed_dgamma) os << " dgamma=" << *p.shear.schedule.fixed_dgamma;
+    os << " phij=";
+    for (double g : p.phij_gammas) os << g << ',';
+    os << " phij_phi=" << p.phij_phi << " np=" << p.np_pressure.value_or(0)
+       << " minimizer=" << minimizer_name(p.newton);
+    return os.str();
+}
+
+void attach_sweep_progress(SweepParams& p, const std::filesystem::path& dir, bool resume,
+                           const std::vector<ReplicaSpec>& replicas) {
+#if JAM_PAR_HAVE_IO
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError("cannot create '" + dir.string() + "': " + ec.message());
+    const std::string sig = sweep_signature(p);
+    if (resume)
+        for (const ReplicaSpec& r : replicas) {
+            const std::string path = stem(dir, r) + ".result";
+            std::ifstream f(path, std::ios::binary);
+            if (f) read_header(f, path, sig);
+        }
+    p.save_progress = [dir, sig](const ReplicaSpec& r, const ReplicaProgress& prog) {
+        const std::string s = stem(dir, r);
+        if (prog.stage == 0) {
+            io::Checkpoint ck;
+            ck.config = prog.at_phi_j0;
+            ck.protocol = "sweep_progress";
+            ck.numbers["phi_j0"] = prog.result.phi_j0;
+            std::lock_guard lock(hdf5_mutex());
+            io::write_checkpoint(s + ".ckpt", ck);
+        }
+        const std::string tmp = s + ".result.tmp";
+        {
+            std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+            f << kMagic << '\n' << sig << '\n' << prog.stage << '\n' << encode(prog.result);
+            if (!f.flush()) throw InputError("cannot write " + tmp);
+        }
+        std::filesystem::rename(tmp, s + ".result");
+    };
+    if (!resume) return;
+    p.load_progress = [dir, sig](const ReplicaSpec& r) -> std::optional<ReplicaProgress> {
+        const std::string s = stem(dir, r);
+        std::ifstream f(s + ".result", std::ios::binary);
+        if (!f || !std::filesystem::exists(s + ".ckpt")) return std::nullopt;
+        ReplicaProgress prog;
+        prog.stage = read_header(f, s + ".result", sig);
+        const std::string bytes((std::istreambuf_iterator<char>(f)),
+                                std::istreambuf_iterator<char>());
+        try {
+            prog.result = decode(bytes);
+        } catch (const std::exception& e) {
+            throw InputError(s + ".result: " + e.what());
+        }
+        std::lock_guard lock(hdf5_mutex());
+        prog.at_phi_j0 = io::read_checkpoint(s + ".ckpt").config;
+        return prog;
+    };
+#else
+    (void)p, (void)dir, (void)resume, (void)replicas;
+    throw InputError("saving a sweep's progress needs the storage library (built without HDF5)");
+#endif
+}
+
+}  // namespace jam::par
