@@ -105,8 +105,9 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
     if (!std::ifstream(file)) file = dir + "/partial_phij.csv";
     if (!std::ifstream(file)) return;
     std::map<double, std::map<double, std::vector<double>>> pj;  // phi_max -> gamma -> phi_J
+    std::vector<double> gammas;  // one group per strain, whatever each replica's round-off
     for (const auto& r : read_csv(file))
-        pj[num(r, "phi_max")][num(r, "gamma")].push_back(num(r, "phi_j"));
+        pj[num(r, "phi_max")][snap_to(gammas, num(r, "gamma"))].push_back(num(r, "phi_j"));
     std::printf(
         "\nphi_J(gamma) from the state at phi = 0.843 (paper, Fig. 5a: converges to "
         "phi_JS ~ 0.8426):\n\n| phi_MAX | gamma | seeds | phi_J(gamma) |\n|---|---|---|---|\n");

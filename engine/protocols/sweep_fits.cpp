@@ -31,6 +31,13 @@ bool same_value(double a, double b) {
     return a == b || std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
 }
 
+double snap_to(std::vector<double>& seen, double v) {
+    for (double s : seen)
+        if (same_value(s, v)) return s;
+    seen.push_back(v);
+    return v;
+}
+
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq) {
     for (std::size_t k = 0; k + 1 < std::min(x.size(), y.size()); ++k) {
         const double a = x[k], b = x[k + 1];
@@ -58,6 +65,7 @@ std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
                 pj[long(r[k])].push_back({g[k], v[k]});
     }
     std::map<std::pair<double, double>, JammingDistancePoint> acc;  // (gamma, dphi)
+    std::vector<double> gammas;                                     // the strains seen
     const auto &rep = shear.col("replica"), &pm = shear.col("phi_max"), &dp = shear.col("dphi"),
                &gam = shear.col("gamma"), &phi = shear.col("phi"),
                &yv = shear.col(sigma ? "sigma_xy" : "pressure");
@@ -71,8 +79,9 @@ std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
         }
         for (const auto& [gq, phi_j] : it->second) {
             const double yq = gq == 0 ? y.front() : interpolate(g, y, gq);
-            JammingDistancePoint& p = acc[{gq, dp[k]}];
-            p.gamma = gq;
+            const double key = snap_to(gammas, gq);
+            JammingDistancePoint& p = acc[{key, dp[k]}];
+            p.gamma = key;
             p.dphi = dp[k];
             p.x.add(phi[k] - phi_j);
             p.y.add(yq);

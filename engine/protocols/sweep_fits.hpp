@@ -17,6 +17,10 @@ namespace jam {
 // Equal within a relative 1e-9 (table values such as phi_MAX and dphi, written and read back).
 bool same_value(double a, double b);
 
+// The first value of `seen` that equals v (same_value), or v, appended: strains that replicas
+// accumulated with different round-off (0.010000000000000009 and ...12) fall into one group.
+double snap_to(std::vector<double>& seen, double v);
+
 // Linear interpolation of y(x) at xq on a monotone x (in log-log when x, xq > 0); NaN outside.
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq);
 

@@ -59,13 +59,13 @@ TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStra
     add_run(os, 2, 1.2, 1e-3, 0.850, 4.0, 5.0, 0.0);  // no phi_J(gamma): left out
     const CsvTable shear = table(os.str(), "shear.csv");
     const CsvTable phij = table(
-        "replica,phi_max,gamma,phi_j\n0,1.2,0,0.846\n0,1.2,0.1,0.845\n1,1.2,0,0.846\n"
-        "1,1.2,0.1,0.844\n",
+        "replica,phi_max,gamma,phi_j\n0,1.2,0,0.846\n0,1.2,0.10000000000000003,0.845\n"
+        "1,1.2,0,0.846\n1,1.2,0.099999999999999978,0.844\n",  // two round-offs of 0.1
         "phij.csv");
     const auto pts = jamming_distance_points(shear, phij, 1.2, false);
     ASSERT_EQ(pts.size(), 2u);  // gamma 0 and 0.1 at the one dphi
     const JammingDistancePoint& q = pts[1];
-    EXPECT_DOUBLE_EQ(q.gamma, 0.1);
+    EXPECT_NEAR(q.gamma, 0.1, 1e-15);
     EXPECT_EQ(q.x.count(), 2);
     EXPECT_NEAR(q.x.mean(), 0.5 * ((0.847 - 0.845) + (0.849 - 0.844)), 1e-12);
     // P at gamma = 0.1, a record of the schedule (log interpolation is exact on a power law).
@@ -87,6 +87,11 @@ TEST(SweepFits, InterpolateIsLogLogInsideAndNaNOutside) {
     EXPECT_TRUE(std::isnan(interpolate(x, y, 0.5)));
     EXPECT_TRUE(same_value(1.2, 1.2 * (1 + 1e-12)));
     EXPECT_FALSE(same_value(1.2, 1.2001));
+    std::vector<double> seen;
+    EXPECT_EQ(snap_to(seen, 0.010000000000000009), 0.010000000000000009);
+    EXPECT_EQ(snap_to(seen, 0.010000000000000012), 0.010000000000000009);
+    EXPECT_EQ(snap_to(seen, 0.3), 0.3);
+    EXPECT_EQ(seen.size(), 2u);
 }
 
 }  // namespace
