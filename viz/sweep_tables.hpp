@@ -21,8 +21,9 @@ namespace jam::viz {
 // The CSV tables are read with the engine's one CSV reader (engine/csv_table.hpp).
 using Table = CsvTable;
 
-// The tables of one sweep directory; absent files stay empty. The replica table is replicas.csv,
-// or partial.csv (written while a sweep runs) when replicas.csv is absent.
+// The tables of one sweep directory; absent files stay empty. While a sweep runs (or after it
+// was cut short) the final tables are absent and the partial ones stand in: partial.csv for
+// replicas.csv, partial_shear.csv, partial_phij.csv and partial_np_shear.csv likewise.
 struct SweepTables {
     std::string dir;
     std::optional<Table> replicas, aggregate, training, shear, phij, np_shear;

@@ -1,6 +1,7 @@
 // Sweep tables are read by column name with errors that name file and column; the figure
 // builders give the paper's series, axes that hold their data, fits that match the data, and
 // pictures with ink inside the plot frame.
+#include <fstream>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,6 +125,30 @@ TEST(SweepTables, ParsesQuotesNanRepeatedHeadersAndReportsRaggedRows) {
     EXPECT_NE(e.find("r.csv:3"), std::string::npos) << e;
     std::istringstream empty("");
     EXPECT_NE(input_error([&] { Table::parse(empty, "e.csv"); }), "");
+}
+
+// A sweep still running has only partial tables: they stand in for the final ones (an empty
+// one, before any replica finished, counts as absent), and the final ones win once written.
+TEST(SweepTables, PartialTablesStandInWhileASweepRuns) {
+    namespace fs = std::filesystem;
+    const fs::path d = fs::temp_directory_path() / "jam_partial_tables";
+    fs::remove_all(d);
+    fs::create_directories(d);
+    fs::copy_file(kSweep + "/replicas.csv", d / "partial.csv");
+    fs::copy_file(kSweep + "/shear.csv", d / "partial_shear.csv");
+    fs::copy_file(kSweep + "/phij.csv", d / "partial_phij.csv");
+    std::ofstream(d / "partial_np_shear.csv").close();  // empty: nothing finished yet
+    SweepTables t = load_sweep_tables(d.string());
+    ASSERT_TRUE(t.replicas && t.shear && t.phij);
+    EXPECT_FALSE(t.np_shear);
+    EXPECT_EQ(t.shear->rows(), Table::read(kSweep + "/shear.csv").rows());
+    {
+        std::ofstream f(d / "shear.csv");  // the final table, one run of one step
+        f << "replica,phi_max,dphi,step,gamma,phi,pressure,sigma_xy,energy\n0,1.2,0.001,0,0,0.85,1,0,1\n";
+    }
+    t = load_sweep_tables(d.string());
+    EXPECT_EQ(t.shear->rows(), 1u);
+    fs::remove_all(d);
 }
 
 TEST(SweepTables, SeedAveragesReproduceTheAggregateTable) {
