@@ -106,8 +106,15 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
     if (!std::ifstream(file)) return;
     std::map<double, std::map<double, std::vector<double>>> pj;  // phi_max -> gamma -> phi_J
     std::vector<double> gammas;  // one group per strain, whatever each replica's round-off
-    for (const auto& r : read_csv(file))
-        pj[num(r, "phi_max")][snap_to(gammas, num(r, "gamma"))].push_back(num(r, "phi_j"));
+    // phi_JS, the large-gamma limit: each replica's mean phi_J over gamma >= kLargeGamma (all
+    // phi_MAX: the limit forgets the training), then mean +- s.e. over replicas.
+    constexpr double kLargeGamma = 0.3;
+    std::map<std::pair<double, int>, MeanError> large;  // (phi_max, replica)
+    for (const auto& r : read_csv(file)) {
+        const double pm = num(r, "phi_max"), g = num(r, "gamma"), v = num(r, "phi_j");
+        pj[pm][snap_to(gammas, g)].push_back(v);
+        if (g >= kLargeGamma * (1 - 1e-9)) large[{pm, static_cast<int>(num(r, "replica"))}].add(v);
+    }
     std::printf(
         "\nphi_J(gamma) from the state at phi = 0.843 (paper, Fig. 5a: converges to "
         "phi_JS ~ 0.8426):\n\n| phi_MAX | gamma | seeds | phi_J(gamma) |\n|---|---|---|---|\n");
@@ -116,6 +123,16 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
             const MeanSe m = mean_se(v);
             std::printf("| %.4f | %g | %d | %.5f +- %.5f |\n", pm, g, m.n, m.mean, m.se);
         }
+    std::vector<double> per_replica;
+    for (const auto& [key, m] : large)
+        if (m.count() > 0) per_replica.push_back(m.mean());
+    if (per_replica.size() >= 2) {
+        const MeanSe m = mean_se(per_replica);
+        std::printf(
+            "\n- phi_JS (each replica's mean phi_J(gamma) over gamma >= %g, then over %d "
+            "replicas of every phi_MAX) = %.5f +- %.5f (paper: ~0.8426)\n",
+            kLargeGamma, m.n, m.mean, m.se);
+    }
 }
 
 // Issue 14: where P's prefactor differs from the paper's (P = 0.2866 dphi^1.0266). Per phi_MAX:
