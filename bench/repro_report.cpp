@@ -10,7 +10,8 @@
 // U read as a total energy, default 1156). --probe summarises a table written by
 // assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts, issue 14).
 // With shear.csv it adds the shear-hardening exponents of P and U in the strain window
-// --hardening LO:HI (default 0.01:0.1), and with phij.csv the Fig. 8 collapse fits.
+// --hardening LO:HI (default 0.01:0.1) and mu's elastic and softening exponents (Fig. 9), and
+// with phij.csv the Fig. 8 collapse fits.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -295,12 +296,32 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
         "|---|---|---|---|---|\n",
         g_lo, g_hi);
     for (double pm : depths) {
-        const auto hp = hardening_exponents(*shear, pm, "pressure", g_lo, g_hi);
-        const auto hu = hardening_exponents(*shear, pm, "energy", g_lo, g_hi);
+        const auto hp = strain_exponents(*shear, pm, "pressure", g_lo, g_hi);
+        const auto hu = strain_exponents(*shear, pm, "energy", g_lo, g_hi);
         for (std::size_t k = 0; k < hp.size() && k < hu.size(); ++k)
             std::printf("| %.4f | %g | %d / %d | %.3f +- %.3f | %.3f +- %.3f |\n", pm, hp[k].dphi,
                         hp[k].exponent.count(), hp[k].runs, hp[k].exponent.mean(),
                         hp[k].exponent.err(), hu[k].exponent.mean(), hu[k].exponent.err());
+    }
+    // Fig. 9: mu = sigma_xy / P ~ gamma in the elastic regime and ~ gamma^(1/2) in the softening
+    // regime, which the collapse of mu / dphi^(1/2) against gamma / dphi puts at gamma / dphi
+    // below and above ~0.1 (gamma_s ~ 0.15 dphi here): the windows are in gamma / dphi.
+    constexpr double kElastic[2] = {0, 0.02}, kSoftening[2] = {0.5, 5};
+    std::printf(
+        "\nFig. 9: exponent of mu = sigma_xy / P against gamma, fitted per seed in windows of "
+        "gamma / dphi (elastic %g..%g, softening %g..%g), mean +- s.e. over seeds (paper: 1 and "
+        "1/2, from the collapse of mu / dphi^0.5 against gamma / dphi):\n\n"
+        "| phi_MAX | dphi | seeds fitted (elastic, softening) / runs | elastic | softening |\n"
+        "|---|---|---|---|---|\n",
+        kElastic[0], kElastic[1], kSoftening[0], kSoftening[1]);
+    for (double pm : depths) {
+        const auto el = strain_exponents(*shear, pm, "mu", kElastic[0], kElastic[1], true);
+        const auto so = strain_exponents(*shear, pm, "mu", kSoftening[0], kSoftening[1], true);
+        for (std::size_t k = 0; k < el.size() && k < so.size(); ++k)
+            std::printf("| %.4f | %g | %d, %d / %d | %.3f +- %.3f | %.3f +- %.3f |\n", pm,
+                        el[k].dphi, el[k].exponent.count(), so[k].exponent.count(), el[k].runs,
+                        el[k].exponent.mean(), el[k].exponent.err(), so[k].exponent.mean(),
+                        so[k].exponent.err());
     }
     if (!phij) return;
     std::printf(

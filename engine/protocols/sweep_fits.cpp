@@ -97,27 +97,33 @@ bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma) {
     return p.x.mean() > 0 && p.y.mean() > kJammedFloor;
 }
 
-std::vector<HardeningExponent> hardening_exponents(const CsvTable& shear, double phi_max,
-                                                   const std::string& column, double g_lo,
-                                                   double g_hi) {
-    shear.require({"phi_max", "dphi", "step", "gamma", column});
-    const auto &pm = shear.col("phi_max"), &dp = shear.col("dphi"), &gam = shear.col("gamma"),
-               &yv = shear.col(column);
-    std::map<double, HardeningExponent> by;
+std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_max,
+                                             const std::string& column, double lo, double hi,
+                                             bool per_dphi) {
+    const bool mu = column == "mu";
+    shear.require({"phi_max", "dphi", "step", "gamma"});
+    shear.require(mu ? std::vector<std::string>{"sigma_xy", "pressure"}
+                     : std::vector<std::string>{column});
+    const auto &pm = shear.col("phi_max"), &dp = shear.col("dphi"), &gam = shear.col("gamma");
+    const std::vector<double>& yv = shear.col(mu ? "sigma_xy" : column);
+    const std::vector<double>* pv = mu ? &shear.col("pressure") : nullptr;
+    std::map<double, StrainExponent> by;
     for_each_run(shear, [&](std::size_t k, std::size_t e) {
-        if (!same_value(pm[k], phi_max)) return;
-        HardeningExponent& h = by[dp[k]];
+        if (!same_value(pm[k], phi_max) || (per_dphi && !(dp[k] > 0))) return;
+        StrainExponent& h = by[dp[k]];
         h.dphi = dp[k];
         ++h.runs;
         std::vector<double> x, y;
         for (std::size_t r = k; r < e; ++r) {
-            const double g = gam[r] - gam[k];
-            if (g >= g_lo && g <= g_hi && yv[r] > kJammedFloor) x.push_back(g), y.push_back(yv[r]);
+            const double g = gam[r] - gam[k], xr = per_dphi ? g / dp[k] : g;
+            if (mu && !(((*pv)[r]) > kJammedFloor)) continue;
+            const double v = mu ? yv[r] / (*pv)[r] : yv[r];
+            if (xr >= lo && xr <= hi && v > (mu ? 0.0 : kJammedFloor)) x.push_back(g), y.push_back(v);
         }
         if (x.size() < 3) return;
         h.exponent.add(fit_power_law(x, y).exponent);
     });
-    std::vector<HardeningExponent> out;
+    std::vector<StrainExponent> out;
     for (auto& [d, h] : by) out.push_back(h);
     return out;
 }

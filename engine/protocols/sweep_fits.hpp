@@ -3,7 +3,7 @@
 // (bench/repro_report.cpp) share, so a figure and the number quoted beside it come from one
 // computation:
 //   - Fig. 8: P or sigma_xy at strain gamma against phi - phi_J(gamma);
-//   - Figs. 2b, 2c: the shear-hardening exponents of P and U in a strain window.
+//   - Figs. 2b, 2c and 9: power-law exponents against the strain in a strain window.
 #pragma once
 
 #include <string>
@@ -42,16 +42,19 @@ std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
 // sigma_xy gamma >= 0.01 (the paper's collapse holds there; sigma_xy = 0 at gamma = 0).
 bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma);
 
-// Figs. 2b, 2c: the exponent a of column = A gamma^a (column: "pressure" or "energy") fitted per
-// replica over the records with g_lo <= gamma - gamma_0 <= g_hi and a value above kJammedFloor
-// (at least 3 of them), then averaged over the replicas at each dphi of one phi_MAX.
-struct HardeningExponent {
+// The exponent a of column = A gamma^a fitted per run (replica, dphi) of one phi_MAX over the
+// records with lo <= x <= hi and a value above kJammedFloor (at least 3 of them), where x is the
+// applied strain gamma - gamma_0, or with `per_dphi` gamma / dphi (Fig. 9c's scaled strain; runs
+// with dphi > 0 only), then averaged over the runs at each dphi. Column "mu" is sigma_xy / P.
+//   Figs. 2b, 2c: the shear-hardening exponents of "pressure" and "energy" (paper 1.5 and 3);
+//   Fig. 9: mu's elastic (paper 1) and softening (paper 1/2) exponents, in windows of gamma/dphi.
+struct StrainExponent {
     double dphi = 0;
     MeanError exponent;
     int runs = 0;  // runs at this dphi (some may lack enough jammed records in the window)
 };
-std::vector<HardeningExponent> hardening_exponents(const CsvTable& shear, double phi_max,
-                                                   const std::string& column, double g_lo,
-                                                   double g_hi);
+std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_max,
+                                             const std::string& column, double lo, double hi,
+                                             bool per_dphi = false);
 
 }  // namespace jam

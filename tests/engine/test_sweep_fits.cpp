@@ -31,24 +31,33 @@ CsvTable table(const std::string& text, const std::string& name) {
 
 const char* kShearHeader = "replica,phi_max,dphi,step,gamma,phi,pressure,sigma_xy,energy\n";
 
-TEST(SweepFits, HardeningExponentsArePerSeedFitsInTheWindow) {
+TEST(SweepFits, StrainExponentsArePerSeedFitsInTheWindow) {
     std::ostringstream os;
     os << kShearHeader;
     add_run(os, 0, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
     add_run(os, 1, 1.2, 1e-3, 0.848, 3.0, 7.0, 0.25);  // a start strain: gamma is relative to it
     add_run(os, 0, 0.8415, 1e-3, 0.842, 1.0, 1.0, 0.0);
     const CsvTable t = table(os.str(), "shear.csv");
-    const auto p = hardening_exponents(t, 1.2, "pressure", 0.01, 0.1);
+    const auto p = strain_exponents(t, 1.2, "pressure", 0.01, 0.1);
     ASSERT_EQ(p.size(), 1u);
     EXPECT_EQ(p[0].runs, 2);
     EXPECT_EQ(p[0].exponent.count(), 2);
     EXPECT_NEAR(p[0].exponent.mean(), 1.5, 1e-9);
-    const auto u = hardening_exponents(t, 1.2, "energy", 0.01, 0.1);
+    const auto u = strain_exponents(t, 1.2, "energy", 0.01, 0.1);
     EXPECT_NEAR(u[0].exponent.mean(), 3.0, 1e-9);
     // A window with fewer than 3 records fits nothing.
-    const auto none = hardening_exponents(t, 1.2, "pressure", 0.01, 0.012);
+    const auto none = strain_exponents(t, 1.2, "pressure", 0.01, 0.012);
     EXPECT_EQ(none[0].runs, 2);
     EXPECT_EQ(none[0].exponent.count(), 0);
+    // mu = sigma_xy / P = 0.1 here: exponent 0; in a window of gamma / dphi (dphi = 1e-3:
+    // gamma from 1e-4 to 1e-3).
+    const auto mu = strain_exponents(t, 1.2, "mu", 0.1, 1.0, true);
+    ASSERT_EQ(mu.size(), 1u);
+    EXPECT_EQ(mu[0].exponent.count(), 2);
+    EXPECT_NEAR(mu[0].exponent.mean(), 0.0, 1e-9);
+    const auto pw = strain_exponents(t, 1.2, "pressure", 0.1, 1.0, true);
+    EXPECT_NEAR(pw[0].exponent.mean(), 1.5, 1e-9);
+    EXPECT_EQ(pw[0].exponent.count(), 2);
 }
 
 TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStrain) {
