@@ -166,6 +166,14 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    // A line per finished stage, so a replica of an hour shows that it moves.
+    p.save_progress = [save = p.save_progress, stages = ReplicaProgress::last_stage(p) + 1](
+                          const ReplicaSpec& r, const ReplicaProgress& g) {
+        if (save) save(r, g);
+        std::printf("replica %d (phi_MAX %.4f, seed %d): stage %d of %d done, %.0f s\n", r.replica,
+                    r.phi_max, r.seed_index, g.stage + 1, stages, g.result.seconds);
+        std::fflush(stdout);
+    };
     std::printf("%zu replicas, N = %d, %d threads\n", specs.size(), p.packing.n, threads);
     std::fflush(stdout);
     // Every finished replica is appended at once to partial*.csv (same columns as the final

@@ -1,6 +1,8 @@
 // sweep: the engine's ensemble runner (engine/protocols/ensemble.hpp) on the worker thread.
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -88,16 +90,37 @@ void Session::cmd_sweep(const Command& c) {
     if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     launch(
         c,
-        [this, c, p, threads, out_dir](Job& job) {
-            const size_t total = sweep_replicas(p).size();
+        [this, c, sp = p, threads, out_dir](Job& job) mutable {
+            const size_t total = sweep_replicas(sp).size();
             size_t done = 0;
+            // The progress fraction counts finished stages (training, each state, ...) of the
+            // replicas still running, so a long replica moves the bar as it goes.
+            std::mutex mu;
+            std::map<int, double> share;  // replica -> fraction of it done
+            auto fraction = [&] {
+                double sum = 0;
+                for (const auto& [r, f] : share) sum += f;
+                return sum / static_cast<double>(total);
+            };
+            const int stages = ReplicaProgress::last_stage(sp) + 1;
+            sp.save_progress = [&, save = sp.save_progress](const ReplicaSpec& r,
+                                                         const ReplicaProgress& g) {
+                if (save) save(r, g);
+                const std::lock_guard lock(mu);
+                share[r.replica] = static_cast<double>(g.stage + 1) / stages;
+                char buf[128];
+                std::snprintf(buf, sizeof buf, "replica %d (phimax %.5g): stage %d of %d done",
+                              r.replica, r.phi_max, g.stage + 1, stages);
+                job.ctx.report({"sweep", static_cast<long>(done), fraction(), buf});
+            };
             const auto on_done = [&](const ReplicaResult& r) {
+                const std::lock_guard lock(mu);
                 ++done;
+                share[r.replica] = 1.0;
                 char buf[128];
                 std::snprintf(buf, sizeof buf, "replica %d (phimax %.5g): phi_J0 = %.6f", r.replica,
                               r.phi_max, r.phi_j0);
-                job.ctx.report({"sweep", static_cast<long>(done),
-                                static_cast<double>(done) / static_cast<double>(total), buf});
+                job.ctx.report({"sweep", static_cast<long>(done), fraction(), buf});
             };
             job.ctx.report({"sweep", 0, 0.0, std::to_string(total) + " replicas on " +
                                                  std::to_string(threads) + " threads"});
@@ -105,7 +128,7 @@ void Session::cmd_sweep(const Command& c) {
             // gathers and writes the merged tables (aggregate.csv, replicas.csv, training.csv,
             // timing.csv, shear.csv, phij.csv, np_shear.csv), other ranks their rank-K.csv.
             const par::SweepOutput so = par::run_sweep_distributed(
-                p, threads, job.ctx.control, std::filesystem::path(out_dir),
+                sp, threads, job.ctx.control, std::filesystem::path(out_dir),
                 on_done);
             const auto& results = so.results;
             const auto agg = aggregate(results);
