@@ -1,8 +1,8 @@
 // sweep: the engine's ensemble runner (engine/protocols/ensemble.hpp) on the worker thread.
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
