@@ -331,16 +331,17 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
         "|---|---|---|---|---|\n");
     for (double pm : depths)
         for (const bool sigma : {false, true}) {
-            std::vector<double> x, y;
             std::set<double> gammas;
             for (const JammingDistancePoint& q : jamming_distance_points(*shear, *phij, pm, sigma))
-                if (in_jamming_distance_fit(q, sigma))
-                    x.push_back(q.x.mean()), y.push_back(q.y.mean()), gammas.insert(q.gamma);
-            const PowerFit f = fit_power_law(x, y);
+                if (in_jamming_distance_fit(q, sigma)) gammas.insert(q.gamma);
+            const JammingDistanceFit j = jamming_distance_fit(*shear, *phij, pm, sigma);
+            const PowerFit& f = j.fit;
             if (f.points < 3) continue;  // two points always fit exactly
-            std::printf("| %.4f | %s | %d (%zu) | %.4g +- %.0f%% | %.3f +- %.3f |\n", pm,
-                        sigma ? "sigma_xy" : "P", f.points, gammas.size(), f.prefactor,
-                        100 * f.prefactor_rel_err, f.exponent, f.exponent_err);
+            std::printf("| %.4f | %s | %d (%zu) | %.4g +- %.0f%% (jackknife %.0f%%) | %.3f +- %.3f "
+                        "(jackknife %.3f, %d replicas) |\n",
+                        pm, sigma ? "sigma_xy" : "P", f.points, gammas.size(), f.prefactor,
+                        100 * f.prefactor_rel_err, 100 * j.prefactor_rel_jackknife, f.exponent,
+                        f.exponent_err, j.exponent_jackknife, j.replicas);
         }
 }
 

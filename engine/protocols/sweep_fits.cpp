@@ -52,7 +52,7 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
                                                           const CsvTable& phij, double phi_max,
-                                                          bool sigma) {
+                                                          bool sigma, long leave_out) {
     shear.require({"replica", "phi_max", "dphi", "step", "gamma", "phi", "pressure", "sigma_xy"});
     phij.require({"replica", "phi_max", "gamma", "phi_j"});
     // phi_J(gamma) of each replica.
@@ -61,7 +61,7 @@ std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
         const auto &r = phij.col("replica"), &pm = phij.col("phi_max"), &g = phij.col("gamma"),
                    &v = phij.col("phi_j");
         for (std::size_t k = 0; k < phij.rows(); ++k)
-            if (same_value(pm[k], phi_max) && std::isfinite(v[k]))
+            if (same_value(pm[k], phi_max) && std::isfinite(v[k]) && long(r[k]) != leave_out)
                 pj[long(r[k])].push_back({g[k], v[k]});
     }
     std::map<std::pair<double, double>, JammingDistancePoint> acc;  // (gamma, dphi)
@@ -95,6 +95,48 @@ std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
 bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma) {
     if (sigma && p.gamma < 0.01) return false;
     return p.x.mean() > 0 && p.y.mean() > kJammedFloor;
+}
+
+JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij,
+                                        double phi_max, bool sigma) {
+    auto fit = [&](long leave_out) {
+        std::vector<double> x, y;
+        for (const JammingDistancePoint& q :
+             jamming_distance_points(shear, phij, phi_max, sigma, leave_out))
+            if (in_jamming_distance_fit(q, sigma)) x.push_back(q.x.mean()), y.push_back(q.y.mean());
+        return fit_power_law(x, y);
+    };
+    JammingDistanceFit out;
+    out.fit = fit(-1);
+    std::vector<long> reps;
+    {
+        const auto &r = phij.col("replica"), &pm = phij.col("phi_max");
+        for (std::size_t k = 0; k < phij.rows(); ++k)
+            if (same_value(pm[k], phi_max) &&
+                std::find(reps.begin(), reps.end(), long(r[k])) == reps.end())
+                reps.push_back(long(r[k]));
+    }
+    out.replicas = static_cast<int>(reps.size());
+    if (reps.size() < 3 || out.fit.points < 3) return out;
+    // Jackknife: se^2 = (n - 1) / n sum (theta_i - mean theta)^2 over the leave-one-out fits.
+    std::vector<double> a, la;
+    for (long rep : reps) {
+        const PowerFit f = fit(rep);
+        if (f.points < 3 || !(f.prefactor > 0)) return out;
+        a.push_back(f.exponent);
+        la.push_back(std::log(f.prefactor));
+    }
+    auto jack = [](const std::vector<double>& v) {
+        double m = 0, s2 = 0;
+        for (double t : v) m += t;
+        m /= static_cast<double>(v.size());
+        for (double t : v) s2 += (t - m) * (t - m);
+        const double n = static_cast<double>(v.size());
+        return std::sqrt((n - 1) / n * s2);
+    };
+    out.exponent_jackknife = jack(a);
+    out.prefactor_rel_jackknife = jack(la);
+    return out;
 }
 
 std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_max,

@@ -6,11 +6,13 @@
 //   - Figs. 2b, 2c and 9: power-law exponents against the strain in a strain window.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "engine/csv_table.hpp"
 #include "engine/mean_error.hpp"
+#include "engine/protocols/ensemble.hpp"
 
 namespace jam {
 
@@ -35,12 +37,24 @@ struct JammingDistancePoint {
     double gamma = 0, dphi = 0;
     MeanError x, y;
 };
+// leave_out >= 0 leaves that replica out (a jackknife over replicas).
 std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
                                                           const CsvTable& phij, double phi_max,
-                                                          bool sigma);
+                                                          bool sigma, long leave_out = -1);
 // The points a Fig. 8 fit takes: jammed on average (y above kJammedFloor), x > 0, and for
 // sigma_xy gamma >= 0.01 (the paper's collapse holds there; sigma_xy = 0 at gamma = 0).
 bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma);
+
+// The Fig. 8 fit (fit_power_law of the points in_jamming_distance_fit), and the jackknife over
+// replicas of its exponent and log prefactor: the fit's own errors treat the points as
+// independent, but the points at several strains are means of the same replicas.
+struct JammingDistanceFit {
+    PowerFit fit;
+    int replicas = 0;                                   // in the jackknife
+    double exponent_jackknife = NAN, prefactor_rel_jackknife = NAN;  // standard errors
+};
+JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij,
+                                        double phi_max, bool sigma);
 
 // The exponent a of column = A gamma^a fitted per run (replica, dphi) of one phi_MAX over the
 // records with lo <= x <= hi and a value above kJammedFloor (at least 3 of them), where x is the

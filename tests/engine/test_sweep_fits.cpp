@@ -90,6 +90,29 @@ TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStra
     EXPECT_TRUE(in_jamming_distance_fit(early, false));
 }
 
+// The jackknife over replicas of the Fig. 8 fit: replicas that are copies of one another leave
+// every leave-one-out fit equal to the whole fit (no spread); fewer than 3 replicas give none.
+TEST(SweepFits, JammingDistanceFitJackknifesOverReplicas) {
+    std::ostringstream os, pj;
+    os << kShearHeader;
+    pj << "replica,phi_max,gamma,phi_j\n";
+    for (int r = 0; r < 3; ++r) {
+        add_run(os, r, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
+        add_run(os, r, 1.2, 1e-2, 0.856, 9.0, 5.0, 0.0);
+        for (const char* g : {"0.01", "0.1", "0.3"}) pj << r << ",1.2," << g << ",0.8455\n";
+    }
+    const CsvTable shear = table(os.str(), "shear.csv"), phij = table(pj.str(), "phij.csv");
+    const JammingDistanceFit f = jamming_distance_fit(shear, phij, 1.2, false);
+    EXPECT_EQ(f.replicas, 3);
+    EXPECT_EQ(f.fit.points, 6);
+    EXPECT_NEAR(f.exponent_jackknife, 0.0, 1e-9);
+    EXPECT_NEAR(f.prefactor_rel_jackknife, 0.0, 1e-9);
+    // Two replicas: no jackknife.
+    const CsvTable two = table("replica,phi_max,gamma,phi_j\n0,1.2,0.1,0.8455\n1,1.2,0.1,0.8455\n"
+                               "0,1.2,0.3,0.8455\n1,1.2,0.3,0.8455\n", "phij.csv");
+    EXPECT_TRUE(std::isnan(jamming_distance_fit(shear, two, 1.2, false).exponent_jackknife));
+}
+
 TEST(SweepFits, InterpolateIsLogLogInsideAndNaNOutside) {
     const std::vector<double> x{1e-3, 1e-2, 1e-1}, y{1.0, 10.0, 100.0};
     EXPECT_NEAR(interpolate(x, y, std::sqrt(1e-3 * 1e-2)), 1.0 + 0.5 * 9.0, 1e-12);
