@@ -14,7 +14,6 @@
 // with phij.csv the Fig. 8 collapse fits.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -102,9 +101,8 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
             f.prefactor, f.exponent, f.exponent_err, phi_js, f.points);
     }
     // phi_J(gamma), if measured.
-    std::string file = dir + "/phij.csv";
-    if (!std::ifstream(file)) file = dir + "/partial_phij.csv";
-    if (!std::ifstream(file)) return;
+    const std::string file = sweep_table_file(dir, "phij");
+    if (file.empty()) return;
     std::map<double, std::map<double, std::vector<double>>> pj;  // phi_max -> gamma -> phi_J
     std::vector<double> gammas;  // one group per strain, whatever each replica's round-off
     // phi_JS, the large-gamma limit: each replica's mean phi_J over gamma >= kLargeGamma (all
@@ -263,20 +261,18 @@ void report_probe(const std::string& file) {
     }
 }
 
-// The first of DIR/NAME.csv and DIR/partial_NAME.csv that exists, read; nullopt if neither.
+// A sweep table of DIR (sweep_table_file), read; nullopt if there is none or it has no rows.
 std::optional<CsvTable> read_table(const std::string& dir, const std::string& name) {
-    for (const std::string& f : {dir + "/" + name + ".csv", dir + "/partial_" + name + ".csv"}) {
-        if (!std::ifstream(f)) continue;
-        try {
-            CsvTable t = CsvTable::read(f);
-            if (t.rows() == 0) return std::nullopt;
-            return t;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "%s\n", e.what());
-            std::exit(2);
-        }
+    const std::string f = sweep_table_file(dir, name);
+    if (f.empty()) return std::nullopt;
+    try {
+        CsvTable t = CsvTable::read(f);
+        if (t.rows() == 0) return std::nullopt;
+        return t;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        std::exit(2);
     }
-    return std::nullopt;
 }
 
 // Issue 14: from the shear records, the shear-hardening exponents of P and U (paper, Figs. 2b,
@@ -331,15 +327,12 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
         "|---|---|---|---|---|\n");
     for (double pm : depths)
         for (const bool sigma : {false, true}) {
-            std::set<double> gammas;
-            for (const JammingDistancePoint& q : jamming_distance_points(*shear, *phij, pm, sigma))
-                if (in_jamming_distance_fit(q, sigma)) gammas.insert(q.gamma);
             const JammingDistanceFit j = jamming_distance_fit(*shear, *phij, pm, sigma);
             const PowerFit& f = j.fit;
             if (f.points < 3) continue;  // two points always fit exactly
-            std::printf("| %.4f | %s | %d (%zu) | %.4g +- %.0f%% (jackknife %.0f%%) | %.3f +- %.3f "
+            std::printf("| %.4f | %s | %d (%d) | %.4g +- %.0f%% (jackknife %.0f%%) | %.3f +- %.3f "
                         "(jackknife %.3f, %d replicas) |\n",
-                        pm, sigma ? "sigma_xy" : "P", f.points, gammas.size(), f.prefactor,
+                        pm, sigma ? "sigma_xy" : "P", f.points, j.strains, f.prefactor,
                         100 * f.prefactor_rel_err, 100 * j.prefactor_rel_jackknife, f.exponent,
                         f.exponent_err, j.exponent_jackknife, j.replicas);
         }
@@ -379,8 +372,12 @@ int main(int argc, char** argv) {
         }
     }
     const std::string dir = argv[1];
-    std::string file = dir + "/replicas.csv";
-    if (!std::ifstream(file)) file = dir + "/partial.csv";
+    const std::string file = sweep_table_file(dir, "replicas");
+    if (file.empty()) {
+        std::fprintf(stderr, "repro_report: %s has no replicas.csv and no partial.csv with rows\n",
+                     dir.c_str());
+        return 2;
+    }
     const auto rows = read_csv(file);
     // phi_J0 per phi_MAX (one value per seed; keyed by seed index, so the rows of several runs
     // of the same sweep can be concatenated).

@@ -64,7 +64,7 @@ bool NeighborList::needs_rebuild(const Configuration& c) const {
     }
     const double max_d2 = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
     const double d = std::sqrt(max_d2);
-    if (tr.on) tr = {true, true, r, b.lx(), b.ly(), b.strain(), d, 0.0, 0};
+    if (tr.on) tr.scanned_at(c, d);
     return 2.0 * d + affine >= skin_;
 }
 
@@ -139,8 +139,7 @@ void NeighborList::build(Configuration& c) {
     ref_positions_ = c.positions;
     ref_box_ = c.box;
     ref_n_ = c.size();
-    if (track_.on)  // the positions are the reference: nothing has moved
-        track_ = {true, true, c.positions.data(), c.box.lx(), c.box.ly(), c.box.strain(), 0.0, 0.0, 0};
+    if (track_.on) track_.scanned_at(c, 0.0);  // the positions are the reference: none moved
     built_ = true;
     ++builds_;
 }

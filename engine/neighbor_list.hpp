@@ -157,6 +157,11 @@ class NeighborList {
         double lx = 0, ly = 0, strain = 0;
         double scanned_max = 0, moved = 0;
         long steps = 0;
+        // After a scan (or a build) of c found `largest`: the bounds start again from it.
+        void scanned_at(const Configuration& c, double largest) {
+            *this = {true, true, c.positions.data(), c.box.lx(), c.box.ly(), c.box.strain(),
+                     largest, 0.0, 0};
+        }
     };
     mutable Tracking track_;
     mutable long scans_ = 0;

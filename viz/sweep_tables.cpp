@@ -17,24 +17,16 @@ SweepTables load_sweep_tables(const std::string& dir) {
     if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
     SweepTables t;
     t.dir = dir;
-    // A sweep still running (or cut short) has only its partial tables, appended per replica;
-    // an empty one (no replica finished yet) counts as absent.
-    auto load = [&](std::optional<Table>& slot, const char* name, const char* partial) {
-        for (const char* f : {name, partial}) {
-            if (!f) continue;
-            const fs::path p = fs::path(dir) / f;
-            std::error_code ec;
-            if (!fs::exists(p) || (f == partial && fs::file_size(p, ec) == 0)) continue;
-            slot = Table::read(p.string());
-            return;
-        }
+    auto load = [&](std::optional<Table>& slot, const char* name) {
+        const std::string f = sweep_table_file(dir, name);
+        if (!f.empty()) slot = Table::read(f);
     };
-    load(t.replicas, "replicas.csv", "partial.csv");
-    load(t.aggregate, "aggregate.csv", nullptr);
-    load(t.training, "training.csv", nullptr);
-    load(t.shear, "shear.csv", "partial_shear.csv");
-    load(t.phij, "phij.csv", "partial_phij.csv");
-    load(t.np_shear, "np_shear.csv", "partial_np_shear.csv");
+    load(t.replicas, "replicas");
+    load(t.aggregate, "aggregate");
+    load(t.training, "training");
+    load(t.shear, "shear");
+    load(t.phij, "phij");
+    load(t.np_shear, "np_shear");
     return t;
 }
 
@@ -246,6 +238,5 @@ std::vector<PhiJCurve> phi_j_curves(const Table& t) {
     }
     return out;
 }
-
 
 }  // namespace jam::viz

@@ -22,8 +22,7 @@ namespace jam::viz {
 using Table = CsvTable;
 
 // The tables of one sweep directory; absent files stay empty. While a sweep runs (or after it
-// was cut short) the final tables are absent and the partial ones stand in: partial.csv for
-// replicas.csv, partial_shear.csv, partial_phij.csv and partial_np_shear.csv likewise.
+// was cut short) its partial tables stand in for the final ones (sweep_table_file).
 struct SweepTables {
     std::string dir;
     std::optional<Table> replicas, aggregate, training, shear, phij, np_shear;

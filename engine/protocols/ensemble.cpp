@@ -92,8 +92,13 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
     ctx.newton = p.newton;
     ctx.control = control;
     ctx.progress = progress;
+    double seconds_before = 0;  // a resumed replica's time before it was cut short
+    auto seconds = [&] {
+        return seconds_before +
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     auto finish = [&] {
-        res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        res.seconds = seconds();
         return res;
     };
     // Resumed: the saved result and phi_J0 state, and the stages still to run.
@@ -104,16 +109,14 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         res.failure = std::string("resuming: ") + e.what();
         return finish();
     }
-    double seconds_before = 0;
     if (saved) {
-        const double keep_seconds = saved->result.seconds;
+        seconds_before = saved->result.seconds;
         res = std::move(saved->result);
         res.replica = spec.replica;
         res.seed_index = spec.seed_index;
         res.seed = spec.seed;
         res.phi_max = spec.phi_max;
         res.stopped = false;
-        seconds_before = keep_seconds;
     }
     const int stage0 = saved ? saved->stage + 1 : 0;
     ReplicaProgress kept;  // what save_progress gets after each stage
@@ -121,15 +124,8 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         if (!p.save_progress) return;
         kept.stage = stage;
         kept.result = res;
-        kept.result.seconds =
-            seconds_before +
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        kept.result.seconds = seconds();
         p.save_progress(spec, kept);
-    };
-    const auto finish_resumed = [&] {
-        ReplicaResult r = finish();
-        r.seconds += seconds_before;
-        return r;
     };
     try {
         if (stage0 == 0) {
@@ -162,14 +158,14 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
             const FireResult fr = prepare_at_phi(s, phi_j0 + dphi, true, ctx);
             if (fr.reason == StopReason::Stopped) {
                 res.stopped = true;
-                return finish_resumed();
+                return finish();
             }
             StatePoint sp = measure_point(s, ctx, dphi, p.linear_response);
             if (p.do_shear) {
                 ShearResult sr = shear(s, p.shear, ctx);
                 if (sr.stopped) {
                     res.stopped = true;
-                    return finish_resumed();
+                    return finish();
                 }
                 sp.g_slope = sr.g_slope();
                 sp.yield_stress = sr.yield_stress();
@@ -186,7 +182,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
             ShearResult sr = shear(s, sp, ctx);  // relaxes at P0 first (record 0), then shears
             if (sr.stopped) {
                 res.stopped = true;
-                return finish_resumed();
+                return finish();
             }
             res.np_shear = std::move(sr.records);
             save(n_dphi + 1);
@@ -196,7 +192,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
             const FireResult fr = prepare_at_phi(s, p.phij_phi, true, ctx);
             if (fr.reason == StopReason::Stopped) {
                 res.stopped = true;
-                return finish_resumed();
+                return finish();
             }
             if (!fr.converged() && res.failure.empty())
                 res.failure = "phi_J(gamma): the state at phi = " + std::to_string(p.phij_phi) +
@@ -208,7 +204,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
             const PhiJGammaResult pr = phi_j_along_shear(s, pg, ctx);
             if (pr.stopped) {
                 res.stopped = true;
-                return finish_resumed();
+                return finish();
             }
             if (!pr.failure.empty() && res.failure.empty())
                 res.failure = "phi_J(gamma) shear: " + pr.failure;
@@ -218,7 +214,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
     } catch (const std::exception& e) {
         res.failure = e.what();
     }
-    return finish_resumed();
+    return finish();
 }
 
 std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const RunControl* control,

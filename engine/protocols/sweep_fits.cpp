@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <utility>
 
@@ -26,6 +27,17 @@ void for_each_run(const CsvTable& shear, F&& f) {
 }
 
 }  // namespace
+
+std::string sweep_table_file(const std::string& dir, const std::string& name) {
+    namespace fs = std::filesystem;
+    const fs::path final_table = fs::path(dir) / (name + ".csv");
+    if (fs::exists(final_table)) return final_table.string();
+    const fs::path partial =
+        fs::path(dir) / (name == "replicas" ? std::string("partial.csv") : "partial_" + name + ".csv");
+    std::error_code ec;
+    if (fs::exists(partial) && fs::file_size(partial, ec) > 0) return partial.string();
+    return "";
+}
 
 bool same_value(double a, double b) {
     return a == b || std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
@@ -99,15 +111,20 @@ bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma) {
 
 JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij,
                                         double phi_max, bool sigma) {
+    std::vector<double> strains;
     auto fit = [&](long leave_out) {
         std::vector<double> x, y;
         for (const JammingDistancePoint& q :
              jamming_distance_points(shear, phij, phi_max, sigma, leave_out))
-            if (in_jamming_distance_fit(q, sigma)) x.push_back(q.x.mean()), y.push_back(q.y.mean());
+            if (in_jamming_distance_fit(q, sigma)) {
+                x.push_back(q.x.mean()), y.push_back(q.y.mean());
+                if (leave_out < 0) snap_to(strains, q.gamma);
+            }
         return fit_power_law(x, y);
     };
     JammingDistanceFit out;
     out.fit = fit(-1);
+    out.strains = static_cast<int>(strains.size());
     std::vector<long> reps;
     {
         const auto &r = phij.col("replica"), &pm = phij.col("phi_max");

@@ -16,6 +16,12 @@
 
 namespace jam {
 
+// The file of a sweep table in dir (name: "replicas", "shear", "phij", "np_shear", ...): NAME.csv,
+// or else, while a sweep runs or after it was cut short, its partial table (partial.csv for the
+// replicas, partial_NAME.csv for the others) unless it is empty (no replica finished yet); ""
+// when there is neither.
+std::string sweep_table_file(const std::string& dir, const std::string& name);
+
 // Equal within a relative 1e-9 (table values such as phi_MAX and dphi, written and read back).
 bool same_value(double a, double b);
 
@@ -50,6 +56,7 @@ bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma);
 // independent, but the points at several strains are means of the same replicas.
 struct JammingDistanceFit {
     PowerFit fit;
+    int strains = 0;                                    // distinct gammas among the points fitted
     int replicas = 0;                                   // in the jackknife
     double exponent_jackknife = NAN, prefactor_rel_jackknife = NAN;  // standard errors
 };
