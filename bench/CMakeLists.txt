@@ -1,4 +1,8 @@
 file(GLOB JAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# bench_aqs_budget starts from a trained state on disk (a checkpoint): it needs jam_io.
+if(NOT TARGET jam_io)
+  list(FILTER JAM_BENCH_SOURCES EXCLUDE REGEX "bench_aqs_budget\\.cpp$")
+endif()
 foreach(src ${JAM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -6,6 +10,9 @@ foreach(src ${JAM_BENCH_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
 target_link_libraries(repro_sweep PRIVATE jam_par)  # a sweep's saved progress (--resume)
+if(TARGET jam_io)
+  target_link_libraries(bench_aqs_budget PRIVATE jam_io)
+endif()
 # repro_sweep --states writes each replica's phi_J0 state as a checkpoint (needs jam_io).
 if(TARGET jam_io)
   target_link_libraries(repro_sweep PRIVATE jam_io)
