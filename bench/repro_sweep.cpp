@@ -65,7 +65,7 @@ static void usage(std::FILE* to) {
         to,
         "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
         "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] "
-        "[--skip CSV] [--states] [--resume]\n");
+        "[--skip CSV] [--states] [--resume] [--minimizer fire+newton|fire]\n");
 }
 
 int main(int argc, char** argv) {
@@ -133,7 +133,16 @@ int main(int argc, char** argv) {
             resume = true;
         } else if (a == "--np")
             p.np_pressure = std::atof(next());
-        else {
+        else if (a == "--minimizer") {
+            // Every relaxation's minimiser (default fire+newton). A sweep resumes only with the
+            // minimiser its progress was written with (the signature says which).
+            const std::string m = next();
+            if (m != "fire+newton" && m != "fire") {
+                std::fprintf(stderr, "--minimizer is fire+newton or fire, not %s\n", m.c_str());
+                return 2;
+            }
+            p.newton.enabled = m == "fire+newton";
+        } else {
             std::fprintf(stderr, "unknown option %s\n", a.c_str());
             return 2;
         }

@@ -53,14 +53,22 @@ class NewtonCache {
 };
 
 struct NewtonParams {
-    // Off by default: measured on the 2-core box (issue 10 closing note), the finish does not
-    // yet beat FIRE alone near jamming and it changes which minimum some relaxations reach, so
-    // the protocols keep FIRE's bits unless asked (console: `set minimizer fire+newton`).
-    // false: FIRE alone, exactly minimize_fire.
-    bool enabled = false;
+    // On by default (every protocol, the console's `set minimizer`, sweeps). Measured step by
+    // step from FIRE alone's own step starts (bench/bench_aqs_budget, N = 1156, phi_MAX = 1.2):
+    // at phi_J0 + 1e-3 the finish reaches FIRE alone's minimum on 150 of 150 AQS steps (sigma_xy
+    // within 1e-9 of max(P, |sigma_xy|)) in 0.76x its CPU time, at phi_J0 + 1e-4 within 1e-6 on
+    // 150 of 150 in 0.84x; FIRE alone itself lands on another minimum at one of those steps when
+    // its start is perturbed at round-off. false: FIRE alone, exactly minimize_fire (console:
+    // `set minimizer fire`).
+    bool enabled = true;
     static NewtonParams on() {
         NewtonParams p;
         p.enabled = true;
+        return p;
+    }
+    static NewtonParams off() {
+        NewtonParams p;
+        p.enabled = false;
         return p;
     }
     // Hand-over: mean |f_j| < switch_tol * mean contact force. Chosen on AQS at phi = 0.90,

@@ -616,10 +616,10 @@ std::vector<ParameterSpec> CommandTableBuilder::parameters() {
             // 0 fire2 and 1 bitzek from before "lammps" was added: old checkpoints stay readable.
             {.codes = {"fire2", "bitzek", "lammps"}}),
         param(
-            enumeration("minimizer", "fire",
-                        "every relaxation: FIRE alone (fire), or FIRE, then a Newton finish "
-                        "once FIRE has chosen the basin (fire+newton: faster far above jamming, "
-                        "slower near it; see README)",
+            enumeration("minimizer", "fire+newton",
+                        "every relaxation: FIRE, then a Newton finish once FIRE has chosen the "
+                        "basin (fire+newton: the same minima, 0.75-0.9x the time), or FIRE "
+                        "alone (fire; see README)",
                         {"fire+newton", "fire"}),
             [](P& p, V v) { p.newton.enabled = v.text == "fire+newton"; },
             [](const P& p) { return minimizer_name(p.newton); },

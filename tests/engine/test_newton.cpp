@@ -111,7 +111,8 @@ TEST(Newton, DisabledIsExactlyFire) {
     EXPECT_EQ(ra.iterations, rb.iterations);
     EXPECT_EQ(rb.newton_stats.solves, 0);
     EXPECT_EQ(minimizer_name(off), "fire");
-    EXPECT_EQ(minimizer_name(NewtonParams{}), "fire");  // the default
+    EXPECT_EQ(minimizer_name(NewtonParams{}), "fire+newton");  // the default
+    EXPECT_EQ(minimizer_name(NewtonParams::off()), "fire");
     EXPECT_EQ(minimizer_name(NewtonParams::on()), "fire+newton");
 }
 

@@ -353,7 +353,7 @@ TEST(Session, SaveLoadRoundTrips) {
 
 // `set algorithm lammps` runs FIRE 2.0 with LAMMPS' step (FireParams::lammps()), the console's
 // `minimize algorithm=` picks one for a single relaxation, and each lands where the engine's
-// own run of that algorithm lands.
+// own run of that algorithm lands (FIRE alone: `set minimizer fire`).
 TEST(Session, AlgorithmChoosesTheFireStep) {
     RandomPackingParams rp;
     rp.n = 128;
@@ -370,7 +370,7 @@ TEST(Session, AlgorithmChoosesTheFireStep) {
     }
     ASSERT_NE(engine_its[0], engine_its[1]);  // the two steps take different paths here
     Console con;
-    const std::string start = "packing random n=128 phi=0.9 seed=2; ";
+    const std::string start = "set minimizer fire; packing random n=128 phi=0.9 seed=2; ";
     const test::Json a = con.json(start + "set algorithm lammps; minimize --json");
     EXPECT_EQ(static_cast<long>(a["iterations"].number), engine_its[1]);
     EXPECT_DOUBLE_EQ(a["energy"].number, engine_u[1]);
