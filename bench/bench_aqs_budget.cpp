@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
     Configuration c;
     double phi_j0 = 0;
     ProtocolContext ctx;
+    ctx.newton = NewtonParams::off();  // FIRE alone's trajectory, from training on
     if (!state.empty()) {
         try {
             io::Checkpoint ck = io::read_checkpoint(state);
