@@ -1,11 +1,18 @@
 #!/bin/bash
-# Joins the partial tables of sweep directories (header once) into the kept tables here:
-# replicas.csv, phij.csv and shear.csv.gz. The gamma = 1 ensemble ran in two directories
-# (seeds 0-1 before progress files existed, the rest resumable):
+# Joins the partial tables of sweep directories (header once) into kept tables: replicas.csv,
+# phij.csv and shear.csv.gz, here or in the directory given with --into. The phi_MAX = 1.2
+# gamma = 1 ensemble ran in two directories (seeds 0-1 before progress files existed, the rest
+# resumable); the phi_MAX = 0.8415 one in one:
 #   docs/data/n1156_shear_g1/join.sh /work/runs/shear12 /work/runs/shear12b
+#   docs/data/n1156_shear_g1/join.sh --into docs/data/n1156_shear08_g1 /work/runs/shear08
 set -euo pipefail
 out=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-[ $# -ge 1 ] || { echo "usage: join.sh SWEEPDIR..." >&2; exit 2; }
+if [ "${1:-}" = --into ]; then
+  [ $# -ge 2 ] && [ -d "$2" ] || { echo "join.sh: --into needs an existing directory" >&2; exit 2; }
+  out=$(cd "$2" && pwd)
+  shift 2
+fi
+[ $# -ge 1 ] || { echo "usage: join.sh [--into DIR] SWEEPDIR..." >&2; exit 2; }
 for pair in ":replicas.csv" "_phij:phij.csv" "_shear:shear.csv"; do
   part=${pair%%:*} name=${pair#*:}
   tmp=$(mktemp)
