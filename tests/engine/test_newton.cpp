@@ -213,6 +213,49 @@ void expect_same_shear_series(int n, std::uint64_t seed, int steps) {
 
 TEST(Newton, SameAqsStressSeriesN256) { expect_same_shear_series(256, 1, 100); }
 
+// Near jamming, step by step (what bench/bench_aqs_budget measures at N = 1156): a trained
+// packing at phi_J0 + 1e-3 on the paper's schedule; at every step FIRE then Newton starts from
+// FIRE alone's own start (the list built before the increment, as aqs_shear does) and must land
+// on FIRE alone's minimum. A whole run is not compared: near jamming FIRE alone branches under
+// round-off perturbations of its start too (the benchmark's control), so a run's later steps
+// would compare two samples, not two minimisers. (Measured with mutants: a finish that stops at
+// mean |f| < 1e-10 fails here on 3 of the 100 steps; at this depth and N even a hand-over at
+// once, or a fallback that keeps Newton's state, still lands on FIRE's minima, so the test
+// guards the finish's accuracy rather than its choice of the moment to hand over.)
+TEST(Newton, SameMinimaStepByStepNearJamming) {
+    Configuration c = start(256, 0.8395, 101);
+    ProtocolContext ctx;
+    ctx.newton = NewtonParams::off();
+    TrainingParams tp;
+    tp.phi_max = 0.86;
+    const TrainingResult tr = train(c, tp, ctx);
+    ASSERT_TRUE(tr.failure.empty()) << tr.failure;
+    prepare_at_phi(c, tr.phi_j0 + 1e-3, true, ctx);
+    const std::vector<double> inc = ShearSchedule{}.increments();
+    NewtonCache cache;
+    int plastic = 0, finished = 0, steps = 0;
+    double prev = 0;
+    for (size_t k = 0; k < 100 && k < inc.size(); ++k, ++steps) {
+        ctx.model.neighbor_list().build(c);
+        EnergyModel mb = ctx.model;
+        c.box.shear_affine(c.positions, inc[k]);
+        Configuration b = c;
+        const FireResult ra = minimize_fire(c, ctx.model, ctx.fire);
+        const FireResult rb = minimize(b, mb, ctx.fire, NewtonParams::on(), {}, nullptr, {},
+                                       10000, &cache);
+        ASSERT_TRUE(ra.converged() && rb.converged()) << "step " << k;
+        const double sxy = ra.stress(0, 1);
+        const double scale = std::max(std::abs(sxy), pressure_from_stress(ra.stress));
+        EXPECT_NEAR(rb.stress(0, 1), sxy, 1e-9 * scale) << "step " << k;
+        EXPECT_NEAR(rb.energy, ra.energy, 1e-9 * ra.energy) << "step " << k;
+        plastic += k > 0 && sxy - prev < -1e-3 * scale;
+        finished += rb.newton;
+        prev = sxy;
+    }
+    EXPECT_GT(plastic, 0) << "no plastic event: the run tests too little";
+    EXPECT_GT(finished, steps / 2) << "Newton finished too few steps";
+}
+
 // The cache a protocol keeps from step to step (dof order, symbolic analyses) changes no bit:
 // 40 AQS steps with one cache end on the same configuration as the same steps each with a
 // fresh one (what a run resumed from a checkpoint has), and the chord steps do run (fewer
