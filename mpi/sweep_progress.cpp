@@ -6,6 +6,9 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/errors.hpp"
 #include "engine/newton.hpp"
@@ -26,18 +29,49 @@ std::string stem(const std::filesystem::path& dir, const ReplicaSpec& r) {
     return (dir / name).string();
 }
 
+// What differs between two signatures ("key=value key=value ..."): "minimizer (fire there,
+// fire+newton here), ..."; empty when they do not split into the same keys.
+std::string signature_differences(const std::string& there, const std::string& here) {
+    auto fields = [](const std::string& sig) {
+        std::vector<std::pair<std::string, std::string>> out;
+        std::istringstream in(sig);
+        for (std::string tok; in >> tok;) {
+            const auto eq = tok.find('=');
+            if (eq == std::string::npos) {
+                if (out.empty()) return decltype(out){};
+                out.back().second += " " + tok;  // a value with a space in it
+            } else {
+                out.emplace_back(tok.substr(0, eq), tok.substr(eq + 1));
+            }
+        }
+        return out;
+    };
+    const auto a = fields(there), b = fields(here);
+    if (a.empty() || a.size() != b.size()) return "";
+    std::string out;
+    for (size_t k = 0; k < a.size(); ++k) {
+        if (a[k].first != b[k].first) return "";
+        if (a[k].second == b[k].second) continue;
+        if (!out.empty()) out += ", ";
+        out += a[k].first + " (" + a[k].second + " there, " + b[k].second + " here)";
+    }
+    return out;
+}
+
 // The header of a progress file: magic, signature, stage; InputError naming the file if it is
-// not a progress file of this signature.
+// not a progress file of this signature (and what differs, when the two say).
 int read_header(std::istream& f, const std::string& path, const std::string& signature) {
     std::string magic, sig, stage;
     std::getline(f, magic);
     std::getline(f, sig);
     std::getline(f, stage);
     if (magic != kMagic) throw InputError(path + ": not a sweep progress file");
-    if (sig != signature)
-        throw InputError(path + ": written by a sweep with other parameters (" + sig +
-                         "; this one: " + signature + "): resume with those, or use another "
-                         "output directory");
+    if (sig != signature) {
+        const std::string diff = signature_differences(sig, signature);
+        throw InputError(path + ": written by a sweep with other parameters (" +
+                         (diff.empty() ? sig + "; this one: " + signature : "they differ in " + diff) +
+                         "): resume with those, or use another output directory");
+    }
     try {
         return std::stoi(stage);
     } catch (const std::exception&) {

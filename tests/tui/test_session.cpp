@@ -295,10 +295,26 @@ TEST(Session, SweepResumesFromItsProgressAndRefusesOtherParameters) {
     EXPECT_EQ(text(d / "shear.csv"), shear);
     EXPECT_EQ(fs::last_write_time(seed0), seed0_written);  // finished: read back, not rerun
     EXPECT_EQ(stage_of(seed1), "4");                        // went on to its last stage
-    // Other parameters: refused, and the tables stay as they are.
-    EXPECT_THROW(c.run("sweep seeds=2 n=64 phimax=0.86 dphi=1e-3 to=0.01 threads=1 resume=on out=" +
-                       d.string()),
-                 ScriptError);
+    // Other parameters: refused, naming what differs, and the tables stay as they are.
+    try {
+        c.run("sweep seeds=2 n=64 phimax=0.86 dphi=1e-3 to=0.01 threads=1 resume=on out=" +
+              d.string());
+        ADD_FAILURE() << "a sweep with other parameters resumed";
+    } catch (const ScriptError& e) {
+        EXPECT_NE(std::string(e.what()).find("they differ in dphi ("), std::string::npos)
+            << e.what();
+    }
+    c.run("set minimizer fire");
+    try {
+        c.run(sweep + d.string() + " resume=on");
+        ADD_FAILURE() << "a sweep with another minimiser resumed";
+    } catch (const ScriptError& e) {
+        EXPECT_NE(std::string(e.what()).find("they differ in minimizer (fire+newton there, fire "
+                                             "here)"),
+                  std::string::npos)
+            << e.what();
+    }
+    c.run("set minimizer fire+newton");
     EXPECT_EQ(text(d / "replicas.csv"), replicas);
     EXPECT_THROW(c.run("sweep seeds=2 n=64 resume=on"), ScriptError);  // needs out=
 }
