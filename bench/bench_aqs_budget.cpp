@@ -259,15 +259,17 @@ int main(int argc, char** argv) {
             ++lr.fallbacks;
         }
         if ((k + 1) % 25 == 0 || k + 1 == total)
-            std::printf("  step %d/%d: %ld plastic steps; FIRE iterations so far: alone %ld, "
-                        "control %ld, then Newton %ld, from the linear response %ld\n",
-                        k + 1, total, plastic, fire.iterations, ctl.iterations, fn.iterations,
-                        lr.iterations);
+            std::printf(
+                "  step %d/%d: %ld plastic steps; FIRE iterations so far: alone %ld, "
+                "control %ld, then Newton %ld, from the linear response %ld\n",
+                k + 1, total, plastic, fire.iterations, ctl.iterations, fn.iterations,
+                lr.iterations);
     }
 
-    std::printf("\nFIRE alone, %d steps (%ld plastic): %ld iterations, %.0f a step; share of them "
-                "spent before rms |f| < x f_c:\n ",
-                total, plastic, fire.iterations, double(fire.iterations) / total);
+    std::printf(
+        "\nFIRE alone, %d steps (%ld plastic): %ld iterations, %.0f a step; share of them "
+        "spent before rms |f| < x f_c:\n ",
+        total, plastic, fire.iterations, double(fire.iterations) / total);
     for (int d = 0; d < kDecades; ++d)
         std::printf(" 1e-%d: %.2f", 3 + d, at_decade[static_cast<size_t>(d)] / fire.iterations);
     std::printf("\n");

@@ -68,9 +68,10 @@ int read_header(std::istream& f, const std::string& path, const std::string& sig
     if (magic != kMagic) throw InputError(path + ": not a sweep progress file");
     if (sig != signature) {
         const std::string diff = signature_differences(sig, signature);
-        throw InputError(path + ": written by a sweep with other parameters (" +
-                         (diff.empty() ? sig + "; this one: " + signature : "they differ in " + diff) +
-                         "): resume with those, or use another output directory");
+        throw InputError(
+            path + ": written by a sweep with other parameters (" +
+            (diff.empty() ? sig + "; this one: " + signature : "they differ in " + diff) +
+            "): resume with those, or use another output directory");
     }
     try {
         return std::stoi(stage);

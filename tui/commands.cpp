@@ -618,7 +618,7 @@ std::vector<ParameterSpec> CommandTableBuilder::parameters() {
         param(
             enumeration("minimizer", "fire+newton",
                         "every relaxation: FIRE, then a Newton finish once FIRE has chosen the "
-                        "basin (fire+newton: the same minima, 0.75-0.9x the time), or FIRE "
+                        "basin (fire+newton: the same minima in 0.75-1x the time), or FIRE "
                         "alone (fire; see README)",
                         {"fire+newton", "fire"}),
             [](P& p, V v) { p.newton.enabled = v.text == "fire+newton"; },

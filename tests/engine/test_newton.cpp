@@ -241,8 +241,8 @@ TEST(Newton, SameMinimaStepByStepNearJamming) {
         c.box.shear_affine(c.positions, inc[k]);
         Configuration b = c;
         const FireResult ra = minimize_fire(c, ctx.model, ctx.fire);
-        const FireResult rb = minimize(b, mb, ctx.fire, NewtonParams::on(), {}, nullptr, {},
-                                       10000, &cache);
+        const FireResult rb =
+            minimize(b, mb, ctx.fire, NewtonParams::on(), {}, nullptr, {}, 10000, &cache);
         ASSERT_TRUE(ra.converged() && rb.converged()) << "step " << k;
         const double sxy = ra.stress(0, 1);
         const double scale = std::max(std::abs(sxy), pressure_from_stress(ra.stress));
