@@ -303,7 +303,7 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
     p.title = std::string(kTitle[qi]) + " vs γ for several δφ = φ − φ_J0, " + phi_max_name(pm);
     p.x = {"γ (applied strain)", true};
     p.y = {kLabel[qi], true};
-    p.legend = LegendPos::BottomRight;
+    p.legend = LegendPos::Auto;  // melting runs flicker at large gamma, jamming ones sit on top
     std::vector<Series> mains;
     int k = 0;
     for (const ShearCurve& c : curves) {
@@ -405,9 +405,7 @@ Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves) {
     p.title = "Fig. 5a  φ_J(γ) (thin dashed: φ_J at γ = 0)";
     p.x = {"γ (applied strain)", true};
     p.y = {"φ_J(γ) (mean ± s.e.)"};
-    // Top right: a well-trained phi_J falls with gamma into the bottom right and a poorly
-    // trained one rises from the bottom left; only the thin phi_J0 lines run along the top.
-    p.legend = LegendPos::TopRight;
+    p.legend = LegendPos::Auto;
     double g0 = DBL_MAX, g1 = 0;
     for (const PhiJCurve& c : curves) positive_range(c.gamma, g0, g1);
     if (!(g1 > 0)) g0 = 1e-3, g1 = 1;

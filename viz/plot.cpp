@@ -129,6 +129,7 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
                 segs.push_back({left, y, right, y, 0.5f, {225, 225, 225, 255}});
             }
     }
+    const std::size_t first_data_seg = segs.size();  // before: the grid
     std::vector<DiskInstance> marks;
     for (std::size_t si = 0; si < plot.series.size(); ++si) {
         const Series& s = plot.series[si];
@@ -227,12 +228,32 @@ Image render_plot(const Plot& plot, Renderer& renderer) {
             for (int i : entries) tw = std::max(tw, pp.text_size(plot.series[i].name, 0.9f).x);
             const float line = 1.25f * fpx, w = tw + 3.4f * fpx,
                         h = line * entries.size() + 0.5f * fpx;
-            const bool at_right =
-                plot.legend == LegendPos::TopRight || plot.legend == LegendPos::BottomRight;
-            const bool at_top =
-                plot.legend == LegendPos::TopRight || plot.legend == LegendPos::TopLeft;
-            const float lx = at_right ? right - w - 0.6f * fpx : left + 0.6f * fpx;
-            const float ly = at_top ? top + 0.6f * fpx : bottom - h - 0.6f * fpx;
+            auto box = [&](LegendPos pos) {
+                const bool at_right = pos == LegendPos::TopRight || pos == LegendPos::BottomRight;
+                const bool at_top = pos == LegendPos::TopRight || pos == LegendPos::TopLeft;
+                return std::pair<float, float>{at_right ? right - w - 0.6f * fpx : left + 0.6f * fpx,
+                                               at_top ? top + 0.6f * fpx : bottom - h - 0.6f * fpx};
+            };
+            LegendPos pos = plot.legend;
+            if (pos == LegendPos::Auto) {
+                long best = -1;
+                for (LegendPos c : {LegendPos::TopRight, LegendPos::TopLeft, LegendPos::BottomRight,
+                                    LegendPos::BottomLeft}) {
+                    const auto [bx, by] = box(c);
+                    auto inside = [&](float x, float y) {  // drawn y is negated
+                        return x >= bx && x <= bx + w && -y >= by && -y <= by + h;
+                    };
+                    long n = 0;
+                    for (std::size_t k = first_data_seg; k < segs.size(); ++k) {
+                        const SegmentInstance& g = segs[k];
+                        n += inside(g.x0, g.y0) + inside(g.x1, g.y1) +
+                             inside(0.5f * (g.x0 + g.x1), 0.5f * (g.y0 + g.y1));
+                    }
+                    for (const DiskInstance& m : marks) n += inside(m.x, m.y);
+                    if (best < 0 || n < best) best = n, pos = c;
+                }
+            }
+            const auto [lx, ly] = box(pos);
             dl->AddRectFilled({lx, ly}, {lx + w, ly + h}, IM_COL32(255, 255, 255, 230), 0.2f * fpx);
             dl->AddRect({lx, ly}, {lx + w, ly + h}, IM_COL32(160, 160, 160, 255), 0.2f * fpx);
             float y = ly + 0.25f * fpx;

@@ -48,7 +48,10 @@ struct HeatMap {
     std::string label;  // colour-bar label
 };
 
-enum class LegendPos { TopRight, TopLeft, BottomRight, BottomLeft, None };
+// Auto: the corner (top right, top left, bottom right, bottom left, in that order on a tie)
+// whose legend box covers the fewest drawn data points (line vertices, segment midpoints,
+// markers).
+enum class LegendPos { TopRight, TopLeft, BottomRight, BottomLeft, None, Auto };
 
 struct Plot {
     int width = 1200, height = 900;  // pixels
