@@ -415,12 +415,17 @@ int main(int argc, char** argv) {
             x.push_back(d), p.push_back(sp / n), g.push_back(sg / n), u.push_back(su / n);
             if (std::isnan(z0)) z0 = sz / n;
         }
-        const PowerFit fp = fit_power_law(x, p), fg = fit_power_law(x, g), fu = fit_power_law(x, u);
-        std::printf(
-            "| %.4f | %.4f dphi^(%.3f +- %.3f) | %.4f dphi^(%.3f +- %.3f) | %.4f dphi^(%.3f +- "
-            "%.3f) | %.3f |\n",
-            pm, fp.prefactor, fp.exponent, fp.exponent_err, fg.prefactor, fg.exponent,
-            fg.exponent_err, fu.prefactor, fu.exponent, fu.exponent_err, z0);
+        // A sweep without moduli (--no-hessian) stores G = 0: no fit, rather than "0 dphi^0".
+        auto law = [&](const std::vector<double>& y) {
+            const PowerFit f = fit_power_law(x, y);
+            if (f.points < 2) return std::string("n/a (fewer than 2 positive values)");
+            char b[96];
+            std::snprintf(b, sizeof b, "%.4f dphi^(%.3f +- %.3f)", f.prefactor, f.exponent,
+                          f.exponent_err);
+            return std::string(b);
+        };
+        std::printf("| %.4f | %s | %s | %s | %.3f |\n", pm, law(p).c_str(), law(g).c_str(),
+                    law(u).c_str(), z0);
     }
     if (pressure) report_pressure(pts, n_particles);
     for (const auto& f : probe_files) report_probe(f);

@@ -23,7 +23,8 @@ for pair in ":replicas.csv" "_phij:phij.csv" "_shear:shear.csv"; do
     if [ $first = 1 ]; then head -1 "$f" > "$tmp"; first=0; fi
     tail -n +2 "$f" >> "$tmp"
   done
+  if [ $first = 1 ]; then rm -f "$tmp"; continue; fi  # no sweep wrote this table
   sed -E 's/,""$/,/' "$tmp" > "$out/$name"   # an empty failure cell, as the other kept tables
   rm -f "$tmp"
 done
-gzip -f -9 "$out/shear.csv"
+if [ -f "$out/shear.csv" ]; then gzip -f -9 "$out/shear.csv"; fi
