@@ -100,5 +100,37 @@ TEST(Plot, HeatMapCellsTakeTheColourMap) {
     EXPECT_NEAR(tl.r, want_tl.r, 3);
 }
 
+// LegendPos::Auto puts the legend in the corner its box would hide the fewest data in: here
+// the points fill every quadrant but the bottom left, so it draws exactly what an explicit
+// bottom-left legend draws, and not what the default top-right one does.
+TEST(Plot, AutoLegendTakesTheEmptiestCorner) {
+    Plot p;
+    p.width = 480;
+    p.height = 360;
+    p.x = {"x"};
+    p.y = {"y"};
+    p.x.min = p.y.min = 0;
+    p.x.max = p.y.max = 1;
+    Series s;
+    s.name = "data";
+    s.style = SeriesStyle::Scatter;
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j) {
+            const double x = (i + 0.5) / 40, y = (j + 0.5) / 40;
+            if (x < 0.5 && y < 0.5) continue;  // the bottom-left quadrant stays empty
+            s.x.push_back(x);
+            s.y.push_back(y);
+        }
+    p.series.push_back(s);
+    auto render = [&](LegendPos pos) {
+        Plot q = p;
+        q.legend = pos;
+        return render_plot(q, shared_renderer());
+    };
+    const Image automatic = render(LegendPos::Auto);
+    EXPECT_TRUE(automatic == render(LegendPos::BottomLeft));
+    EXPECT_FALSE(automatic == render(LegendPos::TopRight));
+}
+
 }  // namespace
 }  // namespace jam::viz
