@@ -170,13 +170,17 @@ std::map<double, std::vector<StateStats>> by_phi_max(const std::vector<StateStat
 }
 
 // Scatter-with-line series per phi_MAX of `get(stat)` against `xof(stat)`, with error bars.
+// Colours start at `first_color` and advance per series (returned: the next free one); a
+// non-empty `label` is appended to each legend entry (several tables in one plot).
 template <class GetY, class GetX>
-void add_state_series(Plot& p, const std::vector<StateStats>& stats, GetY get, GetX xof,
-                      std::vector<double>* all_x = nullptr, std::vector<double>* all_y = nullptr) {
-    int k = 0;
+int add_state_series(Plot& p, const std::vector<StateStats>& stats, GetY get, GetX xof,
+                     std::vector<double>* all_x = nullptr, std::vector<double>* all_y = nullptr,
+                     int first_color = 0, const std::string& label = "") {
+    int k = first_color;
     for (const auto& [pm, v] : by_phi_max(stats)) {
         const Rgba c = color_of(k++);
-        Series s = line(phi_max_name(pm), c, SeriesStyle::LineAndMarkers);
+        Series s = line(label.empty() ? phi_max_name(pm) : phi_max_name(pm) + ", " + label, c,
+                        SeriesStyle::LineAndMarkers);
         std::vector<double> x;
         std::vector<Stat> y;
         for (const StateStats& st : v) {
@@ -190,6 +194,7 @@ void add_state_series(Plot& p, const std::vector<StateStats>& stats, GetY get, G
         if (all_x) all_x->insert(all_x->end(), s.x.begin(), s.x.end());
         if (all_y) all_y->insert(all_y->end(), s.y.begin(), s.y.end());
     }
+    return k;
 }
 
 }  // namespace
@@ -481,6 +486,10 @@ Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q
 }
 
 Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js) {
+    return yield_stress_plot(std::vector<LabelledStats>{{stats, ""}}, vs_phi_js);
+}
+
+Plot yield_stress_plot(const std::vector<LabelledStats>& tables, bool vs_phi_js) {
     Plot p;
     p.title = vs_phi_js ? "Fig. 7b  yield stress vs φ − φ_JS (φ_JS = 0.8426)"
                         : "Fig. 7a  yield stress vs φ − φ_J0";
@@ -489,13 +498,18 @@ Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js) {
     p.legend = LegendPos::TopLeft;
     auto get = [](const StateStats& s) { return s.yield_stress; };
     std::vector<double> fx, fy;
-    if (vs_phi_js) {
-        add_state_series(
-            p, stats, get, [](const StateStats& s) { return s.phi.mean - kPhiJS; }, &fx, &fy);
-        add_fit(p, fx, fy, "σ^Y", "φ − φ_JS");
-    } else {
-        add_state_series(p, stats, get, [](const StateStats& s) { return s.dphi; });
+    int color = 0;
+    for (const LabelledStats& t : tables) {
+        if (vs_phi_js)
+            color = add_state_series(
+                p, t.stats, get, [](const StateStats& s) { return s.phi.mean - kPhiJS; }, &fx, &fy,
+                color, t.label);
+        else
+            color = add_state_series(
+                p, t.stats, get, [](const StateStats& s) { return s.dphi; }, nullptr, nullptr,
+                color, t.label);
     }
+    if (vs_phi_js) add_fit(p, fx, fy, "σ^Y", "φ − φ_JS");
     fit_axes_to_named(p, 10);
     return p;
 }
@@ -741,6 +755,21 @@ std::vector<Figure> build_figures(const SweepTables& t) {
             add("fig8b_sigma_phi_j" + sfx, jamming_distance_plot(*t.shear, *t.phij, pm, true));
         }
     });
+    return out;
+}
+
+std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables) {
+    std::vector<Figure> out;
+    auto add = [&](std::string name, Plot p, const std::string& why_empty) {
+        if (drawable_points(p) == 0)
+            out.push_back({std::move(name), std::nullopt, why_empty});
+        else
+            out.push_back({std::move(name), std::move(p), ""});
+    };
+    add("fig1b_phi_j0_depths", phi_j0_depths_plot(tables), "no replica jammed in any table");
+    const std::string no_yield = "no positive yield_stress in any table (sweeps without shear?)";
+    add("fig7a_yield_phi_j0_depths", yield_stress_plot(tables, false), no_yield);
+    add("fig7b_yield_phi_js_depths", yield_stress_plot(tables, true), no_yield + " or no φ > φ_JS");
     return out;
 }
 

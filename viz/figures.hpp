@@ -56,6 +56,9 @@ Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q
 
 // Fig. 7: yield stress vs phi - phi_J0 (a) or phi - phi_JS (b, with the power-law fit).
 Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js);
+// The same from several tables (e.g. one sweep per training depth), one series per table and
+// phi_MAX, labelled in the legend; (b) fits every table's points above phi_JS together.
+Plot yield_stress_plot(const std::vector<LabelledStats>& tables, bool vs_phi_js);
 
 // Fig. 8: P (or sigma_xy) vs phi - phi_J(gamma) at the gammas of phij.csv for one phi_MAX: each
 // shear curve is read at gamma and paired with its replica's phi_J(gamma), averaged over seeds
@@ -92,5 +95,8 @@ struct Figure {
     std::string skipped;
 };
 std::vector<Figure> build_figures(const SweepTables& tables);
+// The figures across several sweeps' tables (repro_figures --depths): fig1b_phi_j0_depths and,
+// when some table has a yield stress, fig7a_yield_phi_j0_depths and fig7b_yield_phi_js_depths.
+std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables);
 
 }  // namespace jam::viz

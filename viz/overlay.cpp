@@ -62,9 +62,10 @@ void Overlay::ensure_font(float font_px) {
     if (font_ && font_px == font_px_) return;
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
-    // Latin-1, Greek (gamma, phi, sigma), super/subscripts and the minus sign.
-    static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2070,
-                                      0x209F, 0x2212, 0x2212, 0};
+    // Latin-1, Greek (gamma, phi, sigma), dashes and ellipsis, super/subscripts, and the
+    // mathematical operators (minus, <=, >=, ~, infinity) that labels and legends use.
+    static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027,
+                                      0x2070, 0x209F, 0x2200, 0x22FF, 0};
     ImFontConfig cfg;
     cfg.OversampleH = 2;
     cfg.OversampleV = 2;

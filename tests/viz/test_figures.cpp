@@ -414,5 +414,60 @@ TEST(Figures, DepthsPlotDrawsEachTableAgainstTheDepthAboveTheStart) {
     EXPECT_DOUBLE_EQ(named[2]->y[0], 0.846);
 }
 
+TEST(Figures, YieldStressAcrossTablesKeepsEachTableAndFitsThemTogether) {
+    // sigma^Y = 0.035 (phi - phi_JS)^1.01 at phi_MAX = 1.2 in one table and 0.8415 in another;
+    // a third table repeats phi_MAX = 1.2 (another strain range) and must stay its own series.
+    auto table = [](double pm, double phi_j0, double scale) {
+        std::vector<StateStats> v;
+        for (double dphi : {-1e-3, 1e-4, 1e-3, 1e-2}) {
+            StateStats s;
+            s.phi_max = pm;
+            s.dphi = dphi;
+            s.count = 3;
+            s.phi = {phi_j0 + dphi, 1e-5, 3};
+            const double x = s.phi.mean - kPhiJS;
+            const double y = x > 0 ? scale * 0.035 * std::pow(x, 1.01) : 1e-7;
+            s.yield_stress = {y, 0.05 * y, 3};
+            v.push_back(s);
+        }
+        return v;
+    };
+    const std::vector<LabelledStats> tables = {{table(1.2, 0.8466, 1.0), "to γ = 1"},
+                                               {table(0.8415, 0.8410, 1.0), "to γ = 1"},
+                                               {table(1.2, 0.8466, 1.0), "to γ = 0.4"}};
+    const Plot b = yield_stress_plot(tables, true);
+    std::vector<const Series*> named;
+    for (const Series& s : b.series)
+        if (!s.name.empty()) named.push_back(&s);
+    ASSERT_EQ(named.size(), 4u);  // three tables' series and the fit
+    EXPECT_EQ(named[0]->name, "φ_MAX = 1.2, to γ = 1");
+    EXPECT_EQ(named[1]->name, "φ_MAX = 0.8415, to γ = 1");
+    EXPECT_EQ(named[2]->name, "φ_MAX = 1.2, to γ = 0.4");
+    EXPECT_FALSE(named[0]->color == named[2]->color);  // colours run on across tables
+    EXPECT_FALSE(named[1]->color == named[2]->color);
+    // The fit pools the points above phi_JS of every table and recovers the law.
+    EXPECT_NE(named[3]->name.find("^1.01"), std::string::npos) << named[3]->name;
+    EXPECT_NE(named[3]->name.find("0.035 "), std::string::npos) << named[3]->name;
+    const Plot a = yield_stress_plot(tables, false);
+    EXPECT_EQ(a.x.label, "φ − φ_J0");
+    long a_named = 0;
+    for (const Series& s : a.series) a_named += !s.name.empty();
+    EXPECT_EQ(a_named, 3);  // no fit against phi - phi_J0 (the paper's point: no scaling there)
+
+    const std::vector<Figure> f = build_depth_figures(tables);
+    ASSERT_EQ(f.size(), 3u);
+    EXPECT_EQ(f[0].name, "fig1b_phi_j0_depths");
+    EXPECT_EQ(f[1].name, "fig7a_yield_phi_j0_depths");
+    EXPECT_EQ(f[2].name, "fig7b_yield_phi_js_depths");
+    EXPECT_TRUE(f[1].plot && f[2].plot);
+    // Tables without shear (yield stress NaN) give no Fig. 7, with the reason.
+    std::vector<LabelledStats> unsheared = tables;
+    for (LabelledStats& t : unsheared)
+        for (StateStats& s : t.stats) s.yield_stress = {NAN, NAN, 0};
+    const std::vector<Figure> g = build_depth_figures(unsheared);
+    EXPECT_FALSE(g[1].plot);
+    EXPECT_NE(g[1].skipped.find("yield_stress"), std::string::npos) << g[1].skipped;
+}
+
 }  // namespace
 }  // namespace jam::viz

@@ -3,7 +3,8 @@
 //        repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR
 //          (G N against dphi N^2 from sweeps at several N: fig6b_finite_size.png)
 //        repro_figures --depths DIR[:LABEL] [DIR[:LABEL] ...] --out OUTDIR
-//          (phi_J0 against phi_MAX from several sweeps' tables: fig1b_phi_j0_depths.png)
+//          (across several sweeps' tables: phi_J0 against phi_MAX, fig1b_phi_j0_depths.png, and
+//          the yield stress of the sheared ones, fig7a/fig7b_yield_..._depths.png)
 // Writes every figure the tables have data for and prints one line per figure: the PNG written,
 // or why it was skipped. Exit status 0 unless the tables cannot be read or a PNG not written.
 #include <cstdio>
@@ -17,6 +18,30 @@
 #include "engine/errors.hpp"
 #include "viz/figures.hpp"
 #include "viz/renderer.hpp"
+
+namespace {
+
+// Writes each figure that has a plot as OUT/NAME.png and prints one line per figure; returns
+// how many were written.
+int write_figures(const std::vector<jam::viz::Figure>& figures, const std::string& out) {
+    using namespace jam::viz;
+    std::filesystem::create_directories(out);
+    Renderer renderer;
+    int written = 0;
+    for (const Figure& f : figures) {
+        if (!f.plot) {
+            std::printf("skip  %-34s %s\n", f.name.c_str(), f.skipped.c_str());
+            continue;
+        }
+        const std::string path = (std::filesystem::path(out) / (f.name + ".png")).string();
+        write_png(render_plot(*f.plot, renderer), path);
+        std::printf("wrote %s\n", path.c_str());
+        ++written;
+    }
+    return written;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace jam::viz;
@@ -83,12 +108,7 @@ int main(int argc, char** argv) {
                 tables.push_back({state_stats(load_sweep_tables(d)), label});
                 std::printf("%zu state points from %s\n", tables.back().stats.size(), d.c_str());
             }
-            std::filesystem::create_directories(out);
-            Renderer renderer;
-            const std::string path =
-                (std::filesystem::path(out) / "fig1b_phi_j0_depths.png").string();
-            write_png(render_plot(phi_j0_depths_plot(tables), renderer), path);
-            std::printf("wrote %s\n", path.c_str());
+            write_figures(build_depth_figures(tables), out);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "repro_figures: %s\n", e.what());
             return 1;
@@ -128,20 +148,7 @@ int main(int argc, char** argv) {
     if (out.empty()) out = (std::filesystem::path(dir) / "figures").string();
     try {
         const SweepTables tables = load_sweep_tables(dir);
-        const std::vector<Figure> figures = build_figures(tables);
-        std::filesystem::create_directories(out);
-        Renderer renderer;
-        int written = 0;
-        for (const Figure& f : figures) {
-            if (!f.plot) {
-                std::printf("skip  %-34s %s\n", f.name.c_str(), f.skipped.c_str());
-                continue;
-            }
-            const std::string path = (std::filesystem::path(out) / (f.name + ".png")).string();
-            write_png(render_plot(*f.plot, renderer), path);
-            std::printf("wrote %s\n", path.c_str());
-            ++written;
-        }
+        const int written = write_figures(build_figures(tables), out);
         std::printf("%d figure(s) in %s\n", written, out.c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "repro_figures: %s\n", e.what());
