@@ -11,7 +11,7 @@
 // assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts, issue 14).
 // With shear.csv it adds the shear-hardening exponents of P and U in the strain window
 // --hardening LO:HI (default 0.01:0.1) and mu's elastic and softening exponents (Fig. 9), and
-// with phij.csv the Fig. 8 collapse fits.
+// with phij.csv the Fig. 8 collapse fits, and where each state jams or melts under shear (Fig. 4).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -299,6 +299,26 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
                         hp[k].exponent.count(), hp[k].runs, hp[k].exponent.mean(),
                         hp[k].exponent.err(), hu[k].exponent.mean(), hu[k].exponent.err());
     }
+    // Fig. 4: where each state jams (or melts) under shear, and its large-strain state.
+    std::printf(
+        "\nFig. 4 boundaries: the first applied strain at which a run's state is not as it "
+        "started (jammed: P > %g), log-mean over the runs that change, x/ its standard error; "
+        "and the fraction of a run's records at gamma >= 0.2 that are jammed, mean +- s.e. "
+        "(paper, Fig. 4: below phi_J0 a trained packing jams under shear, below phi_JS a poorly "
+        "trained one melts):\n\n| phi_MAX | dphi | phi | starts | runs (changed) | changes at "
+        "gamma | jammed at gamma >= 0.2 |\n|---|---|---|---|---|---|---|\n",
+        kJammedFloor);
+    for (double pm : depths)
+        for (const JammingBoundary& b : jamming_boundaries(*shear, pm)) {
+            const MeanError& l = b.log10_strain;
+            char at[64] = "never";
+            if (l.count() > 0)
+                std::snprintf(at, sizeof at, l.count() > 1 ? "%.2e x/ %.2f" : "%.2e",
+                              std::pow(10.0, l.mean()), std::pow(10.0, l.err()));
+            std::printf("| %.4f | %g | %.5f | %s | %d (%d) | %s | %.2f +- %.2f |\n", pm, b.dphi,
+                        b.phi.mean(), b.starts_jammed ? "jammed" : "unjammed", b.runs, l.count(),
+                        at, b.late_jammed.mean(), b.late_jammed.err());
+        }
     // Fig. 9: mu = sigma_xy / P ~ gamma in the elastic regime and ~ gamma^(1/2) in the softening
     // regime, which the collapse of mu / dphi^(1/2) against gamma / dphi puts at gamma / dphi
     // below and above ~0.1 (gamma_s ~ 0.15 dphi here): the windows are in gamma / dphi.

@@ -405,6 +405,32 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
     return p;
 }
 
+Plot with_jamming_boundary(Plot map, const std::vector<JammingBoundary>& boundaries) {
+    if (map.heat_maps.empty()) return map;
+    const Rgba red{235, 45, 45, 255};
+    Series pts =
+        line("first jams or melts (log-mean of seeds, ×/÷ s.e.)", red, SeriesStyle::Scatter);
+    pts.marker_px = 6;
+    Series bars = line("", red);
+    bars.line_px = 2.f;
+    for (const JammingBoundary& b : boundaries) {
+        const MeanError& l = b.log10_strain;
+        if (2 * l.count() <= b.runs) continue;  // no majority of the runs changes state
+        const double g = std::pow(10.0, l.mean()), f = std::pow(10.0, l.err());
+        pts.x.push_back(b.phi.mean());
+        pts.y.push_back(g);
+        if (std::isfinite(f)) {
+            bars.x.insert(bars.x.end(), {b.phi.mean(), b.phi.mean(), NAN});
+            bars.y.insert(bars.y.end(), {g / f, g * f, NAN});
+        }
+    }
+    if (pts.x.empty()) return map;
+    map.series.push_back(std::move(bars));
+    map.series.push_back(std::move(pts));
+    map.legend = LegendPos::TopRight;
+    return map;
+}
+
 Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves) {
     Plot p;
     p.title = "Fig. 5a  φ_J(γ) (thin dashed: φ_J at γ = 0)";
@@ -726,7 +752,8 @@ std::vector<Figure> build_figures(const SweepTables& t) {
                 numbered(n + "b", shear_response_plot(curves, ShearQuantity::Pressure)));
             add("fig" + n + "c_energy" + sfx,
                 numbered(n + "c", shear_response_plot(curves, ShearQuantity::Energy)));
-            add("fig4_sigma_map" + sfx, stress_map_plot(curves));
+            add("fig4_sigma_map" + sfx,
+                with_jamming_boundary(stress_map_plot(curves), jamming_boundaries(*t.shear, pm)));
             add("fig9a_mu" + sfx,
                 numbered("9a", shear_response_plot(curves, ShearQuantity::Friction)));
             add("fig9c_mu_collapse" + sfx, friction_collapse_plot(curves));

@@ -43,6 +43,10 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
 // column is a seed-averaged shear curve drawn over the half-way span to its neighbours;
 // sigma_xy below 1e-6 of the maximum (unjammed) takes the bottom colour.
 Plot stress_map_plot(const std::vector<ShearCurve>& curves);
+// The map with its boundary (jamming_boundaries of the same phi_MAX): at each dphi where most
+// runs (more than half) change state, a marker at the mean phi and the log-mean strain of the
+// change, with a bar of x/ its standard error. A plot without a heat map is returned as it is.
+Plot with_jamming_boundary(Plot map, const std::vector<JammingBoundary>& boundaries);
 
 // Fig. 5a: phi_J(gamma) per phi_MAX (log gamma), dashed line at phi_JS.
 Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves);

@@ -187,4 +187,34 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
     return out;
 }
 
+std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double phi_max,
+                                                double late_from) {
+    shear.require({"phi_max", "dphi", "step", "gamma", "pressure", "phi"});
+    const auto &pm = shear.col("phi_max"), &dp = shear.col("dphi"), &gam = shear.col("gamma"),
+               &pr = shear.col("pressure"), &ph = shear.col("phi");
+    std::map<std::pair<double, bool>, JammingBoundary> by;
+    for_each_run(shear, [&](std::size_t k, std::size_t e) {
+        if (!same_value(pm[k], phi_max)) return;
+        const bool start = pr[k] > kJammedFloor;
+        JammingBoundary& b = by[{dp[k], start}];
+        b.dphi = dp[k];
+        b.starts_jammed = start;
+        ++b.runs;
+        b.phi.add(ph[k]);
+        double first = NAN;
+        int late = 0, late_jammed = 0;
+        for (std::size_t r = k + 1; r < e; ++r) {
+            const double g = gam[r] - gam[k];
+            const bool jammed = pr[r] > kJammedFloor;
+            if (jammed != start && !std::isfinite(first)) first = g;
+            if (g >= late_from) ++late, late_jammed += jammed;
+        }
+        if (first > 0) b.log10_strain.add(std::log10(first));
+        if (late > 0) b.late_jammed.add(double(late_jammed) / late);
+    });
+    std::vector<JammingBoundary> out;
+    for (auto& [key, b] : by) out.push_back(b);
+    return out;
+}
+
 }  // namespace jam

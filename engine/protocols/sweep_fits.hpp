@@ -3,7 +3,8 @@
 // (bench/repro_report.cpp) share, so a figure and the number quoted beside it come from one
 // computation:
 //   - Fig. 8: P or sigma_xy at strain gamma against phi - phi_J(gamma);
-//   - Figs. 2b, 2c and 9: power-law exponents against the strain in a strain window.
+//   - Figs. 2b, 2c and 9: power-law exponents against the strain in a strain window;
+//   - Fig. 4: where each state jams or melts under shear.
 #pragma once
 
 #include <cmath>
@@ -77,5 +78,24 @@ struct StrainExponent {
 std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_max,
                                              const std::string& column, double lo, double hi,
                                              bool per_dphi = false);
+
+// Fig. 4's boundaries: per run (replica, dphi) of one phi_MAX, whether its state starts jammed
+// (P above kJammedFloor at step 0), the first applied strain at which it is not as it started
+// (it jams under shear, or melts), and the fraction of its records with applied strain >=
+// `late_from` that are jammed (the large-strain state: 0.2, the yield-stress window). Grouped by
+// (dphi, starts jammed), in increasing dphi. The strain is averaged in log10 (the schedule spans
+// decades), over the runs that change; a run that never changes leaves it out.
+//   Shear jamming (phi_MAX = 1.2, phi < phi_J0): starts unjammed, jams at the strain, late ~ 1.
+//   Shear melting (phi_MAX = 0.8415, phi < phi_JS): starts jammed, unjams, late ~ 0.
+struct JammingBoundary {
+    double dphi = 0;
+    bool starts_jammed = false;
+    int runs = 0;            // runs at this dphi that start so
+    MeanError phi;           // their density
+    MeanError log10_strain;  // log10 of the first strain at which the state changes
+    MeanError late_jammed;   // per run: jammed fraction of the records at strain >= late_from
+};
+std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double phi_max,
+                                                double late_from = 0.2);
 
 }  // namespace jam

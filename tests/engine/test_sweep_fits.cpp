@@ -127,3 +127,63 @@ TEST(SweepFits, InterpolateIsLogLogInsideAndNaNOutside) {
 }
 
 }  // namespace
+
+namespace {
+
+// shear.csv rows of one run on the strains 1e-4 .. 1 (10 a decade): P = p_on where jammed(g).
+template <class Jammed>
+void add_switching_run(std::ostringstream& os, int replica, double phi_max, double dphi, double phi,
+                       Jammed jammed) {
+    os.precision(17);
+    for (int step = 0; step <= 40; ++step) {
+        const double g = step == 0 ? 0.0 : 1e-4 * std::pow(10.0, step / 10.0);
+        const double p = jammed(step, g) ? 1e-4 : 0.0;
+        os << replica << ',' << phi_max << ',' << dphi << ',' << step << ',' << 0.5 + g << ','
+           << phi << ',' << p << ',' << 0.1 * p << ',' << p * p << '\n';
+    }
+}
+
+}  // namespace
+
+TEST(SweepFits, JammingBoundariesFindTheFirstChangeAndTheLateState) {
+    std::ostringstream os;
+    os << kShearHeader;
+    // Shear jamming below phi_J0: unjammed, then jammed from gamma = 1e-2 (seed 0) and 1e-1
+    // (seed 1), with one unjammed flicker of seed 1 at large strain.
+    add_switching_run(os, 0, 1.2, -1e-3, 0.845, [](int, double g) { return g >= 1e-2 * 0.999; });
+    add_switching_run(os, 1, 1.2, -1e-3, 0.846,
+                      [](int s, double g) { return g >= 1e-1 * 0.999 && s != 38; });
+    // Never jams: no first change, late fraction 0.
+    add_switching_run(os, 2, 1.2, -1e-3, 0.844, [](int, double) { return false; });
+    // Jammed from the start (dphi > 0) and stays so.
+    add_switching_run(os, 0, 1.2, 1e-3, 0.847, [](int, double) { return true; });
+    // Shear melting at the other depth: jammed at step 0, unjammed from gamma = 1e-3.
+    add_switching_run(os, 0, 0.8415, 1e-4, 0.841, [](int, double g) { return g < 1e-3 * 0.999; });
+    const CsvTable t = table(os.str(), "shear.csv");
+
+    const auto b = jamming_boundaries(t, 1.2);
+    ASSERT_EQ(b.size(), 2u);
+    EXPECT_DOUBLE_EQ(b[0].dphi, -1e-3);
+    EXPECT_FALSE(b[0].starts_jammed);
+    EXPECT_EQ(b[0].runs, 3);
+    EXPECT_NEAR(b[0].phi.mean(), 0.845, 1e-12);
+    ASSERT_EQ(b[0].log10_strain.count(), 2);            // the run that never jams is left out
+    EXPECT_NEAR(b[0].log10_strain.mean(), -1.5, 1e-9);  // log-mean of 1e-2 and 1e-1
+    // Records at gamma >= 0.2: steps 34..40 (7), jammed 7, 6 (the flicker) and 0.
+    ASSERT_EQ(b[0].late_jammed.count(), 3);
+    EXPECT_NEAR(b[0].late_jammed.mean(), (1.0 + 6.0 / 7.0 + 0.0) / 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(b[1].dphi, 1e-3);
+    EXPECT_TRUE(b[1].starts_jammed);
+    EXPECT_EQ(b[1].log10_strain.count(), 0);
+    EXPECT_NEAR(b[1].late_jammed.mean(), 1.0, 1e-12);
+
+    const auto m = jamming_boundaries(t, 0.8415);
+    ASSERT_EQ(m.size(), 1u);
+    EXPECT_TRUE(m[0].starts_jammed);
+    ASSERT_EQ(m[0].log10_strain.count(), 1);
+    EXPECT_NEAR(m[0].log10_strain.mean(), -3.0, 1e-9);
+    EXPECT_NEAR(m[0].late_jammed.mean(), 0.0, 1e-12);
+    // The late window moves with late_from: from gamma >= 0.5 only steps 37..40.
+    const auto late = jamming_boundaries(t, 1.2, 0.5);
+    EXPECT_NEAR(late[0].late_jammed.mean(), (1.0 + 3.0 / 4.0 + 0.0) / 3.0, 1e-12);
+}

@@ -469,5 +469,34 @@ TEST(Figures, YieldStressAcrossTablesKeepsEachTableAndFitsThemTogether) {
     EXPECT_NE(g[1].skipped.find("yield_stress"), std::string::npos) << g[1].skipped;
 }
 
+TEST(Figures, StressMapMarksWhereMostSeedsJamOrMelt) {
+    auto boundary = [](double phi, int runs, std::vector<double> strains) {
+        JammingBoundary b;
+        b.runs = runs;
+        for (int k = 0; k < runs; ++k) b.phi.add(phi);
+        for (double g : strains) b.log10_strain.add(std::log10(g));
+        return b;
+    };
+    const std::vector<JammingBoundary> bs = {
+        boundary(0.842, 3, {1e-2, 1e-1}),  // 2 of 3 jam: marked at the log-mean, 10^-1.5
+        boundary(0.846, 2, {3e-2}),        // 1 of 2: no majority, not marked
+        boundary(0.848, 3, {})};           // none change
+    Plot map;
+    map.heat_maps.push_back(HeatMap{});
+    const Plot m = with_jamming_boundary(map, bs);
+    ASSERT_EQ(m.series.size(), 2u);  // the error bars and the markers
+    const Series& pts = m.series.back();
+    EXPECT_FALSE(pts.name.empty());
+    ASSERT_EQ(pts.x.size(), 1u);
+    EXPECT_DOUBLE_EQ(pts.x[0], 0.842);
+    EXPECT_NEAR(pts.y[0], std::pow(10.0, -1.5), 1e-12);
+    const Series& bars = m.series.front();
+    ASSERT_EQ(bars.y.size(), 3u);  // one bar: x/ 10^(s.e. of log10), here s.e. 0.5
+    EXPECT_NEAR(bars.y[0], std::pow(10.0, -2.0), 1e-12);
+    EXPECT_NEAR(bars.y[1], std::pow(10.0, -1.0), 1e-12);
+    // A plot without a heat map (no shear data) is left as it was.
+    EXPECT_TRUE(with_jamming_boundary(Plot{}, bs).series.empty());
+}
+
 }  // namespace
 }  // namespace jam::viz
