@@ -4,7 +4,7 @@
 // shear.csv (AQS records, with --shear), phij.csv (phi_J(gamma), with --phij).
 //   repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax a,b,c] [--dphi a,b,c]
 //                      [--threads T] [--shear GAMMA] [--phij g1,g2,...] [--no-hessian]
-//                      [--skip CSV] [--states] [--resume]
+//                      [--skip CSV] [--states] [--resume] [--trained DIR]
 // --states saves each replica's phi_J0 state to OUTDIR/states/phimax-X_seed-K.ckpt (the
 // console's `load` restores phi_J0 from it, so `prepare` and `shear` can reuse the training).
 // --skip CSV leaves out every (seed_index, phi_max) that already has a row in CSV (a replicas.csv
@@ -14,6 +14,9 @@
 // so far). --resume continues a sweep cut short in the same OUTDIR from there: finished replicas
 // are read back, unfinished ones continue after their last saved stage, with the same bits as an
 // uninterrupted run. It refuses progress written with other sweep parameters.
+// --trained DIR starts every replica from the phi_J0 state of the same seed and phi_MAX in DIR
+// (another sweep's OUTDIR/states or OUTDIR/progress) instead of training it again, so several
+// figures' sweeps share one set of trained packings; every file is checked before anything runs.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,7 +68,7 @@ static void usage(std::FILE* to) {
         to,
         "usage: repro_sweep OUTDIR [--n N] [--seeds K] [--first-seed S] [--phimax list] "
         "[--dphi list] [--threads T] [--shear GAMMA] [--phij list] [--no-hessian] [--np P0] "
-        "[--skip CSV] [--states] [--resume] [--minimizer fire+newton|fire]\n");
+        "[--skip CSV] [--states] [--resume] [--trained DIR] [--minimizer fire+newton|fire]\n");
 }
 
 int main(int argc, char** argv) {
@@ -82,7 +85,7 @@ int main(int argc, char** argv) {
     SweepParams p;
     p.packing.n = 1156;
     int threads = 2;
-    std::string skip_file;
+    std::string skip_file, trained_dir;
     bool resume = false;
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
@@ -117,8 +120,8 @@ int main(int argc, char** argv) {
         else if (a == "--states") {
 #if JAM_BENCH_HAVE_IO
             const std::string dir = (out / "states").string();
-            std::filesystem::create_directories(dir);
             p.on_trained = [dir](const ReplicaSpec& r, const Configuration& c, double phi_j0) {
+                std::filesystem::create_directories(dir);  // once the sweep is under way
                 io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, c, phi_j0);
             };
 #else
@@ -131,7 +134,9 @@ int main(int argc, char** argv) {
                 return 2;
             }
             resume = true;
-        } else if (a == "--np")
+        } else if (a == "--trained")
+            trained_dir = next();
+        else if (a == "--np")
             p.np_pressure = std::atof(next());
         else if (a == "--minimizer") {
             // Every relaxation's minimiser (default fire+newton). A sweep resumes only with the
@@ -147,7 +152,6 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    std::filesystem::create_directories(out);
     const auto t0 = std::chrono::steady_clock::now();
     // Seed-major order, so a sweep cut short still covers every phi_MAX; each finished replica
     // is appended to partial.csv at once.
@@ -169,6 +173,8 @@ int main(int argc, char** argv) {
     }
     if (par::sweep_progress_available()) {
         try {
+            // Before the progress: the trained states' source is part of the signature.
+            if (!trained_dir.empty()) par::attach_trained_states(p, trained_dir, specs);
             par::attach_sweep_progress(p, out / "progress", resume, specs);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "repro_sweep: %s\n", e.what());
@@ -183,7 +189,13 @@ int main(int argc, char** argv) {
                     r.phi_max, r.seed_index, g.stage + 1, stages, g.result.seconds);
         std::fflush(stdout);
     };
-    std::printf("%zu replicas, N = %d, %d threads\n", specs.size(), p.packing.n, threads);
+    if (!trained_dir.empty() && !par::sweep_progress_available()) {
+        std::fprintf(stderr, "--trained needs the storage library (built without HDF5)\n");
+        return 2;
+    }
+    std::filesystem::create_directories(out);  // after every check: a refused sweep writes nothing
+    std::printf("%zu replicas, N = %d, %d threads%s%s\n", specs.size(), p.packing.n, threads,
+                p.trained_from.empty() ? "" : ", trained states from ", p.trained_from.c_str());
     std::fflush(stdout);
     // Every finished replica is appended at once to partial*.csv (same columns as the final
     // tables), so a sweep cut short keeps all it computed.

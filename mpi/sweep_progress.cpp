@@ -1,5 +1,7 @@
 #include "mpi/sweep_progress.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -22,6 +24,12 @@ namespace jam::par {
 namespace {
 
 constexpr const char* kMagic = "jamscope sweep progress 1";
+
+std::string g6(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
 
 std::string stem(const std::filesystem::path& dir, const ReplicaSpec& r) {
     char name[96];
@@ -107,6 +115,7 @@ std::string sweep_signature(const SweepParams& p) {
     for (double g : p.phij_gammas) os << g << ',';
     os << " phij_phi=" << p.phij_phi << " np=" << p.np_pressure.value_or(0)
        << " minimizer=" << minimizer_name(p.newton);
+    if (!p.trained_from.empty()) os << " trained=" << p.trained_from;
     return os.str();
 }
 
@@ -130,6 +139,9 @@ void attach_sweep_progress(SweepParams& p, const std::filesystem::path& dir, boo
             ck.config = prog.at_phi_j0;
             ck.protocol = "sweep_progress";
             ck.numbers["phi_j0"] = prog.result.phi_j0;
+            ck.numbers["phi_max"] = r.phi_max;  // what attach_trained_states checks
+            ck.integers["seed_index"] = r.seed_index;
+            ck.integers["seed"] = static_cast<std::int64_t>(r.seed);
             std::lock_guard lock(hdf5_mutex());
             io::write_checkpoint(s + ".ckpt", ck);
         }
@@ -162,6 +174,57 @@ void attach_sweep_progress(SweepParams& p, const std::filesystem::path& dir, boo
 #else
     (void)p, (void)dir, (void)resume, (void)replicas;
     throw InputError("saving a sweep's progress needs the storage library (built without HDF5)");
+#endif
+}
+
+void attach_trained_states(SweepParams& p, const std::filesystem::path& dir,
+                           const std::vector<ReplicaSpec>& replicas) {
+#if JAM_PAR_HAVE_IO
+    std::error_code ec;
+    const std::filesystem::path abs = std::filesystem::absolute(dir, ec);
+    if (ec || !std::filesystem::is_directory(abs))
+        throw InputError("trained states: '" + dir.string() + "' is not a directory");
+    const int n = p.packing.n;
+    // Reads and checks one replica's state; InputError naming the file.
+    auto read = [abs, n](const ReplicaSpec& r) {
+        const std::string path = stem(abs, r) + ".ckpt";
+        if (!std::filesystem::exists(path))
+            throw InputError("trained states: no " + path + " (phi_MAX " + g6(r.phi_max) +
+                             ", seed index " + std::to_string(r.seed_index) + ")");
+        io::Checkpoint ck;
+        {
+            std::lock_guard lock(hdf5_mutex());
+            ck = io::read_checkpoint(path);
+        }
+        auto fail = [&](const std::string& why) { throw InputError(path + ": " + why); };
+        if (ck.protocol != "phi_j0_state" && ck.protocol != "sweep_progress")
+            fail("holds a '" + ck.protocol + "' checkpoint, not a trained phi_J0 state");
+        const auto pj = ck.numbers.find("phi_j0");
+        if (pj == ck.numbers.end() || !std::isfinite(pj->second))
+            fail("has no phi_J0 (its training found none)");
+        if (ck.config.size() != n)
+            fail("has " + std::to_string(ck.config.size()) + " particles, the sweep " +
+                 std::to_string(n));
+        const auto pm = ck.numbers.find("phi_max");
+        if (pm != ck.numbers.end() && std::abs(pm->second - r.phi_max) > 1e-12)
+            fail("was trained to phi_MAX " + g6(pm->second) + ", not " + g6(r.phi_max));
+        const auto si = ck.integers.find("seed_index"), sd = ck.integers.find("seed");
+        if (si != ck.integers.end() && si->second != r.seed_index)
+            fail("is seed index " + std::to_string(si->second) + ", not " +
+                 std::to_string(r.seed_index));
+        if (sd != ck.integers.end() && static_cast<std::uint64_t>(sd->second) != r.seed)
+            fail("has seed " + std::to_string(static_cast<std::uint64_t>(sd->second)) +
+                 ", not this sweep's " + std::to_string(r.seed) + " (another base seed)");
+        return SweepParams::TrainedState{std::move(ck.config), pj->second};
+    };
+    for (const ReplicaSpec& r : replicas) read(r);
+    p.trained_from = abs.string();
+    p.load_trained = [read](const ReplicaSpec& r) -> std::optional<SweepParams::TrainedState> {
+        return read(r);
+    };
+#else
+    (void)p, (void)dir, (void)replicas;
+    throw InputError("trained states need the storage library (built without HDF5)");
 #endif
 }
 

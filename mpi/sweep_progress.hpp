@@ -29,4 +29,13 @@ std::string sweep_signature(const SweepParams& p);
 void attach_sweep_progress(SweepParams& p, const std::filesystem::path& dir, bool resume,
                            const std::vector<ReplicaSpec>& replicas);
 
+// Makes every replica start from a phi_J0 state trained earlier instead of training: DIR holds
+// phimax-<phi_MAX>_seed-<index>.ckpt per replica, as a sweep's OUT/states (states=on) or
+// OUT/progress writes them. Every replica's file is read and checked first (it exists, holds a
+// phi_J0 state, has N particles, and its phi_MAX, seed index and seed, where it records them,
+// are the replica's): InputError naming the file and what is wrong, before anything is written.
+// Sets p.load_trained and p.trained_from (DIR's absolute path, part of the signature).
+void attach_trained_states(SweepParams& p, const std::filesystem::path& dir,
+                           const std::vector<ReplicaSpec>& replicas);
+
 }  // namespace jam::par

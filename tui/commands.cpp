@@ -299,6 +299,10 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
                   word("states", T::Bool, "off",
                        "save each replica's phi_J0 state to OUT/states/phimax-X_seed-K.ckpt "
                        "(`load` it, then `prepare`)"),
+                  word("trained", T::Path, "",
+                       "start each replica from the phi_J0 state of its seed and phimax in this "
+                       "directory (another sweep's OUT/states or OUT/progress) instead of "
+                       "training it again; every file is checked first"),
                   word("resume", T::Bool, "off",
                        "continue a sweep cut short in OUT with the same parameters: finished "
                        "replicas are read back, the others go on after their last finished "

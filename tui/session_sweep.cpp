@@ -56,6 +56,17 @@ void Session::cmd_sweep(const Command& c) {
         p.do_shear = false;  // np= replaces the constant-volume shear of each state
     }
     throw_if_problems(p.problems(), "sweep");
+    // Checked before anything is written, and before the progress: the trained states' source
+    // is part of its signature.
+    if (c.has("trained") && !c.str("trained").empty()) {
+        if (!par::sweep_progress_available())
+            throw InputError("sweep: trained= needs the storage library (built without HDF5)");
+        try {
+            par::attach_trained_states(p, c.str("trained"), sweep_replicas(p));
+        } catch (const InputError& e) {
+            throw InputError(std::string("sweep: ") + e.what());
+        }
+    }
     const std::string out_dir = c.has("out") ? c.str("out") : "";
     if (!out_dir.empty()) {
         std::error_code ec;

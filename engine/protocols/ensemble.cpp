@@ -128,7 +128,17 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         p.save_progress(spec, kept);
     };
     try {
-        if (stage0 == 0) {
+        if (stage0 == 0 && p.load_trained) {
+            std::optional<SweepParams::TrainedState> t = p.load_trained(spec);
+            if (!t) {
+                res.failure = "no trained state from " + p.trained_from;
+                return finish();
+            }
+            res.phi_j0 = t->phi_j0;
+            if (p.on_trained) p.on_trained(spec, t->at_phi_j0, t->phi_j0);
+            kept.at_phi_j0 = std::move(t->at_phi_j0);
+            save(0);
+        } else if (stage0 == 0) {
             RandomPackingParams rp = p.packing;
             rp.seed = spec.seed;
             Configuration c = random_packing(rp);

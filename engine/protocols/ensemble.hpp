@@ -47,6 +47,16 @@ struct SweepParams {
     // thread, so it must be thread-safe), e.g. to save the trained states for later runs.
     std::function<void(const ReplicaSpec&, const Configuration& at_phi_j0, double phi_j0)>
         on_trained;
+    // Replicas that start from a phi_J0 state trained earlier (e.g. another sweep's saved
+    // states) instead of training: it returns the replica's state and phi_J0 (nullopt: the
+    // replica fails, saying so). No training curve is recorded then. `trained_from` names the
+    // source for the resume signature (par::attach_trained_states sets both).
+    struct TrainedState {
+        Configuration at_phi_j0;
+        double phi_j0 = NAN;
+    };
+    std::function<std::optional<TrainedState>(const ReplicaSpec&)> load_trained;
+    std::string trained_from;
     // Resuming replicas cut short (repro_sweep --resume). A replica runs in stages: its training
     // (stage 0), each state point of `dphis` in turn (stages 1..D), the constant-pressure run
     // (D + 1), the phi_J(gamma) leg (D + 2, the last). save_progress gets the result after

@@ -319,6 +319,61 @@ TEST(Session, SweepResumesFromItsProgressAndRefusesOtherParameters) {
     EXPECT_THROW(c.run("sweep seeds=2 n=64 resume=on"), ScriptError);  // needs out=
 }
 
+TEST(Session, SweepStartsFromAnotherSweepsTrainedStates) {
+    const fs::path a = temp_dir("sweep_trained_a"), b = temp_dir("sweep_trained_b"),
+                   bad = temp_dir("sweep_trained_bad");
+    fs::remove_all(bad);
+    auto rows = [](const fs::path& p) {
+        std::ifstream f(p);
+        std::vector<std::string> out;
+        for (std::string line; std::getline(f, line);) out.push_back(line);
+        return out;
+    };
+    Console c;
+    c.run("sweep seeds=2 n=64 phimax=0.86 dphi=1e-3 threads=1 states=on out=" + a.string());
+    // Another sweep from those states: the shared state point has the same bits, the new one is
+    // prepared from the same phi_J0 state, and nothing is trained.
+    c.run("sweep seeds=2 n=64 phimax=0.86 dphi=1e-3,1e-2 threads=1 trained=" +
+          (a / "states").string() + " out=" + b.string());
+    const auto ra = rows(a / "replicas.csv"), rb = rows(b / "replicas.csv");
+    ASSERT_EQ(ra.size(), 3u);  // header and one row per seed
+    ASSERT_EQ(rb.size(), 5u);  // two rows per seed
+    EXPECT_EQ(rb[0], ra[0]);
+    EXPECT_EQ(rb[1], ra[1]);                         // seed 0, dphi = 1e-3
+    EXPECT_EQ(rb[3], ra[2]);                         // seed 1, dphi = 1e-3
+    EXPECT_LE(rows(b / "training.csv").size(), 1u);  // no training curves: at most a header
+    EXPECT_GT(rows(a / "training.csv").size(), 10u);
+    // Its progress records the source: resuming without trained= is refused.
+    try {
+        c.run("sweep seeds=2 n=64 phimax=0.86 dphi=1e-3,1e-2 threads=1 resume=on out=" +
+              b.string());
+        ADD_FAILURE() << "resumed without the trained states it was started from";
+    } catch (const ScriptError& e) {
+        EXPECT_NE(std::string(e.what()).find("trained"), std::string::npos) << e.what();
+    }
+    // A replica without a state (seed 2), a state of another N, or of another phi_MAX: refused
+    // before anything is written, naming the file.
+    auto refused = [&](const std::string& cmd, const std::string& says) {
+        try {
+            c.run(cmd + " out=" + bad.string());
+            ADD_FAILURE() << cmd << ": ran";
+        } catch (const ScriptError& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+        EXPECT_FALSE(fs::exists(bad)) << cmd;
+    };
+    const std::string from = " dphi=1e-3 threads=1 trained=" + (a / "states").string();
+    refused("sweep seeds=3 n=64 phimax=0.86" + from, "phimax-0.86_seed-2.ckpt");
+    refused("sweep seeds=2 n=128 phimax=0.86" + from, "has 64 particles, the sweep 128");
+    refused("sweep seeds=2 n=64 phimax=1.2" + from, "phimax-1.2_seed-0.ckpt");
+    refused("sweep seeds=2 n=64 phimax=0.86 seed=7" + from, "another base seed");
+    // A sweep's progress holds the same states, and says which seed each is.
+    refused("sweep seeds=2 n=64 phimax=0.86 seed=7 dphi=1e-3 trained=" + (a / "progress").string(),
+            "another base seed");
+    refused("sweep seeds=2 n=64 phimax=0.86 dphi=1e-3 trained=" + (a / "nowhere").string(),
+            "is not a directory");
+}
+
 TEST(Session, StopDuringShearLeavesAValidRunFile) {
     const fs::path d = temp_dir("stop_shear");
     const std::string run = (d / "run.h5").string();
