@@ -11,7 +11,8 @@
 // assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts, issue 14).
 // With shear.csv it adds the shear-hardening exponents of P and U in the strain window
 // --hardening LO:HI (default 0.01:0.1) and mu's elastic and softening exponents (Fig. 9), and
-// with phij.csv the Fig. 8 collapse fits, and where each state jams or melts under shear (Fig. 4).
+// with phij.csv the Fig. 8 collapse fits, and where each state jams or melts under shear (Fig. 4);
+// with np_shear.csv the density of the constant-pressure runs (Fig. 5b).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -279,6 +280,41 @@ std::optional<CsvTable> read_table(const std::string& dir, const std::string& na
 // 2c: P ~ gamma^1.5, U ~ gamma^3) in the strain window [g_lo, g_hi], per replica then averaged;
 // with phij.csv, the Fig. 8 collapse fits P = P0 (phi - phi_J(gamma))^a over every gamma and
 // sigma_xy = sigma_0 (phi - phi_J(gamma))^b over gamma >= 0.01 (the figure's points and fit).
+// Fig. 5b: phi(gamma, P) of the constant-pressure runs, at the start and over gamma >= 0.2,
+// beside phi_J(gamma) at the largest strain of phij.csv when the sweep has both.
+void report_np(const std::string& dir) {
+    const std::optional<CsvTable> np = read_table(dir, "np_shear");
+    if (!np) return;
+    const std::optional<CsvTable> phij = read_table(dir, "phij");
+    std::printf(
+        "\nFig. 5b: density of the constant-pressure runs, at gamma = 0 and each run's mean over "
+        "gamma >= 0.2, mean +- s.e. over replicas (paper: phi(gamma, P = 1e-5) ~ phi_J(gamma), "
+        "tending to phi_JS ~ 0.8426):\n\n| phi_MAX | runs | phi at gamma = 0 | phi, gamma >= "
+        "0.2 | phi_J at the largest gamma of phij.csv |\n|---|---|---|---|---|\n");
+    std::set<double> depths;
+    for (double pm : np->col("phi_max")) depths.insert(pm);
+    for (double pm : depths) {
+        const NpDensity d = np_density(*np, pm);
+        std::string pj = "-";
+        if (phij) {
+            double g_max = -1;
+            const auto &ppm = phij->col("phi_max"), &pg = phij->col("gamma"),
+                       &pv = phij->col("phi_j");
+            for (std::size_t k = 0; k < phij->rows(); ++k)
+                if (same_value(ppm[k], pm)) g_max = std::max(g_max, pg[k]);
+            MeanError m;
+            for (std::size_t k = 0; k < phij->rows(); ++k)
+                if (same_value(ppm[k], pm) && same_value(pg[k], g_max)) m.add(pv[k]);
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "%.5f +- %.5f (gamma = %g, %d)", m.mean(), m.err(),
+                          g_max, m.count());
+            if (m.count() > 0) pj = buf;
+        }
+        std::printf("| %.4f | %d | %.5f +- %.5f | %.5f +- %.5f | %s |\n", pm, d.runs,
+                    d.start.mean(), d.start.err(), d.late.mean(), d.late.err(), pj.c_str());
+    }
+}
+
 void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     const std::optional<CsvTable> shear = read_table(dir, "shear");
     if (!shear) return;
@@ -451,5 +487,6 @@ int main(int argc, char** argv) {
     for (const auto& f : probe_files) report_probe(f);
     report_shear(rows, dir, phi_js);
     report_shear_fits(dir, hard_lo, hard_hi);
+    report_np(dir);
     return 0;
 }

@@ -217,4 +217,21 @@ std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double ph
     return out;
 }
 
+NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from) {
+    np_shear.require({"phi_max", "step", "gamma", "phi"});
+    const auto &pm = np_shear.col("phi_max"), &gam = np_shear.col("gamma"),
+               &ph = np_shear.col("phi");
+    NpDensity d;
+    for_each_run(np_shear, [&](std::size_t k, std::size_t e) {
+        if (!same_value(pm[k], phi_max)) return;
+        ++d.runs;
+        d.start.add(ph[k]);
+        MeanError late;
+        for (std::size_t r = k; r < e; ++r)
+            if (gam[r] - gam[k] >= late_from) late.add(ph[r]);
+        if (late.count() > 0) d.late.add(late.mean());
+    });
+    return d;
+}
+
 }  // namespace jam

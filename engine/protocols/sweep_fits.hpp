@@ -4,7 +4,8 @@
 // computation:
 //   - Fig. 8: P or sigma_xy at strain gamma against phi - phi_J(gamma);
 //   - Figs. 2b, 2c and 9: power-law exponents against the strain in a strain window;
-//   - Fig. 4: where each state jams or melts under shear.
+//   - Fig. 4: where each state jams or melts under shear;
+//   - Fig. 5b: the density of the constant-pressure runs.
 #pragma once
 
 #include <cmath>
@@ -97,5 +98,15 @@ struct JammingBoundary {
 };
 std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double phi_max,
                                                 double late_from = 0.2);
+
+// Fig. 5b: the density of the constant-pressure runs (np_shear.csv) of one phi_MAX, over
+// replicas: at the start (record 0, the trained state relaxed at the pressure) and each run's
+// mean over its records with applied strain >= late_from (the large-strain density the paper
+// compares with phi_JS).
+struct NpDensity {
+    int runs = 0;
+    MeanError start, late;
+};
+NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from = 0.2);
 
 }  // namespace jam

@@ -187,3 +187,30 @@ TEST(SweepFits, JammingBoundariesFindTheFirstChangeAndTheLateState) {
     const auto late = jamming_boundaries(t, 1.2, 0.5);
     EXPECT_NEAR(late[0].late_jammed.mean(), (1.0 + 3.0 / 4.0 + 0.0) / 3.0, 1e-12);
 }
+
+TEST(SweepFits, NpDensityAveragesTheStartAndTheLateRecordsPerRun) {
+    // Two runs at phi_MAX = 1.2 dilating from phi0 to phi0 + 0.004 (linear in step), one at
+    // 0.8415 that is left out; strains 1e-4 .. 1 (10 a decade) from a start strain of 0.3.
+    std::ostringstream os;
+    os.precision(17);
+    os << "replica,phi_max,step,gamma,phi,pressure\n";
+    auto run = [&](int replica, double pm, double phi0) {
+        for (int step = 0; step <= 40; ++step) {
+            const double g = step == 0 ? 0.0 : 1e-4 * std::pow(10.0, step / 10.0);
+            os << replica << ',' << pm << ',' << step << ',' << 0.3 + g << ',' << phi0 + 1e-4 * step
+               << ",1e-5\n";
+        }
+    };
+    run(0, 1.2, 0.846);
+    run(1, 1.2, 0.848);
+    run(0, 0.8415, 0.840);
+    const CsvTable t = table(os.str(), "np_shear.csv");
+    const NpDensity d = np_density(t, 1.2);
+    EXPECT_EQ(d.runs, 2);
+    EXPECT_NEAR(d.start.mean(), 0.847, 1e-12);
+    ASSERT_EQ(d.late.count(), 2);
+    // gamma >= 0.2: steps 34..40, mean step 37.
+    EXPECT_NEAR(d.late.mean(), 0.847 + 37e-4, 1e-12);
+    EXPECT_NEAR(d.late.err(), 0.001, 1e-12);  // two runs 0.002 apart
+    EXPECT_EQ(np_density(t, 0.8415).runs, 1);
+}
