@@ -310,8 +310,11 @@ void report_np(const std::string& dir) {
                           g_max, m.count());
             if (m.count() > 0) pj = buf;
         }
-        std::printf("| %.4f | %d | %.5f +- %.5f | %.5f +- %.5f | %s |\n", pm, d.runs,
-                    d.start.mean(), d.start.err(), d.late.mean(), d.late.err(), pj.c_str());
+        char late[64] = "n/a (no record at gamma >= 0.2)";
+        if (d.late.count() > 0)
+            std::snprintf(late, sizeof late, "%.5f +- %.5f", d.late.mean(), d.late.err());
+        std::printf("| %.4f | %d | %.5f +- %.5f | %s | %s |\n", pm, d.runs, d.start.mean(),
+                    d.start.err(), late, pj.c_str());
     }
 }
 
