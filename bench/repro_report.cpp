@@ -340,8 +340,9 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     }
     // Fig. 4: where each state jams (or melts) under shear, and its large-strain state.
     std::printf(
-        "\nFig. 4 boundaries: the first applied strain at which a run's state is not as it "
-        "started (jammed: P > %g), log-mean over the runs that change, x/ its standard error; "
+        "\nFig. 4 boundaries: the first applied strain from which a run's state is not as it "
+        "started (jammed: P > %g) for 5 records or more, log-mean over the runs that change, x/ "
+        "its standard error; "
         "and the fraction of a run's records at gamma >= 0.2 that are jammed, mean +- s.e. "
         "(paper, Fig. 4: below phi_J0 a trained packing jams under shear, below phi_JS a poorly "
         "trained one melts):\n\n| phi_MAX | dphi | phi | starts | runs (changed) | changes at "

@@ -408,8 +408,7 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
 Plot with_jamming_boundary(Plot map, const std::vector<JammingBoundary>& boundaries) {
     if (map.heat_maps.empty()) return map;
     const Rgba red{235, 45, 45, 255};
-    Series pts =
-        line("first jams or melts (log-mean of seeds, ×/÷ s.e.)", red, SeriesStyle::Scatter);
+    Series pts = line("jams / melts (≥ 5 records)", red, SeriesStyle::Scatter);
     pts.marker_px = 6;
     Series bars = line("", red);
     bars.line_px = 2.f;
@@ -427,7 +426,7 @@ Plot with_jamming_boundary(Plot map, const std::vector<JammingBoundary>& boundar
     if (pts.x.empty()) return map;
     map.series.push_back(std::move(bars));
     map.series.push_back(std::move(pts));
-    map.legend = LegendPos::TopRight;
+    map.legend = LegendPos::Auto;
     return map;
 }
 

@@ -188,7 +188,7 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
 }
 
 std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double phi_max,
-                                                double late_from) {
+                                                double late_from, int persist) {
     shear.require({"phi_max", "dphi", "step", "gamma", "pressure", "phi"});
     const auto &pm = shear.col("phi_max"), &dp = shear.col("dphi"), &gam = shear.col("gamma"),
                &pr = shear.col("pressure"), &ph = shear.col("phi");
@@ -203,10 +203,19 @@ std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double ph
         b.phi.add(ph[k]);
         double first = NAN;
         int late = 0, late_jammed = 0;
+        std::size_t run_from = 0;  // first record of the current stretch of changed records
         for (std::size_t r = k + 1; r < e; ++r) {
             const double g = gam[r] - gam[k];
             const bool jammed = pr[r] > kJammedFloor;
-            if (jammed != start && !std::isfinite(first)) first = g;
+            if (jammed == start) {
+                run_from = 0;
+            } else {
+                if (run_from == 0) run_from = r;
+                // A change counts once it lasts `persist` records, or to the run's end.
+                if (!std::isfinite(first) &&
+                    (r + 1 - run_from >= std::size_t(persist) || r + 1 == e))
+                    first = gam[run_from] - gam[k];
+            }
             if (g >= late_from) ++late, late_jammed += jammed;
         }
         if (first > 0) b.log10_strain.add(std::log10(first));

@@ -81,11 +81,12 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
                                              bool per_dphi = false);
 
 // Fig. 4's boundaries: per run (replica, dphi) of one phi_MAX, whether its state starts jammed
-// (P above kJammedFloor at step 0), the first applied strain at which it is not as it started
-// (it jams under shear, or melts), and the fraction of its records with applied strain >=
-// `late_from` that are jammed (the large-strain state: 0.2, the yield-stress window). Grouped by
-// (dphi, starts jammed), in increasing dphi. The strain is averaged in log10 (the schedule spans
-// decades), over the runs that change; a run that never changes leaves it out.
+// (P above kJammedFloor at step 0), the first applied strain from which it is not as it started
+// (it jams under shear, or melts) for at least `persist` consecutive records (or to the run's
+// end: a flicker of fewer records is not a change), and the fraction of its records with applied
+// strain >= `late_from` that are jammed (the large-strain state: 0.2, the yield-stress window).
+// Grouped by (dphi, starts jammed), in increasing dphi. The strain is averaged in log10 (the
+// schedule spans decades), over the runs that change; a run that never changes leaves it out.
 //   Shear jamming (phi_MAX = 1.2, phi < phi_J0): starts unjammed, jams at the strain, late ~ 1.
 //   Shear melting (phi_MAX = 0.8415, phi < phi_JS): starts jammed, unjams, late ~ 0.
 struct JammingBoundary {
@@ -97,7 +98,7 @@ struct JammingBoundary {
     MeanError late_jammed;   // per run: jammed fraction of the records at strain >= late_from
 };
 std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double phi_max,
-                                                double late_from = 0.2);
+                                                double late_from = 0.2, int persist = 5);
 
 // Fig. 5b: the density of the constant-pressure runs (np_shear.csv) of one phi_MAX, over
 // replicas: at the start (record 0, the trained state relaxed at the pressure) and each run's

@@ -159,9 +159,24 @@ TEST(SweepFits, JammingBoundariesFindTheFirstChangeAndTheLateState) {
     add_switching_run(os, 0, 1.2, 1e-3, 0.847, [](int, double) { return true; });
     // Shear melting at the other depth: jammed at step 0, unjammed from gamma = 1e-3.
     add_switching_run(os, 0, 0.8415, 1e-4, 0.841, [](int, double g) { return g < 1e-3 * 0.999; });
+    // A flicker of 2 records (steps 10, 11) is not a change; the jamming from step 30 on is.
+    add_switching_run(os, 3, 1.2, -2e-3, 0.843,
+                      [](int s, double) { return s == 10 || s == 11 || s >= 30; });
+    // A change in the last 2 records lasts to the run's end: it counts.
+    add_switching_run(os, 4, 1.2, -3e-3, 0.842, [](int s, double) { return s >= 39; });
     const CsvTable t = table(os.str(), "shear.csv");
 
-    const auto b = jamming_boundaries(t, 1.2);
+    const auto b4 = jamming_boundaries(t, 1.2);
+    ASSERT_EQ(b4.size(), 4u);
+    EXPECT_DOUBLE_EQ(b4[0].dphi, -3e-3);
+    ASSERT_EQ(b4[0].log10_strain.count(), 1);
+    EXPECT_NEAR(b4[0].log10_strain.mean(), -0.1, 1e-9);  // step 39: 1e-4 * 10^3.9
+    EXPECT_DOUBLE_EQ(b4[1].dphi, -2e-3);
+    ASSERT_EQ(b4[1].log10_strain.count(), 1);
+    EXPECT_NEAR(b4[1].log10_strain.mean(), -1.0, 1e-9);  // step 30, not the flicker at 10
+    // With persist = 1 every flicker counts: the first is at step 10.
+    EXPECT_NEAR(jamming_boundaries(t, 1.2, 0.2, 1)[1].log10_strain.mean(), -3.0, 1e-9);
+    const std::vector<JammingBoundary> b(b4.begin() + 2, b4.end());
     ASSERT_EQ(b.size(), 2u);
     EXPECT_DOUBLE_EQ(b[0].dphi, -1e-3);
     EXPECT_FALSE(b[0].starts_jammed);
@@ -185,7 +200,7 @@ TEST(SweepFits, JammingBoundariesFindTheFirstChangeAndTheLateState) {
     EXPECT_NEAR(m[0].late_jammed.mean(), 0.0, 1e-12);
     // The late window moves with late_from: from gamma >= 0.5 only steps 37..40.
     const auto late = jamming_boundaries(t, 1.2, 0.5);
-    EXPECT_NEAR(late[0].late_jammed.mean(), (1.0 + 3.0 / 4.0 + 0.0) / 3.0, 1e-12);
+    EXPECT_NEAR(late[2].late_jammed.mean(), (1.0 + 3.0 / 4.0 + 0.0) / 3.0, 1e-12);
 }
 
 TEST(SweepFits, NpDensityAveragesTheStartAndTheLateRecordsPerRun) {
