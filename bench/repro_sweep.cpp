@@ -152,6 +152,15 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    // As the console's sweep np=: the constant-pressure run replaces the constant-volume shear
+    // of each state (--shear gives its strain).
+    if (p.np_pressure) {
+        if (!p.do_shear) {
+            std::fprintf(stderr, "--np shears at constant pressure: give --shear GAMMA too\n");
+            return 2;
+        }
+        p.do_shear = false;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     // Seed-major order, so a sweep cut short still covers every phi_MAX; each finished replica
     // is appended to partial.csv at once.
