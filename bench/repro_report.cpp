@@ -288,33 +288,28 @@ void report_np(const std::string& dir) {
     const std::optional<CsvTable> phij = read_table(dir, "phij");
     std::printf(
         "\nFig. 5b: density of the constant-pressure runs, at gamma = 0 and each run's mean over "
-        "gamma >= 0.2, mean +- s.e. over replicas (paper: phi(gamma, P = 1e-5) ~ phi_J(gamma), "
-        "tending to phi_JS ~ 0.8426):\n\n| phi_MAX | runs | phi at gamma = 0 | phi, gamma >= "
-        "0.2 | phi_J at the largest gamma of phij.csv |\n|---|---|---|---|---|\n");
+        "gamma >= 0.2, mean +- s.e. over replicas; with phij.csv, phi_J at its largest strain and "
+        "the difference of the two on the same trained packings (paper: phi(gamma, P = 1e-5) ~ "
+        "phi_J(gamma), tending to phi_JS ~ 0.8426):\n\n| phi_MAX | runs | phi at gamma = 0 | "
+        "phi, gamma >= 0.2 | phi_J at the largest gamma of phij.csv | phi - phi_J, paired |\n"
+        "|---|---|---|---|---|---|\n");
     std::set<double> depths;
     for (double pm : np->col("phi_max")) depths.insert(pm);
+    auto cell = [](const MeanError& m, const char* fmt) {
+        if (m.count() == 0) return std::string("-");
+        char buf[96];
+        std::snprintf(buf, sizeof buf, fmt, m.mean(), m.err(), m.count());
+        return std::string(buf);
+    };
     for (double pm : depths) {
-        const NpDensity d = np_density(*np, pm);
-        std::string pj = "-";
-        if (phij) {
-            double g_max = -1;
-            const auto &ppm = phij->col("phi_max"), &pg = phij->col("gamma"),
-                       &pv = phij->col("phi_j");
-            for (std::size_t k = 0; k < phij->rows(); ++k)
-                if (same_value(ppm[k], pm)) g_max = std::max(g_max, pg[k]);
-            MeanError m;
-            for (std::size_t k = 0; k < phij->rows(); ++k)
-                if (same_value(ppm[k], pm) && same_value(pg[k], g_max)) m.add(pv[k]);
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "%.5f +- %.5f (gamma = %g, %d)", m.mean(), m.err(),
-                          g_max, m.count());
-            if (m.count() > 0) pj = buf;
-        }
-        char late[64] = "n/a (no record at gamma >= 0.2)";
-        if (d.late.count() > 0)
-            std::snprintf(late, sizeof late, "%.5f +- %.5f", d.late.mean(), d.late.err());
-        std::printf("| %.4f | %d | %.5f +- %.5f | %s | %s |\n", pm, d.runs, d.start.mean(),
-                    d.start.err(), late, pj.c_str());
+        const NpDensity d = np_density(*np, pm, 0.2, phij ? &*phij : nullptr);
+        std::string pj = cell(d.phi_j, "%.5f +- %.5f (%d replicas)");
+        if (d.phi_j.count() > 0) pj += " at gamma = " + std::to_string(d.phi_j_gamma).substr(0, 5);
+        const std::string late =
+            d.late.count() > 0 ? cell(d.late, "%.5f +- %.5f") : "n/a (no record at gamma >= 0.2)";
+        std::printf("| %.4f | %d | %.5f +- %.5f | %s | %s | %s |\n", pm, d.runs, d.start.mean(),
+                    d.start.err(), late.c_str(), pj.c_str(),
+                    cell(d.paired, "%+.5f +- %.5f (%d)").c_str());
     }
 }
 

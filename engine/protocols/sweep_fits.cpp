@@ -226,11 +226,27 @@ std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double ph
     return out;
 }
 
-NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from) {
+NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from,
+                     const CsvTable* phij) {
     np_shear.require({"phi_max", "step", "gamma", "phi"});
     const auto &pm = np_shear.col("phi_max"), &gam = np_shear.col("gamma"),
                &ph = np_shear.col("phi");
     NpDensity d;
+    // (replica, phi_J0) -> phi_J at the largest strain of phij.csv.
+    std::map<std::pair<long, double>, double> pj;
+    if (phij) {
+        phij->require({"replica", "phi_max", "phi_j0", "gamma", "phi_j"});
+        const auto &rep = phij->col("replica"), &ppm = phij->col("phi_max"),
+                   &pj0 = phij->col("phi_j0"), &pg = phij->col("gamma"), &pv = phij->col("phi_j");
+        for (std::size_t k = 0; k < phij->rows(); ++k)
+            if (same_value(ppm[k], phi_max) && !(pg[k] <= d.phi_j_gamma)) d.phi_j_gamma = pg[k];
+        for (std::size_t k = 0; k < phij->rows(); ++k)
+            if (same_value(ppm[k], phi_max) && same_value(pg[k], d.phi_j_gamma)) {
+                d.phi_j.add(pv[k]);
+                pj[{long(rep[k]), pj0[k]}] = pv[k];
+            }
+    }
+    const bool pairable = phij && np_shear.has("replica") && np_shear.has("phi_j0");
     for_each_run(np_shear, [&](std::size_t k, std::size_t e) {
         if (!same_value(pm[k], phi_max)) return;
         ++d.runs;
@@ -238,7 +254,13 @@ NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from)
         MeanError late;
         for (std::size_t r = k; r < e; ++r)
             if (gam[r] - gam[k] >= late_from) late.add(ph[r]);
-        if (late.count() > 0) d.late.add(late.mean());
+        if (late.count() == 0) return;
+        d.late.add(late.mean());
+        if (!pairable) return;
+        const long rep = long(np_shear.col("replica")[k]);
+        const double j0 = np_shear.col("phi_j0")[k];
+        for (const auto& [key, v] : pj)
+            if (key.first == rep && same_value(key.second, j0)) d.paired.add(late.mean() - v);
     });
     return d;
 }

@@ -208,12 +208,12 @@ TEST(SweepFits, NpDensityAveragesTheStartAndTheLateRecordsPerRun) {
     // 0.8415 that is left out; strains 1e-4 .. 1 (10 a decade) from a start strain of 0.3.
     std::ostringstream os;
     os.precision(17);
-    os << "replica,phi_max,step,gamma,phi,pressure\n";
+    os << "replica,phi_max,phi_j0,step,gamma,phi,pressure\n";
     auto run = [&](int replica, double pm, double phi0) {
         for (int step = 0; step <= 40; ++step) {
             const double g = step == 0 ? 0.0 : 1e-4 * std::pow(10.0, step / 10.0);
-            os << replica << ',' << pm << ',' << step << ',' << 0.3 + g << ',' << phi0 + 1e-4 * step
-               << ",1e-5\n";
+            os << replica << ',' << pm << ',' << phi0 << ',' << step << ',' << 0.3 + g << ','
+               << phi0 + 1e-4 * step << ",1e-5\n";
         }
     };
     run(0, 1.2, 0.846);
@@ -228,4 +228,17 @@ TEST(SweepFits, NpDensityAveragesTheStartAndTheLateRecordsPerRun) {
     EXPECT_NEAR(d.late.mean(), 0.847 + 37e-4, 1e-12);
     EXPECT_NEAR(d.late.err(), 0.001, 1e-12);  // two runs 0.002 apart
     EXPECT_EQ(np_density(t, 0.8415).runs, 1);
+    EXPECT_EQ(d.phi_j.count(), 0);
+    // phi_J(gamma) of replica 0 (same phi_J0: the same packing) and of a replica 1 trained
+    // otherwise (another phi_J0: not paired); the largest strain, 1, is the one compared.
+    const CsvTable phij = table(
+        "replica,phi_max,phi_j0,gamma,phi_j\n0,1.2,0.846,0.3,0.849\n0,1.2,0.846,1,0.8500\n"
+        "1,1.2,0.8471,1,0.8520\n",
+        "phij.csv");
+    const NpDensity q = np_density(t, 1.2, 0.2, &phij);
+    EXPECT_DOUBLE_EQ(q.phi_j_gamma, 1.0);
+    EXPECT_EQ(q.phi_j.count(), 2);
+    EXPECT_NEAR(q.phi_j.mean(), 0.851, 1e-12);
+    ASSERT_EQ(q.paired.count(), 1);
+    EXPECT_NEAR(q.paired.mean(), (0.846 + 37e-4) - 0.8500, 1e-12);
 }
