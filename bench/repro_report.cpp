@@ -288,10 +288,11 @@ void report_np(const std::string& dir) {
     const std::optional<CsvTable> phij = read_table(dir, "phij");
     std::printf(
         "\nFig. 5b: density of the constant-pressure runs, at gamma = 0 and each run's mean over "
-        "gamma >= 0.2, mean +- s.e. over replicas; with phij.csv, phi_J at its largest strain and "
+        "gamma >= 0.2, mean +- s.e. over replicas; with phij.csv, phi_J at its largest strain the "
+        "runs reached and "
         "the difference of the two on the same trained packings (paper: phi(gamma, P = 1e-5) ~ "
         "phi_J(gamma), tending to phi_JS ~ 0.8426):\n\n| phi_MAX | runs | phi at gamma = 0 | "
-        "phi, gamma >= 0.2 | phi_J at the largest gamma of phij.csv | phi - phi_J, paired |\n"
+        "phi, gamma >= 0.2 | phi_J(gamma) of phij.csv | phi - phi_J, paired |\n"
         "|---|---|---|---|---|---|\n");
     std::set<double> depths;
     for (double pm : np->col("phi_max")) depths.insert(pm);

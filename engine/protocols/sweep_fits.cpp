@@ -238,8 +238,18 @@ NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from,
         phij->require({"replica", "phi_max", "phi_j0", "gamma", "phi_j"});
         const auto &rep = phij->col("replica"), &ppm = phij->col("phi_max"),
                    &pj0 = phij->col("phi_j0"), &pg = phij->col("gamma"), &pv = phij->col("phi_j");
-        for (std::size_t k = 0; k < phij->rows(); ++k)
-            if (same_value(ppm[k], phi_max) && !(pg[k] <= d.phi_j_gamma)) d.phi_j_gamma = pg[k];
+        // The largest strain of phij.csv that the runs reached (else its largest).
+        double reached = 0;
+        for_each_run(np_shear, [&](std::size_t k, std::size_t e) {
+            if (same_value(pm[k], phi_max)) reached = std::max(reached, gam[e - 1] - gam[k]);
+        });
+        double largest = NAN;
+        for (std::size_t k = 0; k < phij->rows(); ++k) {
+            if (!same_value(ppm[k], phi_max)) continue;
+            if (!(pg[k] <= largest)) largest = pg[k];
+            if (pg[k] <= reached * (1 + 1e-9) && !(pg[k] <= d.phi_j_gamma)) d.phi_j_gamma = pg[k];
+        }
+        if (!std::isfinite(d.phi_j_gamma)) d.phi_j_gamma = largest;
         for (std::size_t k = 0; k < phij->rows(); ++k)
             if (same_value(ppm[k], phi_max) && same_value(pg[k], d.phi_j_gamma)) {
                 d.phi_j.add(pv[k]);

@@ -103,13 +103,13 @@ std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double ph
 // Fig. 5b: the density of the constant-pressure runs (np_shear.csv) of one phi_MAX, over
 // replicas: at the start (record 0, the trained state relaxed at the pressure) and each run's
 // mean over its records with applied strain >= late_from (the large-strain density the paper
-// compares with phi_JS). With a phij.csv, phi_J at its largest strain over its replicas, and
-// the paired difference late - phi_J over the replicas in both tables (the same replica index
-// and phi_J0: the same trained packing).
+// compares with phi_JS). With a phij.csv, phi_J at its largest strain that the runs reached
+// (else its largest) over its replicas, and the paired difference late - phi_J over the
+// replicas in both tables (the same replica index and phi_J0: the same trained packing).
 struct NpDensity {
     int runs = 0;
     MeanError start, late;
-    double phi_j_gamma = NAN;  // the largest strain of phij.csv at this phi_MAX
+    double phi_j_gamma = NAN;  // the strain of phij.csv compared
     MeanError phi_j, paired;
 };
 NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from = 0.2,

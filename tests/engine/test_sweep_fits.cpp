@@ -230,10 +230,11 @@ TEST(SweepFits, NpDensityAveragesTheStartAndTheLateRecordsPerRun) {
     EXPECT_EQ(np_density(t, 0.8415).runs, 1);
     EXPECT_EQ(d.phi_j.count(), 0);
     // phi_J(gamma) of replica 0 (same phi_J0: the same packing) and of a replica 1 trained
-    // otherwise (another phi_J0: not paired); the largest strain, 1, is the one compared.
+    // otherwise (another phi_J0: not paired); the runs reach gamma = 1, so 1 is compared, not
+    // 0.3 (and not 2, beyond the runs).
     const CsvTable phij = table(
         "replica,phi_max,phi_j0,gamma,phi_j\n0,1.2,0.846,0.3,0.849\n0,1.2,0.846,1,0.8500\n"
-        "1,1.2,0.8471,1,0.8520\n",
+        "0,1.2,0.846,2,0.8400\n1,1.2,0.8471,1,0.8520\n",
         "phij.csv");
     const NpDensity q = np_density(t, 1.2, 0.2, &phij);
     EXPECT_DOUBLE_EQ(q.phi_j_gamma, 1.0);
