@@ -326,11 +326,13 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
     return p;
 }
 
-Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
+Plot stress_map_plot(const std::vector<ShearCurve>& curves, bool jammed_fraction) {
     Plot p;
     const double pm = curves.empty() ? NAN : curves.front().phi_max;
-    p.title =
-        "Fig. 4  σ_xy(φ, γ), " + phi_max_name(pm) + " (darkest: σ_xy < 10⁻⁶ of max: unjammed)";
+    p.title = jammed_fraction ? "Fig. 4  fraction of seeds jammed (P > 10⁻⁹), " + phi_max_name(pm)
+                              : "Fig. 4  σ_xy(φ, γ), " + phi_max_name(pm) +
+                                    " (darkest: σ_xy < 10⁻⁶ of max: unjammed)";
+    const std::string column = jammed_fraction ? "jammed" : "sigma_xy";
     p.legend = LegendPos::None;
     if (curves.empty()) return p;
     // Column positions on the x axis.
@@ -362,8 +364,9 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
     double g0 = DBL_MAX, g1 = 0, zmax = 0;
     for (const auto& [x, c] : cols) {
         positive_range(c->gamma, g0, g1);
-        for (const Stat& s : c->at("sigma_xy")) zmax = std::max(zmax, s.mean);
+        for (const Stat& s : c->at(column)) zmax = std::max(zmax, s.mean);
     }
+    if (jammed_fraction) zmax = 1;  // a fraction: the full 0..1 range, whatever the data
     if (!(g1 > g0) || !(zmax > 0)) return p;
     HeatMap h;
     h.nx = 400;
@@ -372,13 +375,14 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
     h.x1 = from_s(edges.back());
     h.y0 = g0;
     h.y1 = g1;
-    h.log_z = true;
-    h.range = {zmax * 1e-6, zmax, true};
+    h.log_z = !jammed_fraction;
+    h.range = jammed_fraction ? ColorRange{0, 1, false} : ColorRange{zmax * 1e-6, zmax, true};
     h.map = ColorMap::Viridis;
-    h.label = "σ_xy (ε/σ_S²)";
+    h.label = jammed_fraction ? "fraction of seeds jammed" : "σ_xy (ε/σ_S²)";
     h.z.assign(std::size_t(h.nx) * h.ny, NAN);
+    const double floor = jammed_fraction ? 0.0 : zmax * 1e-6;
     std::vector<std::vector<double>> sig;
-    for (const auto& [x, c] : cols) sig.push_back(means(c->at("sigma_xy")));
+    for (const auto& [x, c] : cols) sig.push_back(means(c->at(column)));
     for (int ix = 0; ix < h.nx; ++ix) {
         const double xs = edges.front() + (edges.back() - edges.front()) * (ix + 0.5) / h.nx;
         std::size_t col = 0;
@@ -386,7 +390,7 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves) {
         for (int iy = 0; iy < h.ny; ++iy) {
             const double g = g0 * std::pow(g1 / g0, (iy + 0.5) / h.ny);
             const double v = interpolate(cols[col].second->gamma, sig[col], g);
-            if (std::isfinite(v)) h.z[std::size_t(iy) * h.nx + ix] = std::max(v, zmax * 1e-6);
+            if (std::isfinite(v)) h.z[std::size_t(iy) * h.nx + ix] = std::max(v, floor);
         }
     }
     p.heat_maps.push_back(std::move(h));
@@ -730,8 +734,8 @@ std::vector<Figure> build_figures(const SweepTables& t) {
     });
     group("fig2_3_4_9_shear", [&] {
         if (!t.shear) {
-            for (const char* n :
-                 {"fig2_3_shear_response", "fig4_sigma_map", "fig9a_mu", "fig9c_mu_collapse"})
+            for (const char* n : {"fig2_3_shear_response", "fig4_sigma_map", "fig4_jammed_fraction",
+                                  "fig9a_mu", "fig9c_mu_collapse"})
                 skip(n, "no shear.csv");
             return;
         }
@@ -740,8 +744,8 @@ std::vector<Figure> build_figures(const SweepTables& t) {
             return p;
         };
         for (double pm : distinct_values(*t.shear, "phi_max")) {
-            const auto curves =
-                shear_curves(*t.shear, pm, {"sigma_xy", "pressure", "energy", "phi", "mu"});
+            const auto curves = shear_curves(
+                *t.shear, pm, {"sigma_xy", "pressure", "energy", "phi", "mu", "jammed"});
             const std::string sfx = pm_suffix(pm);
             // The paper's Fig. 2 is well trained (phi_MAX = 1.2), Fig. 3 poorly (0.8415).
             const std::string n = pm < 0.85 ? "3" : "2";
@@ -751,8 +755,10 @@ std::vector<Figure> build_figures(const SweepTables& t) {
                 numbered(n + "b", shear_response_plot(curves, ShearQuantity::Pressure)));
             add("fig" + n + "c_energy" + sfx,
                 numbered(n + "c", shear_response_plot(curves, ShearQuantity::Energy)));
-            add("fig4_sigma_map" + sfx,
-                with_jamming_boundary(stress_map_plot(curves), jamming_boundaries(*t.shear, pm)));
+            const auto boundary = jamming_boundaries(*t.shear, pm);
+            add("fig4_sigma_map" + sfx, with_jamming_boundary(stress_map_plot(curves), boundary));
+            add("fig4_jammed_fraction" + sfx,
+                with_jamming_boundary(stress_map_plot(curves, true), boundary));
             add("fig9a_mu" + sfx,
                 numbered("9a", shear_response_plot(curves, ShearQuantity::Friction)));
             add("fig9c_mu_collapse" + sfx, friction_collapse_plot(curves));

@@ -41,8 +41,11 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
 // Fig. 4: sigma_xy colour map over (phi, gamma) for one phi_MAX (log gamma). x is the curves'
 // mean "phi" column when they carry it, else dphi (log dphi when every dphi is positive). Each
 // column is a seed-averaged shear curve drawn over the half-way span to its neighbours;
-// sigma_xy below 1e-6 of the maximum (unjammed) takes the bottom colour.
-Plot stress_map_plot(const std::vector<ShearCurve>& curves);
+// sigma_xy below 1e-6 of the maximum (unjammed) takes the bottom colour. With jammed_fraction
+// the colour is instead the fraction of seeds jammed (the curves' "jammed" column, 0..1): the
+// seed mean of sigma_xy is bright wherever one seed is jammed, this shows how many are, which
+// is what tells shear melting from a flicker.
+Plot stress_map_plot(const std::vector<ShearCurve>& curves, bool jammed_fraction = false);
 // The map with its boundary (jamming_boundaries of the same phi_MAX): at each dphi where most
 // runs (more than half) change state, a marker at the mean phi and the log-mean strain of the
 // change, with a bar of x/ its standard error. A plot without a heat map is returned as it is.

@@ -152,12 +152,15 @@ ShearCurve average_runs(const Table& t, const std::vector<std::vector<std::size_
     }
     for (const std::string& name : columns) {
         std::vector<Stat>& out = c.values[name];
-        const bool mu = name == "mu";
-        const std::vector<double>& v = t.col(mu ? "sigma_xy" : name);
+        const bool mu = name == "mu", jammed = name == "jammed";
+        const std::vector<double>& v = t.col(mu ? "sigma_xy" : jammed ? "pressure" : name);
         const std::vector<double>* p = mu ? &t.col("pressure") : nullptr;
         for (std::size_t s = 0; s < steps; ++s) {
             g.clear();
-            for (const auto& r : runs) g.push_back(mu ? v[r[s]] / (*p)[r[s]] : v[r[s]]);
+            for (const auto& r : runs)
+                g.push_back(mu       ? v[r[s]] / (*p)[r[s]]
+                            : jammed ? double(v[r[s]] > kJammedFloor)
+                                     : v[r[s]]);
             out.push_back(mean_and_error(g));
         }
     }
@@ -181,7 +184,8 @@ std::vector<std::vector<std::size_t>> split_runs(const Table& t,
 std::vector<ShearCurve> shear_curves(const Table& t, double phi_max,
                                      const std::vector<std::string>& columns) {
     t.require({"replica", "phi_max", "dphi", "step", "gamma"});
-    for (const std::string& c : columns) t.require({c == "mu" ? "sigma_xy" : c});
+    for (const std::string& c : columns)
+        t.require({c == "mu" ? "sigma_xy" : c == "jammed" ? "pressure" : c});
     const auto &pm = t.col("phi_max"), &dp = t.col("dphi");
     std::vector<ShearCurve> out;
     for (double dphi : distinct_values(t, "dphi")) {

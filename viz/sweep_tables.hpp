@@ -65,7 +65,8 @@ struct ShearCurve {
     const std::vector<Stat>& at(const std::string& column) const;
 };
 // shear.csv, grouped by dphi at one phi_MAX, in increasing dphi. `columns` are averaged
-// (a column named "mu" is sigma_xy / pressure per replica and step).
+// (a column named "mu" is sigma_xy / pressure per replica and step, one named "jammed" 1 where
+// the pressure is above kJammedFloor and 0 elsewhere: its mean is the fraction jammed).
 std::vector<ShearCurve> shear_curves(const Table& shear, double phi_max,
                                      const std::vector<std::string>& columns = {
                                          "sigma_xy", "pressure", "energy"});

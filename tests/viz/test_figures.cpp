@@ -189,6 +189,33 @@ TEST(SweepTables, ShearCurvesStartAtZeroAppliedStrain) {
     EXPECT_NE(input_error([&] { curves.front().at("z"); }), "");
 }
 
+TEST(SweepTables, JammedColumnIsTheFractionOfReplicasAbovePressureFloor) {
+    // Two replicas of one run: replica 0 jammed at steps 1 and 2, replica 1 at step 2 only
+    // (P = 1e-12 at step 1 is below kJammedFloor).
+    std::istringstream in(
+        "replica,phi_max,dphi,step,gamma,pressure,sigma_xy\n"
+        "0,1.2,-1e-3,0,0.5,0,0\n0,1.2,-1e-3,1,0.501,1e-5,1e-6\n0,1.2,-1e-3,2,0.502,2e-5,2e-6\n"
+        "1,1.2,-1e-3,0,0.1,0,0\n1,1.2,-1e-3,1,0.101,1e-12,0\n1,1.2,-1e-3,2,0.102,3e-5,3e-6\n");
+    const Table t = Table::parse(in, "shear.csv");
+    const auto curves = shear_curves(t, 1.2, {"jammed"});
+    ASSERT_EQ(curves.size(), 1u);
+    const std::vector<Stat>& j = curves[0].at("jammed");
+    ASSERT_EQ(j.size(), 3u);
+    EXPECT_DOUBLE_EQ(j[0].mean, 0.0);
+    EXPECT_DOUBLE_EQ(j[1].mean, 0.5);
+    EXPECT_DOUBLE_EQ(j[2].mean, 1.0);
+    // The map of it: linear 0..1, whatever the data's range.
+    const Plot m = stress_map_plot(curves, true);
+    ASSERT_EQ(m.heat_maps.size(), 1u);
+    EXPECT_FALSE(m.heat_maps[0].log_z);
+    EXPECT_DOUBLE_EQ(m.heat_maps[0].range.lo, 0.0);
+    EXPECT_DOUBLE_EQ(m.heat_maps[0].range.hi, 1.0);
+    for (double z : m.heat_maps[0].z)
+        if (std::isfinite(z)) {
+            EXPECT_TRUE(z >= 0 && z <= 1) << z;
+        }
+}
+
 TEST(Figures, BuildersGiveOneSeriesPerGroupAndAxesHoldTheData) {
     const SweepTables t = load_sweep_tables(kSweep);
     ASSERT_TRUE(t.training && t.shear && t.phij && t.np_shear);
