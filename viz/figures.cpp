@@ -473,7 +473,7 @@ Plot np_phi_gamma_plot(const std::vector<ShearCurve>& curves) {
     p.title = "Fig. 5b  φ(γ) at constant pressure P = " + sci(pressure);
     p.x = {"γ (applied strain)", true};
     p.y = {"φ(γ, P)"};
-    p.legend = LegendPos::BottomRight;
+    p.legend = LegendPos::Auto;
     double g0 = DBL_MAX, g1 = 0;
     for (const ShearCurve& c : curves) positive_range(c.gamma, g0, g1);
     if (!(g1 > g0)) g0 = 1e-3, g1 = 1;
