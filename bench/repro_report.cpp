@@ -276,12 +276,8 @@ std::optional<CsvTable> read_table(const std::string& dir, const std::string& na
     }
 }
 
-// Issue 14: from the shear records, the shear-hardening exponents of P and U (paper, Figs. 2b,
-// 2c: P ~ gamma^1.5, U ~ gamma^3) in the strain window [g_lo, g_hi], per replica then averaged;
-// with phij.csv, the Fig. 8 collapse fits P = P0 (phi - phi_J(gamma))^a over every gamma and
-// sigma_xy = sigma_0 (phi - phi_J(gamma))^b over gamma >= 0.01 (the figure's points and fit).
 // Fig. 5b: phi(gamma, P) of the constant-pressure runs, at the start and over gamma >= 0.2,
-// beside phi_J(gamma) at the largest strain of phij.csv when the sweep has both.
+// beside phi_J(gamma) of phij.csv (np_density picks the strain) when the sweep has both.
 void report_np(const std::string& dir) {
     const std::optional<CsvTable> np = read_table(dir, "np_shear");
     if (!np) return;
@@ -305,7 +301,11 @@ void report_np(const std::string& dir) {
     for (double pm : depths) {
         const NpDensity d = np_density(*np, pm, 0.2, phij ? &*phij : nullptr);
         std::string pj = cell(d.phi_j, "%.5f +- %.5f (%d replicas)");
-        if (d.phi_j.count() > 0) pj += " at gamma = " + std::to_string(d.phi_j_gamma).substr(0, 5);
+        if (d.phi_j.count() > 0) {
+            char at[32];
+            std::snprintf(at, sizeof at, " at gamma = %g", d.phi_j_gamma);
+            pj += at;
+        }
         const std::string late =
             d.late.count() > 0 ? cell(d.late, "%.5f +- %.5f") : "n/a (no record at gamma >= 0.2)";
         std::printf("| %.4f | %d | %.5f +- %.5f | %s | %s | %s |\n", pm, d.runs, d.start.mean(),
@@ -314,6 +314,10 @@ void report_np(const std::string& dir) {
     }
 }
 
+// Issue 14: from the shear records, the shear-hardening exponents of P and U (paper, Figs. 2b,
+// 2c: P ~ gamma^1.5, U ~ gamma^3) in the strain window [g_lo, g_hi], per replica then averaged;
+// with phij.csv, the Fig. 8 collapse fits P = P0 (phi - phi_J(gamma))^a over every gamma and
+// sigma_xy = sigma_0 (phi - phi_J(gamma))^b over gamma >= 0.01 (the figure's points and fit).
 void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     const std::optional<CsvTable> shear = read_table(dir, "shear");
     if (!shear) return;
@@ -337,13 +341,13 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     // Fig. 4: where each state jams (or melts) under shear, and its large-strain state.
     std::printf(
         "\nFig. 4 boundaries: the first applied strain from which a run's state is not as it "
-        "started (jammed: P > %g) for 5 records or more, log-mean over the runs that change, x/ "
+        "started (jammed: P > %g) for %d records or more, log-mean over the runs that change, x/ "
         "its standard error; "
         "and the fraction of a run's records at gamma >= 0.2 that are jammed, mean +- s.e. "
         "(paper, Fig. 4: below phi_J0 a trained packing jams under shear, below phi_JS a poorly "
         "trained one melts):\n\n| phi_MAX | dphi | phi | starts | runs (changed) | changes at "
         "gamma | jammed at gamma >= 0.2 |\n|---|---|---|---|---|---|---|\n",
-        kJammedFloor);
+        kJammedFloor, kChangePersist);
     for (double pm : depths)
         for (const JammingBoundary& b : jamming_boundaries(*shear, pm)) {
             const MeanError& l = b.log10_strain;

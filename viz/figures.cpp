@@ -412,7 +412,8 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves, bool jammed_fraction
 Plot with_jamming_boundary(Plot map, const std::vector<JammingBoundary>& boundaries) {
     if (map.heat_maps.empty()) return map;
     const Rgba red{235, 45, 45, 255};
-    Series pts = line("jams / melts (≥ 5 records)", red, SeriesStyle::Scatter);
+    Series pts = line("jams / melts (≥ " + std::to_string(kChangePersist) + " records)", red,
+                      SeriesStyle::Scatter);
     pts.marker_px = 6;
     Series bars = line("", red);
     bars.line_px = 2.f;
@@ -676,6 +677,12 @@ long drawable_points(const Plot& p) {
     return n;
 }
 
+// A figure of the plot, or its reason to be skipped when no point lands on the axes.
+Figure figure_of(std::string name, Plot p, const std::string& why_empty) {
+    if (drawable_points(p) == 0) return {std::move(name), std::nullopt, why_empty};
+    return {std::move(name), std::move(p), ""};
+}
+
 std::string pm_suffix(double pm) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "_phimax%g", pm);
@@ -688,10 +695,7 @@ std::vector<Figure> build_figures(const SweepTables& t) {
     std::vector<Figure> out;
     auto add = [&](std::string name, Plot p, std::string why_empty = "") {
         if (why_empty.empty()) why_empty = "no data point lands on the axes";
-        if (drawable_points(p) == 0)
-            out.push_back({std::move(name), std::nullopt, why_empty});
-        else
-            out.push_back({std::move(name), std::move(p), ""});
+        out.push_back(figure_of(std::move(name), std::move(p), why_empty));
     };
     auto skip = [&](std::string name, const std::string& why) {
         out.push_back({std::move(name), std::nullopt, why + " in " + t.dir});
@@ -791,17 +795,14 @@ std::vector<Figure> build_figures(const SweepTables& t) {
 }
 
 std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables) {
-    std::vector<Figure> out;
-    auto add = [&](std::string name, Plot p, const std::string& why_empty) {
-        if (drawable_points(p) == 0)
-            out.push_back({std::move(name), std::nullopt, why_empty});
-        else
-            out.push_back({std::move(name), std::move(p), ""});
-    };
-    add("fig1b_phi_j0_depths", phi_j0_depths_plot(tables), "no replica jammed in any table");
     const std::string no_yield = "no positive yield_stress in any table (sweeps without shear?)";
-    add("fig7a_yield_phi_j0_depths", yield_stress_plot(tables, false), no_yield);
-    add("fig7b_yield_phi_js_depths", yield_stress_plot(tables, true), no_yield + " or no φ > φ_JS");
+    std::vector<Figure> out;
+    out.push_back(figure_of("fig1b_phi_j0_depths", phi_j0_depths_plot(tables),
+                            "no replica jammed in any table"));
+    out.push_back(
+        figure_of("fig7a_yield_phi_j0_depths", yield_stress_plot(tables, false), no_yield));
+    out.push_back(figure_of("fig7b_yield_phi_js_depths", yield_stress_plot(tables, true),
+                            no_yield + " or no φ > φ_JS"));
     return out;
 }
 

@@ -232,8 +232,8 @@ NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from,
     const auto &pm = np_shear.col("phi_max"), &gam = np_shear.col("gamma"),
                &ph = np_shear.col("phi");
     NpDensity d;
-    // (replica, phi_J0) -> phi_J at the largest strain of phij.csv.
-    std::map<std::pair<long, double>, double> pj;
+    // replica -> (its phi_J0, phi_J at the strain compared).
+    std::map<long, std::pair<double, double>> pj;
     if (phij) {
         phij->require({"replica", "phi_max", "phi_j0", "gamma", "phi_j"});
         const auto &rep = phij->col("replica"), &ppm = phij->col("phi_max"),
@@ -253,7 +253,7 @@ NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from,
         for (std::size_t k = 0; k < phij->rows(); ++k)
             if (same_value(ppm[k], phi_max) && same_value(pg[k], d.phi_j_gamma)) {
                 d.phi_j.add(pv[k]);
-                pj[{long(rep[k]), pj0[k]}] = pv[k];
+                pj[long(rep[k])] = {pj0[k], pv[k]};
             }
     }
     const bool pairable = phij && np_shear.has("replica") && np_shear.has("phi_j0");
@@ -267,10 +267,9 @@ NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from,
         if (late.count() == 0) return;
         d.late.add(late.mean());
         if (!pairable) return;
-        const long rep = long(np_shear.col("replica")[k]);
-        const double j0 = np_shear.col("phi_j0")[k];
-        for (const auto& [key, v] : pj)
-            if (key.first == rep && same_value(key.second, j0)) d.paired.add(late.mean() - v);
+        const auto it = pj.find(long(np_shear.col("replica")[k]));
+        if (it != pj.end() && same_value(it->second.first, np_shear.col("phi_j0")[k]))
+            d.paired.add(late.mean() - it->second.second);
     });
     return d;
 }

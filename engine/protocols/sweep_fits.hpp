@@ -89,6 +89,7 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
 // schedule spans decades), over the runs that change; a run that never changes leaves it out.
 //   Shear jamming (phi_MAX = 1.2, phi < phi_J0): starts unjammed, jams at the strain, late ~ 1.
 //   Shear melting (phi_MAX = 0.8415, phi < phi_JS): starts jammed, unjams, late ~ 0.
+inline constexpr int kChangePersist = 5;  // records a change must last to count
 struct JammingBoundary {
     double dphi = 0;
     bool starts_jammed = false;
@@ -98,7 +99,8 @@ struct JammingBoundary {
     MeanError late_jammed;   // per run: jammed fraction of the records at strain >= late_from
 };
 std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double phi_max,
-                                                double late_from = 0.2, int persist = 5);
+                                                double late_from = 0.2,
+                                                int persist = kChangePersist);
 
 // Fig. 5b: the density of the constant-pressure runs (np_shear.csv) of one phi_MAX, over
 // replicas: at the start (record 0, the trained state relaxed at the pressure) and each run's
