@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
+
+#include <zlib.h>
 
 #include "engine/errors.hpp"
 
@@ -49,7 +52,37 @@ double to_number(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// The whole of a gzip file, decompressed. A truncated or corrupt file is an error, not a
+// shorter table.
+std::string read_gzip(const std::string& path) {
+    gzFile f = gzopen(path.c_str(), "rb");
+    if (!f) throw InputError(path + ": cannot open the table");
+    std::string out;
+    char buf[1 << 16];
+    int n = 0;
+    while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+    int err = Z_OK;
+    const std::string why = n < 0 ? gzerror(f, &err) : "";
+    const int closed = gzclose(f);
+    if (n < 0 || closed != Z_OK)
+        throw InputError(path + ": not a readable gzip table" +
+                         (why.empty() ? "" : " (" + why + ")"));
+    return out;
+}
+
+}  // namespace
+
 CsvTable CsvTable::read(const std::string& path) {
+    if (ends_with(path, ".gz")) {
+        std::istringstream in(read_gzip(path));
+        return parse(in, path);
+    }
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open the table");
     return parse(in, path);

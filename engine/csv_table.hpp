@@ -15,7 +15,8 @@ namespace jam {
 // "nan", empty or non-numeric cells) and as text. Quoted cells may hold commas.
 class CsvTable {
   public:
-    // Throws InputError naming the path when the file cannot be read or is malformed.
+    // Throws InputError naming the path when the file cannot be read or is malformed. A path
+    // ending in ".gz" is read through zlib (the kept tables in docs/data are gzipped).
     static CsvTable read(const std::string& path);
     // `source` names the stream in error messages.
     static CsvTable parse(std::istream& in, const std::string& source);

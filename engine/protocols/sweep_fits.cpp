@@ -32,6 +32,8 @@ std::string sweep_table_file(const std::string& dir, const std::string& name) {
     namespace fs = std::filesystem;
     const fs::path final_table = fs::path(dir) / (name + ".csv");
     if (fs::exists(final_table)) return final_table.string();
+    const fs::path kept = fs::path(dir) / (name + ".csv.gz");  // as docs/data keeps large tables
+    if (fs::exists(kept)) return kept.string();
     const fs::path partial =
         fs::path(dir) / (name == "replicas" ? std::string("partial.csv") : "partial_" + name + ".csv");
     std::error_code ec;

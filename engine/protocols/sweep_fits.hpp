@@ -19,9 +19,10 @@
 namespace jam {
 
 // The file of a sweep table in dir (name: "replicas", "shear", "phij", "np_shear", ...): NAME.csv,
-// or else, while a sweep runs or after it was cut short, its partial table (partial.csv for the
-// replicas, partial_NAME.csv for the others) unless it is empty (no replica finished yet); ""
-// when there is neither.
+// or NAME.csv.gz (how docs/data keeps the large ones; CsvTable::read reads it), or else, while a
+// sweep runs or after it was cut short, its partial table (partial.csv for the replicas,
+// partial_NAME.csv for the others) unless it is empty (no replica finished yet); "" when there
+// is none.
 std::string sweep_table_file(const std::string& dir, const std::string& name);
 
 // Equal within a relative 1e-9 (table values such as phi_MAX and dphi, written and read back).

@@ -1,10 +1,13 @@
 #!/bin/bash
-# Joins the partial tables of sweep directories (header once) into kept tables: replicas.csv,
-# phij.csv and shear.csv.gz, here or in the directory given with --into. The phi_MAX = 1.2
-# gamma = 1 ensemble ran in two directories (seeds 0-1 before progress files existed, the rest
-# resumable); the phi_MAX = 0.8415 one in one:
-#   docs/data/n1156_shear_g1/join.sh /work/runs/shear12 /work/runs/shear12b
-#   docs/data/n1156_shear_g1/join.sh --into docs/data/n1156_shear08_g1 /work/runs/shear08
+# Joins sweep tables (header once) into kept tables: replicas.csv, phij.csv, shear.csv.gz and
+# np_shear.csv.gz, here or in the directory given with --into. A source is a sweep directory
+# (its partial tables, or its final ones) or a kept directory like this one (which is how a new
+# sweep's seeds are added to the kept ones: the sweep directories of earlier sessions are gone).
+# A replica id found in two sources is refused: run the new seeds with --skip on the kept
+# replicas.csv, so that their ids follow on. Nothing is written unless every table joins.
+#   docs/data/n1156_shear_g1/join.sh docs/data/n1156_shear_g1 /work/runs/shear12c
+#   docs/data/n1156_shear_g1/join.sh --into docs/data/n1156_shear08_g1 \
+#       docs/data/n1156_shear08_g1 /work/runs/shear08
 set -euo pipefail
 out=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 if [ "${1:-}" = --into ]; then
@@ -12,19 +15,54 @@ if [ "${1:-}" = --into ]; then
   out=$(cd "$2" && pwd)
   shift 2
 fi
-[ $# -ge 1 ] || { echo "usage: join.sh [--into DIR] SWEEPDIR..." >&2; exit 2; }
-for pair in ":replicas.csv" "_phij:phij.csv" "_shear:shear.csv"; do
-  part=${pair%%:*} name=${pair#*:}
-  tmp=$(mktemp)
+[ $# -ge 1 ] || { echo "usage: join.sh [--into DIR] SOURCEDIR..." >&2; exit 2; }
+for d in "$@"; do [ -d "$d" ] || { echo "join.sh: $d: not a directory" >&2; exit 2; }; done
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# The table NAME of a source directory on stdout: its partial table, else its final one (plain
+# or gzipped); nothing if it has neither.
+table_of() {
+  local d=$1 name=$2 partial
+  if [ "$name" = replicas ]; then partial=$d/partial.csv; else partial=$d/partial_$name.csv; fi
+  if [ -s "$partial" ]; then cat "$partial"
+  elif [ -s "$d/$name.csv" ]; then cat "$d/$name.csv"
+  elif [ -s "$d/$name.csv.gz" ]; then gzip -dc "$d/$name.csv.gz"
+  fi
+}
+
+for name in replicas phij shear np_shear; do
   first=1
+  : > "$work/ids_$name"
   for d in "$@"; do
-    f="$d/partial$part.csv"
-    [ -s "$f" ] || continue
-    if [ $first = 1 ]; then head -1 "$f" > "$tmp"; first=0; fi
-    tail -n +2 "$f" >> "$tmp"
+    table_of "$d" "$name" > "$work/part"
+    [ -s "$work/part" ] || continue
+    if [ $first = 1 ]; then head -1 "$work/part" > "$work/$name.csv"; first=0
+    elif ! cmp -s <(head -1 "$work/part") <(head -1 "$work/$name.csv"); then
+      echo "join.sh: $d: its $name table has other columns than the first source's" >&2; exit 1
+    fi
+    # A resumed sweep repeats the header inside its partial table: drop every header line.
+    header=$(head -1 "$work/part")
+    tail -n +2 "$work/part" | grep -vxF -- "$header" > "$work/rows" || true
+    cut -d, -f1 "$work/rows" | sort -u > "$work/ids"
+    dup=$(comm -12 "$work/ids" "$work/ids_$name" | head -3 | tr '\n' ' ')
+    if [ -n "$dup" ]; then
+      echo "join.sh: $d: replica ids ${dup}of its $name table are already in an earlier source" >&2
+      exit 1
+    fi
+    sort -u "$work/ids" "$work/ids_$name" -o "$work/ids_$name"
+    cat "$work/rows" >> "$work/$name.csv"
   done
-  if [ $first = 1 ]; then rm -f "$tmp"; continue; fi  # no sweep wrote this table
-  sed -E 's/,""$/,/' "$tmp" > "$out/$name"   # an empty failure cell, as the other kept tables
-  rm -f "$tmp"
+  [ $first = 0 ] || continue  # no source has this table
+  sed -i -E 's/,""$/,/' "$work/$name.csv"  # an empty failure cell, as the other kept tables
 done
-if [ -f "$out/shear.csv" ]; then gzip -f -9 "$out/shear.csv"; fi
+
+for name in replicas phij; do
+  [ -f "$work/$name.csv" ] && cp "$work/$name.csv" "$out/$name.csv.new"
+done
+for name in shear np_shear; do
+  [ -f "$work/$name.csv" ] && gzip -9 -c "$work/$name.csv" > "$out/$name.csv.gz.new"
+done
+for f in "$out"/*.new; do [ -e "$f" ] && mv "$f" "${f%.new}"; done
+echo "join.sh: joined $# source(s) into $out"
