@@ -383,19 +383,31 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     std::printf(
         "\nFig. 8 collapse: P and sigma_xy at strain gamma against phi - phi_J(gamma) (seed means "
         "per (gamma, dphi); paper: P0 = 0.3885, exponent 1.05; sigma_0 = 0.0203, exponent 1.01 "
-        "for gamma >= 0.01):\n\n| phi_MAX | quantity | points (gammas) | prefactor | exponent |\n"
-        "|---|---|---|---|---|\n");
+        "for gamma >= 0.01). Beside the fit over every strain, the near-isotropic states "
+        "(gamma <= 0.01) and the shear-jammed ones (gamma >= 0.1) alone: one law holds for both "
+        "only if their fits agree:\n\n"
+        "| phi_MAX | quantity | strains | points (gammas) | prefactor | exponent |\n"
+        "|---|---|---|---|---|---|\n");
+    struct Window {
+        const char* name;
+        double lo, hi;
+    };
+    const Window windows[] = {
+        {"all", 0, INFINITY}, {"<= 0.01", 0, 0.01}, {">= 0.1", 0.1, INFINITY}};
     for (double pm : depths)
-        for (const bool sigma : {false, true}) {
-            const JammingDistanceFit j = jamming_distance_fit(*shear, *phij, pm, sigma);
-            const PowerFit& f = j.fit;
-            if (f.points < 3) continue;  // two points always fit exactly
-            std::printf("| %.4f | %s | %d (%d) | %.4g +- %.0f%% (jackknife %.0f%%) | %.3f +- %.3f "
-                        "(jackknife %.3f, %d replicas) |\n",
-                        pm, sigma ? "sigma_xy" : "P", f.points, j.strains, f.prefactor,
-                        100 * f.prefactor_rel_err, 100 * j.prefactor_rel_jackknife, f.exponent,
-                        f.exponent_err, j.exponent_jackknife, j.replicas);
-        }
+        for (const bool sigma : {false, true})
+            for (const Window& w : windows) {
+                const JammingDistanceFit j =
+                    jamming_distance_fit(*shear, *phij, pm, sigma, w.lo, w.hi);
+                const PowerFit& f = j.fit;
+                if (f.points < 3) continue;  // two points always fit exactly
+                std::printf(
+                    "| %.4f | %s | %s | %d (%d) | %.4g +- %.0f%% (jackknife %.0f%%) | "
+                    "%.3f +- %.3f (jackknife %.3f, %d replicas) |\n",
+                    pm, sigma ? "sigma_xy" : "P", w.name, f.points, j.strains, f.prefactor,
+                    100 * f.prefactor_rel_err, 100 * j.prefactor_rel_jackknife, f.exponent,
+                    f.exponent_err, j.exponent_jackknife, j.replicas);
+            }
 }
 
 }  // namespace

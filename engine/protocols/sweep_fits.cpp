@@ -92,7 +92,11 @@ std::vector<JammingDistancePoint> jamming_distance_points(const CsvTable& shear,
             y.push_back(yv[r]);
         }
         for (const auto& [gq, phi_j] : it->second) {
-            const double yq = gq == 0 ? y.front() : interpolate(g, y, gq);
+            double yq = gq == 0 ? y.front() : interpolate(g, y, gq);
+            // The run's last record at the probe's strain up to round-off (both end at gamma = 1).
+            if (std::isnan(yq) && same_value(gq, g.back())) yq = y.back();
+            // A strain the run did not reach gives no point: x and y must average the same seeds.
+            if (!std::isfinite(yq)) continue;
             const double key = snap_to(gammas, gq);
             JammingDistancePoint& p = acc[{key, dp[k]}];
             p.gamma = key;
@@ -111,14 +115,23 @@ bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma) {
     return p.x.mean() > 0 && p.y.mean() > kJammedFloor;
 }
 
-JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij,
-                                        double phi_max, bool sigma) {
+namespace {
+
+// lo <= v <= hi, the ends within round-off (a probe's strain 0.010000000000000012 is 0.01).
+bool in_window(double v, double lo, double hi) {
+    return (v >= lo || same_value(v, lo)) && (v <= hi || same_value(v, hi));
+}
+
+}  // namespace
+
+JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij, double phi_max,
+                                        bool sigma, double gamma_lo, double gamma_hi) {
     std::vector<double> strains;
     auto fit = [&](long leave_out) {
         std::vector<double> x, y;
         for (const JammingDistancePoint& q :
              jamming_distance_points(shear, phij, phi_max, sigma, leave_out))
-            if (in_jamming_distance_fit(q, sigma)) {
+            if (in_jamming_distance_fit(q, sigma) && in_window(q.gamma, gamma_lo, gamma_hi)) {
                 x.push_back(q.x.mean()), y.push_back(q.y.mean());
                 if (leave_out < 0) snap_to(strains, q.gamma);
             }

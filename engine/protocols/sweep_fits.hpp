@@ -63,8 +63,11 @@ struct JammingDistanceFit {
     int replicas = 0;                                   // in the jackknife
     double exponent_jackknife = NAN, prefactor_rel_jackknife = NAN;  // standard errors
 };
-JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij,
-                                        double phi_max, bool sigma);
+// gamma_lo <= gamma <= gamma_hi narrows the fit to those strains (the near-isotropic states
+// against the shear-jammed ones: does one law hold for both?).
+JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij, double phi_max,
+                                        bool sigma, double gamma_lo = 0,
+                                        double gamma_hi = INFINITY);
 
 // The exponent a of column = A gamma^a fitted per run (replica, dphi) of one phi_MAX over the
 // records with lo <= x <= hi and a value above kJammedFloor (at least 3 of them), where x is the

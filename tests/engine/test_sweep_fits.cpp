@@ -97,6 +97,28 @@ TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStra
 
 // The jackknife over replicas of the Fig. 8 fit: replicas that are copies of one another leave
 // every leave-one-out fit equal to the whole fit (no spread); fewer than 3 replicas give none.
+// Both legs end at gamma = 1, but not to the last bit: a probe strain a round-off past the run's
+// last record takes that record. A strain the run never reached is no point: before, its
+// distance entered x while the NaN stress was skipped, so x and y averaged different seeds.
+TEST(SweepFits, JammingDistancePointsTakeTheLastRecordAndSkipStrainsARunNeverReached) {
+    std::ostringstream os;
+    os << kShearHeader;
+    add_run(os, 0, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);  // records to gamma = 1
+    add_run(os, 1, 1.2, 1e-3, 0.849, 4.0, 5.0, 0.0);
+    const CsvTable shear = table(os.str(), "shear.csv");
+    const CsvTable phij = table(
+        "replica,phi_max,gamma,phi_j\n0,1.2,1.0000000000000022,0.845\n1,1.2,0.99999999999999722,"
+        "0.844\n1,1.2,2,0.843\n",
+        "phij.csv");
+    const auto pts = jamming_distance_points(shear, phij, 1.2, false);
+    ASSERT_EQ(pts.size(), 1u);  // gamma = 1; gamma = 2 lies beyond replica 1's run
+    EXPECT_NEAR(pts[0].gamma, 1.0, 1e-12);
+    ASSERT_EQ(pts[0].x.count(), 2);
+    ASSERT_EQ(pts[0].y.count(), 2);
+    EXPECT_NEAR(pts[0].x.mean(), 0.5 * ((0.847 - 0.845) + (0.849 - 0.844)), 1e-12);
+    EXPECT_NEAR(pts[0].y.mean(), 0.5 * (2.0 + 4.0), 1e-12);  // P = a_p gamma^1.5 at gamma = 1
+}
+
 TEST(SweepFits, JammingDistanceFitJackknifesOverReplicas) {
     std::ostringstream os, pj;
     os << kShearHeader;
@@ -116,6 +138,29 @@ TEST(SweepFits, JammingDistanceFitJackknifesOverReplicas) {
     const CsvTable two = table("replica,phi_max,gamma,phi_j\n0,1.2,0.1,0.8455\n1,1.2,0.1,0.8455\n"
                                "0,1.2,0.3,0.8455\n1,1.2,0.3,0.8455\n", "phij.csv");
     EXPECT_TRUE(std::isnan(jamming_distance_fit(shear, two, 1.2, false).exponent_jackknife));
+}
+
+// A strain window fits only the points at those strains; its ends hold probe strains up to
+// round-off. At one strain the two dphi give P ratio 9/2 at distances 0.0105 and 0.0015.
+TEST(SweepFits, JammingDistanceFitInAStrainWindow) {
+    std::ostringstream os, pj;
+    os << kShearHeader;
+    pj << "replica,phi_max,gamma,phi_j\n";
+    for (int r = 0; r < 3; ++r) {
+        add_run(os, r, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
+        add_run(os, r, 1.2, 1e-2, 0.856, 9.0, 5.0, 0.0);
+        for (const char* g : {"0.010000000000000012", "0.1", "0.3"})
+            pj << r << ",1.2," << g << ",0.8455\n";
+    }
+    const CsvTable shear = table(os.str(), "shear.csv"), phij = table(pj.str(), "phij.csv");
+    const JammingDistanceFit early = jamming_distance_fit(shear, phij, 1.2, false, 0, 0.01);
+    EXPECT_EQ(early.fit.points, 2);
+    EXPECT_EQ(early.strains, 1);
+    EXPECT_NEAR(early.fit.exponent, std::log(4.5) / std::log(7.0), 1e-9);
+    const JammingDistanceFit late = jamming_distance_fit(shear, phij, 1.2, false, 0.1);
+    EXPECT_EQ(late.fit.points, 4);
+    EXPECT_EQ(late.strains, 2);
+    EXPECT_EQ(jamming_distance_fit(shear, phij, 1.2, false, 0.5).fit.points, 0);
 }
 
 TEST(SweepFits, InterpolateIsLogLogInsideAndNaNOutside) {
