@@ -326,7 +326,8 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     for (double pm : shear->col("phi_max")) depths.insert(pm);
     std::printf(
         "\nShear hardening: exponent a of P = A gamma^a and of U = C gamma^a fitted per seed over "
-        "%g <= gamma <= %g (records with P or U > 1e-9), mean +- s.e. over seeds (paper, Figs. "
+        "%g <= gamma <= %g (jammed records: P > 1e-9, for U too), mean +- s.e. over seeds (paper, "
+        "Figs. "
         "2b and 2c: 1.5 and 3):\n\n| phi_MAX | dphi | seeds fitted / runs | a (P) | a (U) |\n"
         "|---|---|---|---|---|\n",
         g_lo, g_hi);

@@ -175,12 +175,11 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
                                              const std::string& column, double lo, double hi,
                                              bool per_dphi) {
     const bool mu = column == "mu";
-    shear.require({"phi_max", "dphi", "step", "gamma"});
-    shear.require(mu ? std::vector<std::string>{"sigma_xy", "pressure"}
-                     : std::vector<std::string>{column});
-    const auto &pm = shear.col("phi_max"), &dp = shear.col("dphi"), &gam = shear.col("gamma");
+    shear.require({"phi_max", "dphi", "step", "gamma", "pressure"});
+    if (!mu) shear.require({column});
+    const auto &pm = shear.col("phi_max"), &dp = shear.col("dphi"), &gam = shear.col("gamma"),
+               &pv = shear.col("pressure");
     const std::vector<double>& yv = shear.col(mu ? "sigma_xy" : column);
-    const std::vector<double>* pv = mu ? &shear.col("pressure") : nullptr;
     std::map<double, StrainExponent> by;
     for_each_run(shear, [&](std::size_t k, std::size_t e) {
         if (!same_value(pm[k], phi_max) || (per_dphi && !(dp[k] > 0))) return;
@@ -190,9 +189,11 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
         std::vector<double> x, y;
         for (std::size_t r = k; r < e; ++r) {
             const double g = gam[r] - gam[k], xr = per_dphi ? g / dp[k] : g;
-            if (mu && !(((*pv)[r]) > kJammedFloor)) continue;
-            const double v = mu ? yv[r] / (*pv)[r] : yv[r];
-            if (xr >= lo && xr <= hi && v > (mu ? 0.0 : kJammedFloor)) x.push_back(g), y.push_back(v);
+            // Jammed records only, judged by P for every column: kJammedFloor is a stress, and
+            // U ~ 24 P^2 here, so a floor on U itself would drop jammed records up to P ~ 6e-6.
+            if (!(pv[r] > kJammedFloor)) continue;
+            const double v = mu ? yv[r] / pv[r] : yv[r];
+            if (xr >= lo && xr <= hi && v > 0) x.push_back(g), y.push_back(v);
         }
         if (x.size() < 3) return;
         h.exponent.add(fit_power_law(x, y).exponent);

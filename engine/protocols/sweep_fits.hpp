@@ -70,9 +70,10 @@ JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& p
                                         double gamma_hi = INFINITY);
 
 // The exponent a of column = A gamma^a fitted per run (replica, dphi) of one phi_MAX over the
-// records with lo <= x <= hi and a value above kJammedFloor (at least 3 of them), where x is the
-// applied strain gamma - gamma_0, or with `per_dphi` gamma / dphi (Fig. 9c's scaled strain; runs
-// with dphi > 0 only), then averaged over the runs at each dphi. Column "mu" is sigma_xy / P.
+// jammed records (P above kJammedFloor, whatever the column) with lo <= x <= hi and a positive
+// value (at least 3 of them), where x is the applied strain gamma - gamma_0, or with `per_dphi`
+// gamma / dphi (Fig. 9c's scaled strain; runs with dphi > 0 only), then averaged over the runs
+// at each dphi. Column "mu" is sigma_xy / P.
 //   Figs. 2b, 2c: the shear-hardening exponents of "pressure" and "energy" (paper 1.5 and 3);
 //   Fig. 9: mu's elastic (paper 1) and softening (paper 1/2) exponents, in windows of gamma/dphi.
 struct StrainExponent {

@@ -65,6 +65,22 @@ TEST(SweepFits, StrainExponentsArePerSeedFitsInTheWindow) {
     EXPECT_EQ(pw[0].exponent.count(), 2);
 }
 
+// Which records are jammed is judged by P for every column: kJammedFloor is a stress. U ~ P^2 is
+// far below it while P is above (here U = 1e-6 gamma^3 < 1e-9 in the whole window), and those
+// records count; a run with P = 0 throughout is unjammed, whatever its U.
+TEST(SweepFits, StrainExponentsTakeTheJammedRecordsByPressure) {
+    std::ostringstream os;
+    os << kShearHeader;
+    add_run(os, 0, 1.2, 1e-4, 0.847, 2.0, 1e-6, 0.0);
+    add_run(os, 1, 1.2, 1e-4, 0.846, 0.0, 5.0, 0.0);  // P = 0: unjammed
+    const CsvTable t = table(os.str(), "shear.csv");
+    const auto u = strain_exponents(t, 1.2, "energy", 0.01, 0.1);
+    ASSERT_EQ(u.size(), 1u);
+    EXPECT_EQ(u[0].runs, 2);
+    ASSERT_EQ(u[0].exponent.count(), 1);
+    EXPECT_NEAR(u[0].exponent.mean(), 3.0, 1e-9);
+}
+
 TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStrain) {
     std::ostringstream os;
     os << kShearHeader;
