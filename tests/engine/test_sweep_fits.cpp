@@ -69,16 +69,20 @@ TEST(SweepFits, StrainExponentsArePerSeedFitsInTheWindow) {
 // far below it while P is above (here U = 1e-6 gamma^3 < 1e-9 in the whole window), and those
 // records count; a run with P = 0 throughout is unjammed, whatever its U.
 TEST(SweepFits, StrainExponentsTakeTheJammedRecordsByPressure) {
-    std::ostringstream os;
-    os << kShearHeader;
-    add_run(os, 0, 1.2, 1e-4, 0.847, 2.0, 1e-6, 0.0);
-    add_run(os, 1, 1.2, 1e-4, 0.846, 0.0, 5.0, 0.0);  // P = 0: unjammed
-    const CsvTable t = table(os.str(), "shear.csv");
-    const auto u = strain_exponents(t, 1.2, "energy", 0.01, 0.1);
+    std::ostringstream small, unjammed;
+    small << kShearHeader;
+    add_run(small, 0, 1.2, 1e-4, 0.847, 2.0, 1e-6, 0.0);
+    unjammed << kShearHeader;
+    add_run(unjammed, 1, 1.2, 1e-4, 0.846, 0.0, 5.0, 0.0);  // P = 0
+    const auto u = strain_exponents(table(small.str(), "shear.csv"), 1.2, "energy", 0.01, 0.1);
     ASSERT_EQ(u.size(), 1u);
-    EXPECT_EQ(u[0].runs, 2);
     ASSERT_EQ(u[0].exponent.count(), 1);
     EXPECT_NEAR(u[0].exponent.mean(), 3.0, 1e-9);
+    const auto none =
+        strain_exponents(table(unjammed.str(), "shear.csv"), 1.2, "energy", 0.01, 0.1);
+    ASSERT_EQ(none.size(), 1u);
+    EXPECT_EQ(none[0].runs, 1);
+    EXPECT_EQ(none[0].exponent.count(), 0);
 }
 
 TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStrain) {
