@@ -125,14 +125,15 @@ void fit_axes_to_named(Plot& p, double decades) {
 
 // A dashed black power-law line over the fitted x range, named by its formula.
 void add_fit(Plot& p, const std::vector<double>& x, const std::vector<double>& y,
-             const std::string& y_name, const std::string& x_name, const std::string& note = "") {
+             const std::string& y_name, const std::string& x_name, const std::string& note = "",
+             Rgba ink = kFitInk, int min_points = 2) {
     const PowerFit f = fit_power_law(x, y);
-    if (f.points < 2 || !(f.prefactor > 0)) return;
+    if (f.points < min_points || !(f.prefactor > 0)) return;
     double lo = DBL_MAX, hi = 0;
     for (std::size_t k = 0; k < x.size(); ++k)
         if (x[k] > 0 && y[k] > 0 && std::isfinite(x[k]) && std::isfinite(y[k]))
             lo = std::min(lo, x[k]), hi = std::max(hi, x[k]);
-    Series s = line(power_law_label(y_name, x_name, f.prefactor, f.exponent) + note, kFitInk);
+    Series s = line(power_law_label(y_name, x_name, f.prefactor, f.exponent) + note, ink);
     s.dashed = true;
     s.line_px = 2.f;
     constexpr int kPoints = 16;
@@ -552,13 +553,20 @@ Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max
     p.y = {sigma ? "σ_xy (ε/σ_S²)" : "P (ε/σ_S²)", true};
     p.legend = LegendPos::TopLeft;
     std::map<double, Series> by_gamma;
-    std::vector<double> fx, fy;
+    // The fit over every strain, and over the near-isotropic (gamma <= 0.01) and the
+    // shear-jammed (gamma >= 0.1) states apart, as repro_report gives them.
+    std::vector<double> fx, fy, early_x, early_y, late_x, late_y;
     for (const JammingDistancePoint& q : jamming_distance_points(shear, phij, phi_max, sigma)) {
         if (sigma && q.gamma == 0) continue;  // sigma_xy = 0 at gamma = 0 (shear-stabilised)
         Series& s = by_gamma[q.gamma];
         s.x.push_back(q.x.mean());
         s.y.push_back(q.y.mean());
-        if (in_jamming_distance_fit(q, sigma)) fx.push_back(q.x.mean()), fy.push_back(q.y.mean());
+        if (!in_jamming_distance_fit(q, sigma)) continue;
+        fx.push_back(q.x.mean()), fy.push_back(q.y.mean());
+        if (q.gamma <= 0.01 || same_value(q.gamma, 0.01))
+            early_x.push_back(q.x.mean()), early_y.push_back(q.y.mean());
+        if (q.gamma >= 0.1 || same_value(q.gamma, 0.1))
+            late_x.push_back(q.x.mean()), late_y.push_back(q.y.mean());
     }
     int ci = 0;
     for (auto& [g, s] : by_gamma) {
@@ -570,7 +578,10 @@ Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max
         out.marker_px = 6;
         p.series.push_back(std::move(out));
     }
-    add_fit(p, fx, fy, sigma ? "σ_xy" : "P", "φ − φ_J", sigma ? ", γ >= 0.01" : "");
+    const std::string yn = sigma ? "σ_xy" : "P";
+    add_fit(p, fx, fy, yn, "φ − φ_J", sigma ? ", γ ≥ 0.01" : "");
+    if (!sigma) add_fit(p, early_x, early_y, yn, "φ − φ_J", ", γ ≤ 0.01", {150, 150, 150, 255}, 3);
+    add_fit(p, late_x, late_y, yn, "φ − φ_J", ", γ ≥ 0.1", {170, 40, 40, 255}, 3);
     fit_axes_to_named(p, 10);
     return p;
 }

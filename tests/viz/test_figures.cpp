@@ -261,7 +261,14 @@ TEST(Figures, BuildersGiveOneSeriesPerGroupAndAxesHoldTheData) {
     const Plot f7b = yield_stress_plot(stats, true);
     EXPECT_GE(named_series(f7b), 1);
     const Plot f8 = jamming_distance_plot(*t.shear, *t.phij, pm, false);
-    EXPECT_EQ(named_series(f8), long(distinct_values(*t.phij, "gamma").size()) + 1);
+    // One series per strain, the fit over all, and the fits of gamma <= 0.01 and >= 0.1 apart.
+    EXPECT_EQ(named_series(f8), long(distinct_values(*t.phij, "gamma").size()) + 3);
+    int split_fits = 0;
+    for (const Series& s : f8.series)
+        if (s.dashed && (s.name.find("γ ≤ 0.01") != std::string::npos ||
+                         s.name.find("γ ≥ 0.1") != std::string::npos))
+            ++split_fits;
+    EXPECT_EQ(split_fits, 2);
     expect_axes_hold_data(f8, "fig8a");
     const Plot f9c = friction_collapse_plot(curves);
     expect_axes_hold_data(f9c, "fig9c");
