@@ -7,7 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <utility>
 
 #include "engine/errors.hpp"
 #include "engine/protocols/sweep_fits.hpp"
@@ -139,16 +141,26 @@ TEST(SweepFits, JammingDistancePointsTakeTheLastRecordAndSkipStrainsARunNeverRea
     EXPECT_NEAR(pts[0].y.mean(), 0.5 * (2.0 + 4.0), 1e-12);  // P = a_p gamma^1.5 at gamma = 1
 }
 
-TEST(SweepFits, JammingDistanceFitJackknifesOverReplicas) {
+namespace {
+
+// shear.csv and phij.csv of three identical replicas: runs at dphi = 1e-3 and 1e-2 (P = 2 and
+// 9 gamma^1.5), phi_J = 0.8455 at each of `strains`.
+std::pair<CsvTable, CsvTable> three_replicas(std::initializer_list<const char*> strains) {
     std::ostringstream os, pj;
     os << kShearHeader;
     pj << "replica,phi_max,gamma,phi_j\n";
     for (int r = 0; r < 3; ++r) {
         add_run(os, r, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
         add_run(os, r, 1.2, 1e-2, 0.856, 9.0, 5.0, 0.0);
-        for (const char* g : {"0.01", "0.1", "0.3"}) pj << r << ",1.2," << g << ",0.8455\n";
+        for (const char* g : strains) pj << r << ",1.2," << g << ",0.8455\n";
     }
-    const CsvTable shear = table(os.str(), "shear.csv"), phij = table(pj.str(), "phij.csv");
+    return {table(os.str(), "shear.csv"), table(pj.str(), "phij.csv")};
+}
+
+}  // namespace
+
+TEST(SweepFits, JammingDistanceFitJackknifesOverReplicas) {
+    const auto [shear, phij] = three_replicas({"0.01", "0.1", "0.3"});
     const JammingDistanceFit f = jamming_distance_fit(shear, phij, 1.2, false);
     EXPECT_EQ(f.replicas, 3);
     EXPECT_EQ(f.fit.points, 6);
@@ -163,16 +175,7 @@ TEST(SweepFits, JammingDistanceFitJackknifesOverReplicas) {
 // A strain window fits only the points at those strains; its ends hold probe strains up to
 // round-off. At one strain the two dphi give P ratio 9/2 at distances 0.0105 and 0.0015.
 TEST(SweepFits, JammingDistanceFitInAStrainWindow) {
-    std::ostringstream os, pj;
-    os << kShearHeader;
-    pj << "replica,phi_max,gamma,phi_j\n";
-    for (int r = 0; r < 3; ++r) {
-        add_run(os, r, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
-        add_run(os, r, 1.2, 1e-2, 0.856, 9.0, 5.0, 0.0);
-        for (const char* g : {"0.010000000000000012", "0.1", "0.3"})
-            pj << r << ",1.2," << g << ",0.8455\n";
-    }
-    const CsvTable shear = table(os.str(), "shear.csv"), phij = table(pj.str(), "phij.csv");
+    const auto [shear, phij] = three_replicas({"0.010000000000000012", "0.1", "0.3"});
     const JammingDistanceFit early = jamming_distance_fit(shear, phij, 1.2, false, 0, 0.01);
     EXPECT_EQ(early.fit.points, 2);
     EXPECT_EQ(early.strains, 1);
