@@ -3,8 +3,8 @@
 # np_shear.csv.gz, here or in the directory given with --into. A source is a sweep directory
 # (its partial tables, or its final ones) or a kept directory like this one (which is how a new
 # sweep's seeds are added to the kept ones: the sweep directories of earlier sessions are gone).
-# A replica id found in two sources is refused: run the new seeds with --skip on the kept
-# replicas.csv, so that their ids follow on. Nothing is written unless every table joins.
+# A replica (id and phi_MAX) found in two sources is refused: run the new seeds with --skip on
+# the kept replicas.csv, so that their ids follow on. Nothing is written unless every table joins.
 #   docs/data/n1156_shear_g1/join.sh docs/data/n1156_shear_g1 /work/runs/shear12c
 #   docs/data/n1156_shear_g1/join.sh --into docs/data/n1156_shear08_g1 \
 #       docs/data/n1156_shear08_g1 /work/runs/shear08
@@ -45,10 +45,14 @@ for name in replicas phij shear np_shear; do
     # A resumed sweep repeats the header inside its partial table: drop every header line.
     header=$(head -1 "$work/part")
     tail -n +2 "$work/part" | grep -vxF -- "$header" > "$work/rows" || true
-    cut -d, -f1 "$work/rows" | sort -u > "$work/ids"
+    # A replica is its id and its phi_MAX (sweeps of other depths reuse the ids).
+    pm=$(echo "$header" | tr ',' '\n' | grep -nx phi_max | cut -d: -f1)
+    [ -n "$pm" ] || { echo "join.sh: $d: its $name table has no phi_max column" >&2; exit 1; }
+    cut -d, -f1,"$pm" "$work/rows" | sort -u > "$work/ids"
     dup=$(comm -12 "$work/ids" "$work/ids_$name" | head -3 | tr '\n' ' ')
     if [ -n "$dup" ]; then
-      echo "join.sh: $d: replica ids ${dup}of its $name table are already in an earlier source" >&2
+      echo "join.sh: $d: replicas (id,phi_MAX) ${dup}of its $name table are already in an" \
+        "earlier source" >&2
       exit 1
     fi
     sort -u "$work/ids" "$work/ids_$name" -o "$work/ids_$name"
