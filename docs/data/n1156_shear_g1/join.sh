@@ -63,7 +63,10 @@ for name in replicas phij shear np_shear; do
 done
 
 for name in replicas phij; do
-  [ -f "$work/$name.csv" ] && cp "$work/$name.csv" "$out/$name.csv.new"
+  [ -f "$work/$name.csv" ] || continue
+  # A table kept as a link to another directory's (n1156_np08/phij.csv) stays a link.
+  if [ -L "$out/$name.csv" ]; then echo "join.sh: $out/$name.csv is a link: left as it is"; continue; fi
+  cp "$work/$name.csv" "$out/$name.csv.new"
 done
 for name in shear np_shear; do
   [ -f "$work/$name.csv" ] && gzip -9 -c "$work/$name.csv" > "$out/$name.csv.gz.new"
