@@ -327,8 +327,7 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     std::printf(
         "\nShear hardening: exponent a of P = A gamma^a and of U = C gamma^a fitted per seed over "
         "%g <= gamma <= %g (jammed records: P > 1e-9, for U too), mean +- s.e. over seeds (paper, "
-        "Figs. "
-        "2b and 2c: 1.5 and 3):\n\n| phi_MAX | dphi | seeds fitted / runs | a (P) | a (U) |\n"
+        "Figs. 2b and 2c: 1.5 and 3):\n\n| phi_MAX | dphi | seeds fitted / runs | a (P) | a (U) |\n"
         "|---|---|---|---|---|\n",
         g_lo, g_hi);
     for (double pm : depths) {
@@ -393,8 +392,9 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
         const char* name;
         double lo, hi;
     };
-    const Window windows[] = {
-        {"all", 0, INFINITY}, {"<= 0.01", 0, 0.01}, {">= 0.1", 0.1, INFINITY}};
+    const Window windows[] = {{"all", 0, INFINITY},
+                              {"<= 0.01", 0, kNearIsotropicStrain},
+                              {">= 0.1", kShearJammedStrain, INFINITY}};
     for (double pm : depths)
         for (const bool sigma : {false, true})
             for (const Window& w : windows) {

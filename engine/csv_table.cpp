@@ -50,14 +50,6 @@ double to_number(const std::string& s) {
     return v;
 }
 
-}  // namespace
-
-namespace {
-
-bool ends_with(const std::string& s, const std::string& tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // The whole of a gzip file, decompressed. A truncated or corrupt file is an error, not a
 // shorter table.
 std::string read_gzip(const std::string& path) {
@@ -79,7 +71,7 @@ std::string read_gzip(const std::string& path) {
 }  // namespace
 
 CsvTable CsvTable::read(const std::string& path) {
-    if (ends_with(path, ".gz")) {
+    if (path.ends_with(".gz")) {
         std::istringstream in(read_gzip(path));
         return parse(in, path);
     }

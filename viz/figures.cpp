@@ -123,7 +123,8 @@ void fit_axes_to_named(Plot& p, double decades) {
     fit_axis_to_named(p, false, decades);
 }
 
-// A dashed black power-law line over the fitted x range, named by its formula.
+// A dashed power-law line (black unless `ink` says) over the fitted x range, named by its
+// formula; nothing when fewer than `min_points` points are fitted.
 void add_fit(Plot& p, const std::vector<double>& x, const std::vector<double>& y,
              const std::string& y_name, const std::string& x_name, const std::string& note = "",
              Rgba ink = kFitInk, int min_points = 2) {
@@ -563,9 +564,9 @@ Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max
         s.y.push_back(q.y.mean());
         if (!in_jamming_distance_fit(q, sigma)) continue;
         fx.push_back(q.x.mean()), fy.push_back(q.y.mean());
-        if (q.gamma <= 0.01 || same_value(q.gamma, 0.01))
+        if (in_strain_window(q.gamma, 0, kNearIsotropicStrain))
             early_x.push_back(q.x.mean()), early_y.push_back(q.y.mean());
-        if (q.gamma >= 0.1 || same_value(q.gamma, 0.1))
+        if (in_strain_window(q.gamma, kShearJammedStrain, INFINITY))
             late_x.push_back(q.x.mean()), late_y.push_back(q.y.mean());
     }
     int ci = 0;

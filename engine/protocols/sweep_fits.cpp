@@ -115,14 +115,9 @@ bool in_jamming_distance_fit(const JammingDistancePoint& p, bool sigma) {
     return p.x.mean() > 0 && p.y.mean() > kJammedFloor;
 }
 
-namespace {
-
-// lo <= v <= hi, the ends within round-off (a probe's strain 0.010000000000000012 is 0.01).
-bool in_window(double v, double lo, double hi) {
-    return (v >= lo || same_value(v, lo)) && (v <= hi || same_value(v, hi));
+bool in_strain_window(double gamma, double lo, double hi) {
+    return (gamma >= lo || same_value(gamma, lo)) && (gamma <= hi || same_value(gamma, hi));
 }
-
-}  // namespace
 
 JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij, double phi_max,
                                         bool sigma, double gamma_lo, double gamma_hi) {
@@ -131,7 +126,8 @@ JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& p
         std::vector<double> x, y;
         for (const JammingDistancePoint& q :
              jamming_distance_points(shear, phij, phi_max, sigma, leave_out))
-            if (in_jamming_distance_fit(q, sigma) && in_window(q.gamma, gamma_lo, gamma_hi)) {
+            if (in_jamming_distance_fit(q, sigma) &&
+                in_strain_window(q.gamma, gamma_lo, gamma_hi)) {
                 x.push_back(q.x.mean()), y.push_back(q.y.mean());
                 if (leave_out < 0) snap_to(strains, q.gamma);
             }

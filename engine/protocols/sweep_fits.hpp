@@ -63,8 +63,13 @@ struct JammingDistanceFit {
     int replicas = 0;                                   // in the jackknife
     double exponent_jackknife = NAN, prefactor_rel_jackknife = NAN;  // standard errors
 };
-// gamma_lo <= gamma <= gamma_hi narrows the fit to those strains (the near-isotropic states
-// against the shear-jammed ones: does one law hold for both?).
+// gamma_lo <= gamma <= gamma_hi (in_strain_window) narrows the fit to those strains: the
+// near-isotropic states (gamma <= kNearIsotropicStrain) against the shear-jammed ones
+// (gamma >= kShearJammedStrain), which repro_report and the Fig. 8 figure fit apart: does one
+// law hold for both?
+inline constexpr double kNearIsotropicStrain = 0.01, kShearJammedStrain = 0.1;
+// lo <= gamma <= hi, the ends within round-off (a probe's strain 0.010000000000000012 is 0.01).
+bool in_strain_window(double gamma, double lo, double hi);
 JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& phij, double phi_max,
                                         bool sigma, double gamma_lo = 0,
                                         double gamma_hi = INFINITY);

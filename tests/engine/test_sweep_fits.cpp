@@ -117,8 +117,6 @@ TEST(SweepFits, JammingDistancePointsPairEachReplicasPhiJWithItsStressAtThatStra
     EXPECT_TRUE(in_jamming_distance_fit(early, false));
 }
 
-// The jackknife over replicas of the Fig. 8 fit: replicas that are copies of one another leave
-// every leave-one-out fit equal to the whole fit (no spread); fewer than 3 replicas give none.
 // Both legs end at gamma = 1, but not to the last bit: a probe strain a round-off past the run's
 // last record takes that record. A strain the run never reached is no point: before, its
 // distance entered x while the NaN stress was skipped, so x and y averaged different seeds.
@@ -159,6 +157,8 @@ std::pair<CsvTable, CsvTable> three_replicas(std::initializer_list<const char*> 
 
 }  // namespace
 
+// The jackknife over replicas of the Fig. 8 fit: replicas that are copies of one another leave
+// every leave-one-out fit equal to the whole fit (no spread); fewer than 3 replicas give none.
 TEST(SweepFits, JammingDistanceFitJackknifesOverReplicas) {
     const auto [shear, phij] = three_replicas({"0.01", "0.1", "0.3"});
     const JammingDistanceFit f = jamming_distance_fit(shear, phij, 1.2, false);
