@@ -171,6 +171,11 @@ std::map<double, std::vector<StateStats>> by_phi_max(const std::vector<StateStat
     return g;
 }
 
+// A legend entry: the depth, and the table's label when several tables share a plot.
+std::string series_name(double phi_max, const std::string& label) {
+    return label.empty() ? phi_max_name(phi_max) : phi_max_name(phi_max) + ", " + label;
+}
+
 // Scatter-with-line series per phi_MAX of `get(stat)` against `xof(stat)`, with error bars.
 // Colours start at `first_color` and advance per series (returned: the next free one); a
 // non-empty `label` is appended to each legend entry (several tables in one plot).
@@ -181,8 +186,7 @@ int add_state_series(Plot& p, const std::vector<StateStats>& stats, GetY get, Ge
     int k = first_color;
     for (const auto& [pm, v] : by_phi_max(stats)) {
         const Rgba c = color_of(k++);
-        Series s = line(label.empty() ? phi_max_name(pm) : phi_max_name(pm) + ", " + label, c,
-                        SeriesStyle::LineAndMarkers);
+        Series s = line(series_name(pm, label), c, SeriesStyle::LineAndMarkers);
         std::vector<double> x;
         std::vector<Stat> y;
         for (const StateStats& st : v) {
@@ -197,6 +201,85 @@ int add_state_series(Plot& p, const std::vector<StateStats>& stats, GetY get, Ge
         if (all_y) all_y->insert(all_y->end(), s.y.begin(), s.y.end());
     }
     return k;
+}
+
+// A curve of one table and the label its legend entry carries ("" for a single table).
+template <class Curve>
+struct Labelled {
+    const Curve* curve;
+    std::string label;
+};
+template <class Curve>
+std::vector<Labelled<Curve>> unlabelled(const std::vector<Curve>& curves) {
+    std::vector<Labelled<Curve>> v;
+    for (const Curve& c : curves) v.push_back({&c, ""});
+    return v;
+}
+template <class Curve>
+std::vector<Labelled<Curve>> across(const std::vector<LabelledStats>& tables,
+                                    std::vector<Curve> LabelledStats::*member) {
+    std::vector<Labelled<Curve>> v;
+    for (const LabelledStats& t : tables)
+        for (const Curve& c : t.*member) v.push_back({&c, t.label});
+    return v;
+}
+
+Plot phi_j_gamma_of(const std::vector<Labelled<PhiJCurve>>& curves) {
+    Plot p;
+    p.title = "Fig. 5a  φ_J(γ) (thin dashed: φ_J at γ = 0)";
+    p.x = {"γ (applied strain)", true};
+    p.y = {"φ_J(γ) (mean ± s.e.)"};
+    p.legend = LegendPos::Auto;
+    double g0 = DBL_MAX, g1 = 0;
+    for (const auto& c : curves) positive_range(c.curve->gamma, g0, g1);
+    if (!(g1 > 0)) g0 = 1e-3, g1 = 1;
+    if (!(g1 > g0)) g0 /= 10, g1 *= 10;
+    p.x.min = g0 / 2;
+    p.x.max = g1 * 2;
+    int k = 0;
+    for (const auto& [c, label] : curves) {
+        const Rgba col = color_of(k++);
+        for (std::size_t j = 0; j < c->gamma.size(); ++j)
+            if (c->gamma[j] == 0) {
+                Series z = hline(c->phi_j[j].mean, p.x.min, p.x.max, "", col);
+                z.line_px = 1.2f;
+                p.series.push_back(std::move(z));
+            }
+        p.series.push_back(error_bars(c->gamma, c->phi_j, col, false));
+        Series s = line(series_name(c->phi_max, label), col, SeriesStyle::LineAndMarkers);
+        s.x = c->gamma;
+        s.y = means(c->phi_j);
+        p.series.push_back(std::move(s));
+    }
+    p.series.push_back(hline(kPhiJS, p.x.min, p.x.max, "φ_JS = 0.8426", kFitInk));
+    return p;
+}
+
+Plot np_phi_gamma_of(const std::vector<Labelled<ShearCurve>>& curves) {
+    Plot p;
+    double pressure = NAN;
+    if (!curves.empty() && !curves.front().curve->at("pressure").empty())
+        pressure = curves.front().curve->at("pressure").front().mean;
+    p.title = "Fig. 5b  φ(γ) at constant pressure P = " + sci(pressure);
+    p.x = {"γ (applied strain)", true};
+    p.y = {"φ(γ, P)"};
+    p.legend = LegendPos::Auto;
+    double g0 = DBL_MAX, g1 = 0;
+    for (const auto& c : curves) positive_range(c.curve->gamma, g0, g1);
+    if (!(g1 > g0)) g0 = 1e-3, g1 = 1;
+    std::vector<Series> mains;
+    int k = 0;
+    for (const auto& [c, label] : curves) {
+        const Rgba col = color_of(k++);
+        add_band(p, c->gamma, c->at("phi"), col);
+        Series s = line(series_name(c->phi_max, label), col);
+        s.x = c->gamma;
+        s.y = means(c->at("phi"));
+        mains.push_back(std::move(s));
+    }
+    for (Series& s : mains) p.series.push_back(std::move(s));
+    p.series.push_back(hline(kPhiJS, g0, g1, "φ_JS = 0.8426", kFitInk));
+    return p;
 }
 
 }  // namespace
@@ -438,61 +521,16 @@ Plot with_jamming_boundary(Plot map, const std::vector<JammingBoundary>& boundar
 }
 
 Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves) {
-    Plot p;
-    p.title = "Fig. 5a  φ_J(γ) (thin dashed: φ_J at γ = 0)";
-    p.x = {"γ (applied strain)", true};
-    p.y = {"φ_J(γ) (mean ± s.e.)"};
-    p.legend = LegendPos::Auto;
-    double g0 = DBL_MAX, g1 = 0;
-    for (const PhiJCurve& c : curves) positive_range(c.gamma, g0, g1);
-    if (!(g1 > 0)) g0 = 1e-3, g1 = 1;
-    if (!(g1 > g0)) g0 /= 10, g1 *= 10;
-    p.x.min = g0 / 2;
-    p.x.max = g1 * 2;
-    int k = 0;
-    for (const PhiJCurve& c : curves) {
-        const Rgba col = color_of(k++);
-        for (std::size_t j = 0; j < c.gamma.size(); ++j)
-            if (c.gamma[j] == 0) {
-                Series z = hline(c.phi_j[j].mean, p.x.min, p.x.max, "", col);
-                z.line_px = 1.2f;
-                p.series.push_back(std::move(z));
-            }
-        p.series.push_back(error_bars(c.gamma, c.phi_j, col, false));
-        Series s = line(phi_max_name(c.phi_max), col, SeriesStyle::LineAndMarkers);
-        s.x = c.gamma;
-        s.y = means(c.phi_j);
-        p.series.push_back(std::move(s));
-    }
-    p.series.push_back(hline(kPhiJS, p.x.min, p.x.max, "φ_JS = 0.8426", kFitInk));
-    return p;
+    return phi_j_gamma_of(unlabelled(curves));
 }
-
+Plot phi_j_gamma_plot(const std::vector<LabelledStats>& tables) {
+    return phi_j_gamma_of(across(tables, &LabelledStats::phi_j));
+}
 Plot np_phi_gamma_plot(const std::vector<ShearCurve>& curves) {
-    Plot p;
-    double pressure = NAN;
-    if (!curves.empty() && !curves.front().at("pressure").empty())
-        pressure = curves.front().at("pressure").front().mean;
-    p.title = "Fig. 5b  φ(γ) at constant pressure P = " + sci(pressure);
-    p.x = {"γ (applied strain)", true};
-    p.y = {"φ(γ, P)"};
-    p.legend = LegendPos::Auto;
-    double g0 = DBL_MAX, g1 = 0;
-    for (const ShearCurve& c : curves) positive_range(c.gamma, g0, g1);
-    if (!(g1 > g0)) g0 = 1e-3, g1 = 1;
-    std::vector<Series> mains;
-    int k = 0;
-    for (const ShearCurve& c : curves) {
-        const Rgba col = color_of(k++);
-        add_band(p, c.gamma, c.at("phi"), col);
-        Series s = line(phi_max_name(c.phi_max), col);
-        s.x = c.gamma;
-        s.y = means(c.at("phi"));
-        mains.push_back(std::move(s));
-    }
-    for (Series& s : mains) p.series.push_back(std::move(s));
-    p.series.push_back(hline(kPhiJS, g0, g1, "φ_JS = 0.8426", kFitInk));
-    return p;
+    return np_phi_gamma_of(unlabelled(curves));
+}
+Plot np_phi_gamma_plot(const std::vector<LabelledStats>& tables) {
+    return np_phi_gamma_of(across(tables, &LabelledStats::np));
 }
 
 Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q) {
@@ -518,7 +556,7 @@ Plot critical_scaling_plot(const std::vector<StateStats>& stats, StateQuantity q
 }
 
 Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js) {
-    return yield_stress_plot(std::vector<LabelledStats>{{stats, ""}}, vs_phi_js);
+    return yield_stress_plot(std::vector<LabelledStats>{{stats, "", {}, {}}}, vs_phi_js);
 }
 
 Plot yield_stress_plot(const std::vector<LabelledStats>& tables, bool vs_phi_js) {
@@ -806,11 +844,31 @@ std::vector<Figure> build_figures(const SweepTables& t) {
     return out;
 }
 
+LabelledStats labelled_stats(const SweepTables& t, std::string label) {
+    LabelledStats l{state_stats(t), std::move(label), {}, {}};
+    if (t.phij) l.phi_j = phi_j_curves(*t.phij);
+    if (t.np_shear) l.np = np_shear_curves(*t.np_shear);
+    return l;
+}
+
 std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables) {
     const std::string no_yield = "no positive yield_stress in any table (sweeps without shear?)";
     std::vector<Figure> out;
     out.push_back(figure_of("fig1b_phi_j0_depths", phi_j0_depths_plot(tables),
                             "no replica jammed in any table"));
+    // The phi_JS line alone is not a figure: without curves the figure is skipped.
+    auto curves_figure = [&](std::string name, auto member, auto build, const char* why) {
+        const bool any = std::any_of(tables.begin(), tables.end(),
+                                     [&](const LabelledStats& t) { return !(t.*member).empty(); });
+        out.push_back(any ? figure_of(name, build(tables), why)
+                          : Figure{std::move(name), std::nullopt, why});
+    };
+    curves_figure(
+        "fig5a_phi_j_gamma_depths", &LabelledStats::phi_j,
+        [](const auto& t) { return phi_j_gamma_plot(t); }, "no phij.csv in any directory");
+    curves_figure(
+        "fig5b_np_phi_gamma_depths", &LabelledStats::np,
+        [](const auto& t) { return np_phi_gamma_plot(t); }, "no np_shear.csv in any directory");
     out.push_back(
         figure_of("fig7a_yield_phi_j0_depths", yield_stress_plot(tables, false), no_yield));
     out.push_back(figure_of("fig7b_yield_phi_js_depths", yield_stress_plot(tables, true),

@@ -26,11 +26,16 @@ Plot training_energy_plot(const Table& training);
 Plot phi_j0_plot(const std::vector<StateStats>& stats);
 // The same from several tables (e.g. depths run at different times), one series each, labelled
 // in the legend; x is phi_MAX - 0.8395 (the paper's start density) on a log axis, which spreads
-// depths from 0.8415 to 2 and beyond. A table's phi_MAX may also appear in another.
+// depths from 0.8415 to 2 and beyond. A table's phi_MAX may also appear in another. A sweep
+// directory's phi_J(gamma) and constant-pressure curves ride along for Figs. 5a and 5b across
+// tables (empty when it has no phij.csv or np_shear.csv).
 struct LabelledStats {
     std::vector<StateStats> stats;
     std::string label;
+    std::vector<PhiJCurve> phi_j;
+    std::vector<ShearCurve> np;
 };
+LabelledStats labelled_stats(const SweepTables& t, std::string label);
 Plot phi_j0_depths_plot(const std::vector<LabelledStats>& tables);
 
 // Figs. 2 and 3 (and 9a): a seed-averaged shear observable vs the applied strain, log-log, one
@@ -55,6 +60,10 @@ Plot with_jamming_boundary(Plot map, const std::vector<JammingBoundary>& boundar
 Plot phi_j_gamma_plot(const std::vector<PhiJCurve>& curves);
 // Fig. 5b: phi(gamma) at constant pressure per phi_MAX (log gamma), dashed line at phi_JS.
 Plot np_phi_gamma_plot(const std::vector<ShearCurve>& np_curves);
+// Both across several tables (each table's `phi_j` or `np`): one series per table and phi_MAX,
+// the table's label appended to its legend entries, colours running on across tables.
+Plot phi_j_gamma_plot(const std::vector<LabelledStats>& tables);
+Plot np_phi_gamma_plot(const std::vector<LabelledStats>& tables);
 
 // Fig. 6: P, G (Hessian) or U vs phi - phi_J0, log-log, one series per phi_MAX, with the
 // power-law fit over every dphi > 0 point as a dashed black line named by its formula.
@@ -102,8 +111,10 @@ struct Figure {
     std::string skipped;
 };
 std::vector<Figure> build_figures(const SweepTables& tables);
-// The figures across several sweeps' tables (repro_figures --depths): fig1b_phi_j0_depths and,
-// when some table has a yield stress, fig7a_yield_phi_j0_depths and fig7b_yield_phi_js_depths.
+// The figures across several sweeps' tables (repro_figures --depths): fig1b_phi_j0_depths,
+// fig5a_phi_j_gamma_depths and fig5b_np_phi_gamma_depths (when some table has phi_J(gamma) or
+// constant-pressure curves), fig7a_yield_phi_j0_depths and fig7b_yield_phi_js_depths (when some
+// table has a yield stress); a figure without data carries the reason in `skipped`.
 std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables);
 
 }  // namespace jam::viz

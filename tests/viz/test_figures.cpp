@@ -421,7 +421,9 @@ TEST(Figures, DepthsPlotDrawsEachTableAgainstTheDepthAboveTheStart) {
     };
     const std::vector<LabelledStats> kept = {
         {{point(0.8415, 0.8406, 1e-5), point(0.8415, 0.8406, 1e-3), point(1.2, 0.8464, 1e-5)},
-         "kept"}};
+         "kept",
+         {},
+         {}}};
     const Plot a = phi_j0_depths_plot(kept);
     EXPECT_TRUE(a.x.log);
     EXPECT_FALSE(a.y.log);
@@ -436,7 +438,7 @@ TEST(Figures, DepthsPlotDrawsEachTableAgainstTheDepthAboveTheStart) {
     EXPECT_DOUBLE_EQ(named[0]->y[1], 0.8464);
 
     std::vector<LabelledStats> two = kept;
-    two.push_back({{point(2.0, 0.8456, 1e-5)}, "new"});
+    two.push_back({{point(2.0, 0.8456, 1e-5)}, "new", {}, {}});
     const Plot b = phi_j0_depths_plot(two);
     named.clear();
     for (const Series& s : b.series)
@@ -466,9 +468,9 @@ TEST(Figures, YieldStressAcrossTablesKeepsEachTableAndFitsThemTogether) {
         }
         return v;
     };
-    const std::vector<LabelledStats> tables = {{table(1.2, 0.8466, 1.0), "to γ = 1"},
-                                               {table(0.8415, 0.8410, 1.0), "to γ = 1"},
-                                               {table(1.2, 0.8466, 1.0), "to γ = 0.4"}};
+    const std::vector<LabelledStats> tables = {{table(1.2, 0.8466, 1.0), "to γ = 1", {}, {}},
+                                               {table(0.8415, 0.8410, 1.0), "to γ = 1", {}, {}},
+                                               {table(1.2, 0.8466, 1.0), "to γ = 0.4", {}, {}}};
     const Plot b = yield_stress_plot(tables, true);
     std::vector<const Series*> named;
     for (const Series& s : b.series)
@@ -489,18 +491,79 @@ TEST(Figures, YieldStressAcrossTablesKeepsEachTableAndFitsThemTogether) {
     EXPECT_EQ(a_named, 3);  // no fit against phi - phi_J0 (the paper's point: no scaling there)
 
     const std::vector<Figure> f = build_depth_figures(tables);
-    ASSERT_EQ(f.size(), 3u);
+    ASSERT_EQ(f.size(), 5u);
     EXPECT_EQ(f[0].name, "fig1b_phi_j0_depths");
-    EXPECT_EQ(f[1].name, "fig7a_yield_phi_j0_depths");
-    EXPECT_EQ(f[2].name, "fig7b_yield_phi_js_depths");
-    EXPECT_TRUE(f[1].plot && f[2].plot);
+    EXPECT_EQ(f[3].name, "fig7a_yield_phi_j0_depths");
+    EXPECT_EQ(f[4].name, "fig7b_yield_phi_js_depths");
+    EXPECT_TRUE(f[3].plot && f[4].plot);
+    // No table has phi_J(gamma) or constant-pressure curves: Figs. 5a and 5b say so.
+    EXPECT_EQ(f[1].name, "fig5a_phi_j_gamma_depths");
+    EXPECT_EQ(f[2].name, "fig5b_np_phi_gamma_depths");
+    EXPECT_FALSE(f[1].plot);
+    EXPECT_NE(f[1].skipped.find("phij.csv"), std::string::npos) << f[1].skipped;
+    EXPECT_FALSE(f[2].plot);
+    EXPECT_NE(f[2].skipped.find("np_shear.csv"), std::string::npos) << f[2].skipped;
     // Tables without shear (yield stress NaN) give no Fig. 7, with the reason.
     std::vector<LabelledStats> unsheared = tables;
     for (LabelledStats& t : unsheared)
         for (StateStats& s : t.stats) s.yield_stress = {NAN, NAN, 0};
     const std::vector<Figure> g = build_depth_figures(unsheared);
-    EXPECT_FALSE(g[1].plot);
-    EXPECT_NE(g[1].skipped.find("yield_stress"), std::string::npos) << g[1].skipped;
+    EXPECT_FALSE(g[3].plot);
+    EXPECT_NE(g[3].skipped.find("yield_stress"), std::string::npos) << g[3].skipped;
+}
+
+// Figs. 5a and 5b across tables: each table's curves are series of their own, named by
+// phi_MAX and the table's label, coloured on across tables; the points are the table's.
+TEST(Figures, PhiJAndConstantPressureAcrossTables) {
+    auto phij = [](double pm, double phi_j) {
+        PhiJCurve c;
+        c.phi_max = pm;
+        c.gamma = {0, 0.1, 1};
+        c.phi_j = {{phi_j + 4e-3, 1e-4, 5}, {phi_j + 1e-3, 1e-4, 5}, {phi_j, 1e-4, 5}};
+        return c;
+    };
+    auto np = [](double pm, double phi) {
+        ShearCurve c;
+        c.phi_max = pm;
+        c.dphi = NAN;
+        c.replicas = 3;
+        c.gamma = {1e-7, 1e-2, 0.4};
+        c.values["phi"] = {{phi, 1e-4, 3}, {phi, 1e-4, 3}, {0.8426, 1e-4, 3}};
+        c.values["pressure"] = {{1e-5, 0, 3}, {1e-5, 0, 3}, {1e-5, 0, 3}};
+        return c;
+    };
+    std::vector<LabelledStats> tables(2);
+    tables[0] = {{}, "to γ = 1", {phij(1.2, 0.8425)}, {np(1.2, 0.8465)}};
+    tables[1] = {{}, "to γ = 0.4", {phij(0.8415, 0.8421), phij(1.2, 0.8427)}, {np(0.8415, 0.8406)}};
+    auto named = [](const Plot& p) {
+        std::vector<const Series*> v;
+        for (const Series& s : p.series)
+            if (!s.name.empty() && s.name.rfind("φ_JS", 0) != 0) v.push_back(&s);
+        return v;
+    };
+    const Plot a = phi_j_gamma_plot(tables);
+    const auto sa = named(a);
+    ASSERT_EQ(sa.size(), 3u);
+    EXPECT_EQ(sa[0]->name, "φ_MAX = 1.2, to γ = 1");
+    EXPECT_EQ(sa[1]->name, "φ_MAX = 0.8415, to γ = 0.4");
+    EXPECT_EQ(sa[2]->name, "φ_MAX = 1.2, to γ = 0.4");
+    EXPECT_FALSE(sa[0]->color == sa[2]->color);  // the same phi_MAX from two tables: two colours
+    ASSERT_EQ(sa[2]->y.size(), 3u);
+    EXPECT_DOUBLE_EQ(sa[2]->y[2], 0.8427);
+    EXPECT_DOUBLE_EQ(sa[1]->y[0], 0.8461);
+    const Plot b = np_phi_gamma_plot(tables);
+    const auto sb = named(b);
+    ASSERT_EQ(sb.size(), 2u);
+    EXPECT_EQ(sb[0]->name, "φ_MAX = 1.2, to γ = 1");
+    EXPECT_EQ(sb[1]->name, "φ_MAX = 0.8415, to γ = 0.4");
+    EXPECT_DOUBLE_EQ(sb[1]->y[0], 0.8406);
+    EXPECT_NE(b.title.find("10⁻⁵"), std::string::npos) << b.title;
+    // One table alone draws as the single-table builders do, with plain names.
+    const Plot c = phi_j_gamma_plot(tables[1].phi_j);
+    EXPECT_EQ(named(c)[0]->name, "φ_MAX = 0.8415");
+    const std::vector<Figure> f = build_depth_figures(tables);
+    EXPECT_TRUE(f[1].plot && f[2].plot);
+    EXPECT_FALSE(f[0].plot);  // no state points: no Fig. 1b
 }
 
 TEST(Figures, StressMapMarksWhereMostSeedsJamOrMelt) {

@@ -3,7 +3,8 @@
 //        repro_figures --finite-size N:DIR [N:DIR ...] --out OUTDIR
 //          (G N against dphi N^2 from sweeps at several N: fig6b_finite_size.png)
 //        repro_figures --depths DIR[:LABEL] [DIR[:LABEL] ...] --out OUTDIR
-//          (across several sweeps' tables: phi_J0 against phi_MAX, fig1b_phi_j0_depths.png, and
+//          (across several sweeps' tables: phi_J0 against phi_MAX, fig1b_phi_j0_depths.png,
+//          phi_J(gamma) and phi(gamma) at constant pressure, fig5a/fig5b_..._depths.png, and
 //          the yield stress of the sheared ones, fig7a/fig7b_yield_..._depths.png)
 // Writes every figure the tables have data for and prints one line per figure: the PNG written,
 // or why it was skipped. Exit status 0 unless the tables cannot be read or a PNG not written.
@@ -105,8 +106,12 @@ int main(int argc, char** argv) {
         try {
             std::vector<LabelledStats> tables;
             for (const auto& [d, label] : depth_dirs) {
-                tables.push_back({state_stats(load_sweep_tables(d)), label});
-                std::printf("%zu state points from %s\n", tables.back().stats.size(), d.c_str());
+                tables.push_back(labelled_stats(load_sweep_tables(d), label));
+                const LabelledStats& t = tables.back();
+                std::printf(
+                    "%zu state points, %zu phi_J(gamma) and %zu constant-pressure curves "
+                    "from %s\n",
+                    t.stats.size(), t.phi_j.size(), t.np.size(), d.c_str());
             }
             write_figures(build_depth_figures(tables), out);
         } catch (const std::exception& e) {
