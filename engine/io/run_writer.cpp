@@ -416,6 +416,11 @@ void RunWriter::Impl::write(const Frame& f) {
     h5::append_string_row(m.protocol.get(), f.protocol, p);
     ++m.frames;
     m.last_step = step;
+    // Two flushes: the frame's data and metadata reach the file before the counter that makes
+    // the row visible. With one, a writer killed inside H5Fflush (which writes metadata in no
+    // particular order) could leave the new counter on disk but not the particle datasets'
+    // extent or chunk index, i.e. a visible row whose particles read as missing or as zeros.
+    h5::flush(m.root(), p);
     h5::write_attr_ints(m.root(), layout::kCommitted, {static_cast<int>(m.frames)}, p);
     h5::flush(m.root(), p);
 }
