@@ -856,19 +856,17 @@ std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables
     std::vector<Figure> out;
     out.push_back(figure_of("fig1b_phi_j0_depths", phi_j0_depths_plot(tables),
                             "no replica jammed in any table"));
-    // The phi_JS line alone is not a figure: without curves the figure is skipped.
-    auto curves_figure = [&](std::string name, auto member, auto build, const char* why) {
+    // The phi_JS line alone is not a figure: without some table's curves the figure is skipped.
+    auto curves_figure = [&](std::string name, auto member, Plot plot, const std::string& why) {
         const bool any = std::any_of(tables.begin(), tables.end(),
                                      [&](const LabelledStats& t) { return !(t.*member).empty(); });
-        out.push_back(any ? figure_of(name, build(tables), why)
+        out.push_back(any ? figure_of(std::move(name), std::move(plot), why)
                           : Figure{std::move(name), std::nullopt, why});
     };
-    curves_figure(
-        "fig5a_phi_j_gamma_depths", &LabelledStats::phi_j,
-        [](const auto& t) { return phi_j_gamma_plot(t); }, "no phij.csv in any directory");
-    curves_figure(
-        "fig5b_np_phi_gamma_depths", &LabelledStats::np,
-        [](const auto& t) { return np_phi_gamma_plot(t); }, "no np_shear.csv in any directory");
+    curves_figure("fig5a_phi_j_gamma_depths", &LabelledStats::phi_j, phi_j_gamma_plot(tables),
+                  "no phij.csv in any directory");
+    curves_figure("fig5b_np_phi_gamma_depths", &LabelledStats::np, np_phi_gamma_plot(tables),
+                  "no np_shear.csv in any directory");
     out.push_back(
         figure_of("fig7a_yield_phi_j0_depths", yield_stress_plot(tables, false), no_yield));
     out.push_back(figure_of("fig7b_yield_phi_js_depths", yield_stress_plot(tables, true),
