@@ -3,8 +3,10 @@
 # np_shear.csv.gz, here or in the directory given with --into. A source is a sweep directory
 # (its partial tables, or its final ones) or a kept directory like this one (which is how a new
 # sweep's seeds are added to the kept ones: the sweep directories of earlier sessions are gone).
-# A replica (id and phi_MAX) found in two sources is refused: run the new seeds with --skip on
-# the kept replicas.csv, so that their ids follow on. Nothing is written unless every table joins.
+# A replica (id and phi_MAX) found in two sources is taken once if its rows are the same in both
+# (a sweep resumed in a later session lists again the replicas already kept) and refused if they
+# differ: run the new seeds with --skip on the kept replicas.csv, so that their ids follow on.
+# Nothing is written unless every table joins.
 #   docs/data/n1156_shear_g1/join.sh docs/data/n1156_shear_g1 /work/runs/shear12c
 #   docs/data/n1156_shear_g1/join.sh --into docs/data/n1156_shear08_g1 \
 #       docs/data/n1156_shear08_g1 /work/runs/shear08
@@ -44,22 +46,33 @@ for name in replicas phij shear np_shear; do
     fi
     # A resumed sweep repeats the header inside its partial table: drop every header line.
     header=$(head -1 "$work/part")
-    tail -n +2 "$work/part" | grep -vxF -- "$header" > "$work/rows" || true
+    # An empty failure cell is written as in the kept tables, so that rows compare.
+    tail -n +2 "$work/part" | grep -vxF -- "$header" | sed -E 's/,""$/,/' > "$work/rows" || true
     # A replica is its id and its phi_MAX (sweeps of other depths reuse the ids).
     pm=$(echo "$header" | tr ',' '\n' | grep -nx phi_max | cut -d: -f1)
     [ -n "$pm" ] || { echo "join.sh: $d: its $name table has no phi_max column" >&2; exit 1; }
     cut -d, -f1,"$pm" "$work/rows" | sort -u > "$work/ids"
-    dup=$(comm -12 "$work/ids" "$work/ids_$name" | head -3 | tr '\n' ' ')
-    if [ -n "$dup" ]; then
-      echo "join.sh: $d: replicas (id,phi_MAX) ${dup}of its $name table are already in an" \
-        "earlier source" >&2
-      exit 1
+    comm -12 "$work/ids" "$work/ids_$name" > "$work/dups"
+    if [ -s "$work/dups" ]; then
+      # Rows of one replica, in table order: the same in both sources, or refused.
+      rows_of() { awk -F, -v key="$1" -v pm="$pm" '$1 "," $pm == key' "$2"; }
+      while read -r key; do
+        if ! cmp -s <(rows_of "$key" "$work/rows") <(tail -n +2 "$work/$name.csv" | rows_of "$key" -); then
+          echo "join.sh: $d: replica (id,phi_MAX) $key of its $name table is already in an" \
+            "earlier source, with other rows" >&2
+          exit 1
+        fi
+      done < "$work/dups"
+      awk -F, -v pm="$pm" 'NR == FNR { dup[$0]; next } !(($1 "," $pm) in dup)' \
+        "$work/dups" "$work/rows" > "$work/new"
+      mv "$work/new" "$work/rows"
+      echo "join.sh: $d: $(wc -l < "$work/dups") replica(s) of its $name table already joined" \
+        "from an earlier source, with the same rows: taken once"
     fi
     sort -u "$work/ids" "$work/ids_$name" -o "$work/ids_$name"
     cat "$work/rows" >> "$work/$name.csv"
   done
   [ $first = 0 ] || continue  # no source has this table
-  sed -i -E 's/,""$/,/' "$work/$name.csv"  # an empty failure cell, as the other kept tables
 done
 
 for name in replicas phij; do
