@@ -34,6 +34,9 @@ table_of() {
   fi
 }
 
+# The rows of replica KEY ("id,phi_max") in a table FILE (- for stdin) whose phi_max is column PM.
+rows_of() { awk -F, -v key="$1" -v pm="$3" '$1 "," $pm == key' "$2"; }
+
 for name in replicas phij shear np_shear; do
   first=1
   : > "$work/ids_$name"
@@ -55,9 +58,9 @@ for name in replicas phij shear np_shear; do
     comm -12 "$work/ids" "$work/ids_$name" > "$work/dups"
     if [ -s "$work/dups" ]; then
       # Rows of one replica, in table order: the same in both sources, or refused.
-      rows_of() { awk -F, -v key="$1" -v pm="$pm" '$1 "," $pm == key' "$2"; }
       while read -r key; do
-        if ! cmp -s <(rows_of "$key" "$work/rows") <(tail -n +2 "$work/$name.csv" | rows_of "$key" -); then
+        if ! cmp -s <(rows_of "$key" "$work/rows" "$pm") \
+          <(tail -n +2 "$work/$name.csv" | rows_of "$key" - "$pm"); then
           echo "join.sh: $d: replica (id,phi_MAX) $key of its $name table is already in an" \
             "earlier source, with other rows" >&2
           exit 1
