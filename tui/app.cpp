@@ -1,10 +1,8 @@
 #include "tui/app.hpp"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
-#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -13,38 +11,11 @@
 #include "tui/dashboard.hpp"
 #include "tui/interpreter.hpp"
 #include "tui/repl.hpp"
+#include "tui/signals.hpp"
 
 namespace jam::tui {
 
 namespace {
-
-// The one process-wide hook a signal handler can reach: the RunControl of the session that
-// runs (a lock-free atomic pointer; request_stop() is an atomic store, async-signal-safe).
-std::atomic<RunControl*> g_interrupt_target{nullptr};
-std::atomic<int> g_interrupts{0};
-
-extern "C" void on_sigint(int) {
-    g_interrupts.fetch_add(1);
-    if (RunControl* c = g_interrupt_target.load()) c->request_stop();
-}
-
-struct SignalScope {
-    explicit SignalScope(RunControl& c) {
-        g_interrupt_target.store(&c);
-        struct sigaction sa;
-        std::memset(&sa, 0, sizeof sa);
-        sa.sa_handler = on_sigint;
-        sigemptyset(&sa.sa_mask);
-        sigaction(SIGINT, &sa, &old_);
-        sigaction(SIGTERM, &sa, &old_term_);
-    }
-    ~SignalScope() {
-        sigaction(SIGINT, &old_, nullptr);
-        sigaction(SIGTERM, &old_term_, nullptr);
-        g_interrupt_target.store(nullptr);
-    }
-    struct sigaction old_ {}, old_term_{};
-};
 
 const char* kUsage =
     "usage: jamscope [SCRIPT | -c \"CMD; CMD\" | --check SCRIPT... | --dashboard | demo [NAME]]\n"
@@ -60,7 +31,8 @@ int finish(Session& s, Interpreter&, std::ostream& err, int code) {
         code = code ? code : 1;
     }
     s.close_outputs();
-    if (g_interrupts.load() > 0 && code != 0) return 130;
+    if (const int sig = termination_signal()) return 128 + sig;  // SIGTERM, SIGHUP: 143, 129
+    if (interrupt_count() > 0 && code != 0) return 130;
     return code;
 }
 
@@ -109,7 +81,10 @@ int run_app(int argc, char** argv, std::ostream& out, std::ostream& err) {
     Interpreter interp(session, out);
     SignalScope signals(session.control());
     const bool tty_in = isatty(STDIN_FILENO), tty_err = isatty(STDERR_FILENO);
-    session.set_progress_tty(tty_err);
+    session.set_progress_tty(tty_err, [] {
+        winsize ws{};
+        return ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 ? static_cast<int>(ws.ws_col) : 0;
+    });
     for (const auto& d : defines) {
         const auto eq = d.find('=');
         if (eq == std::string::npos || !is_identifier(d.substr(0, eq))) {
@@ -149,9 +124,17 @@ int run_app(int argc, char** argv, std::ostream& out, std::ostream& err) {
         } else if (!script.empty() && script != "-") {
             interp.run_file(script);
         } else if (dashboard) {
+            // Full screen needs a terminal on both ends: from a script, a pipe or cron it
+            // would wait for keys that never come.
+            if (!tty_in || !isatty(STDOUT_FILENO)) {
+                err << "jamscope: --dashboard needs an interactive terminal (standard input "
+                       "and output are not terminals here); use a script, -c or piped "
+                       "commands instead\n";
+                return finish(session, interp, err, 2);
+            }
             return finish(session, interp, err, run_dashboard(interp, err));
         } else if (tty_in && script.empty()) {
-            interp.on_dashboard = [&] { run_dashboard(interp, err); };
+            if (isatty(STDOUT_FILENO)) interp.on_dashboard = [&] { run_dashboard(interp, err); };
             return finish(session, interp, err, run_repl(interp, out, err));
         } else {
             std::ostringstream ss;

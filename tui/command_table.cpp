@@ -170,6 +170,24 @@ std::string closest(const std::string& word, const std::vector<std::string>& can
     return best;
 }
 
+namespace {
+
+// How a long command is paused, resumed and stopped, mode by mode (help and docs/console.md).
+const char* const kJobControl =
+    "Pausing and stopping a long command (within a second; files being written stay valid):\n"
+    "- console: while it runs, type `pause`, `resume`, `stop`, `show` or `status` and Enter\n"
+    "  (the typed line shows after the progress line; other commands are refused until it\n"
+    "  ends); Ctrl-C stops it. A line ending in `&` runs in the background: the prompt stays,\n"
+    "  the same words act on it, and `wait` waits for it.\n"
+    "- dashboard: commands run in the background; type the same words. Ctrl-C stops the\n"
+    "  running command, and with nothing running leaves the dashboard.\n"
+    "- scripts, `-c` and stdin: Ctrl-C stops the running command and the script ends there\n"
+    "  (exit 130).\n"
+    "- every mode: SIGTERM or SIGHUP stop the running command and end jamscope (exit 143 or\n"
+    "  129).\n";
+
+}  // namespace
+
 std::string help_text(const std::string& topic_in) {
     std::string topic = topic_in;
     while (!topic.empty() && topic.back() == ' ') topic.pop_back();
@@ -182,7 +200,8 @@ std::string help_text(const std::string& topic_in) {
             os << "  " << n << c.summary << "\n";
         }
         os << "Variables: NAME = VALUE or set var NAME VALUE, used as ${NAME}. "
-              "Comments start with #.\n";
+              "Comments start with #.\n\n"
+           << kJobControl;
         return os.str();
     }
     if (const CommandSpec* c = find_command(topic)) return command_help(*c);
@@ -243,8 +262,7 @@ std::string reference_markdown() {
           "`file:line: command: problem`),\n`jamscope -c \"cmd; cmd\"`, a script on stdin, "
           "`jamscope --check SCRIPT` (parse only, every mistake\nreported), the interactive "
           "REPL (`jamscope`), and the dashboard (`jamscope --dashboard`).\n\n"
-          "Long commands (marked *worker*) run on the engine thread: `pause`, `resume`, `stop` "
-          "and Ctrl-C act\nwithin a second; files being written are closed valid.\n\n";
+          "Long commands (marked *worker*) run on the engine thread.\n\n" << kJobControl << "\n";
     os << "## Commands\n\n";
     for (const CommandSpec& c : command_table()) {
         os << "### " << c.name << (c.long_running ? " *(worker)*" : "") << "\n\n"

@@ -18,6 +18,7 @@
 #include "tui/dashboard_text.hpp"
 #include "tui/outputs.hpp"
 #include "tui/preview.hpp"
+#include "tui/signals.hpp"
 
 namespace jam::tui {
 
@@ -140,10 +141,27 @@ int Dashboard::run() {
              "sigma_xy/P/preview on small screens; F3/F4 previous/next run in the plots; preview: "
              "F5/F6 zoom in/out, Shift+arrows pan, F7 colour (" + join(preview_colorings()) +
              "), F8 whole cell.");
-    while (!quit_ && !interp_.quit_requested()) {
+    // Ctrl-C stops the running command; with nothing running it leaves, as do SIGTERM and
+    // SIGHUP (tui/signals.hpp). A terminal that is gone makes getch() fail at once instead of
+    // after its 100 ms: many of those in a row and the dashboard leaves rather than spin.
+    int interrupts = interrupt_count(), instant_errs = 0;
+    bool was_busy = session_.busy();
+    while (!quit_ && !interp_.quit_requested() && !termination_signal()) {
         draw();
+        const auto asked = std::chrono::steady_clock::now();
         const int ch = getch();
-        if (ch == ERR) continue;
+        if (const int n = interrupt_count(); n != interrupts) {
+            interrupts = n;
+            if (!was_busy && !session_.busy()) break;  // Ctrl-C with nothing to stop
+        }
+        was_busy = session_.busy();
+        if (ch == ERR) {
+            const bool instant = std::chrono::steady_clock::now() - asked < std::chrono::milliseconds(20);
+            if (!instant) instant_errs = 0;
+            else if (++instant_errs >= 50) break;
+            continue;
+        }
+        instant_errs = 0;
         key_seen_ = true;
         handle_key(ch);
     }
@@ -379,7 +397,8 @@ void Dashboard::draw() {
 
     // Progress / status line.
     const ProgressInfo p = session_.progress();
-    std::string status = p.running ? p.line() : "idle";
+    const int status_w = std::max(8, L.cols - 6 - (L.compact ? 30 : 0));
+    std::string status = p.running ? p.line(static_cast<size_t>(status_w)) : "idle";
     if (color_) attron(COLOR_PAIR(p.paused ? 2 : 1));
     mvhline(L.top_h, 0, ACS_HLINE, L.cols);
     // Compact layout: which panel shows, at the right end of the status line.

@@ -1,6 +1,7 @@
 #include "tui/interpreter.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "engine/errors.hpp"
 #include "tui/demos.hpp"
 #include "tui/outputs.hpp"
+#include "tui/signals.hpp"
 
 namespace jam::tui {
 
@@ -74,6 +76,10 @@ void Interpreter::run_line(const std::string& line, const SourceLocation& where)
     }
     for (const std::string& s : stmts) {
         if (quit_) return;
+        if (const int sig = termination_signal())
+            throw ScriptError(std::string(sig == SIGHUP ? "SIGHUP" : "SIGTERM") +
+                                  " received: jamscope ends here (open files were kept valid)",
+                              where, s);
         Statement st;
         std::string expanded;
         try {

@@ -15,9 +15,12 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tui/command.hpp"
+#include "tui/command_table.hpp"
+#include "tui/signals.hpp"
 
 namespace jam::tui {
 
@@ -58,10 +61,14 @@ char** attempt_completion(const char* text, int start, int) {
     return m;
 }
 
-// Non-canonical, non-blocking stdin while a foreground command runs, for p/r/s keys.
-class KeyPoll {
+// Typed lines while a command runs in the foreground. The terminal is put in non-canonical
+// mode without echo (signals stay on, so Ctrl-C still raises SIGINT); keys are collected into a
+// line with the usual editing keys (Backspace, Ctrl-U, Ctrl-W; arrow and function keys are
+// ignored), shown after the progress line, and handed over whole on Enter. A key alone never
+// acts: `pause` is read as the word.
+class LineInput {
 public:
-    KeyPoll() {
+    LineInput() {
         if (tcgetattr(STDIN_FILENO, &saved_) != 0) return;
         termios raw = saved_;
         raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
@@ -69,19 +76,101 @@ public:
         raw.c_cc[VTIME] = 0;
         active_ = tcsetattr(STDIN_FILENO, TCSANOW, &raw) == 0;
     }
-    ~KeyPoll() {
+    ~LineInput() {
         if (active_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
     }
-    int key() const {
-        unsigned char ch;
-        return active_ && read(STDIN_FILENO, &ch, 1) == 1 ? ch : -1;
+    LineInput(const LineInput&) = delete;
+    LineInput& operator=(const LineInput&) = delete;
+
+    // Reads what was typed since the last call; returns the lines completed by Enter.
+    std::vector<std::string> poll() {
+        std::vector<std::string> lines;
+        unsigned char buf[256];
+        ssize_t n;
+        while (active_ && (n = read(STDIN_FILENO, buf, sizeof buf)) > 0)
+            for (ssize_t i = 0; i < n; ++i) key(buf[i], lines);
+        return lines;
     }
+    const std::string& typed() const { return line_; }
+    // Hands over the unfinished line (for the next prompt) and forgets it.
+    std::string take_typed() { return std::exchange(line_, std::string()); }
 
 private:
+    void key(unsigned char ch, std::vector<std::string>& lines) {
+        // Escape sequences (arrows, function keys): ESC [ params final, ESC O x, or ESC x.
+        if (escape_ == 1) {
+            escape_ = ch == '[' ? 2 : ch == 'O' ? 3 : 0;
+            return;
+        }
+        if (escape_ == 2) {
+            if (ch >= 0x40 && ch <= 0x7e) escape_ = 0;
+            return;
+        }
+        if (escape_ == 3) {
+            escape_ = 0;
+            return;
+        }
+        switch (ch) {
+            case 0x1b: escape_ = 1; return;
+            case '\r':
+            case '\n': lines.push_back(take_typed()); return;
+            case 127:
+            case 8:  // Backspace: one character (a UTF-8 sequence as a whole)
+                while (!line_.empty() && (static_cast<unsigned char>(line_.back()) & 0xc0) == 0x80)
+                    line_.pop_back();
+                if (!line_.empty()) line_.pop_back();
+                return;
+            case 21: line_.clear(); return;  // Ctrl-U
+            case 23: {                       // Ctrl-W: the last word
+                const auto end = line_.find_last_not_of(' ');
+                const auto sp = end == std::string::npos ? end : line_.find_last_of(' ', end);
+                line_.resize(sp == std::string::npos ? 0 : sp + 1);
+                return;
+            }
+            default:
+                if (ch == '\t') ch = ' ';
+                if (ch >= 32) line_ += static_cast<char>(ch);
+        }
+    }
     termios saved_{};
     bool active_ = false;
+    int escape_ = 0;  // 0 none, 1 after ESC, 2 in ESC [ ..., 3 after ESC O
+    std::string line_;
 };
 
+// Whether a line typed while `running` runs in the foreground may run now: job control, show,
+// status, help, echo, variables; not `wait` (the console is waiting already) nor anything that
+// needs the state or runs other commands. Empty: it may; else the refusal.
+std::string refusal_while_running(const std::string& line, const std::string& running) {
+    std::vector<std::string> stmts;
+    try {
+        stmts = split_statements(line);
+    } catch (const std::exception&) {
+        return "";  // the interpreter reports the syntax error
+    }
+    for (const std::string& text : stmts) {
+        Statement st;
+        try {
+            st = parse_statement(text);
+        } catch (const std::exception&) {
+            continue;  // likewise (or a ${variable} that only the interpreter expands)
+        }
+        if (st.is_assignment) continue;
+        const CommandSpec& spec = *st.command.spec;
+        if (spec.name == "wait")
+            return "wait: already waiting for '" + running +
+                   "', which runs in the foreground (stop or Ctrl-C ends it now)";
+        const bool language = spec.builtin != nullptr && spec.run == nullptr &&
+                              spec.name != "include" && spec.name != "demo" &&
+                              spec.name != "dashboard";
+        if (!spec.while_busy && !language)
+            return spec.name + ": '" + running +
+                   "' is running in the foreground; while it runs, type pause, resume, stop, "
+                   "show or status (or press Ctrl-C to stop it), then run this when it ends. "
+                   "A line that ends in '&' runs in the background and keeps the prompt";
+    }
+    return "";
+}
 
 // Background output while the prompt is up. Session::print() may be called from the worker
 // thread at any time; readline is not thread-safe, so a message is queued and the console
@@ -179,27 +268,43 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
 
     out << "jamscope " JAM_VERSION " -- soft-disk jamming under AQS shear. "
            "Type help, or demo; Tab completes.\n"
-           "While a command runs: p pauses, r resumes, s or Ctrl-C stops. "
-           "End a line with & to run it in the background.\n";
+           "While a command runs, type pause, resume, stop, show or status (and Enter); "
+           "Ctrl-C stops it. End a line with & to run it in the background.\n";
     out.flush();
     AsyncPrinter printer(out);
     s.set_printer([&](const std::string& text) { printer.print(text); });
-    std::unique_ptr<KeyPoll> keys;
-    s.set_foreground_poll([&] {
-        if (!keys) return;
-        for (int k; (k = keys->key()) >= 0;) {
-            if (k == 'p') s.control().pause(), err << "\r[paused: r resumes, s stops]\x1b[K\n";
-            if (k == 'r') s.control().resume(), err << "\r[resumed]\x1b[K\n";
-            if (k == 's' || k == 'q') s.control().request_stop(), err << "\r[stopping]\x1b[K\n";
+    std::unique_ptr<LineInput> typing;
+    std::string carried;  // typed during a foreground run, not yet entered: the next prompt's
+    s.set_foreground_poll([&]() -> std::string {
+        if (!typing) return {};
+        for (const std::string& line : typing->poll()) {
+            if (line.find_first_not_of(" \t") == std::string::npos) continue;
+            const std::string running = s.progress().command;
+            s.print("jamscope (" + running + ")> " + line);
+            add_history(line.c_str());
+            try {
+                if (const std::string no = refusal_while_running(line, running); !no.empty())
+                    err << "error: " << no << "\n";
+                else
+                    interp.run_line(line, {"<console>", 0});
+            } catch (const std::exception& e) {
+                err << "error: " << e.what() << "\n";
+            }
         }
+        return typing->typed();
     });
     LineSlot slot;
     g_line = &slot;
     const char* prompt = "jamscope> ";
-    while (!interp.quit_requested()) {
+    while (!interp.quit_requested() && !termination_signal()) {
         s.set_printer([&](const std::string& text) { printer.print(text); });  // again after `dashboard`
         slot = LineSlot{};
         rl_callback_handler_install(prompt, on_line);
+        if (!carried.empty()) {  // typed during the last run and not entered: still there
+            rl_insert_text(carried.c_str());
+            rl_redisplay();
+            carried.clear();
+        }
         printer.set_prompt_active(true);
         printer.flush_pending();  // messages that came while the last command ran
         while (!slot.ready) {
@@ -213,7 +318,7 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
             }
             const int r = select(maxfd + 1, &fds, nullptr, nullptr, nullptr);
             if (r < 0) {
-                if (errno != EINTR) break;
+                if (errno != EINTR || termination_signal()) break;
                 // Ctrl-C at the prompt (the app's handler requested a stop): with nothing
                 // running, drop the half-typed line and start a fresh prompt, as a shell does.
                 // With a background job running, the stop request stops it.
@@ -233,6 +338,10 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
         }
         printer.set_prompt_active(false);
         rl_callback_handler_remove();
+        if (termination_signal()) {  // SIGTERM or SIGHUP: leave; the app closes the files
+            out << "\n";
+            break;
+        }
         if (!slot.ready || slot.eof) {  // Ctrl-D (or stdin gone)
             out << "\n";
             break;
@@ -251,12 +360,13 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
         // stopping) background job keeps its state across typed lines until resume/stop.
         if (!s.busy()) s.control().reset();
         try {
-            keys = background ? nullptr : std::make_unique<KeyPoll>();
+            typing = background ? nullptr : std::make_unique<LineInput>();
             interp.run_line(line, {"<console>", 0});
         } catch (const std::exception& e) {
             err << "error: " << e.what() << "\n";
         }
-        keys.reset();
+        if (typing) carried = typing->take_typed();
+        typing.reset();
         s.set_async(false);
         out.flush();
     }

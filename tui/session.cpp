@@ -98,14 +98,14 @@ void Session::set_printer(std::function<void(const std::string&)> f) {
 void Session::print(const std::string& text) {
     if (text.empty()) return;
     std::lock_guard lock(print_mutex_);
-    if (printer_) {
-        printer_(text);
-        return;
-    }
     if (progress_shown_) {  // the live progress line goes first; the next update redraws it
         err_ << "\r\x1b[K";
         err_.flush();
         progress_shown_ = false;
+    }
+    if (printer_) {
+        printer_(text);
+        return;
     }
     out_ << text;
     if (text.back() != '\n') out_ << '\n';
@@ -328,24 +328,43 @@ void Session::commit(Job& job) {
     print(job.report.str());
 }
 
+std::string Session::foreground_line(const std::string& typed) const {
+    // One row (or '\r' would miss its start); the typed text stays whole at the end, where
+    // the cursor is, and the progress gives way.
+    const int cols = progress_columns_ ? progress_columns_() : 0;
+    const size_t room = cols > 1 ? static_cast<size_t>(cols) - 1 : std::string::npos;
+    const std::string tail = typed.empty() ? "" : "> " + typed;
+    if (!params_.progress || (!tail.empty() && tail.size() + 12 >= room)) return tail;
+    const std::string line = worker_.progress().line(tail.empty() ? room : room - 2 - tail.size());
+    return tail.empty() ? line : line + "  " + tail;
+}
+
 void Session::wait_foreground() {
     using namespace std::chrono;
+    in_foreground_wait_ = true;
     auto last_print = steady_clock::now();
-    while (!worker_.wait_for(milliseconds(100))) {
-        if (foreground_poll_) foreground_poll_();
-        if (!params_.progress) continue;
+    std::string shown_typed;
+    while (!worker_.wait_for(milliseconds(50))) {
+        const std::string typed = foreground_poll_ ? foreground_poll_() : std::string();
         const auto now = steady_clock::now();
-        // A terminal gets a live line twice a second; a log file a line every 10 s.
+        // A terminal gets a live line twice a second (and at once when a key is typed); a
+        // log file a progress line every 10 s.
         const auto period = progress_tty_ ? milliseconds(500) : milliseconds(10000);
-        if (now - last_print < period) continue;
-        last_print = now;
-        const std::string line = worker_.progress().line();
+        const bool due = params_.progress && now - last_print >= period;
+        if (!due && typed == shown_typed) continue;
+        if (due) last_print = now;
+        shown_typed = typed;
         std::lock_guard lock(print_mutex_);
-        if (progress_tty_) err_ << "\r" << line << "\x1b[K";
-        else err_ << line << "\n";
+        if (progress_tty_) {
+            const std::string line = foreground_line(typed);
+            err_ << "\r" << line << "\x1b[K";
+            progress_shown_ = !line.empty();
+        } else if (due) {
+            err_ << worker_.progress().line() << "\n";
+        }
         err_.flush();
-        progress_shown_ = progress_tty_;
     }
+    in_foreground_wait_ = false;
     {
         std::lock_guard lock(print_mutex_);
         if (progress_shown_) {
@@ -358,6 +377,10 @@ void Session::wait_foreground() {
 }
 
 void Session::wait() {
+    if (in_foreground_wait_) {  // typed while a foreground job runs: the console waits already
+        print("wait: the running command is in the foreground; the console waits for it already");
+        return;
+    }
     if (async_) {
         // An explicit wait in the dashboard or REPL: block here until the job ends.
         while (!worker_.wait_for(std::chrono::milliseconds(100))) {

@@ -68,10 +68,16 @@ public:
     // Long commands return at once when async (dashboard; REPL lines ending in '&').
     void set_async(bool on) { async_ = on; }
     bool async() const { return async_; }
-    // Called every ~100 ms while a foreground command runs (the REPL reads p/r/s keys there).
-    void set_foreground_poll(std::function<void()> f) { foreground_poll_ = std::move(f); }
-    // Progress lines overwrite each other with '\r' when err is a terminal.
-    void set_progress_tty(bool on) { progress_tty_ = on; }
+    // Called every ~50 ms while a foreground command runs: the REPL reads the lines typed
+    // meanwhile there (and runs pause, show, ...). It returns the line being typed, which is
+    // shown after the progress line.
+    void set_foreground_poll(std::function<std::string()> f) { foreground_poll_ = std::move(f); }
+    // Progress lines overwrite each other with '\r' when err is a terminal; `columns` gives its
+    // width (a line is cut to fit, so that '\r' returns to its start).
+    void set_progress_tty(bool on, std::function<int()> columns = {}) {
+        progress_tty_ = on;
+        progress_columns_ = std::move(columns);
+    }
     // Redirects print() (the dashboard's log pane); empty: back to `out`.
     void set_printer(std::function<void(const std::string&)> f);
 
@@ -165,6 +171,8 @@ private:
     // Runs `body` on the worker with a copy of the configuration (committed at the end).
     void launch(const Command& c, std::function<void(Job&)> body, bool needs_config = true);
     void wait_foreground();
+    // The live line of a foreground job: its progress (when on) and what is being typed.
+    std::string foreground_line(const std::string& typed) const;
     void commit(Job& job);
     void require_idle(const std::string& what) const;
     Configuration& require_config(const std::string& what);
@@ -180,8 +188,10 @@ private:
     mutable std::mutex print_mutex_;
     std::function<void(const std::string&)> printer_;
     std::atomic<bool> async_{false};
-    std::function<void()> foreground_poll_;
+    std::function<std::string()> foreground_poll_;
     bool progress_tty_ = false;
+    std::function<int()> progress_columns_;
+    bool in_foreground_wait_ = false;  // wait_foreground() is on the stack (console thread)
     bool progress_shown_ = false;  // a '\r' progress line is on the terminal (print_mutex_)
     bool last_stopped_ = false;
 

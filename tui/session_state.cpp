@@ -121,12 +121,10 @@ void Session::cmd_show(const Command& c) {
     }
     if (what == "vars") throw InputError("show vars: handled by the interpreter");
     // state
-    FramePtr f = worker_.running() ? live_frame() : current_frame();
-    if (!f) {
-        if (worker_.running())
-            throw InputError("show: the running command has not produced a frame yet");
-        require_config("show");
-    }
+    // A running job that has not emitted a frame yet: the state it started from.
+    const bool live = worker_.running() && live_->latest() != nullptr;
+    FramePtr f = live ? live_frame() : current_frame();
+    if (!f) require_config("show");
     if (json) {
         w.begin_object();
         write_observables_json(w, *f);
@@ -137,7 +135,10 @@ void Session::cmd_show(const Command& c) {
         w.field("busy", worker_.running());
         w.end_object();
     } else {
-        if (worker_.running()) os << "  (live: latest frame of the running command)\n";
+        if (live) os << "  (live: latest frame of the running command)\n";
+        else if (worker_.running())
+            os << "  (the state '" << worker_.progress().command
+               << "' started from: it has not emitted a frame yet)\n";
         write_observables_text(os, *f);
         std::lock_guard lock(state_mutex_);
         if (phi_j0_) os << "  phi_j0       " << num(*phi_j0_) << "\n";

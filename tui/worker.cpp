@@ -17,18 +17,29 @@ std::string format_duration(double s) {
     return buf;
 }
 
-std::string ProgressInfo::line() const {
-    std::string s = command.empty() ? protocol : command;
+std::string ProgressInfo::line() const { return line(std::string::npos); }
+
+std::string ProgressInfo::line(size_t width) const {
+    std::string head = command.empty() ? protocol : command;
     if (fraction >= 0) {
         char buf[16];
         std::snprintf(buf, sizeof buf, " %5.1f%%", 100.0 * fraction);
-        s += buf;
+        head += buf;
     }
-    s += "  step " + std::to_string(step);
-    if (!message.empty()) s += "  " + message;
-    s += "  [" + format_duration(elapsed_s) + " elapsed";
-    if (eta_s >= 0) s += ", ETA " + format_duration(eta_s);
-    s += paused ? ", PAUSED]" : "]";
+    head += "  step " + std::to_string(step);
+    std::string tail = "  [" + format_duration(elapsed_s) + " elapsed";
+    if (eta_s >= 0) tail += ", ETA " + format_duration(eta_s);
+    tail += paused ? ", PAUSED]" : "]";
+    std::string msg = message.empty() ? "" : "  " + message;
+    const size_t fixed = head.size() + tail.size();
+    if (fixed + msg.size() > width) {
+        if (fixed + 5 <= width) msg = msg.substr(0, width - fixed - 3) + "...";
+        else msg.clear();
+        if (fixed > width && eta_s >= 0)  // narrower still: ETA and PAUSED outlast elapsed
+            tail = "  [ETA " + format_duration(eta_s) + (paused ? ", PAUSED]" : "]");
+    }
+    std::string s = head + msg + tail;
+    if (s.size() > width) s.resize(width);
     return s;
 }
 

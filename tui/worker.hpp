@@ -28,6 +28,9 @@ struct ProgressInfo {
 
     // "shear  42%  step 120  gamma = 0.42  [1:02 elapsed, ETA 0:13]"
     std::string line() const;
+    // The same in at most `width` columns: the message is shortened first, so the command,
+    // percentage, step, ETA and PAUSED stay in sight.
+    std::string line(size_t width) const;
 };
 
 std::string format_duration(double seconds);

@@ -252,7 +252,13 @@ TEST(Tmux, ReplPromptProgressAndStop) {
     // The live progress line: percentage and ETA.
     ASSERT_TRUE(wait_for_text(t.name, "ETA", 8)) << tmux_capture(t.name);
     EXPECT_NE(tmux_capture(t.name).find("%  step"), std::string::npos);
-    t.keys("s");  // the stop key while a command runs
+    // A key alone never stops the run: 's' is the start of a word, which stops it when
+    // typed whole.
+    t.keys("s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    EXPECT_EQ(tmux_capture(t.name).find("stopping"), std::string::npos) << tmux_capture(t.name);
+    EXPECT_EQ(tmux_capture(t.name).find("train: stopped"), std::string::npos);
+    t.keys("'top' Enter");
     ASSERT_TRUE(wait_for_text(t.name, "train: stopped", 3)) << tmux_capture(t.name);
     t.keys("'sh' Tab Tab");  // completion lists shear and show
     ASSERT_TRUE(wait_for_text(t.name, "shear", 3));

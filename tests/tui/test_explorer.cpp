@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -124,6 +125,155 @@ TEST(Explorer, ReplPauseHoldsAcrossTypedLinesUntilResume) {
     t.keys("'stop' Enter");
     ASSERT_TRUE(t.wait_for("train: stopped", 5)) << t.screen();
     t.keys("'quit' Enter");
+}
+
+// While a command runs in the foreground the REPL reads whole typed lines: the words mean
+// what they say (the 's' of `status` or `pause` does not stop the run), the typed text is
+// shown as it is typed, and commands that need the state are refused with the reason.
+TEST(Explorer, ReplTypedWordsDuringAForegroundRun) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_words", JAMSCOPE_EXE);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=400 seed=1' Enter");
+    ASSERT_TRUE(t.wait_for("packing: 400 disks", 5)) << t.screen();
+    t.keys("'train phimax=1.2' Enter");
+    ASSERT_TRUE(t.wait_for("ETA", 10)) << t.screen();
+    t.keys("'sta'");  // half-typed: shown after the progress line, nothing happens
+    ASSERT_TRUE(t.wait_for("> sta", 3)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    EXPECT_EQ(t.screen().find("stopp"), std::string::npos) << t.screen();
+    t.keys("'tus' Enter");
+    ASSERT_TRUE(t.wait_for("jamscope (train)> status", 3)) << t.screen();
+    t.keys("'pause' Enter");
+    ASSERT_TRUE(t.wait_for("paused", 3)) << t.screen();
+    t.keys("'status' Enter");
+    ASSERT_TRUE(t.wait_for("PAUSED]", 3)) << t.screen();
+    t.keys("'show --json' Enter");  // the latest frame of the job, or the state it started from
+    ASSERT_TRUE(t.wait_for("\"phi\":", 3)) << t.screen();
+    EXPECT_NE(t.screen().find("\"busy\":true"), std::string::npos) << t.screen();
+    t.keys("'minimize' Enter");
+    ASSERT_TRUE(t.wait_for("is running in the foreground", 3)) << t.screen();
+    t.keys("'wait' Enter");
+    ASSERT_TRUE(t.wait_for("already waiting", 3)) << t.screen();
+    t.keys("'resume' Enter");
+    ASSERT_TRUE(t.wait_for("resumed", 3)) << t.screen();
+    EXPECT_EQ(t.screen().find("stopped"), std::string::npos) << t.screen();
+    t.keys("'stop' Enter");
+    ASSERT_TRUE(t.wait_for("train: stopped", 5)) << t.screen();
+    // The report starts its own line: not glued to the progress line it replaced.
+    EXPECT_EQ(t.line_with("train: stopped").find("elapsed"), std::string::npos) << t.screen();
+    t.keys("'show' Enter");  // the console is idle again: a normal prompt and command
+    ASSERT_TRUE(t.wait_for("phi", 3)) << t.screen();
+    t.keys("'quit' Enter");
+}
+
+// A foreground result is printed on a line of its own, never after the last progress line.
+TEST(Explorer, ReplResultIsNotGluedToTheProgressLine) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_glue", JAMSCOPE_EXE);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=300 phi=0.86 seed=1; minimize' Enter");
+    ASSERT_TRUE(t.wait_for("minimize:", 20)) << t.screen();
+    t.keys("'shear to=0.2 dgamma=1e-3' Enter");
+    ASSERT_TRUE(t.wait_for("ETA", 10)) << t.screen();
+    ASSERT_TRUE(t.wait_for("shear:", 60)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const std::string line = t.line_with("shear:");
+    EXPECT_EQ(line.rfind("shear:", 0), 0u) << t.screen();
+    EXPECT_EQ(line.find("ETA"), std::string::npos) << t.screen();
+    t.keys("'quit' Enter");
+}
+
+// The pids of running jamscope processes whose command line holds `tag`.
+std::vector<int> jamscope_pids(const std::string& tag) {
+    std::vector<int> pids;
+    for (const auto& e : fs::directory_iterator("/proc")) {
+        const std::string name = e.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::string cmdline = slurp(e.path() / "cmdline"), comm = slurp(e.path() / "comm");
+        if (comm.rfind("jamscope", 0) == 0 && cmdline.find(tag) != std::string::npos)
+            pids.push_back(std::stoi(name));
+    }
+    return pids;
+}
+
+bool ended_within(const std::string& tag, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+        if (jamscope_pids(tag).empty()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+}
+
+TEST(Explorer, DashboardWithoutATerminalRefuses) {
+    const fs::path dir = temp_dir("dash_noterm");
+    // `timeout` ends it if it hangs: 124 would be the failure.
+    const auto [code, out] = sh("cd '" + dir.string() + "' && timeout 20 " JAMSCOPE_EXE
+                                " --dashboard < /dev/null");
+    EXPECT_EQ(code, 2) << out;
+    EXPECT_NE(out.find("--dashboard needs an interactive terminal"), std::string::npos) << out;
+}
+
+TEST(Explorer, DashboardEndsOnSigtermAndOnCtrlCWhenIdle) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    {
+        const std::string tag = "tag=jx_dash_term_" + std::to_string(getpid());
+        Tmux t("jx_dash_term", std::string(JAMSCOPE_EXE) + " --dashboard -D " + tag, 100, 30);
+        ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+        t.keys("'packing random n=400 seed=1' Enter");
+        ASSERT_TRUE(t.wait_for("400 disks", 5)) << t.screen();
+        t.keys("'train phimax=1.2' Enter");  // SIGTERM while a job runs: stopped, then out
+        ASSERT_TRUE(t.wait_for("ETA", 10)) << t.screen();
+        const auto pids = jamscope_pids(tag);
+        ASSERT_EQ(pids.size(), 1u);
+        kill(pids[0], SIGTERM);
+        EXPECT_TRUE(ended_within(tag, 5)) << t.screen();
+    }
+    {
+        const std::string tag = "tag=jx_dash_int_" + std::to_string(getpid());
+        Tmux t("jx_dash_int", std::string(JAMSCOPE_EXE) + " --dashboard -D " + tag, 100, 30);
+        ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+        t.keys("'packing random n=400 seed=1' Enter");
+        ASSERT_TRUE(t.wait_for("400 disks", 5)) << t.screen();
+        t.keys("'train phimax=1.2' Enter");
+        ASSERT_TRUE(t.wait_for("ETA", 10)) << t.screen();
+        t.keys("C-c");  // the first stops the job, and the dashboard stays
+        ASSERT_TRUE(t.wait_for("train: stopped", 5)) << t.screen();
+        EXPECT_FALSE(jamscope_pids(tag).empty());
+        t.keys("C-c");  // nothing to stop: leave
+        EXPECT_TRUE(ended_within(tag, 5)) << t.screen();
+    }
+}
+
+// SIGTERM during a foreground run in the REPL: the run stops, its run file is closed valid,
+// and jamscope ends (exit 143).
+TEST(Explorer, ReplSigtermStopsTheRunKeepsItsFileAndEnds) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    const fs::path dir = temp_dir("repl_term");
+    const std::string tag = "tag=jx_repl_term_" + std::to_string(getpid());
+    const fs::path status = dir / "status.txt";
+    {
+        Tmux t("jx_repl_term", std::string(JAMSCOPE_EXE) + " -D " + tag + "; echo \\$? > '" +
+                                   status.string() + "'");
+        ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+        t.keys("'packing random n=300 phi=0.86 seed=1; minimize; dump " + (dir / "run.h5").string() +
+               "' Enter");
+        ASSERT_TRUE(t.wait_for("dump:", 20)) << t.screen();
+        t.keys("'shear to=1 dgamma=1e-3' Enter");
+        ASSERT_TRUE(t.wait_for("ETA", 10)) << t.screen();
+        const auto pids = jamscope_pids(tag);
+        ASSERT_EQ(pids.size(), 1u);
+        kill(pids[0], SIGTERM);
+        ASSERT_TRUE(ended_within(tag, 5)) << t.screen();
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    }
+    EXPECT_EQ(slurp(status), "143\n");
+#ifdef JAM_TUI_TEST_IO
+    const auto [code, out] = sh(std::string(JAMSCOPE_EXE) + " -c 'load " + (dir / "run.h5").string() +
+                                "; frame last'");
+    EXPECT_EQ(code, 0) << out;
+#endif
 }
 
 TEST(Explorer, ReplBackgroundResultRedrawsThePromptAndTheHalfTypedLine) {
