@@ -1,5 +1,5 @@
 #!/bin/sh
-# G finite-size test (issue 14): phi_MAX = 0.86, dphi 1e-6..1e-2, N = 256, 4096, 1156, one
+# G finite-size test: phi_MAX = 0.86, dphi 1e-6..1e-2, N = 256, 4096, 1156, one
 # thread each. OUT defaults to ./g_finite_size; a cut-short run resumes with
 # `repro_sweep ... --skip OUT/nN/partial.csv` into a new directory.
 B=${B:-build/bench}

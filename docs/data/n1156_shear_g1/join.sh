@@ -2,9 +2,9 @@
 # Joins sweep tables (header once) into kept tables: replicas.csv, phij.csv, shear.csv.gz and
 # np_shear.csv.gz, here or in the directory given with --into. A source is a sweep directory
 # (its partial tables, or its final ones) or a kept directory like this one (which is how a new
-# sweep's seeds are added to the kept ones: the sweep directories of earlier sessions are gone).
+# sweep's seeds are added to the kept ones when the earlier sweep directories are gone).
 # A replica (id and phi_MAX) found in two sources is taken once if its rows are the same in both
-# (a sweep resumed in a later session lists again the replicas already kept) and refused if they
+# (a resumed sweep lists again the replicas already kept) and refused if they
 # differ: run the new seeds with --skip on the kept replicas.csv, so that their ids follow on.
 # Nothing is written unless every table joins.
 #   docs/data/n1156_shear_g1/join.sh docs/data/n1156_shear_g1 /work/runs/shear12c
