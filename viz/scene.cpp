@@ -38,11 +38,11 @@ std::vector<Vec2> image_offsets(const Box& box, const Rect& r, double reach) {
     return out;
 }
 
-// Is p inside the drawn cell (parallelogram or lab rectangle)? Each particle has exactly one
-// image inside either shape.
-bool inside_cell(const Box& box, BoxFrame frame, const Vec2& p) {
+// Is p inside the drawn cell (parallelogram of top-edge shift s, or the lab rectangle, s = 0)?
+// Each particle has exactly one image inside either shape.
+bool inside_cell(const Box& box, double s, const Vec2& p) {
     if (p.y() < 0 || p.y() >= box.ly()) return false;
-    const double x = frame == BoxFrame::Sheared ? p.x() - p.y() / box.ly() * box.shift() : p.x();
+    const double x = p.x() - p.y() / box.ly() * s;
     return x >= 0 && x < box.lx();
 }
 
@@ -65,6 +65,16 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+double drawn_shift(const Frame& frame, BoxFrame box_frame) {
+    if (box_frame == BoxFrame::Lab) return 0.0;
+    const Box& box = frame.config.box;
+    // Any shift that differs by a multiple of L_x is the same lattice; the one chosen keeps the
+    // branch of the run's origin, so the cell leans on continuously through box strain 0.5
+    // (Box::shift() wraps into [-L_x/2, L_x/2] there, and a drawn cell would jump).
+    const long branch = std::lround(frame.strain_origin * box.ly() / box.lx());
+    return box.strain() * box.ly() - box.lx() * static_cast<double>(branch);
+}
+
 View scene_view(const Frame& frame, const RenderStyle& style, int px, int py, int pw, int ph) {
     const Box& box = frame.config.box;
     Rect r;
@@ -79,9 +89,10 @@ View scene_view(const Frame& frame, const RenderStyle& style, int px, int py, in
     } else if (z[2] > z[0] && z[3] > z[1]) {
         r = {z[0], z[1], z[2], z[3]};
     } else {
-        const double s = style.box_frame == BoxFrame::Sheared ? box.shift() : 0.0;
+        // The lab rectangle: the same window for every frame of a run, however far the cell
+        // leans (the images fill it; the outline leaves it where it leans out).
         const double m = style.margin * std::max(box.lx(), box.ly());
-        r = {std::min(0.0, s) - m, -m, box.lx() + std::max(0.0, s) + m, box.ly() + m};
+        r = {-m, -m, box.lx() + m, box.ly() + m};
     }
     // Grow the short side so world and pixel aspect ratios agree (round disks).
     const double want = double(pw) / ph, have = (r.x1 - r.x0) / (r.y1 - r.y0);
@@ -125,6 +136,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
     const double dmax = n > 0 ? cfg.diameters.maxCoeff() : 1.0;
     const double reach = 1.5 * dmax + st.chain_max_width;
     const std::vector<Vec2> offsets = image_offsets(box, vr, reach);
+    const double shift = drawn_shift(frame, st.box_frame);
 
     const std::vector<bool> rattler = find_rattlers(n, frame.contacts);
     Positions na;
@@ -196,7 +208,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
         for (const Vec2& o : offsets) {
             const Vec2 p = r + o;
             if (!meets(vr, p.x(), p.y(), p.x(), p.y(), d.radius)) continue;
-            const bool in = inside_cell(box, st.box_frame, p);
+            const bool in = inside_cell(box, shift, p);
             if (!st.periodic_images && !in) continue;
             DiskInstance di = d;
             di.x = float(p.x());
@@ -252,7 +264,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
             for (const Vec2& o : offsets) {
                 const Vec2 p0 = ri + o, p1 = p0 + c.rij;
                 if (!meets(vr, p0.x(), p0.y(), p1.x(), p1.y(), s.half_width)) continue;
-                const bool in = inside_cell(box, st.box_frame, p0);
+                const bool in = inside_cell(box, shift, p0);
                 if (!st.periodic_images && !in) continue;
                 SegmentInstance si = s;
                 si.x0 = float(p0.x());
@@ -282,7 +294,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
             for (const Vec2& o : offsets) {
                 const Vec2 p0 = r + o, p1 = p0 + d;
                 if (!meets(vr, p0.x(), p0.y(), p1.x(), p1.y(), head)) continue;
-                if (!st.periodic_images && !inside_cell(box, st.box_frame, p0)) continue;
+                if (!st.periodic_images && !inside_cell(box, shift, p0)) continue;
                 const Vec2 b1 = p1 - head * (u * 0.9 + nrm * 0.5);
                 const Vec2 b2 = p1 - head * (u * 0.9 - nrm * 0.5);
                 for (const auto& [a, b] : {std::pair{p0, p1}, std::pair{p1, b1}, std::pair{p1, b2}})
@@ -294,8 +306,7 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
 
     // The cell outline.
     if (st.draw_box) {
-        const double s = st.box_frame == BoxFrame::Sheared ? box.shift() : 0.0;
-        const Vec2 c[4] = {{0, 0}, {box.lx(), 0}, {box.lx() + s, box.ly()}, {s, box.ly()}};
+        const Vec2 c[4] = {{0, 0}, {box.lx(), 0}, {box.lx() + shift, box.ly()}, {shift, box.ly()}};
         const float hw = float(0.5 * st.box_line_width);
         for (int k = 0; k < 4; ++k) {
             const Vec2& a = c[k];

@@ -23,7 +23,13 @@ struct SceneLegend {
     ColorRange force_range;
 };
 
-// The world rectangle framed by `style` for `frame` inside a pw x ph pixel area (aspect kept).
+// The x offset of the drawn cell's top edge (BoxFrame::Sheared; 0 for Lab): the box strain times
+// L_y on the Lees-Edwards branch of the frame's run origin, so it grows continuously through a
+// run (never the wrap of Box::shift() at box strain 0.5).
+double drawn_shift(const Frame& frame, BoxFrame box_frame);
+
+// The world rectangle framed by `style` for `frame` inside a pw x ph pixel area (aspect kept):
+// by default the lab rectangle of the cell and a margin, the same for every frame of a run.
 View scene_view(const Frame& frame, const RenderStyle& style, int px, int py, int pw, int ph);
 
 // Per-particle non-affine displacement since `reference`: the minimum image of

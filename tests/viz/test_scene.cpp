@@ -61,6 +61,49 @@ TEST(Scene, DiskCrossingTheEdgeAppearsOnBothSides) {
     EXPECT_LT(bare.at(int(v.to_px_x(9.85)), int(v.to_px_y(5.0))).r, 50);
 }
 
+// A run sheared through box strain 0.5: the drawn cell leans on continuously (Box::shift()
+// wraps from +L/2 to -L/2 there), in a window that stays put. The left edge of the outline at
+// mid-height sits at x = gamma L / 2.
+TEST(Scene, CellOutlineMovesContinuouslyThroughBoxStrainHalf) {
+    const double l = 10;
+    RenderStyle s;
+    s.width = s.height = 400;
+    s.overlay.enabled = false;
+    s.background = {255, 255, 255, 255};
+    s.disk_alpha = 0;
+    s.outline_width = 0;
+    s.box_color = {255, 0, 0, 255};
+    double last_x = -1;
+    View first{};
+    for (double gamma = 0.40; gamma <= 0.601; gamma += 0.02) {
+        const Frame f = test::manual_frame(l, {Vec2(5, 5)}, {0.1}, gamma);  // origin 0
+        const Image img = shared_renderer().render(f, s);
+        const View v = scene_view(f, s, 0, 0, s.width, s.height);
+        if (gamma == 0.40) first = v;
+        EXPECT_EQ(v.x0, first.x0);  // the same window in every frame
+        EXPECT_EQ(v.x1, first.x1);
+        const int row = int(v.to_px_y(0.5 * l));
+        int px = -1;
+        for (int x = 0; x < img.width && px < 0; ++x) {
+            const Rgba c = img.at(x, row);
+            if (c.r > 200 && c.g < 80 && c.b < 80) px = x;
+        }
+        ASSERT_GE(px, 0) << "no outline at mid-height, gamma " << gamma;
+        const double x = v.x0 + (px + 0.5) * (v.x1 - v.x0) / s.width;
+        EXPECT_NEAR(x, 0.5 * gamma * l, 0.1) << "gamma " << gamma;
+        if (last_x >= 0) {
+            EXPECT_NEAR(x - last_x, 0.02 * 0.5 * l, 0.08) << "gamma " << gamma;
+        }
+        last_x = x;
+    }
+    // A state that is not a run's frame (its origin is its own box strain) keeps the nearest
+    // branch: strain 0.9 leans back by 0.1 L.
+    Frame f = test::manual_frame(l, {Vec2(5, 5)}, {0.1}, 0.9);
+    f.strain_origin = 0.9;
+    EXPECT_NEAR(drawn_shift(f, BoxFrame::Sheared), -0.1 * l, 1e-12);
+    EXPECT_EQ(drawn_shift(f, BoxFrame::Lab), 0.0);
+}
+
 TEST(Scene, ForceChainWidthGrowsWithForce) {
     const double l = 10;
     Frame f = test::manual_frame(l, {Vec2(2, 3), Vec2(6, 3), Vec2(2, 7), Vec2(6, 7)}, {1, 1, 1, 1});
