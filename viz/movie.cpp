@@ -181,7 +181,18 @@ void MovieEncoder::Impl::open() {
     stream->time_base = enc->time_base;
     if ((err = avio_open(&fmt->pb, params.path.c_str(), AVIO_FLAG_WRITE)) < 0)
         throw InputError("cannot open '" + params.path + "' for writing: " + av_error(err));
-    if ((err = avformat_write_header(fmt, nullptr)) < 0)
+    // MP4 in fragments, one per key frame (every 2 s), each written out at once: a movie whose
+    // writer is killed before its trailer still plays up to the last whole fragment (a plain
+    // MP4 keeps its index at the end and would not play at all). WebM, GIF and APNG are read
+    // front to back anyway.
+    AVDictionary* opts = nullptr;
+    if (std::string(muxer) == "mp4") {
+        av_dict_set(&opts, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
+        fmt->flags |= AVFMT_FLAG_FLUSH_PACKETS;
+    }
+    err = avformat_write_header(fmt, &opts);
+    av_dict_free(&opts);
+    if (err < 0)
         throw InputError("cannot write the header of '" + params.path + "': " + av_error(err));
     frame = av_frame_alloc();
     frame->format = enc->pix_fmt;

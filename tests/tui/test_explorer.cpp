@@ -492,6 +492,33 @@ TEST(Explorer, RecordFramesWritesTheBudgetOfEachRun) {
     EXPECT_EQ(ffprobe_frames(d / "all.mp4"), 46);
 }
 
+// A movie whose writer is killed (SIGKILL: no trailer) still plays up to its last whole
+// fragment (one per key frame, every 2 s of movie).
+TEST(Explorer, MovieOfAKilledRecordPlays) {
+    if (!have("ffprobe")) GTEST_SKIP() << "ffprobe not installed";
+    const fs::path d = temp_dir("record_killed");
+    std::ofstream(d / "r.jam") << "packing random n=100 phi=0.88 seed=1\nminimize\n"
+                                  "record m.mp4 frames=0 width=320 height=180\n"
+                                  "shear to=100 dgamma=1e-3\n";
+    FILE* p = popen(("sh -c \"cd '" + d.string() + "' && exec " JAMSCOPE_EXE
+                     " --no-progress r.jam > out.txt 2>&1\" & echo $!")
+                        .c_str(),
+                    "r");
+    int pid = 0;
+    ASSERT_TRUE(p && fscanf(p, "%d", &pid) == 1);
+    const fs::path movie = d / "m.mp4";
+    std::error_code ec;
+    // Three fragments' worth of frames, at most 60 s.
+    for (int i = 0; i < 600 && !(fs::exists(movie) && fs::file_size(movie, ec) > 150000); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    kill(pid, SIGKILL);
+    for (int i = 0; i < 300 && kill(pid, 0) == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    pclose(p);
+    ASSERT_GT(fs::file_size(movie, ec), 150000u) << slurp(d / "out.txt");
+    EXPECT_GE(ffprobe_frames(movie), 50);  // at least the first whole fragment
+}
+
 TEST(Explorer, RecordRefusesBothABudgetAndEvery) {
     const fs::path d = temp_dir("record_bad");
     const auto [code, out] =
