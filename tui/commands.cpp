@@ -382,15 +382,18 @@ std::vector<CommandSpec> CommandTableBuilder::commands() {
         integer("width", "800", "image width in pixels", 16, 4096),
         integer("height", "800", "image height in pixels", 16, 4096),
         enumeration("color", "species",
-                    "disk colouring (rigid: rigid clusters; d2min, nonaffine: against the "
-                    "previous frame)",
+                    "disk colouring (species: small and large; pressure: p_i; z: contacts; "
+                    "fixed: one colour for every disk; rigid: rigid clusters; d2min, "
+                    "nonaffine: against the previous frame); the picture's key says which",
                     [] {
                         std::vector<std::string> words;
                         for (const Coloring& k : coloring_table()) words.push_back(k.name);
                         return words;
                     }()),
         word("contacts", T::Bool, "off", "draw the contact network"),
-        word("forces", T::Bool, "on", "draw force chains (width ~ f/<f>)"),
+        word("forces", T::Bool, "on",
+             "draw force chains (width ~ f/<f>); not given: on, except over the rigid, d2min "
+             "and nonaffine colourings, which they would hide"),
         word("rattlers", T::Bool, "on", "draw rattlers (grey)"),
         word("overlay", T::Bool, "on", "HUD and stress-strain panel"),
         word("images", T::Bool, "on", "periodic images (seamless picture)"),

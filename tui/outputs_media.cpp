@@ -36,7 +36,10 @@ PictureOptions picture_options(const Command& c) {
     o.height = static_cast<int>(c.integer("height"));
     o.color = coloring(c.str("color"));
     o.contacts = c.boolean("contacts");
-    o.forces = c.boolean("forces");
+    // Force chains would cover the colourings that are the point of the picture.
+    const bool hides = o.color.by == viz::ColorBy::Rigid || o.color.by == viz::ColorBy::D2min ||
+                       o.color.by == viz::ColorBy::NonAffine;
+    o.forces = c.given("forces") ? c.boolean("forces") : !hides;
     o.rattlers = c.boolean("rattlers");
     o.overlay = c.boolean("overlay");
     o.images = c.boolean("images");

@@ -109,18 +109,51 @@ void Overlay::end_frame() {
     imgui_mutex().unlock();
 }
 
+namespace {
+
+bool show_key(const SceneLegend& legend, bool compact) {
+    return !legend.key.empty() && !(compact && legend.key_minor);
+}
+
+// The legend column's height in font sizes (HUD, bars, key, notes), for fitting the font.
+float legend_units(const SceneLegend& legend, const OverlayStyle& o, int hud_rows) {
+    float u = 0.8f;
+    if (o.hud) u += 1.3f * float(hud_rows + (o.title.empty() ? 0 : 1)) + 0.8f;
+    if (o.color_bar) {
+        if (legend.has_color_bar) u += 3.8f + 0.4f + (legend.value_max > legend.range.hi ? 1.1f : 0);
+        if (legend.has_force_bar) u += 3.8f + 0.4f;
+        u += 1.7f * float(!legend.color_note.empty() + !legend.force_note.empty() +
+                          !legend.arrow_note.empty());
+        if (show_key(legend, hud_rows < 9))
+            u += 1.25f * float(legend.key.size() + !legend.key_title.empty()) + 0.4f;
+    }
+    return u;
+}
+
+}  // namespace
+
 void Overlay::draw(const Frame& frame, const SceneLegend& legend, const RenderStyle& style,
                    const StressStrainHistory* history, PixelRect scene, PixelRect panel) {
     const OverlayStyle& o = style.overlay;
     if (!o.enabled) return;
-    const float fpx = o.font_px > 0 ? o.font_px : std::max(13.f, painter_.height() / 45.f);
-    if (panel.w() > 8 * fpx)
+    float fpx = o.font_px > 0 ? o.font_px : std::max(13.f, painter_.height() / 45.f);
+    const bool side = panel.w() > 8 * fpx;
+    // A small picture (a quick look at 320 x 180) gets the short HUD and a font that fits the
+    // column with room for the stress-strain panel, down to 8 px; a chosen font_px is kept.
+    const bool compact = painter_.height() < 400;
+    const int hud_rows = compact ? 5 : 9;
+    if (o.font_px <= 0) {
+        const float column = side ? panel.h() : scene.h();
+        const float want = legend_units(legend, o, hud_rows) +
+                           (o.stress_strain && history && side ? 7.5f : 0.f);
+        fpx = std::clamp(column / want, 8.f, fpx);
+    }
+    if (side)
         painter_.fill_rect(int(panel.x0), int(panel.y0), int(panel.x1), int(panel.y1),
                            Rgba{248, 248, 248, 255});
     with_frame(fpx, [&] {
         ImDrawList* dl = ImGui::GetForegroundDrawList();
         PanelPainter pp{dl, font_, fpx};
-        const bool side = panel.w() > 8 * fpx;
         const float pad = 0.8f * fpx;
         // Column on which HUD and colour bars are stacked.
         PixelRect col =
@@ -128,19 +161,28 @@ void Overlay::draw(const Frame& frame, const SceneLegend& legend, const RenderSt
                  : PixelRect{scene.x0 + pad, scene.y0 + pad,
                              scene.x0 + std::min(22 * fpx, 0.45f * scene.w()), scene.y1 - pad};
         float y = col.y0;
-        if (o.hud) y = pp.hud(frame, o.title, col, !side) + pad;
+        if (o.hud) y = pp.hud(frame, o.title, col, !side, compact) + pad;
         PixelRect bars = side ? PixelRect{col.x0, y, col.x1, col.y1}
                               : PixelRect{scene.x1 - pad - std::min(18 * fpx, 0.4f * scene.w()),
                                           scene.y0 + pad, scene.x1 - pad, scene.y1};
         float by = bars.y0;
-        if (o.color_bar && legend.has_color_bar)
-            by = pp.color_bar({bars.x0, by, bars.x1, by}, legend.map, legend.range, legend.label,
-                              !side) +
-                 0.5f * pad;
-        if (o.color_bar && legend.has_force_bar)
-            by = pp.color_bar({bars.x0, by, bars.x1, by}, legend.force_map, legend.force_range,
-                              "contact force f", !side) +
-                 0.5f * pad;
+        auto next = [&](float bottom) { by = bottom + 0.5f * pad; };
+        if (o.color_bar) {
+            if (legend.has_color_bar)
+                next(pp.color_bar({bars.x0, by, bars.x1, by}, legend.map, legend.range,
+                                  legend.label, !side, legend.value_max));
+            if (!legend.color_note.empty())
+                next(pp.note({bars.x0, by, bars.x1, by}, legend.color_note, !side));
+            if (legend.has_force_bar)
+                next(pp.color_bar({bars.x0, by, bars.x1, by}, legend.force_map,
+                                  legend.force_range, "contact force f", !side));
+            if (!legend.force_note.empty())
+                next(pp.note({bars.x0, by, bars.x1, by}, legend.force_note, !side));
+            if (show_key(legend, compact))
+                next(pp.key({bars.x0, by, bars.x1, by}, legend.key_title, legend.key, !side));
+            if (!legend.arrow_note.empty())
+                next(pp.note({bars.x0, by, bars.x1, by}, legend.arrow_note, !side));
+        }
         if (side) y = std::max(y, by);
         if (o.scale_bar) pp.scale_bar(legend.view, scene);
         if (o.stress_strain && history) {
@@ -153,8 +195,8 @@ void Overlay::draw(const Frame& frame, const SceneLegend& legend, const RenderSt
                 r = {scene.x1 - pad - w, scene.y1 - pad - h, scene.x1 - pad, scene.y1 - pad};
             }
             if (r.h() > 6 * fpx)
-                pp.stress_strain(r, *history, frame.obs.gamma - frame.strain_origin, frame.obs.sigma_xy, o.log_gamma,
-                                 o.log_sigma, !side);
+                pp.stress_strain(r, *history, frame.obs.gamma - frame.strain_origin,
+                                 frame.obs.sigma_xy, o.log_gamma, o.log_sigma, !side);
         }
     });
 }

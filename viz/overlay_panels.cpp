@@ -53,24 +53,31 @@ void PanelPainter::text_vertical(float cx, float cy, const std::string& s, ImU32
     }
 }
 
-float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
-                        bool backing) const {
+float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col, bool backing,
+                        bool compact) const {
     const Observables& o = f.obs;
     auto nz = [](double v) { return v == 0 ? 0.0 : v; };  // -0 (a sum of tiny terms) shows as 0
     struct Row {
         std::string name, value;
     };
+    // No contact network (every disk a rattler): P, sigma_xy and U are minimiser noise.
+    const bool unjammed = o.n > 0 && o.n_rattlers == o.n;
+    auto val = [&](double v) { return unjammed ? std::string("0 (unjammed)") : fmt("%.4e", nz(v)); };
     std::vector<Row> rows = {
         {"step", std::to_string(f.step) + (f.protocol.empty() ? "" : "  (" + f.protocol + ")")},
         {"strain", fmt("%.6g", o.gamma - f.strain_origin)},  // applied, since the run's start
         {"γ box", fmt("%.6g", o.gamma)},                       // Lees-Edwards offset / L_y
         {"φ", fmt("%.5f", o.phi)},
-        {"P", fmt("%.4e", nz(o.pressure))},
-        {"σ_xy", fmt("%.4e", nz(o.sigma_xy))},
-        {"U/N", fmt("%.4e", nz(o.energy))},
+        {"P", val(o.pressure)},
+        {"σ_xy", val(o.sigma_xy)},
+        {"U/N", val(o.energy)},
         {"Z", fmt("%.3f", o.z)},
         {"rattlers", std::to_string(o.n_rattlers) + " / " + std::to_string(o.n)},
     };
+    if (compact) {  // step, strain, P, sigma_xy, Z
+        rows = {rows[0], rows[1], rows[4], rows[5], rows[7]};
+        rows[0].value = std::to_string(f.step);
+    }
     const float line = 1.3f * fpx;
     float name_w = 0;
     for (const Row& r : rows) name_w = std::max(name_w, text_size(r.name).x);
@@ -96,10 +103,11 @@ float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
 }
 
 float PanelPainter::color_bar(PixelRect at, ColorMap map, const ColorRange& range,
-                              const std::string& label, bool backing) const {
+                              const std::string& label, bool backing, double value_max) const {
     const float x0 = at.x0, x1 = at.x1;
     const float bar_h = 0.9f * fpx;
-    const float total = 1.3f * fpx + bar_h + 0.4f * fpx + 1.2f * fpx;
+    const bool clipped = !range.log && value_max > range.hi * (1 + 1e-9);
+    const float total = 1.3f * fpx + bar_h + 0.4f * fpx + 1.2f * fpx + (clipped ? 1.1f * fpx : 0);
     if (backing)
         dl->AddRectFilled({x0 - 0.4f * fpx, at.y0 - 0.3f * fpx},
                           {x1 + 0.6f * fpx, at.y0 + total + 0.1f * fpx}, kBacking, 0.3f * fpx);
@@ -115,12 +123,56 @@ float PanelPainter::color_bar(PixelRect at, ColorMap map, const ColorRange& rang
     }
     dl->AddRect({x0, y}, {x1, y + bar_h}, kInk);
     AxisMap ax{range.lo, range.hi, range.log, x0, x1};
-    for (const Tick& t : make_ticks(range.lo, range.hi, range.log, 4)) {
+    // As many labels as fit side by side (about five characters each).
+    const int ticks = std::clamp(int((x1 - x0) / (4.5f * fpx)), 2, 4);
+    for (const Tick& t : make_ticks(range.lo, range.hi, range.log, ticks)) {
         const float x = float(ax(t.value));
         dl->AddLine({x, y + bar_h}, {x, y + bar_h + (t.major ? 0.4f : 0.2f) * fpx}, kInk);
         if (!t.label.empty()) text(x, y + bar_h + 0.4f * fpx, t.label, kInk, 0.5f, 0.85f);
     }
+    if (clipped)
+        text(x0, y + bar_h + 1.6f * fpx,
+             "max " + format_number(value_max, 3) + "; above " + format_number(range.hi, 3) +
+                 " drawn as the top colour",
+             kInk, 0, 0.8f);
     return at.y0 + total;
+}
+
+float PanelPainter::key(PixelRect at, const std::string& title,
+                        const std::vector<KeyEntry>& entries, bool backing) const {
+    const float line = 1.25f * fpx;
+    const float total = line * float(entries.size() + (title.empty() ? 0 : 1));
+    if (backing)
+        dl->AddRectFilled({at.x0 - 0.4f * fpx, at.y0 - 0.3f * fpx},
+                          {at.x1 + 0.6f * fpx, at.y0 + total + 0.1f * fpx}, kBacking, 0.3f * fpx);
+    float y = at.y0;
+    if (!title.empty()) {
+        text(at.x0, y, title, kInk);
+        y += line;
+    }
+    for (const KeyEntry& e : entries) {
+        const ImVec2 c(at.x0 + 0.45f * fpx, y + 0.6f * fpx);
+        Rgba fill = e.color;
+        fill.a = 255;
+        if (e.hollow) {
+            dl->AddCircle(c, 0.38f * fpx, im_color(fill), 16, std::max(1.5f, 0.14f * fpx));
+        } else {
+            dl->AddCircleFilled(c, 0.42f * fpx, im_color(fill), 16);
+            dl->AddCircle(c, 0.42f * fpx, kInk, 16, 1.f);
+        }
+        text(at.x0 + 1.3f * fpx, y, e.text, kInk, 0, 0.9f);
+        y += line;
+    }
+    return at.y0 + total;
+}
+
+float PanelPainter::note(PixelRect at, const std::string& s, bool backing) const {
+    const float h = 1.3f * fpx;
+    if (backing)
+        dl->AddRectFilled({at.x0 - 0.4f * fpx, at.y0 - 0.3f * fpx},
+                          {at.x1 + 0.6f * fpx, at.y0 + h + 0.1f * fpx}, kBacking, 0.3f * fpx);
+    text(at.x0, at.y0, s, kInk, 0, 0.9f);
+    return at.y0 + h;
 }
 
 void PanelPainter::scale_bar(const View& view, PixelRect scene) const {
@@ -174,14 +226,30 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
     const float top = r.y0 + 1.6f * fpx, bottom = r.y1 - 2.6f * fpx;
     AxisMap ax{g0, g1, log_g, left, right}, ay{s0, s1, log_s, bottom, top};
     text(r.x0 + 0.5f * fpx, r.y0 + 0.3f * fpx, log_s ? "|σ_xy|" : "σ_xy", kInk);
+    // The marks' key, in the title row: red dots are plastic events, orange is this frame.
+    const bool any_plastic =
+        std::any_of(h.begin(), h.end(), [](const StressStrainPoint& p) { return p.plastic; });
+    {
+        float kx = r.x1 - 0.6f * fpx;
+        auto mark = [&](const char* what, ImU32 col) {
+            const float w = text_size(what, 0.8f).x;
+            text(kx, r.y0 + 0.4f * fpx, what, kInk, 1.f, 0.8f);
+            dl->AddCircleFilled({kx - w - 0.45f * fpx, r.y0 + 0.85f * fpx}, 0.25f * fpx, col, 10);
+            kx -= w + 1.3f * fpx;
+        };
+        mark("now", IM_COL32(230, 120, 0, 255));
+        if (any_plastic) mark("plastic event", IM_COL32(215, 40, 30, 255));
+    }
     text(0.5f * (left + right), bottom + 1.3f * fpx, "applied strain", kInk, 0.5f);
-    for (const Tick& t : make_ticks(g0, g1, log_g, 4)) {
+    const int xticks = std::clamp(int((right - left) / (4.f * fpx)), 2, 4);
+    const int yticks = std::clamp(int((bottom - top) / (2.5f * fpx)), 2, 4);
+    for (const Tick& t : make_ticks(g0, g1, log_g, xticks)) {
         const float x = float(ax(t.value));
         if (t.major) dl->AddLine({x, top}, {x, bottom}, kGrid);
         dl->AddLine({x, bottom}, {x, bottom + (t.major ? 0.35f : 0.2f) * fpx}, kInk);
         if (!t.label.empty()) text(x, bottom + 0.35f * fpx, t.label, kInk, 0.5f, 0.8f);
     }
-    for (const Tick& t : make_ticks(s0, s1, log_s, 4)) {
+    for (const Tick& t : make_ticks(s0, s1, log_s, yticks)) {
         const float y = float(ay(t.value));
         if (t.major) dl->AddLine({left, y}, {right, y}, kGrid);
         dl->AddLine({left - (t.major ? 0.35f : 0.2f) * fpx, y}, {left, y}, kInk);

@@ -5,11 +5,13 @@
 #include <imgui.h>
 
 #include <string>
+#include <vector>
 
 #include "engine/frame.hpp"
 #include "viz/colormap.hpp"
 #include "viz/overlay.hpp"
 #include "viz/painter.hpp"
+#include "viz/scene.hpp"
 
 namespace jam::viz {
 
@@ -27,9 +29,17 @@ struct PanelPainter {
     // Text turned 90 degrees counter-clockwise, centred on (cx, cy) (y-axis labels).
     void text_vertical(float cx, float cy, const std::string& s, ImU32 col) const;
 
-    float hud(const Frame& f, const std::string& title, PixelRect col, bool backing) const;
+    // compact: step, strain, P, sigma_xy, Z only (small pictures).
+    float hud(const Frame& f, const std::string& title, PixelRect col, bool backing,
+              bool compact = false) const;
+    // value_max above range.hi (linear bars): a line says the colours are clipped there.
     float color_bar(PixelRect at, ColorMap map, const ColorRange& range, const std::string& label,
-                    bool backing) const;
+                    bool backing, double value_max = 0) const;
+    // A categorical key: title, then a swatch and a text per entry.
+    float key(PixelRect at, const std::string& title, const std::vector<KeyEntry>& entries,
+              bool backing) const;
+    // One line of text in the legend column (what a bar would show, said in words).
+    float note(PixelRect at, const std::string& text, bool backing) const;
     void scale_bar(const View& view, PixelRect scene) const;
     void stress_strain(PixelRect r, const StressStrainHistory& h, double strain, double sigma,
                        bool log_gamma, bool log_sigma, bool backing) const;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <numeric>
 
 #include "engine/analysis/d2min.hpp"
@@ -163,12 +165,49 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
         value = d2min(*reference, frame, {.radius = st.d2min_radius}).d2min;
         legend.label = "D²_min / σ_S²";
     }
-    std::vector<int> cluster;  // ColorBy::Rigid: cluster index per disk, -1 floppy
-    if (st.color_by == ColorBy::Rigid) cluster = rigid_clusters(frame).cluster_of;
+    // ColorBy::Rigid: cluster index per disk (largest first), -1 floppy. The largest clusters
+    // get a colour each; the rest share one, so no colour stands for two clusters.
+    std::vector<int> cluster;
+    int clusters = 0;
+    constexpr int kClusterColors = 6;
+    const Rgba kSmallClusters{170, 140, 100, 255};
+    if (st.color_by == ColorBy::Rigid) {
+        cluster = rigid_clusters(frame).cluster_of;
+        std::vector<int> sizes;
+        for (int c : cluster)
+            if (c >= 0) {
+                if (c >= int(sizes.size())) sizes.resize(c + 1, 0);
+                ++sizes[c];
+            }
+        clusters = int(sizes.size());
+        legend.key_title = clusters == 0 ? "rigid clusters: none"
+                                         : "rigid clusters: " + std::to_string(clusters);
+        for (int k = 0; k < std::min(clusters, kClusterColors); ++k)
+            legend.key.push_back({categorical(k), "cluster " + std::to_string(k + 1) + ": " +
+                                                      std::to_string(sizes[k]) + " disks"});
+        if (clusters > kClusterColors) {
+            int rest = 0;
+            for (int k = kClusterColors; k < clusters; ++k) rest += sizes[k];
+            legend.key.push_back({kSmallClusters, std::to_string(clusters - kClusterColors) +
+                                                      " smaller: " + std::to_string(rest) +
+                                                      " disks"});
+        }
+        bool floppy = false;
+        for (int i = 0; i < n && !floppy; ++i) floppy = cluster[i] < 0 && !rattler[i];
+        if (floppy) legend.key.push_back({st.floppy_color, "floppy (no rigid cluster)"});
+    } else if (st.color_by == ColorBy::Species) {
+        legend.key = {{st.species_colors[0], "small, σ = 1"}, {st.species_colors[1], "large, σ = 1.4"}};
+        legend.key_minor = true;
+    } else if (st.color_by == ColorBy::Fixed) {
+        legend.key = {{st.fixed_color, "every disk (color=fixed)"}};
+        legend.key_minor = true;
+    }
+    if (legend.key.empty()) legend.key_minor = true;  // a rattler entry alone, if any
     if (!value.empty()) {
         legend.has_color_bar = true;
         legend.map = st.color_map;
         legend.range = st.color_range;
+        legend.value_max = *std::max_element(value.begin(), value.end());
         if (!(st.color_range.hi > st.color_range.lo)) {
             legend.range.log = false;
             if (st.color_by == ColorBy::Coordination) {
@@ -179,7 +218,21 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
                 legend.range.hi = std::max(quantile(value, 0.98), 1e-300);
             }
         }
+        // Contact forces below min_contact_force are the minimiser's leftover overlaps: a
+        // state whose every p_i is of that order has P = 0, and a bar over it would label noise.
+        const double floor = st.color_by == ColorBy::Pressure ? st.min_contact_force : 0.0;
+        if (st.color_by != ColorBy::Coordination && legend.value_max <= floor) {
+            legend.has_color_bar = false;
+            legend.color_note = st.color_by == ColorBy::Pressure
+                                    ? "p_i = 0: no contact carries force (P = 0)"
+                                    : legend.label + " = 0 everywhere";
+        }
     }
+    if (n > 0 && st.rattlers != RattlerStyle::AsOthers && st.rattlers != RattlerStyle::Hide &&
+        std::find(rattler.begin(), rattler.end(), true) != rattler.end() &&
+        (!legend.key.empty() || legend.has_color_bar || !legend.color_note.empty()))
+        legend.key.push_back({st.rattler_color, "rattler (< 3 contacts)",
+                              st.rattlers == RattlerStyle::Hollow});
 
     // Disks.
     disks_.clear();
@@ -195,7 +248,9 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
         else if (st.color_by == ColorBy::Species)
             d.fill = st.species_colors[cfg.species[i] > 0 ? 1 : 0];
         else if (st.color_by == ColorBy::Rigid)
-            d.fill = cluster[i] >= 0 ? categorical(cluster[i] % 7) : st.floppy_color;  // no black
+            d.fill = cluster[i] < 0                  ? st.floppy_color
+                     : cluster[i] < kClusterColors ? categorical(cluster[i])
+                                                   : kSmallClusters;
         else
             d.fill = st.fixed_color;
         if (rat && st.rattlers == RattlerStyle::Grey) d.fill = st.rattler_color;
@@ -237,7 +292,9 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
         std::vector<int> order(cl.size());
         std::iota(order.begin(), order.end(), 0);
         const bool chains = st.contacts == ContactMode::ForceChains;
-        if (chains) {
+        if (chains && drawn == 0) {
+            legend.force_note = "no contact carries force (unjammed)";
+        } else if (chains) {
             std::stable_sort(order.begin(), order.end(),
                              [&](int a, int b) { return cl[a].force < cl[b].force; });
             legend.has_force_bar = true;
@@ -283,6 +340,12 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
         for (int i = 0; i < n; ++i) dmax_na = std::max(dmax_na, na.col(i).norm());
         const double scale =
             st.arrow_scale > 0 ? st.arrow_scale : (dmax_na > 0 ? 2.0 / dmax_na : 0.0);
+        if (scale > 0) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "arrows: non-affine u × %.3g (max %.2g σ_S)", scale,
+                          dmax_na);
+            legend.arrow_note = buf;
+        }
         const float hw = float(0.5 * st.arrow_width);
         for (int i = 0; i < n && scale > 0; ++i) {
             const Vec2 d = na.col(i) * scale;
@@ -302,6 +365,22 @@ SceneLegend SceneRenderer::draw(const Frame& frame, const Frame* reference, cons
                                      st.arrow_color});
             }
         }
+    }
+
+    // The particle a zoom centres on: a ring around it, keyed by its number.
+    if (st.zoom_particle >= 0 && st.zoom_particle < n) {
+        const Vec2 c = cfg.positions.col(st.zoom_particle);
+        const double rr = 0.5 * cfg.diameters[st.zoom_particle] + 0.25;
+        const Rgba ring{230, 0, 120, 255};
+        const float hw = float(0.06 + 0.5 * view.pixel_size());
+        constexpr int kSides = 48;
+        for (int k = 0; k < kSides; ++k) {
+            const double a0 = 2 * std::numbers::pi * k / kSides, a1 = 2 * std::numbers::pi * (k + 1) / kSides;
+            segs_.push_back({float(c.x() + rr * std::cos(a0)), float(c.y() + rr * std::sin(a0)),
+                             float(c.x() + rr * std::cos(a1)), float(c.y() + rr * std::sin(a1)),
+                             hw, ring});
+        }
+        legend.key.push_back({ring, "particle " + std::to_string(st.zoom_particle), true});
     }
 
     // The cell outline.

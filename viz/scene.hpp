@@ -12,15 +12,32 @@
 namespace jam::viz {
 
 // What the overlay needs to explain the picture.
+// One line of a picture's key: a swatch (filled disk, or a ring when hollow) and its text.
+struct KeyEntry {
+    Rgba color;
+    std::string text;
+    bool hollow = false;
+};
+
 struct SceneLegend {
     View view;  // world rectangle and where it went on the image
     bool has_color_bar = false;
     ColorMap map = ColorMap::Viridis;
     ColorRange range;
     std::string label;           // e.g. "particle pressure p_i"
+    double value_max = 0;        // the largest value: above range.hi the colours are clipped
     bool has_force_bar = false;  // force chains colour-mapped
     ColorMap force_map = ColorMap::Inferno;
     ColorRange force_range;
+    // Said in words instead of a colour bar whose every value is zero (an unjammed state:
+    // "p_i = 0: no contact carries force"), and for force chains with no force to draw.
+    std::string color_note, force_note;
+    // A categorical colouring's key (species, rigid clusters, fixed; rattlers, the zoomed
+    // particle), with its title.
+    std::string key_title;
+    std::vector<KeyEntry> key;
+    bool key_minor = false;  // only species, one colour or rattlers: left out of small pictures
+    std::string arrow_note;  // the arrows' scale: "arrows: non-affine u x 204 (longest 0.0098)"
 };
 
 // The x offset of the drawn cell's top edge (BoxFrame::Sheared; 0 for Lab): the box strain times

@@ -20,8 +20,9 @@ enum class ColorBy {
     Coordination,  // contact number z_i, colour_map over [0, 8] unless range is set
     NonAffine,     // |non-affine displacement| since the reference frame (needs one)
     Fixed,         // fixed_color
-    Rigid,         // rigid cluster (pebble game, engine/analysis/rigidity.hpp): each cluster of
-                   // >= 3 disks its categorical colour, largest first; floppy disks floppy_color
+    Rigid,         // rigid cluster (pebble game, engine/analysis/rigidity.hpp): the six largest
+                   // clusters of >= 3 disks their categorical colours, largest first, the rest
+                   // one shared colour (the key says which); floppy disks floppy_color
     D2min          // D2_min since the reference frame (Falk & Langer; needs one), colour_map
 };
 
