@@ -31,7 +31,7 @@
 
 #include "bench/bench_clock.hpp"
 #include "engine/hessian.hpp"
-#include "engine/io/checkpoint.hpp"
+#include "storage/checkpoint.hpp"
 #include "engine/newton.hpp"
 #include "engine/observables.hpp"
 #include "engine/protocols/aqs_shear.hpp"

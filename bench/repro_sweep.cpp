@@ -32,7 +32,7 @@
 #include "bench/csv_rows.hpp"
 #include "engine/protocols/ensemble.hpp"
 #if JAM_BENCH_HAVE_IO
-#include "engine/io/checkpoint.hpp"
+#include "storage/checkpoint.hpp"
 #include "mpi/sweep_progress.hpp"
 #endif
 

@@ -12,7 +12,3 @@ target_sources(jam_engine PRIVATE ${JAM_ANALYSIS_SOURCES})
 target_include_directories(jam_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(jam_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE ZLIB::ZLIB jam_warnings)
 target_compile_definitions(jam_engine PUBLIC EIGEN_MPL2_ONLY JAM_VERSION="${PROJECT_VERSION}")
-
-if(JAM_BUILD_IO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
-  add_subdirectory(io)
-endif()

@@ -16,7 +16,7 @@
 #include "engine/newton.hpp"
 #include "mpi/replica_codec.hpp"
 #if JAM_PAR_HAVE_IO
-#include "engine/io/checkpoint.hpp"
+#include "storage/checkpoint.hpp"
 #endif
 
 namespace jam::par {

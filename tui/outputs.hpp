@@ -112,7 +112,7 @@ class Outputs {
     ~Outputs();
     std::vector<FrameSink*> sinks() const;
     FrameSink* sink(const std::string& which) const;  // "dump" or "record"; null if closed
-    // rigidity: also write the per-frame rigidity series (engine/io/run_writer.hpp).
+    // rigidity: also write the per-frame rigidity series (storage/run_writer.hpp).
     void open_run(const std::string& path, long every, bool overwrite, const Metadata& meta,
                   bool rigidity = false);
     // Re-open a run file to continue it after its first keep_frames observable rows (resume

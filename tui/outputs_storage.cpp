@@ -11,12 +11,12 @@
 #include "tui/session_internal.hpp"
 
 #if JAM_TUI_HAVE_IO
-#include "engine/io/checkpoint.hpp"
-#include "engine/io/csv.hpp"
-#include "engine/io/lammps.hpp"
-#include "engine/io/run_reader.hpp"
-#include "engine/io/run_writer.hpp"
-#include "engine/io/xyz.hpp"
+#include "storage/checkpoint.hpp"
+#include "storage/csv.hpp"
+#include "storage/lammps.hpp"
+#include "storage/run_reader.hpp"
+#include "storage/run_writer.hpp"
+#include "storage/xyz.hpp"
 #endif
 
 namespace jam::tui {

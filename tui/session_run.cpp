@@ -10,7 +10,7 @@
 #include "tui/outputs.hpp"
 #include "tui/session_internal.hpp"
 #if JAM_TUI_HAVE_IO
-#include "engine/io/checkpoint.hpp"
+#include "storage/checkpoint.hpp"
 #endif
 
 namespace jam::tui {

@@ -11,7 +11,7 @@
 #include "mpi/sweep_progress.hpp"
 #include "tui/session_internal.hpp"
 #if JAM_TUI_HAVE_IO
-#include "engine/io/checkpoint.hpp"
+#include "storage/checkpoint.hpp"
 #endif
 
 namespace jam::tui {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "engine/errors.hpp"
-#include "engine/io/lammps.hpp"
-#include "engine/io/xyz.hpp"
+#include "storage/lammps.hpp"
+#include "storage/xyz.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static const std::string path = "/tmp/jamscope_fuzz_" + std::to_string(getpid()) + ".txt";

@@ -10,8 +10,8 @@
 #include <limits>
 
 #include "engine/errors.hpp"
-#include "engine/io/checkpoint.hpp"
-#include "engine/io/run_writer.hpp"
+#include "storage/checkpoint.hpp"
+#include "storage/run_writer.hpp"
 #include "engine/rng.hpp"
 #include "io/io_test_util.hpp"
 #include "support/fixtures.hpp"

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "engine/errors.hpp"
-#include "engine/io/run_reader.hpp"
-#include "engine/io/run_writer.hpp"
+#include "storage/run_reader.hpp"
+#include "storage/run_writer.hpp"
 #include "io/io_test_util.hpp"
 
 namespace jam::io {

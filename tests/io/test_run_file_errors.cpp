@@ -11,8 +11,8 @@
 #include <limits>
 
 #include "engine/errors.hpp"
-#include "engine/io/run_reader.hpp"
-#include "engine/io/run_writer.hpp"
+#include "storage/run_reader.hpp"
+#include "storage/run_writer.hpp"
 #include "io/io_test_util.hpp"
 
 namespace jam::io {

@@ -4,8 +4,8 @@
 #include "engine/analysis/rigidity.hpp"
 #include "engine/errors.hpp"
 #include "engine/fire.hpp"
-#include "engine/io/run_reader.hpp"
-#include "engine/io/run_writer.hpp"
+#include "storage/run_reader.hpp"
+#include "storage/run_writer.hpp"
 #include "engine/measure.hpp"
 #include "io/io_test_util.hpp"
 

@@ -5,11 +5,11 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
-#include "engine/io/csv.hpp"
-#include "engine/io/lammps.hpp"
-#include "engine/io/run_reader.hpp"
-#include "engine/io/text_io.hpp"
-#include "engine/io/xyz.hpp"
+#include "storage/csv.hpp"
+#include "storage/lammps.hpp"
+#include "storage/run_reader.hpp"
+#include "storage/text_io.hpp"
+#include "storage/xyz.hpp"
 #include "engine/observables.hpp"
 #include "io/io_test_util.hpp"
 #include "support/fixtures.hpp"

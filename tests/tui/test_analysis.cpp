@@ -12,7 +12,7 @@
 #include "tui/session.hpp"
 
 #if JAM_TUI_TEST_IO
-#include "engine/io/run_reader.hpp"
+#include "storage/run_reader.hpp"
 #endif
 
 namespace jam::tui {

@@ -15,7 +15,7 @@
 #include "json_reader.hpp"
 
 #if JAM_TUI_TEST_IO
-#include "engine/io/run_reader.hpp"
+#include "storage/run_reader.hpp"
 #endif
 
 namespace jam::tui {

@@ -14,8 +14,8 @@
 #include "json_reader.hpp"
 
 #if JAM_TUI_TEST_IO
-#include "engine/io/checkpoint.hpp"
-#include "engine/io/run_reader.hpp"
+#include "storage/checkpoint.hpp"
+#include "storage/run_reader.hpp"
 #endif
 #if JAM_TUI_TEST_VIZ
 #include "viz/image.hpp"

@@ -1,4 +1,4 @@
-#include "engine/io/hdf5_handles.hpp"
+#include "storage/hdf5_handles.hpp"
 
 #include <algorithm>
 #include <cerrno>

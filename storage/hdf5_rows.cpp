@@ -4,7 +4,7 @@
 #include <numeric>
 
 #include "engine/errors.hpp"
-#include "engine/io/hdf5_handles.hpp"
+#include "storage/hdf5_handles.hpp"
 
 namespace jam::io::h5 {
 

@@ -1,4 +1,4 @@
-#include "engine/io/text_io.hpp"
+#include "storage/text_io.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

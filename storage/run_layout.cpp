@@ -1,9 +1,9 @@
-#include "engine/io/run_layout.hpp"
+#include "storage/run_layout.hpp"
 
 #include <type_traits>
 
 #include "engine/errors.hpp"
-#include "engine/io/hdf5_handles.hpp"
+#include "storage/hdf5_handles.hpp"
 
 namespace jam::io::layout {
 

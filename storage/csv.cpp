@@ -1,8 +1,8 @@
-#include "engine/io/csv.hpp"
+#include "storage/csv.hpp"
 
-#include "engine/io/run_layout.hpp"
-#include "engine/io/run_reader.hpp"
-#include "engine/io/text_io.hpp"
+#include "storage/run_layout.hpp"
+#include "storage/run_reader.hpp"
+#include "storage/text_io.hpp"
 
 namespace jam::io {
 

@@ -25,7 +25,7 @@
 #include <string>
 
 #include "engine/frame.hpp"
-#include "engine/io/schedule.hpp"
+#include "storage/schedule.hpp"
 
 namespace jam::io {
 

@@ -1,3 +1,6 @@
+# jam_io: storage beside the engine (it links jam_engine; the engine knows nothing of it): HDF5
+# run files (H5MD), checkpoints, LAMMPS/XYZ/CSV imports and exports. The target keeps the name of
+# its namespace, jam::io, and of its switch JAM_BUILD_IO.
 find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(jam_io STATIC

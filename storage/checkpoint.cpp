@@ -1,4 +1,4 @@
-#include "engine/io/checkpoint.hpp"
+#include "storage/checkpoint.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <mutex>
 
 #include "engine/errors.hpp"
-#include "engine/io/hdf5_handles.hpp"
+#include "storage/hdf5_handles.hpp"
 
 namespace jam::io {
 

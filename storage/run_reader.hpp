@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/frame.hpp"
-#include "engine/io/run_writer.hpp"
+#include "storage/run_writer.hpp"
 
 namespace jam::io {
 

@@ -1,4 +1,4 @@
-#include "engine/io/schedule.hpp"
+#include "storage/schedule.hpp"
 
 #include <climits>
 #include <cmath>

@@ -2,9 +2,9 @@
 #include <algorithm>
 
 #include "engine/errors.hpp"
-#include "engine/io/hdf5_handles.hpp"
-#include "engine/io/run_layout.hpp"
-#include "engine/io/run_writer.hpp"
+#include "storage/hdf5_handles.hpp"
+#include "storage/run_layout.hpp"
+#include "storage/run_writer.hpp"
 
 namespace jam::io {
 

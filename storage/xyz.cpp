@@ -1,10 +1,10 @@
-#include "engine/io/xyz.hpp"
+#include "storage/xyz.hpp"
 
 #include <cmath>
 #include <optional>
 
 #include "engine/errors.hpp"
-#include "engine/io/text_io.hpp"
+#include "storage/text_io.hpp"
 
 namespace jam::io {
 

@@ -1,4 +1,4 @@
-#include "engine/io/run_writer.hpp"
+#include "storage/run_writer.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "engine/errors.hpp"
-#include "engine/io/hdf5_handles.hpp"
-#include "engine/io/run_layout.hpp"
+#include "storage/hdf5_handles.hpp"
+#include "storage/run_layout.hpp"
 
 namespace jam::io {
 

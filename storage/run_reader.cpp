@@ -1,4 +1,4 @@
-#include "engine/io/run_reader.hpp"
+#include "storage/run_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <map>
 
 #include "engine/errors.hpp"
-#include "engine/io/hdf5_handles.hpp"
-#include "engine/io/run_layout.hpp"
+#include "storage/hdf5_handles.hpp"
+#include "storage/run_layout.hpp"
 
 namespace jam::io {
 

@@ -1,4 +1,4 @@
-#include "engine/io/lammps.hpp"
+#include "storage/lammps.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "engine/errors.hpp"
-#include "engine/io/text_io.hpp"
+#include "storage/text_io.hpp"
 
 namespace jam::io {
 
