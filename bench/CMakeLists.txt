@@ -1,7 +1,11 @@
 file(GLOB JAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# bench_aqs_budget starts from a trained state on disk (a checkpoint): it needs jam_io.
+# bench_aqs_budget starts from a trained state on disk (a checkpoint), the reproduction programs
+# read sweep tables from disk: they need jam_io; repro_figures draws them with jam_viz.
 if(NOT TARGET jam_io)
-  list(FILTER JAM_BENCH_SOURCES EXCLUDE REGEX "bench_aqs_budget\\.cpp$")
+  list(FILTER JAM_BENCH_SOURCES EXCLUDE REGEX "(bench_aqs_budget|repro_report|repro_sweep|repro_figures)\\.cpp$")
+endif()
+if(NOT TARGET jam_viz)
+  list(FILTER JAM_BENCH_SOURCES EXCLUDE REGEX "repro_figures\\.cpp$")
 endif()
 foreach(src ${JAM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -9,14 +13,15 @@ foreach(src ${JAM_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE jam_engine jam_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
-target_link_libraries(repro_sweep PRIVATE jam_par)  # a sweep's saved progress (--resume)
 if(TARGET jam_io)
   target_link_libraries(bench_aqs_budget PRIVATE jam_io)
-endif()
-# repro_sweep --states writes each replica's phi_J0 state as a checkpoint (needs jam_io).
-if(TARGET jam_io)
-  target_link_libraries(repro_sweep PRIVATE jam_io)
-  target_compile_definitions(repro_sweep PRIVATE JAM_BENCH_HAVE_IO=1)
+  target_link_libraries(repro_report PRIVATE jam_io)
+  # --skip reads a replica table, --states writes each replica's phi_J0 state as a checkpoint,
+  # --resume keeps a sweep's saved progress.
+  target_link_libraries(repro_sweep PRIVATE jam_io jam_par)
+  if(TARGET jam_viz)
+    target_link_libraries(repro_figures PRIVATE jam_viz jam_io)
+  endif()
 endif()
 # bench_factor compares CHOLMOD with Eigen's factorisations when SuiteSparse is installed (it is
 # not a dependency of jamscope).

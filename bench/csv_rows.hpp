@@ -11,16 +11,17 @@
 #include <vector>
 
 #include "engine/csv_table.hpp"
+#include "storage/table_files.hpp"
 
 namespace jam::bench {
 
 using CsvRow = std::map<std::string, std::string>;
 
-// Rows of a CSV file, read with the engine's CSV reader (engine/csv_table.hpp).
+// Rows of a CSV file (plain or gzipped), read with storage's reader (storage/table_files.hpp).
 inline std::vector<CsvRow> read_csv(const std::string& path) {
     CsvTable t;
     try {
-        t = CsvTable::read(path);
+        t = io::read_csv_table(path);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());
         std::exit(2);

@@ -26,6 +26,7 @@
 #include "engine/mean_error.hpp"
 #include "engine/protocols/ensemble.hpp"
 #include "engine/protocols/sweep_fits.hpp"
+#include "storage/table_files.hpp"
 
 using namespace jam;
 
@@ -102,7 +103,7 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
             f.prefactor, f.exponent, f.exponent_err, phi_js, f.points);
     }
     // phi_J(gamma), if measured.
-    const std::string file = sweep_table_file(dir, "phij");
+    const std::string file = io::sweep_table_file(dir, "phij");
     if (file.empty()) return;
     std::map<double, std::map<double, std::vector<double>>> pj;  // phi_max -> gamma -> phi_J
     std::vector<double> gammas;  // one group per strain, whatever each replica's round-off
@@ -264,10 +265,10 @@ void report_probe(const std::string& file) {
 
 // A sweep table of DIR (sweep_table_file), read; nullopt if there is none or it has no rows.
 std::optional<CsvTable> read_table(const std::string& dir, const std::string& name) {
-    const std::string f = sweep_table_file(dir, name);
+    const std::string f = io::sweep_table_file(dir, name);
     if (f.empty()) return std::nullopt;
     try {
-        CsvTable t = CsvTable::read(f);
+        CsvTable t = io::read_csv_table(f);
         if (t.rows() == 0) return std::nullopt;
         return t;
     } catch (const std::exception& e) {
@@ -445,7 +446,7 @@ int main(int argc, char** argv) {
         }
     }
     const std::string dir = argv[1];
-    const std::string file = sweep_table_file(dir, "replicas");
+    const std::string file = io::sweep_table_file(dir, "replicas");
     if (file.empty()) {
         std::fprintf(stderr, "repro_report: %s has no replicas.csv and no partial.csv with rows\n",
                      dir.c_str());

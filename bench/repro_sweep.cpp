@@ -31,10 +31,8 @@
 
 #include "bench/csv_rows.hpp"
 #include "engine/protocols/ensemble.hpp"
-#if JAM_BENCH_HAVE_IO
-#include "storage/checkpoint.hpp"
 #include "mpi/sweep_progress.hpp"
-#endif
+#include "storage/checkpoint.hpp"
 
 using namespace jam;
 
@@ -118,16 +116,11 @@ int main(int argc, char** argv) {
         else if (a == "--skip")
             skip_file = next();
         else if (a == "--states") {
-#if JAM_BENCH_HAVE_IO
             const std::string dir = (out / "states").string();
             p.on_trained = [dir](const ReplicaSpec& r, const Configuration& c, double phi_j0) {
                 std::filesystem::create_directories(dir);  // once the sweep is under way
                 io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, c, phi_j0);
             };
-#else
-            std::fprintf(stderr, "--states needs the storage library (built without HDF5)\n");
-            return 2;
-#endif
         } else if (a == "--resume") {
             if (!par::sweep_progress_available()) {
                 std::fprintf(stderr, "--resume needs the storage library (built without HDF5)\n");

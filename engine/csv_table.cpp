@@ -4,10 +4,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
-
-#include <zlib.h>
 
 #include "engine/errors.hpp"
 
@@ -50,35 +46,7 @@ double to_number(const std::string& s) {
     return v;
 }
 
-// The whole of a gzip file, decompressed. A truncated or corrupt file is an error, not a
-// shorter table.
-std::string read_gzip(const std::string& path) {
-    gzFile f = gzopen(path.c_str(), "rb");
-    if (!f) throw InputError(path + ": cannot open the table");
-    std::string out;
-    char buf[1 << 16];
-    int n = 0;
-    while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-    int err = Z_OK;
-    const std::string why = n < 0 ? gzerror(f, &err) : "";
-    const int closed = gzclose(f);
-    if (n < 0 || closed != Z_OK)
-        throw InputError(path + ": not a readable gzip table" +
-                         (why.empty() ? "" : " (" + why + ")"));
-    return out;
-}
-
 }  // namespace
-
-CsvTable CsvTable::read(const std::string& path) {
-    if (path.ends_with(".gz")) {
-        std::istringstream in(read_gzip(path));
-        return parse(in, path);
-    }
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open the table");
-    return parse(in, path);
-}
 
 CsvTable CsvTable::parse(std::istream& in, const std::string& source) {
     CsvTable t;

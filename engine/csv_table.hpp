@@ -1,6 +1,7 @@
 // The one CSV reader: a table with a header line of column names, read by column name. The
 // sweep tables (engine/protocols/ensemble.cpp writes them) are read with it by the figures
-// (viz/sweep_tables.hpp) and the benchmark reports (bench/csv_rows.hpp).
+// (viz/sweep_tables.hpp) and the benchmark reports (bench/csv_rows.hpp). It parses a stream;
+// opening a file (and gunzipping it) is storage's: io::read_csv_table, storage/table_files.hpp.
 #pragma once
 
 #include <cstddef>
@@ -15,10 +16,8 @@ namespace jam {
 // "nan", empty or non-numeric cells) and as text. Quoted cells may hold commas.
 class CsvTable {
   public:
-    // Throws InputError naming the path when the file cannot be read or is malformed. A path
-    // ending in ".gz" is read through zlib (the kept tables in docs/data are gzipped).
-    static CsvTable read(const std::string& path);
-    // `source` names the stream in error messages.
+    // Throws InputError naming `source` (the file, in error messages) when the text is
+    // malformed.
     static CsvTable parse(std::istream& in, const std::string& source);
 
     const std::string& source() const { return source_; }

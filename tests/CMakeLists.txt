@@ -15,8 +15,7 @@ function(jam_add_test name)
 endfunction()
 
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
-find_package(ZLIB REQUIRED)  # writes the gzipped table CsvTable reads
-jam_add_test(engine_tests LIBS jam_engine ZLIB::ZLIB SOURCES ${ENGINE_TEST_SOURCES} support/fixtures.cpp)
+jam_add_test(engine_tests LIBS jam_engine SOURCES ${ENGINE_TEST_SOURCES} support/fixtures.cpp)
 
 foreach(layer io viz tui par)
   if(TARGET jam_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)

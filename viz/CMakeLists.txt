@@ -31,6 +31,3 @@ target_link_libraries(jam_viz PUBLIC jam_engine PkgConfig::JAM_IMGUI PkgConfig::
 
 add_executable(bench_render bench/bench_render.cpp)
 target_link_libraries(bench_render PRIVATE jam_viz jam_warnings)
-
-add_executable(repro_figures bench/repro_figures.cpp)
-target_link_libraries(repro_figures PRIVATE jam_viz jam_warnings)

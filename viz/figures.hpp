@@ -2,7 +2,7 @@
 // trained frictionless particles", built as Plots from a sweep's CSV tables (sweep_tables.hpp).
 // Each builder returns one panel; render it with render_plot(plot, renderer). Error bars are
 // +- one standard error over seeds, drawn as unnamed vertical segments in the series' colour.
-//   SweepTables t = load_sweep_tables(dir);
+//   SweepTables t = io::load_sweep_tables(dir);  // storage/table_files.hpp
 //   for (const Figure& f : build_figures(t)) if (f.plot) write_png(render_plot(*f.plot, r), ...);
 #pragma once
 

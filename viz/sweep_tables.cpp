@@ -3,32 +3,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "engine/errors.hpp"
 #include "engine/mean_error.hpp"
 
 namespace jam::viz {
-
-SweepTables load_sweep_tables(const std::string& dir) {
-    namespace fs = std::filesystem;
-    if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
-    SweepTables t;
-    t.dir = dir;
-    auto load = [&](std::optional<Table>& slot, const char* name) {
-        const std::string f = sweep_table_file(dir, name);
-        if (!f.empty()) slot = Table::read(f);
-    };
-    load(t.replicas, "replicas");
-    load(t.aggregate, "aggregate");
-    load(t.training, "training");
-    load(t.shear, "shear");
-    load(t.phij, "phij");
-    load(t.np_shear, "np_shear");
-    return t;
-}
 
 std::vector<double> distinct_values(const Table& t, const std::string& column) {
     std::vector<double> v;

@@ -2,7 +2,7 @@
 // column name, and the reductions the paper's figures need: seed averages with standard errors
 // per (phi_MAX, dphi) state point, and seed-averaged shear curves at equal step index (every
 // replica of a sweep runs the same strain schedule).
-//   SweepTables t = load_sweep_tables("/tmp/runs/small");
+//   SweepTables t = io::load_sweep_tables("/tmp/runs/small");  // storage/table_files.hpp
 //   if (t.shear) for (const ShearCurve& c : shear_curves(*t.shear, 1.2)) ...
 #pragma once
 
@@ -21,13 +21,9 @@ namespace jam::viz {
 // The CSV tables are read with the engine's one CSV reader (engine/csv_table.hpp).
 using Table = CsvTable;
 
-// The tables of one sweep directory; absent files stay empty. While a sweep runs (or after it
-// was cut short) its partial tables stand in for the final ones (sweep_table_file).
-struct SweepTables {
-    std::string dir;
-    std::optional<Table> replicas, aggregate, training, shear, phij, np_shear;
-};
-SweepTables load_sweep_tables(const std::string& dir);
+// The tables of one sweep directory (engine/protocols/sweep_fits.hpp); storage reads them
+// from disk (io::load_sweep_tables, storage/table_files.hpp).
+using jam::SweepTables;
 
 // Sorted distinct values of a column (values within a relative 1e-9 count as equal).
 std::vector<double> distinct_values(const Table& t, const std::string& column);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <utility>
 
@@ -27,19 +26,6 @@ void for_each_run(const CsvTable& shear, F&& f) {
 }
 
 }  // namespace
-
-std::string sweep_table_file(const std::string& dir, const std::string& name) {
-    namespace fs = std::filesystem;
-    const fs::path final_table = fs::path(dir) / (name + ".csv");
-    if (fs::exists(final_table)) return final_table.string();
-    const fs::path kept = fs::path(dir) / (name + ".csv.gz");  // as docs/data keeps large tables
-    if (fs::exists(kept)) return kept.string();
-    const fs::path partial =
-        fs::path(dir) / (name == "replicas" ? std::string("partial.csv") : "partial_" + name + ".csv");
-    std::error_code ec;
-    if (fs::exists(partial) && fs::file_size(partial, ec) > 0) return partial.string();
-    return "";
-}
 
 bool same_value(double a, double b) {
     return a == b || std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,12 +19,13 @@
 
 namespace jam {
 
-// The file of a sweep table in dir (name: "replicas", "shear", "phij", "np_shear", ...): NAME.csv,
-// or NAME.csv.gz (how docs/data keeps the large ones; CsvTable::read reads it), or else, while a
-// sweep runs or after it was cut short, its partial table (partial.csv for the replicas,
-// partial_NAME.csv for the others) unless it is empty (no replica finished yet); "" when there
-// is none.
-std::string sweep_table_file(const std::string& dir, const std::string& name);
+// The tables of one sweep directory (storage reads them: io::load_sweep_tables in
+// storage/table_files.hpp); a table the directory lacks stays empty. While a sweep runs (or
+// after it was cut short) its partial tables stand in for the final ones.
+struct SweepTables {
+    std::string dir;
+    std::optional<CsvTable> replicas, aggregate, training, shear, phij, np_shear;
+};
 
 // Equal within a relative 1e-9 (table values such as phi_MAX and dphi, written and read back).
 bool same_value(double a, double b);

@@ -2,11 +2,7 @@
 // (engine/protocols/sweep_fits.hpp), on tables whose answers are known in closed form.
 #include <gtest/gtest.h>
 
-#include <zlib.h>
-
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <utility>
@@ -315,50 +311,4 @@ TEST(SweepFits, NpDensityAveragesTheStartAndTheLateRecordsPerRun) {
     EXPECT_NEAR(q.phi_j.mean(), 0.851, 1e-12);
     ASSERT_EQ(q.paired.count(), 1);
     EXPECT_NEAR(q.paired.mean(), (0.846 + 37e-4) - 0.8500, 1e-12);
-}
-
-// docs/data keeps the large tables gzipped: a directory with shear.csv.gz and no shear.csv has
-// that table, read to the same cells as the plain file; a plain NAME.csv still wins; a cut-short
-// gzip file is an error naming it, not a shorter table.
-TEST(SweepFits, KeptGzipTableIsFoundAndReadAsThePlainOne) {
-    namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / "jamscope_sweep_fits_gzip";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    std::ostringstream os;
-    os << kShearHeader;
-    for (int r = 0; r < 30; ++r) add_run(os, r, 1.2, 1e-3, 0.847, 2.0, 5.0, 0.0);
-    const std::string text = os.str();
-    const fs::path gz = dir / "shear.csv.gz";
-    gzFile f = gzopen(gz.c_str(), "wb9");
-    ASSERT_NE(f, nullptr);
-    ASSERT_EQ(gzwrite(f, text.data(), static_cast<unsigned>(text.size())),
-              static_cast<int>(text.size()));
-    ASSERT_EQ(gzclose(f), Z_OK);
-    ASSERT_EQ(sweep_table_file(dir.string(), "shear"), gz.string());
-    const CsvTable plain = table(text, "shear.csv");
-    const CsvTable packed = CsvTable::read(gz.string());
-    ASSERT_EQ(packed.rows(), plain.rows());
-    EXPECT_EQ(packed.rows(), 30u * 41u);
-    for (const std::string& c : plain.columns()) EXPECT_EQ(packed.text(c), plain.text(c)) << c;
-
-    const auto size = fs::file_size(gz);
-    {
-        std::string bytes(size, '\0');
-        std::ifstream(gz, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
-        std::ofstream(dir / "cut.csv.gz", std::ios::binary).write(bytes.data(), size / 2);
-    }
-    try {
-        CsvTable::read((dir / "cut.csv.gz").string());
-        ADD_FAILURE() << "a truncated gzip table was read";
-    } catch (const InputError& e) {
-        // Named as a gzip fault, not as whatever the cut left of the last line.
-        EXPECT_NE(std::string(e.what()).find("cut.csv.gz: not a readable gzip table"),
-                  std::string::npos)
-            << e.what();
-    }
-
-    std::ofstream(dir / "shear.csv") << kShearHeader;
-    EXPECT_EQ(sweep_table_file(dir.string(), "shear"), (dir / "shear.csv").string());
-    fs::remove_all(dir);
 }

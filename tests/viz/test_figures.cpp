@@ -12,6 +12,7 @@
 #include "engine/protocols/ensemble.hpp"
 #include "viz/figures.hpp"
 #include "viz/sweep_tables.hpp"
+#include "storage/table_files.hpp"
 #include "viz_fixtures.hpp"
 
 namespace jam::viz {
@@ -81,32 +82,18 @@ long ink_inside_frame(const Image& img) {
                                  img.height - 5 * f, 40);
 }
 
-TEST(SweepTables, ReadsColumnsByName) {
-    const Table t = Table::read(kSweep + "/replicas.csv");
-    EXPECT_GT(t.rows(), 3u);
-    EXPECT_TRUE(t.has("gamma_s"));
-    EXPECT_EQ(t.col("phi_max").size(), t.rows());
-    EXPECT_EQ(t.columns().front(), "replica");
-    // Quoted text cells: the failure column ("" for replicas that finished).
-    ASSERT_EQ(t.text("failure").size(), t.rows());
-    EXPECT_EQ(t.text("failure").front(), "");
-    const Table old = Table::read(kOld + "/replicas.csv");
-    EXPECT_FALSE(old.has("gamma_s"));
-    for (double v : old.col_or("gamma_s", NAN)) EXPECT_TRUE(std::isnan(v));
-}
-
 TEST(SweepTables, MissingColumnAndFileNameWhatAndWhere) {
-    const Table old = Table::read(kOld + "/replicas.csv");
+    const Table old = io::read_csv_table(kOld + "/replicas.csv");
     const std::string e = input_error([&] { old.col("gamma_s"); });
     EXPECT_NE(e.find(kOld + "/replicas.csv"), std::string::npos) << e;
     EXPECT_NE(e.find("'gamma_s'"), std::string::npos) << e;
-    const Table bad = Table::read(kData + "/missing_phi_j0.csv");
+    const Table bad = io::read_csv_table(kData + "/missing_phi_j0.csv");
     const std::string e2 = input_error([&] { state_stats_from_replicas(bad); });
     EXPECT_NE(e2.find("missing_phi_j0.csv"), std::string::npos) << e2;
     EXPECT_NE(e2.find("'phi_j0'"), std::string::npos) << e2;
-    const std::string e3 = input_error([&] { Table::read(kData + "/no_such_table.csv"); });
+    const std::string e3 = input_error([&] { io::read_csv_table(kData + "/no_such_table.csv"); });
     EXPECT_NE(e3.find("no_such_table.csv"), std::string::npos) << e3;
-    EXPECT_NE(input_error([&] { load_sweep_tables(kData + "/no_such_dir"); }), "");
+    EXPECT_NE(input_error([&] { io::load_sweep_tables(kData + "/no_such_dir"); }), "");
 }
 
 TEST(SweepTables, ParsesQuotesNanRepeatedHeadersAndReportsRaggedRows) {
@@ -127,33 +114,9 @@ TEST(SweepTables, ParsesQuotesNanRepeatedHeadersAndReportsRaggedRows) {
     EXPECT_NE(input_error([&] { Table::parse(empty, "e.csv"); }), "");
 }
 
-// A sweep still running has only partial tables: they stand in for the final ones (an empty
-// one, before any replica finished, counts as absent), and the final ones win once written.
-TEST(SweepTables, PartialTablesStandInWhileASweepRuns) {
-    namespace fs = std::filesystem;
-    const fs::path d = fs::temp_directory_path() / "jam_partial_tables";
-    fs::remove_all(d);
-    fs::create_directories(d);
-    fs::copy_file(kSweep + "/replicas.csv", d / "partial.csv");
-    fs::copy_file(kSweep + "/shear.csv", d / "partial_shear.csv");
-    fs::copy_file(kSweep + "/phij.csv", d / "partial_phij.csv");
-    std::ofstream(d / "partial_np_shear.csv").close();  // empty: nothing finished yet
-    SweepTables t = load_sweep_tables(d.string());
-    ASSERT_TRUE(t.replicas && t.shear && t.phij);
-    EXPECT_FALSE(t.np_shear);
-    EXPECT_EQ(t.shear->rows(), Table::read(kSweep + "/shear.csv").rows());
-    {
-        std::ofstream f(d / "shear.csv");  // the final table, one run of one step
-        f << "replica,phi_max,dphi,step,gamma,phi,pressure,sigma_xy,energy\n0,1.2,0.001,0,0,0.85,1,0,1\n";
-    }
-    t = load_sweep_tables(d.string());
-    EXPECT_EQ(t.shear->rows(), 1u);
-    fs::remove_all(d);
-}
-
 TEST(SweepTables, SeedAveragesReproduceTheAggregateTable) {
     for (const std::string& dir : {kSweep, kOld}) {
-        const SweepTables t = load_sweep_tables(dir);
+        const SweepTables t = io::load_sweep_tables(dir);
         ASSERT_TRUE(t.replicas && t.aggregate) << dir;
         const auto mine = state_stats_from_replicas(*t.replicas);
         const auto theirs = state_stats_from_aggregate(*t.aggregate);
@@ -175,7 +138,7 @@ TEST(SweepTables, SeedAveragesReproduceTheAggregateTable) {
 }
 
 TEST(SweepTables, ShearCurvesStartAtZeroAppliedStrain) {
-    const Table shear = Table::read(kSweep + "/shear.csv");
+    const Table shear = io::read_csv_table(kSweep + "/shear.csv");
     const auto pms = distinct_values(shear, "phi_max");
     ASSERT_FALSE(pms.empty());
     const auto curves = shear_curves(shear, pms.back());
@@ -217,7 +180,7 @@ TEST(SweepTables, JammedColumnIsTheFractionOfReplicasAbovePressureFloor) {
 }
 
 TEST(Figures, BuildersGiveOneSeriesPerGroupAndAxesHoldTheData) {
-    const SweepTables t = load_sweep_tables(kSweep);
+    const SweepTables t = io::load_sweep_tables(kSweep);
     ASSERT_TRUE(t.training && t.shear && t.phij && t.np_shear);
     const auto stats = state_stats(t);
     const std::size_t n_pm = distinct_values(*t.training, "phi_max").size();
@@ -299,7 +262,7 @@ TEST(Figures, PowerLawFitLineHasTheDataExponent) {
     EXPECT_DOUBLE_EQ(fit.x.back(), 1e-2);
 
     // Real data: the line's slope is fit_power_law's exponent of the plotted means.
-    const auto real = state_stats(load_sweep_tables(kSweep));
+    const auto real = state_stats(io::load_sweep_tables(kSweep));
     ASSERT_FALSE(real.empty());
     for (StateQuantity q :
          {StateQuantity::Pressure, StateQuantity::ShearModulus, StateQuantity::Energy}) {
@@ -328,7 +291,7 @@ TEST(Figures, PowerLawFitLineHasTheDataExponent) {
 }
 
 TEST(Figures, EveryFigureRendersWithInkInsideItsFrame) {
-    const std::vector<Figure> figs = build_figures(load_sweep_tables(kSweep));
+    const std::vector<Figure> figs = build_figures(io::load_sweep_tables(kSweep));
     int rendered = 0;
     for (const Figure& f : figs) {
         ASSERT_TRUE(f.plot) << f.name << " skipped: " << f.skipped;
@@ -344,7 +307,7 @@ TEST(Figures, EveryFigureRendersWithInkInsideItsFrame) {
 }
 
 TEST(Figures, MissingTablesAreSkippedWithAReason) {
-    const std::vector<Figure> figs = build_figures(load_sweep_tables(kOld));
+    const std::vector<Figure> figs = build_figures(io::load_sweep_tables(kOld));
     int skipped = 0;
     bool fig6 = false;
     for (const Figure& f : figs) {
@@ -363,7 +326,7 @@ TEST(Figures, MissingTablesAreSkippedWithAReason) {
 
 TEST(Figures, ATableWithoutAColumnSkipsItsFiguresOnly) {
     // broken/shear.csv lacks sigma_xy; the state-point figures still build.
-    const std::vector<Figure> figs = build_figures(load_sweep_tables(kData + "/broken"));
+    const std::vector<Figure> figs = build_figures(io::load_sweep_tables(kData + "/broken"));
     bool shear_skipped = false, fig6 = false;
     for (const Figure& f : figs) {
         if (f.name.rfind("fig2_3_4_9", 0) == 0) {

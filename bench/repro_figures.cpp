@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/errors.hpp"
+#include "storage/table_files.hpp"
 #include "viz/figures.hpp"
 #include "viz/renderer.hpp"
 
@@ -106,7 +107,7 @@ int main(int argc, char** argv) {
         try {
             std::vector<LabelledStats> tables;
             for (const auto& [d, label] : depth_dirs) {
-                tables.push_back(labelled_stats(load_sweep_tables(d), label));
+                tables.push_back(labelled_stats(jam::io::load_sweep_tables(d), label));
                 const LabelledStats& t = tables.back();
                 std::printf(
                     "%zu state points, %zu phi_J(gamma) and %zu constant-pressure curves "
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
         try {
             std::vector<SizedStats> sizes;
             for (const Sized& z : sized) {
-                const SweepTables t = load_sweep_tables(z.dir);
+                const SweepTables t = jam::io::load_sweep_tables(z.dir);
                 sizes.push_back({z.n, state_stats(t), z.label});
                 std::printf("N = %d: %zu state points from %s\n", z.n, sizes.back().stats.size(),
                             z.dir.c_str());
@@ -152,7 +153,7 @@ int main(int argc, char** argv) {
     }
     if (out.empty()) out = (std::filesystem::path(dir) / "figures").string();
     try {
-        const SweepTables tables = load_sweep_tables(dir);
+        const SweepTables tables = jam::io::load_sweep_tables(dir);
         const int written = write_figures(build_figures(tables), out);
         std::printf("%d figure(s) in %s\n", written, out.c_str());
     } catch (const std::exception& e) {
