@@ -17,6 +17,11 @@ endfunction()
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
 jam_add_test(engine_tests LIBS jam_engine SOURCES ${ENGINE_TEST_SOURCES} support/fixtures.cpp)
 
+# The layering rule (tools/check-layering) on the checkout, and on a copy with violations put in.
+add_test(NAME layering.check_layering
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_check_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering.check_layering PROPERTIES LABELS layering TIMEOUT 300)
+
 foreach(layer io viz tui par)
   if(TARGET jam_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
