@@ -18,7 +18,7 @@
 
 namespace jam::viz {
 
-// The CSV tables are read with the engine's one CSV reader (engine/csv_table.hpp).
+// The CSV tables are parsed by the engine's one CSV parser (engine/csv_table.hpp).
 using Table = CsvTable;
 
 // The tables of one sweep directory (engine/protocols/sweep_fits.hpp); storage reads them
