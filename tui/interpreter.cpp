@@ -277,7 +277,8 @@ void Interpreter::run_demo(const Command& c, const SourceLocation&) {
     fs::create_directories(dir, ec);
     if (ec) throw InputError("demo: cannot create directory '" + dir + "': " + ec.message());
     const std::string script = demo_script(name);
-    session_.print("demo " + name + ": writing into " + dir + "/ (" +
+    const bool writes = script.find("${out") != std::string::npos;
+    session_.print("demo " + name + ": " + (writes ? "writing into " + dir + "/ (" : "(") +
                    std::to_string(std::count(script.begin(), script.end(), '\n')) +
                    "-line script; `help demo` for options)");
     const Variables saved = vars_;

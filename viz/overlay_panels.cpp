@@ -14,6 +14,9 @@ namespace {
 const ImU32 kInk = IM_COL32(20, 20, 20, 255);
 const ImU32 kGrid = IM_COL32(215, 215, 215, 255);
 const ImU32 kBacking = IM_COL32(255, 255, 255, 215);
+// Stresses below this are minimiser noise (an unjammed state's ~1e-13 overlaps), as in the
+// console's plots and RenderStyle::min_contact_force.
+constexpr double kNoiseFloor = 1e-10;
 
 std::string fmt(const char* f, double v) {
     char buf[64];
@@ -60,8 +63,9 @@ float PanelPainter::hud(const Frame& f, const std::string& title, PixelRect col,
     struct Row {
         std::string name, value;
     };
-    // No contact network (every disk a rattler): P, sigma_xy and U are minimiser noise.
-    const bool unjammed = o.n > 0 && o.n_rattlers == o.n;
+    // Unjammed (P below the noise floor, or no contact network at all): P, sigma_xy and U are
+    // what the minimiser left, not values to read.
+    const bool unjammed = (o.n > 0 && o.n_rattlers == o.n) || std::fabs(o.pressure) < kNoiseFloor;
     auto val = [&](double v) { return unjammed ? std::string("0 (unjammed)") : fmt("%.4e", nz(v)); };
     std::vector<Row> rows = {
         {"step", std::to_string(f.step) + (f.protocol.empty() ? "" : "  (" + f.protocol + ")")},
@@ -213,7 +217,6 @@ void PanelPainter::stress_strain(PixelRect r, const StressStrainHistory& h, doub
     }
     // An unjammed run's stress is minimiser noise (~1e-15): the axis spans at least
     // kNoiseFloor from 0, so noise is drawn as zero and labelled as such.
-    constexpr double kNoiseFloor = 1e-10;
     const bool all_noise = !log_s && std::max(std::fabs(s0), std::fabs(s1)) < kNoiseFloor;
     if (!log_s) {
         s0 = std::min(s0, 0.0);

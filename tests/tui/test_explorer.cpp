@@ -572,9 +572,17 @@ void expect_shear_jamming(const RunRows& r) {
     EXPECT_GT(r.pressure.back(), kJammedP) << "ends jammed";
 }
 
+// Jammed at the start, unjammed in at least 90% of the last fifth of the strain and at the end.
 void expect_shear_melting(const RunRows& r) {
     ASSERT_GT(r.strain.size(), 10u);
     EXPECT_GT(r.pressure.front(), kJammedP) << "starts jammed";
+    const double last = r.strain.back();
+    int tail = 0, unjammed = 0;
+    for (size_t i = 0; i < r.strain.size(); ++i)
+        if (r.strain[i] >= 0.8 * last) ++tail, unjammed += r.pressure[i] < kJammedP;
+    ASSERT_GT(tail, 0);
+    EXPECT_GE(unjammed, 0.9 * tail) << unjammed << " of the last fifth's " << tail
+                                    << " states unjammed (to strain " << last << ")";
     EXPECT_LT(r.pressure.back(), kJammedP) << "ends unjammed";
 }
 
@@ -590,7 +598,19 @@ TEST(Explorer, DemoShearMeltingQuick) {
     expect_shear_melting(run_demo("shear_melting", "-D strain=0.05 -D width=320 -D height=180", d));
 }
 
-// The full defaults, as tools/demo runs them (about a minute each on 2 cores).
+// The teaching demo writes the pictures and plots it says it writes, into out=DIR.
+TEST(Explorer, DemoTeachingWritesIntoItsFolder) {
+    const fs::path d = temp_dir("demo_teaching");
+    const auto [code, out] =
+        sh("cd '" + d.string() + "' && " JAMSCOPE_EXE " --no-progress demo teaching out=t");
+    ASSERT_EQ(code, 0) << out;
+    EXPECT_NE(out.find("demo teaching: writing into t/"), std::string::npos) << out;
+    for (const char* f : {"teaching_jammed.png", "teaching_sheared.png", "teaching_sigma_xy.png",
+                          "teaching_pressure.png"})
+        EXPECT_GT(fs::file_size(d / "t" / f), 1000u) << f;
+}
+
+// The full defaults, as tools/demo runs them (one to two minutes each on 2 cores).
 TEST(Explorer, SlowDemoShearJammingDefault) {
     const fs::path d = temp_dir("demo_jam_full");
     expect_shear_jamming(run_demo("shear_jamming", "", d));
