@@ -393,8 +393,11 @@ namespace {
 
 void box_bounds(text::TextOut& out, const Box& b) {
     using text::fmt17;
-    // Triclinic dump bounds enclose the tilted cell: xlo_bound = xlo + min(0, xy), ...
-    const double xy = b.shift();
+    // The tilt is the whole box strain times L_y, as in extended XYZ's lattice, so a frame
+    // read back keeps its box strain (the reduced shift of a data file would give 0.7 back as
+    // -0.3); OVITO takes any tilt. Triclinic dump bounds enclose the tilted cell:
+    // xlo_bound = xlo + min(0, xy), ...
+    const double xy = b.strain() * b.ly();
     out.put("ITEM: BOX BOUNDS xy xz yz pp pp pp\n");
     out.printf("%s %s %s\n", fmt17(std::min(0.0, xy)).c_str(),
                fmt17(b.lx() + std::max(0.0, xy)).c_str(), fmt17(xy).c_str());

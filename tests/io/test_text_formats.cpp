@@ -120,6 +120,17 @@ TEST(Lammps, DumpAndDumpLocalContacts) {
     }
     const std::string dump = test::read_text(dir.file("traj.dump"));
     EXPECT_NE(dump.find("ITEM: BOX BOUNDS xy xz yz pp pp pp\n"), std::string::npos);
+    // A box strain past 0.5 reads back as itself, not as the reduced shift's -0.3.
+    {
+        Frame g = f;
+        g.config.box.set_strain(0.7);
+        LammpsDumpWriter w(dir.file("tilted.dump"));
+        w.write(g);
+        w.finish();
+        const Configuration back = read_lammps_dump(dir.file("tilted.dump"));
+        EXPECT_NEAR(back.box.strain(), 0.7, 1e-14);
+        EXPECT_EQ(back.positions, g.config.positions);
+    }
     EXPECT_NE(dump.find("ITEM: TIMESTEP\n6\n"), std::string::npos);
     EXPECT_NE(dump.find("ITEM: NUMBER OF ATOMS\n40\n"), std::string::npos);
     EXPECT_NE(dump.find("ITEM: ATOMS id type x y z radius diameter ix iy\n"), std::string::npos);
