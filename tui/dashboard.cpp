@@ -179,7 +179,8 @@ Dashboard::Layout Dashboard::layout() const {
     // Below 120 x 36 the plots and the preview share one panel (F2 switches), so that each
     // gets a usable size at 80 x 24; the log gets a third of the screen.
     L.compact = L.cols < 120 || L.rows < 36;
-    L.log_h = L.compact ? std::max(4, L.rows / 3) : std::max(6, L.rows / 4);
+    // 80 x 24: a log of 6 lines leaves the State panel its 15 rows.
+    L.log_h = L.compact ? std::max(4, L.rows / 4) : std::max(6, L.rows / 4);
     L.top_h = L.rows - L.log_h - 2;
     L.state_w = 24;
     const int right = L.cols - L.state_w;
@@ -216,8 +217,9 @@ void Dashboard::draw_state(int r0, int c0, int rows, int cols, const FramePtr& f
         if (f->protocol.find("shear") != std::string::npos || f->protocol == "cyclic")
             s.insert(s.begin() + 3, "strain     " + fmt("%.6g", o.gamma - f->strain_origin));
     } else {
-        s = {"no configuration", "", "try: packing random n=256", "     train phimax=1.2",
-             "     shear to=0.2", "or:  demo quick"};
+        // Each line a command that runs as typed, within the panel's 23 columns.
+        s = {"no configuration", "", "try:", " packing random n=256", " train phimax=1.2",
+             " prepare dphi=-1e-3", " shear to=0.2", "or: demo quick"};
     }
     const bool live = session_.busy();
     if (color_) attron(COLOR_PAIR(live ? 4 : 1) | A_BOLD);
@@ -397,12 +399,16 @@ void Dashboard::draw() {
 
     // Progress / status line.
     const ProgressInfo p = session_.progress();
-    const int status_w = std::max(8, L.cols - 6 - (L.compact ? 30 : 0));
+    const bool narrow = L.cols < 100;  // short panel names leave the progress its numbers
+    const int status_w = std::max(8, L.cols - 6 - (!L.compact ? 0 : narrow ? 18 : 30));
     std::string status = p.running ? p.line(static_cast<size_t>(status_w)) : "idle";
     if (color_) attron(COLOR_PAIR(p.paused ? 2 : 1));
     mvhline(L.top_h, 0, ACS_HLINE, L.cols);
     // Compact layout: which panel shows, at the right end of the status line.
     const std::string tabs = !L.compact  ? ""
+                             : narrow    ? (tab_ == 0   ? " [sxy] P view F2 "
+                                            : tab_ == 1 ? " sxy [P] view F2 "
+                                                        : " sxy P [view] F2 ")
                              : tab_ == 0 ? " [sigma_xy] P  preview (F2) "
                              : tab_ == 1 ? " sigma_xy [P]  preview (F2) "
                                          : " sigma_xy  P [preview] (F2) ";

@@ -31,12 +31,12 @@ std::string ProgressInfo::line(size_t width) const {
     if (eta_s >= 0) tail += ", ETA " + format_duration(eta_s);
     tail += paused ? ", PAUSED]" : "]";
     std::string msg = message.empty() ? "" : "  " + message;
+    if (head.size() + tail.size() + msg.size() > width && eta_s >= 0)  // elapsed goes first
+        tail = "  [ETA " + format_duration(eta_s) + (paused ? ", PAUSED]" : "]");
     const size_t fixed = head.size() + tail.size();
     if (fixed + msg.size() > width) {
         if (fixed + 5 <= width) msg = msg.substr(0, width - fixed - 3) + "...";
         else msg.clear();
-        if (fixed > width && eta_s >= 0)  // narrower still: ETA and PAUSED outlast elapsed
-            tail = "  [ETA " + format_duration(eta_s) + (paused ? ", PAUSED]" : "]");
     }
     std::string s = head + msg + tail;
     if (s.size() > width) s.resize(width);

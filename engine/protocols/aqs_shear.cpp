@@ -211,10 +211,11 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         if (p.on_step) p.on_step(c, step, fr->obs.gamma - origin);
         if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0)
             write_checkpoint();
-        if (step % 10 == 0 || k + 1 == inc.size()) {
+        {  // every step: a paused run's status names the step its last frame shows
             char buf[200];
-            std::snprintf(buf, sizeof buf, "strain = %.4e  sigma_xy = %.3e  P = %.3e  Z = %.2f",
-                          fr->obs.gamma - origin, fr->obs.sigma_xy, fr->obs.pressure, fr->obs.z);
+            // The stresses first: a narrow status line cuts the message from its end.
+            std::snprintf(buf, sizeof buf, "sigma_xy = %.3e  P = %.3e  strain = %.4e  Z = %.2f",
+                          fr->obs.sigma_xy, fr->obs.pressure, fr->obs.gamma - origin, fr->obs.z);
             ctx.report({name, step, double(step) / inc.size(), buf});
         }
     }

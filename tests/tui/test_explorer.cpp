@@ -345,19 +345,50 @@ TEST(Explorer, DashboardStatePanelStaysLiveAfterWorkerCommands) {
     t.keys("'quit' Enter");
 }
 
+// At 80 x 24: the empty State panel's hints are whole commands, the State panel keeps its
+// last row, and a paused run's status line names the step the State panel shows, with ETA and
+// PAUSED in sight.
+TEST(Explorer, DashboardAt80x24KeepsTheStatePanelAndTheStatus) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_small", std::string(JAMSCOPE_EXE) + " --dashboard", 80, 24);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    EXPECT_NE(t.screen().find("\n packing random n=256\n"), std::string::npos) << t.screen();
+    t.keys("'packing random n=600 phi=0.86 seed=1' Enter");
+    ASSERT_TRUE(t.wait_for("600 disks", 5)) << t.screen();
+    t.keys("'minimize' Enter");
+    ASSERT_TRUE(t.wait_for("stop       converged", 20)) << t.screen();
+    t.keys("'shear to=1' Enter");
+    ASSERT_TRUE(t.wait_for("ETA", 10)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    t.keys("'pause' Enter");
+    ASSERT_TRUE(t.wait_for("PAUSED]", 3)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const std::string status = t.line_with("PAUSED]");
+    const std::string frame = t.line_with("frame      shear ");
+    ASSERT_FALSE(frame.empty()) << t.screen();
+    EXPECT_EQ(number_after(status, "step "), number_after(frame, "frame      shear "))
+        << status << "\n" << frame;
+    EXPECT_NE(status.find("ETA"), std::string::npos) << status;
+    EXPECT_NE(t.screen().find("stop       "), std::string::npos) << t.screen();  // the last row
+    t.keys("'stop' Enter");
+    ASSERT_TRUE(t.wait_for("shear: stopped", 5)) << t.screen();
+    t.keys("'quit' Enter");
+}
+
 TEST(Explorer, DashboardLogScrollsAndWrapsAt80x24) {
     if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
     Tmux t("jx_log", std::string(JAMSCOPE_EXE) + " --dashboard", 80, 24);
     ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
-    // The compact layout: the State panel and one of plots/preview, with the switch shown.
-    EXPECT_TRUE(t.wait_for("[sigma_xy] P  preview (F2)", 3)) << t.screen();
+    // The compact layout: the State panel and one of plots/preview, with the switch shown
+    // (short names below 100 columns).
+    EXPECT_TRUE(t.wait_for("[sxy] P view F2", 3)) << t.screen();
     t.keys("'help shear' Enter");
     ASSERT_TRUE(t.wait_for("checkpoint", 5)) << t.screen();
     // `help shear` is longer than the log pane: its first line is scrolled off ...
     const std::string head = "athermal quasi-static simple shear";
     EXPECT_EQ(t.screen().find(head), std::string::npos) << t.screen();
     // ... and PgUp brings it back, with a note of what is below.
-    for (int i = 0; i < 6 && t.screen().find(head) == std::string::npos; ++i) {
+    for (int i = 0; i < 12 && t.screen().find(head) == std::string::npos; ++i) {
         t.keys("PPage");
         std::this_thread::sleep_for(std::chrono::milliseconds(250));
     }
@@ -375,9 +406,9 @@ TEST(Explorer, DashboardLogScrollsAndWrapsAt80x24) {
     t.keys("'packing random n=100 seed=1' Enter");
     ASSERT_TRUE(t.wait_for("100 disks", 5)) << t.screen();
     t.keys("F2");
-    EXPECT_TRUE(t.wait_for("sigma_xy [P]  preview (F2)", 3)) << t.screen();
+    EXPECT_TRUE(t.wait_for("sxy [P] view F2", 3)) << t.screen();
     t.keys("F2");
-    EXPECT_TRUE(t.wait_for("sigma_xy  P [preview] (F2)", 3)) << t.screen();
+    EXPECT_TRUE(t.wait_for("sxy P [view] F2", 3)) << t.screen();
     EXPECT_TRUE(t.wait_for("\u2580\u2580\u2580", 3)) << t.screen();
     t.keys("'quit' Enter");
 }
