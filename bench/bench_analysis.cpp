@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         Configuration c = random_packing({.n = n, .phi = phi, .seed = seed});
         EnergyModel model;
         FireParams fp;
-        minimize_fire(c, model, fp);
+        minimize_fire(c, model, {.fire = fp});
         const FramePtr before = make_frame(c, model, "bench", 0, 0);
         // One AQS step, repeated from the same start so every repetition does the same work.
         FramePtr after;
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
             const Timing t = median_of(11, [&] {
                 Configuration s = c;
                 s.box.shear_affine(s.positions, dg);
-                its = minimize_fire(s, model, fp).iterations;
+                its = minimize_fire(s, model, {.fire = fp}).iterations;
                 after = make_frame(s, model, "bench", 1, 1);
             });
             if (dg == 1e-3)

@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
                     static_cast<unsigned long long>(seed), phimax, phi_j0,
                     bench::thread_cpu_seconds() - t0);
     }
-    const FireResult r0 = prepare_at_phi(c, phi_j0 + dphi, true, ctx);
+    const MinimizeResult r0 = prepare_at_phi(c, phi_j0 + dphi, true, ctx);
     std::printf("N = %d at phi_J0 + %.0e = %.7f (P = %.3e); %d steps of the paper's schedule\n",
                 c.size(), dphi, phi_j0 + dphi, pressure_from_stress(r0.stress), steps);
 
@@ -205,7 +205,8 @@ int main(int argc, char** argv) {
             return true;
         };
         double t0 = bench::thread_cpu_seconds();
-        const FireResult ra = minimize_fire(c, ctx.model, ctx.fire, {}, nullptr, observer, 1);
+        const MinimizeResult ra = minimize_fire(
+            c, ctx.model, {.fire = ctx.fire, .observer = observer, .observe_every = 1});
         fire.cpu += bench::thread_cpu_seconds() - t0;
         fire.iterations += ra.iterations;
         const double fc = contact_force_scale(c, ctx.model, pressure_from_stress(ra.stress));
@@ -225,7 +226,7 @@ int main(int argc, char** argv) {
         plastic += is_plastic;
         prev_sxy = sxy;
 
-        auto compare = [&](Way& w, const Configuration& end, const FireResult& r) {
+        auto compare = [&](Way& w, const Configuration& end, const MinimizeResult& r) {
             const double ds = std::abs(r.stress(0, 1) - sxy) / scale;
             w.apart_1e9 += ds > 1e-9;
             w.apart_1e6 += ds > 1e-6;
@@ -234,14 +235,14 @@ int main(int argc, char** argv) {
         // The control: FIRE alone from the start perturbed at round-off.
         side.neighbor_list().build(start_ctl);
         t0 = bench::thread_cpu_seconds();
-        const FireResult rc = minimize_fire(start_ctl, side, ctx.fire);
+        const MinimizeResult rc = minimize_fire(start_ctl, side, {.fire = ctx.fire});
         ctl.cpu += bench::thread_cpu_seconds() - t0;
         ctl.iterations += rc.iterations;
         compare(ctl, start_ctl, rc);
         // FIRE then Newton from the same start.
         t0 = bench::thread_cpu_seconds();
-        const FireResult rn =
-            minimize(start_fn, fn_model, ctx.fire, newton, {}, nullptr, {}, 10000, &cache);
+        const MinimizeResult rn =
+            minimize(start_fn, fn_model, {.fire = ctx.fire, .newton = newton, .cache = &cache});
         fn.cpu += bench::thread_cpu_seconds() - t0;
         fn.iterations += rn.iterations;
         fn.solves += rn.newton_stats.solves;
@@ -251,7 +252,7 @@ int main(int argc, char** argv) {
         // would be the previous step's Newton factorisation).
         if (predicted) {
             t0 = bench::thread_cpu_seconds();
-            const FireResult rl = minimize_fire(start_lr, lr_model, ctx.fire);
+            const MinimizeResult rl = minimize_fire(start_lr, lr_model, {.fire = ctx.fire});
             lr.cpu += bench::thread_cpu_seconds() - t0;
             lr.iterations += rl.iterations;
             compare(lr, start_lr, rl);

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     for (double phi : {0.85, 0.90}) {
         Configuration c = random_packing({.n = n, .phi = phi, .seed = seed});
         EnergyModel model;
-        minimize_fire(c, model, FireParams{});
+        minimize_fire(c, model, {});
         const ContactList contacts = model.contacts(c);
         HessianOptions o;
         o.rattler_model = true;  // the Newton model the finish factorises

@@ -41,7 +41,7 @@ static Run run(int n, double phi, std::uint64_t seed, const FireParams& fp) {
     EnergyModel model;
     if (g_skin > 0) model.neighbor_list().set_skin(g_skin);
     const double t0 = bench::thread_cpu_seconds();
-    const FireResult r = minimize_fire(c, model, fp);
+    const MinimizeResult r = minimize_fire(c, model, {.fire = fp});
     const double s = bench::thread_cpu_seconds() - t0;
     if (std::getenv("JAM_BENCH_FORCES")) {  // the force kernel alone on the relaxed packing
         Positions f(2, n);

@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
         Configuration start = random_packing(rp);
         {
             EnergyModel m;
-            minimize_fire(start, m, fire);
+            minimize_fire(start, m, {.fire = fire});
         }
         for (const NewtonParams& np : ways) {
             Configuration c = start;
@@ -145,8 +145,7 @@ int main(int argc, char** argv) {
                 const auto t0 = Clock::now();
                 const double c0 = bench::thread_cpu_seconds();
                 c.box.shear_affine(c.positions, 1e-3);
-                const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, {}, nullptr, {},
-                                              10000, &ctx.newton_cache);
+                const MinimizeResult r = minimize(c, ctx.model, ctx.minimizer());
                 cpu_ms.push_back(1e3 * (bench::thread_cpu_seconds() - c0));
                 ms.push_back(1e3 * seconds_since(t0));
                 its += r.iterations;

@@ -67,7 +67,7 @@ class System {
         Eigen::Map<Positions> fp(f.data(), 2, c_.size());
         const ForceResult r = model_.compute(c_, fp);
         n_contacts_ = r.n_contacts;
-        stress_ = r.virial / c_.box.area();
+        stress_ = stress_from_virial(r.virial, c_.box.area());
         Eigen::Index k = n2_;
         if (box_.shear) f[k++] = -c_.box.lx() * stress_(0, 1);
         if (box_.pressure) {
@@ -133,19 +133,243 @@ const std::vector<std::string>& FireParams::algorithms() {
     return names;
 }
 
-FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& prm,
-                         const BoxDofs& box, const RunControl* control,
-                         const FireObserver& observer, long observe_every) {
-    return minimize_fire_handover(c, model, prm, box, control, observer, observe_every, 0.0,
-                                  nullptr);
+MinimizeResult minimize_fire(Configuration& c, EnergyModel& model,
+                             const MinimizeSettings& settings) {
+    return minimize_fire_handover(c, model, settings, 0.0, nullptr);
 }
 
 namespace {
 
-// FIRE itself on a valid configuration, in its storage order.
-FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm,
-                     const BoxDofs& box, const RunControl* control, const FireObserver& observer,
-                     long observe_every, double handover, FireState* state);
+// Inlined into every target clone of fire_loop, so the per-dof loops below are compiled for it.
+#define JAM_FIRE_INLINE [[gnu::always_inline]] inline
+
+// One iteration's reductions: |F|^2 of the particle dofs (fp2) and of every dof (f2), the power
+// P = F.v and |v|^2. The particle sums run in kLanes interleaved partial sums added in a fixed
+// order: the same bits on every run, and no single chain of dependent additions (which made
+// these sums cost as much as a third of the force evaluation).
+struct Reductions {
+    double fp2 = 0, f2 = 0, power = 0, v2 = 0;
+};
+
+JAM_FIRE_INLINE Reductions reduce(const VecX& f, const VecX& v, Eigen::Index n2) {
+    const double* const fp = f.data();
+    const double* const vp = v.data();
+    double sf[kLanes] = {}, sp[kLanes] = {}, sv[kLanes] = {};
+    Eigen::Index j = 0;
+    for (; j + kLanes <= n2; j += kLanes)
+        for (int l = 0; l < kLanes; ++l) {
+            sf[l] += fp[j + l] * fp[j + l];
+            sp[l] += fp[j + l] * vp[j + l];
+            sv[l] += vp[j + l] * vp[j + l];
+        }
+    for (; j < n2; ++j) {
+        sf[0] += fp[j] * fp[j];
+        sp[0] += fp[j] * vp[j];
+        sv[0] += vp[j] * vp[j];
+    }
+    Reductions r;
+    r.fp2 = lane_sum(sf), r.power = lane_sum(sp), r.v2 = lane_sum(sv);
+    double fb2 = 0;
+    for (j = n2; j < f.size(); ++j) {
+        fb2 += fp[j] * fp[j];
+        r.power += fp[j] * vp[j];
+        r.v2 += vp[j] * vp[j];
+    }
+    r.f2 = r.fp2 + fb2;
+    return r;
+}
+
+// FIRE's dynamics on the state it was given (FireState: velocities, dt, alpha, counters),
+// changed in place: the three step rules (fire.hpp, FireStep and FireVariant) and what they
+// share, the dt/alpha update and the capped displacement. A step leaves the positions
+// displaced; the caller evaluates the forces there.
+class FireDynamics {
+  public:
+    FireDynamics(System& sys, NeighborList& list, const FireParams& prm, FireState& s, VecX& f,
+                 double& energy)
+        : sys_(sys),
+          list_(list),
+          prm_(prm),
+          s_(s),
+          f_(f),
+          energy_(energy),
+          dx_(sys.dof()),
+          n2_(sys.particle_dof()),
+          dt_max_(prm.dt * prm.dt_max_factor),
+          dt_min_(prm.variant == FireVariant::Fire2 ? prm.dt * prm.dt_min_factor : 0.0) {}
+
+    // The step rule of prm (FireStep::Lammps, FIRE 2.0 or Bitzek) after the reductions r of
+    // iteration `it`; false: more than n_neg_max steps with P <= 0 in a row (Stalled).
+    JAM_FIRE_INLINE bool step(const Reductions& r, long it) {
+        if (prm_.step == FireStep::Lammps) return lammps_step(r, it);
+        if (prm_.variant == FireVariant::Fire2) return fire2_step(r, it);
+        return bitzek_step(r);
+    }
+
+  private:
+    // The dt/alpha update every rule shares (Bitzek et al. 2006). A step with P > 0: after more
+    // than n_delay of them in a row, dt grows by f_inc up to dt_max and alpha shrinks by
+    // f_alpha. A step with P <= 0 ends the run (false) after n_neg_max of them in a row;
+    // otherwise, unless `hold` (FIRE 2.0's initial delay), alpha returns to alpha0 and dt
+    // shrinks by f_dec to no less than dt_min (`clamp`: dt = max(dt f_dec, dt_min); LAMMPS
+    // instead skips a shrink that would go below dt_min).
+    JAM_FIRE_INLINE bool update_dt_alpha(bool downhill, bool hold, bool clamp) {
+        if (downhill) {
+            ++s_.n_pos;
+            s_.n_neg = 0;
+            if (s_.n_pos > prm_.n_delay) {
+                s_.dt = std::min(s_.dt * prm_.f_inc, dt_max_);
+                s_.alpha *= prm_.f_alpha;
+            }
+            return true;
+        }
+        s_.n_pos = 0;
+        if (++s_.n_neg > prm_.n_neg_max) return false;
+        if (!hold) {
+            const double shrunk = s_.dt * prm_.f_dec;
+            if (clamp)
+                s_.dt = std::max(shrunk, dt_min_);
+            else if (shrunk >= dt_min_)
+                s_.dt = shrunk;
+            s_.alpha = prm_.alpha0;
+        }
+        return true;
+    }
+
+    // FIRE 2.0's half step back x -= dt/2 v, with the dt after the update.
+    JAM_FIRE_INLINE void half_step_back() {
+        dx_ = -0.5 * s_.dt * s_.v;
+        sys_.displace(dx_);
+        list_.moved(-1);
+    }
+
+    // FIRE 2.0, jamscope's step (FireStep::Jamscope): v' = v + dt F, then the mixing
+    // v'' = (1 - alpha) v' + alpha |v'| F/|F| with |v'|^2 = |v|^2 + 2 dt F.v + dt^2 |F|^2 known
+    // from the reductions.
+    JAM_FIRE_INLINE bool fire2_step(Reductions r, long it) {
+        const bool downhill = r.power > 0;
+        if (!update_dt_alpha(downhill, prm_.initial_delay && it < prm_.n_delay, true)) return false;
+        if (!downhill) {
+            half_step_back();
+            s_.v.setZero();
+            r.v2 = 0;
+            r.power = 0;
+        }
+        const double dt = s_.dt, alpha = s_.alpha;
+        const bool can_mix = r.f2 > kMixTiny;
+        const double vn2 = std::max(0.0, r.v2 + 2 * dt * r.power + dt * dt * r.f2);
+        const double mixf = can_mix && vn2 > 0 ? alpha * std::sqrt(vn2 / r.f2) : 0.0;
+        const double a = can_mix && vn2 > 0 ? 1.0 - alpha : 1.0;
+        advance(a, a * dt + mixf);
+        return true;
+    }
+
+    // Bitzek FIRE: the mixing first, with |v|, then v'' = v' + dt F; no half step back.
+    JAM_FIRE_INLINE bool bitzek_step(Reductions r) {
+        const bool downhill = r.power > 0;
+        if (!update_dt_alpha(downhill, false, true)) return false;
+        if (!downhill) {
+            s_.v.setZero();
+            r.v2 = 0;
+        }
+        const double dt = s_.dt, alpha = s_.alpha;
+        const bool can_mix = r.f2 > kMixTiny;
+        const double mixf = can_mix && r.v2 > 0 ? alpha * std::sqrt(r.v2 / r.f2) : 0.0;
+        const double a = can_mix && r.v2 > 0 ? 1.0 - alpha : 1.0;
+        advance(a, mixf + dt);
+        return true;
+    }
+
+    // LAMMPS' MinFire::iterate, integrator eulerimplicit (FireStep::Lammps in fire.hpp).
+    JAM_FIRE_INLINE bool lammps_step(const Reductions& r, long it) {
+        const bool downhill = r.power > 0;
+        // The mixing factors use alpha and |v| from before this step's update.
+        const double scale1 = downhill ? 1.0 - s_.alpha : 1.0;
+        const double scale2 = downhill && r.f2 > 1e-20 ? s_.alpha * std::sqrt(r.v2 / r.f2) : 0.0;
+        // LAMMPS counts steps from 1: no shrink while ntimestep - start < delaystep.
+        if (!update_dt_alpha(downhill, prm_.initial_delay && it + 1 < prm_.n_delay, false))
+            return false;
+        if (!downhill) {
+            if (r.v2 > 0) {  // v = 0 would not move anything
+                half_step_back();
+                energy_ = sys_.forces(f_);  // LAMMPS evaluates afresh after every reset (flagv0)
+            }
+            s_.v.setZero();
+        }
+        // dmax: the largest |component| of the velocity before the update (after a reset, of
+        // the first velocity dt F) limits this step's time step dtv; dt itself is kept.
+        const Eigen::Index ndof = s_.v.size();
+        double* const vp = s_.v.data();
+        const double* const fp = f_.data();
+        const double dt = s_.dt;
+        double vmax = 0;
+        if (downhill)
+            for (Eigen::Index j = 0; j < ndof; ++j) vmax = std::max(vmax, std::abs(vp[j]));
+        else
+            for (Eigen::Index j = 0; j < ndof; ++j) vmax = std::max(vmax, std::abs(dt * fp[j]));
+        double dtv = dt;
+        if (dtv * vmax > prm_.max_step) dtv = prm_.max_step / vmax;
+        double* const dxp = dx_.data();
+        for (Eigen::Index j = 0; j < ndof; ++j) {
+            vp[j] += dtv * fp[j];
+            if (downhill) vp[j] = scale1 * vp[j] + scale2 * fp[j];
+            dxp[j] = dtv * vp[j];
+        }
+        sys_.displace(dx_);
+        list_.moved(-1);
+        return true;
+    }
+
+    // v <- a v + b F and the displacement dt v, its largest particle (or box) step capped at
+    // max_step, in one pass.
+    JAM_FIRE_INLINE void advance(double a, double b) {
+        const Eigen::Index ndof = s_.v.size();
+        double* const vp = s_.v.data();
+        const double* const fp = f_.data();
+        double* const dxp = dx_.data();
+        const double dt = s_.dt;
+        for (Eigen::Index j = 0; j < ndof; ++j) {
+            vp[j] = a * vp[j] + b * fp[j];
+            dxp[j] = dt * vp[j];
+        }
+        double max2 = 0;
+        {
+            double m[kLanes] = {};  // a maximum is exact in any order
+            Eigen::Index j = 0;
+            for (; j + 2 * kLanes <= n2_; j += 2 * kLanes)
+                for (int l = 0; l < kLanes; ++l) {
+                    const double d2 =
+                        dxp[j + 2 * l] * dxp[j + 2 * l] + dxp[j + 2 * l + 1] * dxp[j + 2 * l + 1];
+                    m[l] = m[l] > d2 ? m[l] : d2;
+                }
+            for (; j < n2_; j += 2)
+                m[0] = std::max(m[0], dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1]);
+            for (j = n2_; j < ndof; ++j) m[0] = std::max(m[0], dxp[j] * dxp[j]);
+            for (int l = 0; l < kLanes; ++l) max2 = std::max(max2, m[l]);
+        }
+        double step = std::sqrt(max2);
+        if (max2 > prm_.max_step * prm_.max_step) {
+            dx_ *= prm_.max_step / step;
+            step = prm_.max_step * (1.0 + 1e-15);  // the scaled components round
+        }
+        sys_.displace(dx_);
+        list_.moved(step);
+    }
+
+    // Mixing is guarded by |F|^2 > tiny, never by adding a constant to |F| (that stalls FIRE
+    // far above 1e-14).
+    static constexpr double kMixTiny = 1e-300;
+
+    System& sys_;
+    NeighborList& list_;
+    const FireParams& prm_;
+    FireState& s_;
+    VecX& f_;
+    double& energy_;
+    VecX dx_;
+    const Eigen::Index n2_;
+    const double dt_max_, dt_min_;
+};
 
 // The per-particle columns of c in the order `order` (order[t]: the particle stored at t).
 Configuration reordered(const Configuration& c, const std::vector<int>& order) {
@@ -179,107 +403,54 @@ void reorder_dofs(VecX& v, const std::vector<int>& order, bool back) {
     }
 }
 
-}  // namespace
-
-FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& prm,
-                                  const BoxDofs& box, const RunControl* control,
-                                  const FireObserver& observer, long observe_every, double handover,
-                                  FireState* state) {
-    throw_if_problems(prm.problems(), "minimize");
-    if (box.pressure && !(*box.pressure > 0))
-        throw InputError("minimize: target pressure must be positive");
-    c.validate();
-    // A large system is minimised with its particles stored in the neighbour list's cell
-    // order, so that a particle's neighbours, and its entries in the FIRE vectors, are near it
-    // in memory (the list's spatial order only visits the particles so; their positions and
-    // forces stay scattered). Outside, the particles keep their order: c, the state's
-    // velocities and the result are in it. The list, built on the reordered copy, is kept in
-    // the state for a resumed run and invalidated in the model on the way out.
-    if (c.size() < NeighborList::kSpatialOrderMin)
-        return fire_loop(c, model, prm, box, control, observer, observe_every, handover, state);
-    NeighborList& list = model.neighbor_list();
-    const long b0 = list.builds();
-    const bool resume = state && state->started && state->list &&
-                        state->order.size() == static_cast<size_t>(c.size());
-    std::vector<int> order;
-    if (resume) {
-        order = state->order;
-    } else {
-        if (list.needs_rebuild(c)) list.build(c);  // wraps c, as the first evaluation would
-        if (!list.spatially_ordered())
-            return fire_loop(c, model, prm, box, control, observer, observe_every, handover, state);
-        order = list.order();
-    }
-    Configuration work = reordered(c, order);
-    struct Invalidate {
-        NeighborList& l;
-        ~Invalidate() { l.invalidate(); }  // its pairs name the reordered particles
-    } guard{list};
-    if (resume)
-        list.restore(*state->list);
-    else
-        list.build(work);
-    const long own = list.builds() - b0;
-    if (state && state->started) reorder_dofs(state->v, order, false);
-    FireResult r =
-        fire_loop(work, model, prm, box, control, observer, observe_every, handover, state);
-    if (state) {
-        reorder_dofs(state->v, order, true);
-        state->order = order;
-        state->list = list;
-    }
-    c.box = work.box;
-    for (size_t t = 0; t < order.size(); ++t) {
-        const auto k = static_cast<Eigen::Index>(t);
-        c.positions.col(order[t]) = work.positions.col(k);
-        c.images.col(order[t]) = work.images.col(k);
-    }
-    r.list_builds += own;
-    return r;
-}
-
-namespace {
-
+// FIRE itself on a valid configuration, in its storage order: the iterations and their stop
+// tests, on `state` (or a fresh one) in place.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(JAM_NO_CLONES)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm,
-                     const BoxDofs& box, const RunControl* control, const FireObserver& observer,
-                     long observe_every, double handover, FireState* state) {
-    const bool fire2 = prm.variant == FireVariant::Fire2;
+MinimizeResult fire_loop(Configuration& c, EnergyModel& model, const MinimizeSettings& set,
+                         double handover, FireState* state) {
+    const FireParams& prm = set.fire;
+    const BoxDofs& box = set.box;
     System sys(c, model, box);
-    const Eigen::Index ndof = sys.dof(), n2 = sys.particle_dof();
+    const Eigen::Index ndof = sys.dof();
     const int n = c.size();
-    VecX v = VecX::Zero(ndof), f(ndof), dx(ndof);
-    const double dt_max = prm.dt * prm.dt_max_factor;
-    const double dt_min = fire2 ? prm.dt * prm.dt_min_factor : 0.0;
-    double dt = prm.dt, alpha = prm.alpha0;
-    long n_pos = 0, n_neg = 0;
-    const long builds0 = model.neighbor_list().builds();
-    // Every displacement below is reported to the list (an unknown one as -1), so that its
-    // rebuild test can skip the scan while the particles cannot have used up the skin.
+    VecX f(ndof);
     NeighborList& list = model.neighbor_list();
+    const long builds0 = list.builds();
+    // Every displacement is reported to the list (an unknown one as -1), so that its rebuild
+    // test can skip the scan while the particles cannot have used up the skin.
     const NeighborList::MoveTracking tracking(list);
 
-    FireResult res;
+    MinimizeResult res;
     double energy = sys.forces(f);
-    double best_f2 = INFINITY;
-    long best_at = 0;
-    const double ftol2n = prm.ftol * prm.ftol * n;  // rms-based bounds, see below
-    long it = 0;
-    if (state && state->started) {  // resume exactly where a previous call stopped
-        JAM_ASSERT(state->v.size() == ndof, "FireState from a run with other dofs");
-        v = state->v;
-        dt = state->dt;
-        alpha = state->alpha;
-        n_pos = state->n_pos;
-        n_neg = state->n_neg;
-        best_f2 = state->best_f2;
-        best_at = state->best_at;
-        it = state->it;
+    FireState fresh;
+    FireState& s = state ? *state : fresh;
+    if (s.started) {  // resume exactly where a previous call stopped
+        JAM_ASSERT(s.v.size() == ndof, "FireState from a run with other dofs");
+    } else {
+        s.started = true;
+        s.v = VecX::Zero(ndof);
+        s.dt = prm.dt;
+        s.alpha = prm.alpha0;
+        s.n_pos = s.n_neg = 0;
+        s.best_f2 = INFINITY;
+        s.best_at = 0;
+        s.it = 0;
     }
-    const long it0 = it;
+    const long it0 = s.it;
+    FireDynamics dynamics(sys, list, prm, s, f, energy);
+
     auto exact_mean = [&] { return mean_force(Eigen::Map<const Positions>(f.data(), 2, n)); };
+    // Convergence. Cauchy-Schwarz: mean|f_j| <= rms|f_j| and mean >= rms/sqrt(N), so the exact
+    // mean is only needed when the rms lies within that window.
+    const double ftol2n = prm.ftol * prm.ftol * n;
+    auto converged = [&](const Reductions& r) {
+        if (prm.ftol_norm == ForceNorm::Two)
+            return r.f2 < prm.ftol * prm.ftol && sys.box_converged(prm.box_tol);
+        return r.fp2 < ftol2n * n && sys.box_converged(prm.box_tol) &&
+               (r.fp2 <= ftol2n || exact_mean() < prm.ftol);
+    };
     // The hand-over test (see fire.hpp); reads only, so FIRE's path is the same with or without.
     const double mean_diameter = n > 0 ? c.diameters.mean() : 1.0;
     auto handover_reached = [&](double fp2) {
@@ -293,236 +464,108 @@ FireResult fire_loop(Configuration& c, EnergyModel& model, const FireParams& prm
         if (box.pressure && !(std::abs(p - *box.pressure) < handover * *box.pressure)) return false;
         return exact_mean() < fs;
     };
-
-    double* const vp = v.data();
-    double* const fpp = f.data();
-    // FireStep::Lammps (fire.hpp): the step of LAMMPS' MinFire::iterate, integrator
-    // eulerimplicit, from the reductions P = F.v, |F|^2, |v|^2 of this iteration. Leaves the
-    // positions displaced (the caller evaluates the forces); false: too many P <= 0 in a row.
-    const bool lammps = prm.step == FireStep::Lammps;
-    auto lammps_step = [&](double power, double f2, double v2, long iter) {
-        bool mix = false;
-        double scale1 = 1, scale2 = 0;
-        const bool reset = !(power > 0);
-        if (!reset) {
-            ++n_pos;
-            n_neg = 0;
-            mix = true;  // the mixing factors use alpha and |v| from before this step
-            scale1 = 1.0 - alpha;
-            scale2 = f2 <= 1e-20 ? 0.0 : alpha * std::sqrt(v2 / f2);
-            if (n_pos > prm.n_delay) {  // LAMMPS: ntimestep - last_negative > delaystep
-                dt = std::min(dt * prm.f_inc, dt_max);
-                alpha *= prm.f_alpha;
-            }
-        } else {
-            n_pos = 0;
-            // LAMMPS counts steps from 1: no shrink while ntimestep - start < delaystep.
-            if (!(prm.initial_delay && iter + 1 < prm.n_delay)) {
-                alpha = prm.alpha0;
-                if (dt * prm.f_dec >= dt_min) dt *= prm.f_dec;
-            }
-            if (++n_neg > prm.n_neg_max) return false;
-            if (v2 > 0) {  // half step back with the new dt; v = 0 would not move anything
-                dx = -0.5 * dt * v;
-                sys.displace(dx);
-                list.moved(-1);
-                energy = sys.forces(f);  // LAMMPS evaluates afresh after every reset (flagv0)
-            }
-            v.setZero();
-        }
-        // dmax: the largest |component| of the velocity before the update (after a reset, of
-        // the first velocity dt F) limits this step's time step dtv; dt itself is kept.
-        double vmax = 0;
-        if (reset)
-            for (Eigen::Index j = 0; j < ndof; ++j) vmax = std::max(vmax, std::abs(dt * fpp[j]));
-        else
-            for (Eigen::Index j = 0; j < ndof; ++j) vmax = std::max(vmax, std::abs(vp[j]));
-        double dtv = dt;
-        if (dtv * vmax > prm.max_step) dtv = prm.max_step / vmax;
-        double* const dxp = dx.data();
-        for (Eigen::Index j = 0; j < ndof; ++j) {
-            vp[j] += dtv * fpp[j];
-            if (mix) vp[j] = scale1 * vp[j] + scale2 * fpp[j];
-            dxp[j] = dtv * vp[j];
-        }
-        sys.displace(dx);
-        list.moved(-1);
-        return true;
-    };
-    for (;; ++it) {
-        // One pass for every reduction this iteration needs, in kLanes interleaved partial sums
-        // added in a fixed order: the same bits on every run, and no single chain of dependent
-        // additions (which made these sums cost as much as a third of the force evaluation).
-        double fp2 = 0, power = 0, v2 = 0;
-        {
-            double sf[kLanes] = {}, sp[kLanes] = {}, sv[kLanes] = {};
-            Eigen::Index j = 0;
-            for (; j + kLanes <= n2; j += kLanes)
-                for (int l = 0; l < kLanes; ++l) {
-                    sf[l] += fpp[j + l] * fpp[j + l];
-                    sp[l] += fpp[j + l] * vp[j + l];
-                    sv[l] += vp[j + l] * vp[j + l];
-                }
-            for (; j < n2; ++j) {
-                sf[0] += fpp[j] * fpp[j];
-                sp[0] += fpp[j] * vp[j];
-                sv[0] += vp[j] * vp[j];
-            }
-            fp2 = lane_sum(sf), power = lane_sum(sp), v2 = lane_sum(sv);
-        }
-        double fb2 = 0;
-        for (Eigen::Index j = n2; j < ndof; ++j) {
-            fb2 += fpp[j] * fpp[j];
-            power += fpp[j] * vp[j];
-            v2 += vp[j] * vp[j];
-        }
-        const double f2 = fp2 + fb2;
-        // Convergence. Cauchy-Schwarz: mean|f_j| <= rms|f_j| and mean >= rms/sqrt(N), so the
-        // exact mean is only needed when the rms lies within that window.
-        if (!std::isfinite(f2) || !std::isfinite(energy)) {
-            res.reason = StopReason::NonFinite;
-            break;
-        }
-        if (prm.ftol_norm == ForceNorm::Mean) {
-            if (fp2 < ftol2n * n && sys.box_converged(prm.box_tol)) {
-                if (fp2 <= ftol2n || exact_mean() < prm.ftol) {
-                    res.reason = StopReason::Converged;
-                    break;
-                }
-            }
-        } else if (f2 < prm.ftol * prm.ftol && sys.box_converged(prm.box_tol)) {
-            res.reason = StopReason::Converged;
-            break;
-        }
-        if (handover > 0 && handover_reached(fp2)) {
+    // Why the iteration with reductions r stops, if it does.
+    auto stop_test = [&](const Reductions& r) -> std::optional<StopReason> {
+        if (!std::isfinite(r.f2) || !std::isfinite(energy)) return StopReason::NonFinite;
+        if (converged(r)) return StopReason::Converged;
+        if (handover > 0 && handover_reached(r.fp2)) {
             res.handed_over = true;
-            res.reason = StopReason::Converged;
+            return StopReason::Converged;
+        }
+        if (s.it >= prm.max_iterations) return StopReason::MaxIterations;
+        if (r.f2 < 0.99 * s.best_f2) {
+            s.best_f2 = r.f2;
+            s.best_at = s.it;
+        } else if (s.it - s.best_at > prm.stall_window) {
+            return StopReason::Stalled;
+        }
+        if ((s.it & 255) == 0 && set.control && set.control->checkpoint())
+            return StopReason::Stopped;
+        if (set.observer && s.it % set.observe_every == 0 &&
+            !set.observer(s.it, std::sqrt(r.fp2 / n), energy))
+            return StopReason::Stopped;
+        return std::nullopt;
+    };
+
+    for (;; ++s.it) {
+        const Reductions r = reduce(f, s.v, sys.particle_dof());
+        if (const std::optional<StopReason> stop = stop_test(r)) {
+            res.reason = *stop;
             break;
         }
-        if (it >= prm.max_iterations) {
-            res.reason = StopReason::MaxIterations;
-            break;
-        }
-        if (f2 < 0.99 * best_f2) {
-            best_f2 = f2;
-            best_at = it;
-        } else if (it - best_at > prm.stall_window) {
+        if (!dynamics.step(r, s.it)) {
             res.reason = StopReason::Stalled;
             break;
         }
-        if ((it & 255) == 0 && control && control->checkpoint()) {
-            res.reason = StopReason::Stopped;
-            break;
-        }
-        if (observer && it % observe_every == 0 && !observer(it, std::sqrt(fp2 / n), energy)) {
-            res.reason = StopReason::Stopped;
-            break;
-        }
-
-        if (lammps) {
-            if (!lammps_step(power, f2, v2, it)) {
-                res.reason = StopReason::Stalled;
-                break;
-            }
-            energy = sys.forces(f);
-            continue;
-        }
-        if (power > 0) {
-            ++n_pos;
-            n_neg = 0;
-            if (n_pos > prm.n_delay) {
-                dt = std::min(dt * prm.f_inc, dt_max);
-                alpha *= prm.f_alpha;
-            }
-        } else {
-            n_pos = 0;
-            if (++n_neg > prm.n_neg_max) {
-                res.reason = StopReason::Stalled;
-                break;
-            }
-            if (!(fire2 && prm.initial_delay && it < prm.n_delay)) {
-                dt = std::max(dt * prm.f_dec, dt_min);
-                alpha = prm.alpha0;
-            }
-            if (fire2) {  // half step back
-                dx = -0.5 * dt * v;
-                sys.displace(dx);
-                list.moved(-1);
-            }
-            v.setZero();
-            v2 = 0;
-            power = 0;
-        }
-        // The update is v <- a v + b F with scalars a, b:
-        // FIRE 2.0: v' = v + dt F, then mixing v'' = (1 - alpha) v' + alpha |v'| F/|F|, where
-        //           |v'|^2 = |v|^2 + 2 dt F.v + dt^2 |F|^2 is known from the reductions;
-        // Bitzek:   mixing first with |v|, then v'' = v' + dt F.
-        // Mixing is guarded by |F|^2 > tiny, never by adding a constant to |F| (that stalls FIRE
-        // far above 1e-14).
-        double a = 1, b = dt;
-        const bool can_mix = f2 > 1e-300;
-        if (fire2) {
-            const double vn2 = std::max(0.0, v2 + 2 * dt * power + dt * dt * f2);
-            const double mixf = can_mix && vn2 > 0 ? alpha * std::sqrt(vn2 / f2) : 0.0;
-            a = can_mix && vn2 > 0 ? 1.0 - alpha : 1.0;
-            b = a * dt + mixf;
-        } else {
-            const double mixf = can_mix && v2 > 0 ? alpha * std::sqrt(v2 / f2) : 0.0;
-            a = can_mix && v2 > 0 ? 1.0 - alpha : 1.0;
-            b = mixf + dt;
-        }
-        // Fused: new velocity, its displacement dt v, and the largest particle step.
-        double* const dxp = dx.data();
-        for (Eigen::Index j = 0; j < ndof; ++j) {
-            vp[j] = a * vp[j] + b * fpp[j];
-            dxp[j] = dt * vp[j];
-        }
-        double max2 = 0;
-        {
-            double m[kLanes] = {};  // a maximum is exact in any order
-            Eigen::Index j = 0;
-            for (; j + 2 * kLanes <= n2; j += 2 * kLanes)
-                for (int l = 0; l < kLanes; ++l) {
-                    const double d2 =
-                        dxp[j + 2 * l] * dxp[j + 2 * l] + dxp[j + 2 * l + 1] * dxp[j + 2 * l + 1];
-                    m[l] = m[l] > d2 ? m[l] : d2;
-                }
-            for (; j < n2; j += 2) m[0] = std::max(m[0], dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1]);
-            for (j = n2; j < ndof; ++j) m[0] = std::max(m[0], dxp[j] * dxp[j]);
-            for (int l = 0; l < kLanes; ++l) max2 = std::max(max2, m[l]);
-        }
-        // Displacement cap: the largest particle (or box) step is at most max_step.
-        double step = std::sqrt(max2);  // the largest particle (or box) step
-        if (max2 > prm.max_step * prm.max_step) {
-            dx *= prm.max_step / step;
-            step = prm.max_step * (1.0 + 1e-15);  // the scaled components round
-        }
-        sys.displace(dx);
-        list.moved(step);
         energy = sys.forces(f);
     }
-    if (state) {
-        state->started = true;
-        state->v = v;
-        state->dt = dt;
-        state->alpha = alpha;
-        state->n_pos = n_pos;
-        state->n_neg = n_neg;
-        state->best_f2 = best_f2;
-        state->best_at = best_at;
-        state->it = it;
-    }
-    res.iterations = it - it0;
+    res.iterations = s.it - it0;
     res.energy = energy;
     res.mean_force = exact_mean();
     res.stress = sys.stress();
-    res.list_builds = model.neighbor_list().builds() - builds0;
+    res.list_builds = list.builds() - builds0;
     // Positions are left as they are (possibly outside the primary cell): wrapping here would
     // invalidate the neighbour list for the next relaxation. Configuration::wrapped() gives a
     // wrapped copy for output.
     return res;
 }
 
+#undef JAM_FIRE_INLINE
+
 }  // namespace
+
+MinimizeResult minimize_fire_handover(Configuration& c, EnergyModel& model,
+                                      const MinimizeSettings& settings, double handover,
+                                      FireState* state) {
+    throw_if_problems(settings.fire.problems(), "minimize");
+    if (settings.box.pressure && !(*settings.box.pressure > 0))
+        throw InputError("minimize: target pressure must be positive");
+    c.validate();
+    // A large system is minimised with its particles stored in the neighbour list's cell
+    // order, so that a particle's neighbours, and its entries in the FIRE vectors, are near it
+    // in memory (the list's spatial order only visits the particles so; their positions and
+    // forces stay scattered). Outside, the particles keep their order: c, the state's
+    // velocities and the result are in it. The list, built on the reordered copy, is kept in
+    // the state for a resumed run and invalidated in the model on the way out.
+    if (c.size() < NeighborList::kSpatialOrderMin)
+        return fire_loop(c, model, settings, handover, state);
+    NeighborList& list = model.neighbor_list();
+    const long b0 = list.builds();
+    const bool resume = state && state->started && state->list &&
+                        state->order.size() == static_cast<size_t>(c.size());
+    std::vector<int> order;
+    if (resume) {
+        order = state->order;
+    } else {
+        if (list.needs_rebuild(c)) list.build(c);  // wraps c, as the first evaluation would
+        if (!list.spatially_ordered()) return fire_loop(c, model, settings, handover, state);
+        order = list.order();
+    }
+    Configuration work = reordered(c, order);
+    struct Invalidate {
+        NeighborList& l;
+        ~Invalidate() { l.invalidate(); }  // its pairs name the reordered particles
+    } guard{list};
+    if (resume)
+        list.restore(*state->list);
+    else
+        list.build(work);
+    const long own = list.builds() - b0;
+    if (state && state->started) reorder_dofs(state->v, order, false);
+    MinimizeResult r = fire_loop(work, model, settings, handover, state);
+    if (state) {
+        reorder_dofs(state->v, order, true);
+        state->order = order;
+        state->list = list;
+    }
+    c.box = work.box;
+    for (size_t t = 0; t < order.size(); ++t) {
+        const auto j = static_cast<Eigen::Index>(order[t]), k = static_cast<Eigen::Index>(t);
+        c.positions.col(j) = work.positions.col(k);
+        c.images.col(j) = work.images.col(k);
+    }
+    r.list_builds += own;
+    return r;
+}
 
 }  // namespace jam

@@ -22,6 +22,7 @@
 
 #include "engine/configuration.hpp"
 #include "engine/energy_model.hpp"
+#include "engine/newton_params.hpp"
 #include "engine/run_control.hpp"
 
 namespace jam {
@@ -99,8 +100,8 @@ struct FireParams {
 };
 
 struct BoxDofs {
-    bool shear = false;              // shear-stabilised (residual sigma_xy relaxed)
-    std::optional<double> pressure;  // constant pressure P0
+    bool shear = false;                // shear-stabilised (residual sigma_xy relaxed)
+    std::optional<double> pressure{};  // constant pressure P0
 };
 
 // What a Newton finish (engine/newton.hpp) did; all zero for FIRE alone.
@@ -114,7 +115,7 @@ struct NewtonStats {
 };
 
 // The result of a minimisation (FIRE alone, or FIRE then Newton).
-struct FireResult {
+struct MinimizeResult {
     StopReason reason = StopReason::MaxIterations;
     long iterations = 0;    // FIRE iterations
     double mean_force = 0;  // mean |f_j| at the end
@@ -126,14 +127,29 @@ struct FireResult {
     NewtonStats newton_stats;
     bool converged() const { return reason == StopReason::Converged; }
 };
-using MinimizeResult = FireResult;
 
 // Progress callback: (iteration, mean_force estimate, energy). Return false to stop.
 using FireObserver = std::function<bool(long, double, double)>;
 
-FireResult minimize_fire(Configuration& c, EnergyModel& model, const FireParams& params,
-                         const BoxDofs& box = {}, const RunControl* control = nullptr,
-                         const FireObserver& observer = {}, long observe_every = 10000);
+class NewtonCache;  // newton.hpp
+
+// Everything a minimisation is given besides the configuration and the energy model. An
+// aggregate: name what differs from the defaults, e.g. minimize_fire(c, model, {.fire = p,
+// .box = {.shear = true}}).
+struct MinimizeSettings {
+    FireParams fire{};
+    NewtonParams newton{};                // the Newton finish of minimize() (minimize_fire: unused)
+    BoxDofs box{};                        // box degrees of freedom relaxed with the particles
+    const RunControl* control = nullptr;  // pause / stop, polled every 256 iterations (may be null)
+    FireObserver observer{};              // called every observe_every iterations (may be empty)
+    long observe_every = 10000;
+    // minimize(): what the Newton finish keeps from one minimisation to the next (may be null)
+    NewtonCache* cache = nullptr;
+};
+
+// FIRE alone (settings.newton and settings.cache are not used).
+MinimizeResult minimize_fire(Configuration& c, EnergyModel& model,
+                             const MinimizeSettings& settings);
 
 // FIRE that hands over to a finishing minimiser (newton.hpp). It runs exactly as minimize_fire
 // and also stops, with reason Converged and handed_over set, once mean |f_j| < handover * f_c
@@ -160,9 +176,8 @@ struct FireState {
     std::vector<int> order;
     std::optional<NeighborList> list;
 };
-FireResult minimize_fire_handover(Configuration& c, EnergyModel& model, const FireParams& params,
-                                  const BoxDofs& box, const RunControl* control,
-                                  const FireObserver& observer, long observe_every, double handover,
-                                  FireState* state);
+MinimizeResult minimize_fire_handover(Configuration& c, EnergyModel& model,
+                                      const MinimizeSettings& settings, double handover,
+                                      FireState* state);
 
 }  // namespace jam

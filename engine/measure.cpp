@@ -21,13 +21,13 @@ Observables measure(const Configuration& c, EnergyModel& model, ContactList* con
 }
 
 FramePtr make_frame(const Configuration& c, EnergyModel& model, const std::string& protocol,
-                    long index, long step, const FireResult* fire) {
+                    long index, long step, const MinimizeResult* fire) {
     return build_frame(c, model, protocol, index, step, fire);
 }
 
 std::shared_ptr<Frame> build_frame(const Configuration& c, EnergyModel& model,
                                    const std::string& protocol, long index, long step,
-                                   const FireResult* fire) {
+                                   const MinimizeResult* fire) {
     auto fr = std::make_shared<Frame>();
     fr->index = index;
     fr->step = step;

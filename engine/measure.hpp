@@ -15,11 +15,11 @@ Observables measure(const Configuration& c, EnergyModel& model,
 // A frame of c with its contacts and observables; `fire` (if given) fills iterations and stop
 // reason.
 FramePtr make_frame(const Configuration& c, EnergyModel& model, const std::string& protocol,
-                    long index, long step, const FireResult* fire = nullptr);
+                    long index, long step, const MinimizeResult* fire = nullptr);
 // The same frame, still being filled in (strain origin, shear bookkeeping). It becomes
 // immutable when it is handed on as a FramePtr; nothing may change it after that.
 std::shared_ptr<Frame> build_frame(const Configuration& c, EnergyModel& model,
                                    const std::string& protocol, long index, long step,
-                                   const FireResult* fire = nullptr);
+                                   const MinimizeResult* fire = nullptr);
 
 }  // namespace jam

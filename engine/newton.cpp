@@ -139,7 +139,7 @@ class Finisher {
         const double area = c_.box.area();
         e.energy = r.energy;
         e.n_contacts = r.n_contacts;
-        e.stress = r.virial / area;
+        e.stress = stress_from_virial(r.virial, area);
         e.grad_g = r.virial(0, 1);
         const double p0 = box_.pressure.value_or(0.0);
         e.grad_s = r.virial.trace() + 2.0 * p0 * area;
@@ -339,23 +339,20 @@ bool hessian_positive_definite(const Configuration& c, EnergyModel& model, const
     return fin.positive_definite();
 }
 
-FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire,
-                    const NewtonParams& newton, const BoxDofs& box, const RunControl* control,
-                    const FireObserver& observer, long observe_every, NewtonCache* cache) {
-    if (!newton.enabled)
-        return minimize_fire(c, model, fire, box, control, observer, observe_every);
+MinimizeResult minimize(Configuration& c, EnergyModel& model, const MinimizeSettings& settings) {
+    const NewtonParams& newton = settings.newton;
+    if (!newton.enabled) return minimize_fire(c, model, settings);
     throw_if_problems(newton.problems(), "minimize");
     NewtonStats st;
     NewtonCache local;
-    NewtonCache::Impl& kept = cache ? cache->impl() : local.impl();
+    NewtonCache::Impl& kept = settings.cache ? settings.cache->impl() : local.impl();
     long iterations = 0, builds = 0;
     double handover = newton.switch_tol;
     bool fire_only = false;
     FireState fs;
     for (int attempt = 0;; ++attempt) {
         const double h = fire_only || attempt > newton.max_fallbacks ? 0.0 : handover;
-        FireResult fr =
-            minimize_fire_handover(c, model, fire, box, control, observer, observe_every, h, &fs);
+        MinimizeResult fr = minimize_fire_handover(c, model, settings, h, &fs);
         iterations += fr.iterations;
         builds += fr.list_builds;
         if (!fr.handed_over) {
@@ -373,14 +370,14 @@ FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire
         Outcome o;
         Eval e;
         {
-            Finisher fin(c, model, fire, newton, box, st, kept);
+            Finisher fin(c, model, settings.fire, newton, settings.box, st, kept);
             e = fin.eval();
-            o = fin.run(control, e);
+            o = fin.run(settings.control, e);
         }
         st.seconds += since(t0);
         builds += model.neighbor_list().builds() - b0;
         if (o == Outcome::Converged || o == Outcome::Stopped || o == Outcome::NonFinite) {
-            FireResult out;
+            MinimizeResult out;
             out.reason = o == Outcome::Converged ? StopReason::Converged
                                                  : (o == Outcome::Stopped ? StopReason::Stopped
                                                                           : StopReason::NonFinite);

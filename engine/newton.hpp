@@ -52,51 +52,13 @@ class NewtonCache {
     std::unique_ptr<Impl> impl_;
 };
 
-struct NewtonParams {
-    // On by default (every protocol, the console's `set minimizer`, sweeps). Measured step by
-    // step from FIRE alone's own step starts (bench/bench_aqs_budget, N = 1156, phi_MAX = 1.2):
-    // at phi_J0 + 1e-3 the finish reaches FIRE alone's minimum on 150 of 150 AQS steps (sigma_xy
-    // within 1e-9 of max(P, |sigma_xy|)) in 0.76x its CPU time, at phi_J0 + 1e-4 within 1e-6 on
-    // 150 of 150 in 0.84x; FIRE alone itself lands on another minimum at one of those steps when
-    // its start is perturbed at round-off. false: FIRE alone, exactly minimize_fire (console:
-    // `set minimizer fire`).
-    bool enabled = true;
-    static NewtonParams on() {
-        NewtonParams p;
-        p.enabled = true;
-        return p;
-    }
-    static NewtonParams off() {
-        NewtonParams p;
-        p.enabled = false;
-        return p;
-    }
-    // Hand-over: mean |f_j| < switch_tol * mean contact force. Chosen on AQS at phi = 0.90,
-    // N = 1156, dgamma = 1e-3 against FIRE alone (test_newton's slow test): 1e-4 parted from
-    // FIRE's minimum at 5 of 200 steps, 1e-5 at 1 of 600, 1e-6 at none of 600 (issue 10).
-    double switch_tol = 1e-6;
-    int max_solves = 30;         // Newton iterations per finish before going back to FIRE
-    double max_step = 0.05;      // largest particle displacement of a Newton step (sigma_S)
-    double max_box_step = 1e-2;  // largest box strain or relative box-length change of a step
-    int line_search = 4;         // trials of the backtracking line search (1, 1/2, 1/4, ...)
-    // Chord steps: later Newton iterations of a finish reuse the factorisation of its first
-    // (the Hessian changes little over a finish) while each cuts |F| by at least this factor;
-    // a slower one, a changed contact count or a failed line search refactorises at the current
-    // state.
-    double chord_rate = 0.25;
-    int max_fallbacks = 2;  // Newton finishes abandoned before FIRE alone finishes
-    std::vector<std::string> problems() const;
-};
-
 // "fire+newton" or "fire": what run files and checkpoints record.
 std::string minimizer_name(const NewtonParams& p);
 
-// Minimises c (positions and the box dofs) with FIRE alone or FIRE then Newton. The result's
+// Minimises c (positions and the box dofs of settings.box) with FIRE alone
+// (settings.newton.enabled false: exactly minimize_fire) or FIRE then Newton. The result's
 // iterations are FIRE iterations; newton_stats counts the Newton work.
-FireResult minimize(Configuration& c, EnergyModel& model, const FireParams& fire,
-                    const NewtonParams& newton, const BoxDofs& box = {},
-                    const RunControl* control = nullptr, const FireObserver& observer = {},
-                    long observe_every = 10000, NewtonCache* cache = nullptr);
+MinimizeResult minimize(Configuration& c, EnergyModel& model, const MinimizeSettings& settings);
 
 // Is the Hessian of c (rattlers out, one disk pinned, with the box dofs of `box`) positive
 // definite? Empty backbone: false.

@@ -200,7 +200,7 @@ std::string num(double v) { return format_number(v); }
 
 // Emits the final state as one frame (so run files and movies get it) and records the
 // relaxation's statistics on the job.
-void finish_relaxation(Session::Job& job, const FireResult& r, const std::string& protocol) {
+void finish_relaxation(Session::Job& job, const MinimizeResult& r, const std::string& protocol) {
     job.protocol = protocol;
     job.iterations = r.iterations;
     job.stop_reason = to_string(r.reason);
@@ -211,7 +211,7 @@ void finish_relaxation(Session::Job& job, const FireResult& r, const std::string
     job.ctx.emit(make_frame(job.config, job.ctx.model, protocol, job.ctx.frame_counter++, 0, &r));
 }
 
-void report_fire(Session::Job& job, const Command& c, const FireResult& r) {
+void report_fire(Session::Job& job, const Command& c, const MinimizeResult& r) {
     const Observables o = measure(job.config, job.ctx.model);
     if (c.flag("json")) {
         JsonWriter w(job.report);
@@ -272,8 +272,13 @@ void Session::cmd_minimize(const Command& c) {
         const FireObserver obs = [prog, ctx, fp](long it, double f, double u) {
             return (*prog)(*ctx, it, f, u / 1.0, fp.ftol);
         };
-        const FireResult r =
-            minimize(job.config, job.ctx.model, fp, np, dofs, job.ctx.control, obs, 2000);
+        const MinimizeResult r = minimize(job.config, job.ctx.model,
+                                          {.fire = fp,
+                                           .newton = np,
+                                           .box = dofs,
+                                           .control = job.ctx.control,
+                                           .observer = obs,
+                                           .observe_every = 2000});
         if (r.reason == StopReason::NonFinite)
             throw InputError("minimize: non-finite forces (is the packing valid?)");
         finish_relaxation(job, r, "minimize");
@@ -286,7 +291,7 @@ void Session::cmd_set_phi(const Command& c) {
     const bool stab = c.str("stabilize") == "shear";
     launch(c, [c, phi, stab](Job& job) {
         job.ctx.report({"set phi", 0, -1, "relaxing at phi = " + num(phi)});
-        const FireResult r = prepare_at_phi(job.config, phi, stab, job.ctx);
+        const MinimizeResult r = prepare_at_phi(job.config, phi, stab, job.ctx);
         finish_relaxation(job, r, "set_phi");
         report_fire(job, c, r);
     });
@@ -455,7 +460,7 @@ void Session::cmd_prepare(const Command& c) {
     launch(c, [c, start, phi_j0, dphi, stab](Job& job) {
         job.config = *start;
         job.ctx.report({"prepare", 0, -1, "relaxing at phi_J0 + " + num(dphi)});
-        const FireResult r = prepare_at_phi(job.config, phi_j0 + dphi, stab, job.ctx);
+        const MinimizeResult r = prepare_at_phi(job.config, phi_j0 + dphi, stab, job.ctx);
         finish_relaxation(job, r, "prepare");
         report_fire(job, c, r);
     });

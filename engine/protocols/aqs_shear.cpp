@@ -130,10 +130,9 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
     // The start state, relaxed at the current strain so record 0 is a true minimum (a resumed
     // run starts from a checkpointed minimum and is not touched).
     ctx.model.neighbor_list().build(c);
-    FireResult r0;
+    MinimizeResult r0;
     if (p.start_step == 0) {
-        r0 = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control, {}, 10000,
-                     &ctx.newton_cache);
+        r0 = minimize(c, ctx.model, ctx.minimizer(dofs));
     } else {
         r0.reason = StopReason::Converged;
     }
@@ -172,8 +171,7 @@ ShearResult shear(Configuration& c, const ShearParams& p, ProtocolContext& ctx) 
         const long step = static_cast<long>(k) + 1;
         ctx.model.neighbor_list().build(c);  // each step a pure function of its start state
         c.box.shear_affine(c.positions, inc[k]);
-        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control, {}, 10000,
-                     &ctx.newton_cache);
+        const MinimizeResult r = minimize(c, ctx.model, ctx.minimizer(dofs));
         if (r.reason == StopReason::Stopped) {
             res.stopped = true;
             break;

@@ -30,8 +30,9 @@ std::vector<std::string> SweepParams::problems() const {
     // prepare takes |dphi| < 0.5.
     for (double m : phi_maxes)
         if (!(m > packing.phi))
-            out.push_back("phimax " + std::to_string(m) + " must be above the start density phi = " +
-                          std::to_string(packing.phi) + " (training compresses from there)");
+            out.push_back("phimax " + std::to_string(m) +
+                          " must be above the start density phi = " + std::to_string(packing.phi) +
+                          " (training compresses from there)");
     for (double d : dphis)
         if (!(std::abs(d) < 0.5))
             out.push_back("dphi " + std::to_string(d) + " must be in (-0.5, 0.5), as for prepare");
@@ -165,7 +166,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         for (int k = std::max(0, stage0 - 1); k < n_dphi; ++k) {
             const double dphi = p.dphis[static_cast<size_t>(k)];
             Configuration s = at_phi_j0;
-            const FireResult fr = prepare_at_phi(s, phi_j0 + dphi, true, ctx);
+            const MinimizeResult fr = prepare_at_phi(s, phi_j0 + dphi, true, ctx);
             if (fr.reason == StopReason::Stopped) {
                 res.stopped = true;
                 return finish();
@@ -199,7 +200,7 @@ ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const R
         }
         if (!p.phij_gammas.empty() && stage0 <= n_dphi + 2) {
             Configuration s = at_phi_j0;
-            const FireResult fr = prepare_at_phi(s, p.phij_phi, true, ctx);
+            const MinimizeResult fr = prepare_at_phi(s, p.phij_phi, true, ctx);
             if (fr.reason == StopReason::Stopped) {
                 res.stopped = true;
                 return finish();

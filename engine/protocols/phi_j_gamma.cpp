@@ -25,8 +25,7 @@ PhiJResult find_phi_j_fixed_strain(Configuration& c, const PhiJParams& p, Protoc
     // Relaxes at phi with the strain fixed; U per particle, or nullopt when stopped.
     auto relax = [&](double phi) -> std::optional<double> {
         c.set_packing_fraction(phi);
-        const FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, {}, ctx.control, {}, 10000,
-                     &ctx.newton_cache);
+        const MinimizeResult r = minimize(c, ctx.model, ctx.minimizer());
         ++res.steps;
         if (r.reason == StopReason::NonFinite)
             throw ProtocolError("phij: non-finite forces at phi = " + std::to_string(phi));
@@ -34,7 +33,8 @@ PhiJResult find_phi_j_fixed_strain(Configuration& c, const PhiJParams& p, Protoc
             res.stopped = true;
             return std::nullopt;
         }
-        if (res.steps % 20 == 0) ctx.report({"phij", res.steps, -1, "phi = " + std::to_string(phi)});
+        if (res.steps % 20 == 0)
+            ctx.report({"phij", res.steps, -1, "phi = " + std::to_string(phi)});
         return r.energy / c.size();
     };
     double phi = c.packing_fraction();

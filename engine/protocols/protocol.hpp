@@ -10,8 +10,8 @@
 
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
-#include "engine/newton.hpp"
 #include "engine/frame.hpp"
+#include "engine/newton.hpp"
 #include "engine/run_control.hpp"
 
 namespace jam {
@@ -33,6 +33,16 @@ struct ProtocolContext {
     std::function<void(const Progress&)> progress;  // may be empty
     long frame_counter = 0;                         // index given to the next emitted frame
 
+    // The settings of a relaxation with box dofs `box`: fire, newton, control and the cache.
+    MinimizeSettings minimizer(const BoxDofs& box = {}) {
+        return {.fire = fire,
+                .newton = newton,
+                .box = box,
+                .control = control,
+                .observer = {},
+                .observe_every = 10000,
+                .cache = &newton_cache};
+    }
     bool stop_requested() const { return control && control->checkpoint(); }
     void emit(const FramePtr& f) {
         for (FrameSink* s : sinks) s->consume(f);

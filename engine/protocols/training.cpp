@@ -23,13 +23,12 @@ std::vector<std::string> TrainingParams::problems() const {
     return out;
 }
 
-FireResult prepare_at_phi(Configuration& c, double phi, bool stabilize, ProtocolContext& ctx) {
+MinimizeResult prepare_at_phi(Configuration& c, double phi, bool stabilize, ProtocolContext& ctx) {
     ctx.model.neighbor_list().build(c);  // each step a pure function of its start state
     c.set_packing_fraction(phi);
     BoxDofs dofs;
     dofs.shear = stabilize;
-    FireResult r = minimize(c, ctx.model, ctx.fire, ctx.newton, dofs, ctx.control, {}, 10000,
-                     &ctx.newton_cache);
+    MinimizeResult r = minimize(c, ctx.model, ctx.minimizer(dofs));
     if (r.reason == StopReason::NonFinite)
         throw ProtocolError("relaxation at phi = " + std::to_string(phi) +
                             " produced non-finite forces");
@@ -53,7 +52,7 @@ struct Stepper {
 
     // Returns false when stopped.
     bool go(Configuration& c, double phi, bool compressing, double planned_fraction) {
-        const FireResult r = prepare_at_phi(c, phi, p.stabilize, ctx);
+        const MinimizeResult r = prepare_at_phi(c, phi, p.stabilize, ctx);
         const long step = ++state.step;
         res.iterations += r.iterations;
         res.newton_solves += r.newton_stats.solves;

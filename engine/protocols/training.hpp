@@ -57,8 +57,8 @@ struct TrainingResult {
     long steps = 0;
     long iterations = 0;     // FIRE iterations
     long newton_solves = 0;  // Newton solves (since the start or the resume)
-    bool stopped = false;  // the user stopped it; phi_j0 is then 0
-    std::string failure;   // a minimisation that did not converge (empty if none)
+    bool stopped = false;    // the user stopped it; phi_j0 is then 0
+    std::string failure;     // a minimisation that did not converge (empty if none)
 };
 
 // c: the start configuration (typically random_packing at phi = 0.8395); ends at phi_J0.
@@ -70,6 +70,6 @@ TrainingResult find_phi_j(Configuration& c, const TrainingParams& p, ProtocolCon
 
 // Brings c affinely to phi and relaxes it (shear-stabilised if `stabilize`): the state at
 // phi_J0 + dphi of the paper. Returns the minimiser result.
-FireResult prepare_at_phi(Configuration& c, double phi, bool stabilize, ProtocolContext& ctx);
+MinimizeResult prepare_at_phi(Configuration& c, double phi, bool stabilize, ProtocolContext& ctx);
 
 }  // namespace jam

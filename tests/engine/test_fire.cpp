@@ -21,7 +21,7 @@ TEST(Fire, ReachesPaperToleranceFromRandomStart) {
         const double e0 = test::total_energy(c);
         FireParams p;
         ASSERT_TRUE(p.set_algorithm(name));
-        const FireResult r = minimize_fire(c, m, p);
+        const MinimizeResult r = minimize_fire(c, m, {.fire = p});
         EXPECT_EQ(r.reason, StopReason::Converged);
         EXPECT_LT(r.mean_force, 1e-14);
         EXPECT_LT(r.energy, e0);
@@ -37,7 +37,7 @@ TEST(Fire, MaxIterationsIsReported) {
     EnergyModel m;
     FireParams p;
     p.max_iterations = 10;
-    const FireResult r = minimize_fire(c, m, p);
+    const MinimizeResult r = minimize_fire(c, m, {.fire = p});
     EXPECT_EQ(r.reason, StopReason::MaxIterations);
     EXPECT_EQ(r.iterations, 10);
 }
@@ -47,10 +47,11 @@ TEST(Fire, NonFiniteStopsWithReason) {
     c.diameters[0] = 1e300;  // absurd overlap energy -> inf
     EnergyModel m;
     FireParams p;
-    EXPECT_THROW(minimize_fire(c, m, p), InputError);  // the box is smaller than the cut-off
+    EXPECT_THROW(minimize_fire(c, m, {.fire = p}),
+                 InputError);  // the box is smaller than the cut-off
     Configuration d = test::random_config(32, 0.9, 3);
     EnergyModel m2(PowerLaw{1e308, 2.5});
-    const FireResult r = minimize_fire(d, m2, p);
+    const MinimizeResult r = minimize_fire(d, m2, {.fire = p});
     EXPECT_EQ(r.reason, StopReason::NonFinite);
 }
 
@@ -59,7 +60,7 @@ TEST(Fire, StopRequestIsHonoured) {
     EnergyModel m;
     RunControl ctl;
     ctl.request_stop();
-    const FireResult r = minimize_fire(c, m, FireParams{}, {}, &ctl);
+    const MinimizeResult r = minimize_fire(c, m, {.control = &ctl});
     EXPECT_EQ(r.reason, StopReason::Stopped);
 }
 
@@ -70,7 +71,7 @@ TEST(Fire, RejectsBadParameters) {
     p.dt = -1;
     p.f_dec = 2;
     try {
-        minimize_fire(c, m, p);
+        minimize_fire(c, m, {.fire = p});
         FAIL() << "expected InputError";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("dt must be positive"), std::string::npos);
@@ -83,7 +84,7 @@ TEST(Fire, ShearStabilisedRemovesResidualStress) {
     EnergyModel m;
     BoxDofs dofs;
     dofs.shear = true;
-    const FireResult r = minimize_fire(c, m, FireParams{}, dofs);
+    const MinimizeResult r = minimize_fire(c, m, {.box = dofs});
     ASSERT_EQ(r.reason, StopReason::Converged);
     const Observables o = measure(c, m);
     EXPECT_LT(std::abs(o.sigma_xy), 1e-14);
@@ -101,7 +102,7 @@ TEST(Fire, ConstantPressureHitsTarget) {
         dofs.pressure = p0;
         FireParams fp;
         fp.box_tol = 1e-12 * std::max(1.0, p0 * 1e4);
-        const FireResult r = minimize_fire(c, m, fp, dofs);
+        const MinimizeResult r = minimize_fire(c, m, {.fire = fp, .box = dofs});
         ASSERT_EQ(r.reason, StopReason::Converged) << to_string(r.reason);
         const Observables o = measure(c, m);
         EXPECT_NEAR(o.pressure, p0, fp.box_tol * 1.01);
@@ -120,13 +121,13 @@ TEST(Determinism, SameSeedSameBits) {
     auto run = [] {
         Configuration c = test::random_config(150, 0.9, 42);
         EnergyModel m;
-        minimize_fire(c, m, FireParams{});
+        minimize_fire(c, m, {});
         return fnv_hash(c.positions);
     };
     EXPECT_EQ(run(), run());
     Configuration other = test::random_config(150, 0.9, 43);
     EnergyModel m;
-    minimize_fire(other, m, FireParams{});
+    minimize_fire(other, m, {});
     EXPECT_NE(run(), fnv_hash(other.positions));
 }
 

@@ -165,7 +165,7 @@ TEST(FireLammps, ReferencesArePresent) {
 // 1e-8 (relative), -1 if never.
 struct TracedRun {
     Configuration c;
-    FireResult result;
+    MinimizeResult result;
     long first_apart = -1;
     double worst = 0;  // largest relative energy difference at a common trace step
 };
@@ -177,13 +177,12 @@ TracedRun run_traced(const LammpsMinimum& ref, FireParams p) {
     p.ftol_norm = ForceNorm::Two;
     p.ftol = ref.ftol_two;
     std::vector<std::pair<long, double>> energies;  // (iteration, U) every 25 iterations
-    out.result = minimize_fire(
-        out.c, model, p, {}, nullptr,
-        [&](long it, double, double u) {
-            energies.emplace_back(it, u);
-            return true;
-        },
-        kTraceEvery);
+    const FireObserver trace = [&](long it, double, double u) {
+        energies.emplace_back(it, u);
+        return true;
+    };
+    out.result =
+        minimize_fire(out.c, model, {.fire = p, .observer = trace, .observe_every = kTraceEvery});
     for (const auto& t : ref.trace) {
         const auto at = std::find_if(energies.begin(), energies.end(),
                                      [&](const auto& e) { return e.first == t.step; });
@@ -200,7 +199,7 @@ TEST(FireLammps, ReachesTheMinimumLammpsReaches) {
         SCOPED_TRACE(ref.name);
         const TracedRun run = run_traced(ref, FireParams::lammps());
         const Configuration& c = run.c;
-        const FireResult& r = run.result;
+        const MinimizeResult& r = run.result;
         ASSERT_EQ(r.reason, StopReason::Converged);
         std::printf(
             "  %s: energy every 25 steps agrees to %.2g (relative) worst, first apart by "
@@ -253,7 +252,7 @@ TEST(FireLammps, ShearStabilisedAndConstantPressure) {
     EnergyModel m;
     BoxDofs shear;
     shear.shear = true;
-    const FireResult r = minimize_fire(c, m, FireParams::lammps(), shear);
+    const MinimizeResult r = minimize_fire(c, m, {.fire = FireParams::lammps(), .box = shear});
     ASSERT_EQ(r.reason, StopReason::Converged);
     const Observables o = measure(c, m);
     EXPECT_LT(std::abs(o.sigma_xy), 1e-14);
@@ -264,7 +263,7 @@ TEST(FireLammps, ShearStabilisedAndConstantPressure) {
     EnergyModel md;
     BoxDofs pressure;
     pressure.pressure = 1e-2;
-    const FireResult rp = minimize_fire(d, md, FireParams::lammps(), pressure);
+    const MinimizeResult rp = minimize_fire(d, md, {.fire = FireParams::lammps(), .box = pressure});
     ASSERT_EQ(rp.reason, StopReason::Converged);
     EXPECT_NEAR(pressure_from_stress(rp.stress), 1e-2, 1e-14);
 }
@@ -275,11 +274,11 @@ TEST(FireLammps, ResumedRunContinuesExactly) {
     Configuration a = test::random_config(128, 0.9, 9), b = a;
     EnergyModel ma, mb;
     const FireParams p = FireParams::lammps();
-    const FireResult ra = minimize_fire(a, ma, p);
+    const MinimizeResult ra = minimize_fire(a, ma, {.fire = p});
     FireState st;
-    const FireResult h = minimize_fire_handover(b, mb, p, {}, nullptr, {}, 10000, 1e-4, &st);
+    const MinimizeResult h = minimize_fire_handover(b, mb, {.fire = p}, 1e-4, &st);
     ASSERT_TRUE(h.handed_over);
-    const FireResult rb = minimize_fire_handover(b, mb, p, {}, nullptr, {}, 10000, 0.0, &st);
+    const MinimizeResult rb = minimize_fire_handover(b, mb, {.fire = p}, 0.0, &st);
     EXPECT_EQ(h.iterations + rb.iterations, ra.iterations);
     EXPECT_EQ(a, b);
 }
@@ -290,7 +289,7 @@ TEST(FireLammps, TwoNormStopRule) {
     FireParams p;
     p.ftol_norm = ForceNorm::Two;
     p.ftol = 1e-10;
-    const FireResult r = minimize_fire(c, m, p);
+    const MinimizeResult r = minimize_fire(c, m, {.fire = p});
     EXPECT_EQ(r.reason, StopReason::Converged);
     Positions f(2, c.size());
     EnergyModel fresh;

@@ -25,7 +25,7 @@ namespace {
 
 struct Pair {
     Configuration fire, newton;
-    FireResult rf, rn;
+    MinimizeResult rf, rn;
 };
 
 Pair relax_both(const Configuration& start, const BoxDofs& dofs) {
@@ -34,8 +34,8 @@ Pair relax_both(const Configuration& start, const BoxDofs& dofs) {
     FireParams tight;
     tight.ftol = 1e-15;
     tight.box_tol = 1e-15;
-    p.rf = minimize_fire(p.fire, mf, tight, dofs);
-    p.rn = minimize(p.newton, mn, FireParams{}, NewtonParams::on(), dofs);
+    p.rf = minimize_fire(p.fire, mf, {.fire = tight, .box = dofs});
+    p.rn = minimize(p.newton, mn, {.newton = NewtonParams::on(), .box = dofs});
     return p;
 }
 
@@ -92,7 +92,7 @@ TEST(Newton, SameMinimumAsFireConstantPressure) {
 TEST(Newton, FinalHessianIsPositiveDefinite) {
     Configuration c = start(256, 0.90, 7);
     EnergyModel m;
-    const FireResult r = minimize(c, m, FireParams{}, NewtonParams::on());
+    const MinimizeResult r = minimize(c, m, {.newton = NewtonParams::on()});
     ASSERT_TRUE(r.newton);
     EXPECT_TRUE(hessian_positive_definite(c, m));
     // One factorisation of the Newton model at the hand-over at least, and the final check.
@@ -105,8 +105,8 @@ TEST(Newton, DisabledIsExactlyFire) {
     EnergyModel ma, mb;
     NewtonParams off;
     off.enabled = false;
-    const FireResult ra = minimize_fire(a, ma, FireParams{});
-    const FireResult rb = minimize(b, mb, FireParams{}, off);
+    const MinimizeResult ra = minimize_fire(a, ma, {});
+    const MinimizeResult rb = minimize(b, mb, {.newton = off});
     EXPECT_EQ(a, b);
     EXPECT_EQ(ra.iterations, rb.iterations);
     EXPECT_EQ(rb.newton_stats.solves, 0);
@@ -119,13 +119,11 @@ TEST(Newton, DisabledIsExactlyFire) {
 // FIRE on b (from the same start as `a`) handed over at 1e-4 and resumed with its FireState and
 // model ends where the uninterrupted run `ra` left `a`, bit for bit, in as many iterations.
 void expect_handover_resumes_exactly(Configuration& b, EnergyModel& mb, const Configuration& a,
-                                     const FireResult& ra) {
+                                     const MinimizeResult& ra) {
     FireState st;
-    const FireResult h =
-        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 1e-4, &st);
+    const MinimizeResult h = minimize_fire_handover(b, mb, {}, 1e-4, &st);
     ASSERT_TRUE(h.handed_over);
-    const FireResult rb =
-        minimize_fire_handover(b, mb, FireParams{}, {}, nullptr, {}, 10000, 0.0, &st);
+    const MinimizeResult rb = minimize_fire_handover(b, mb, {}, 0.0, &st);
     EXPECT_FALSE(rb.handed_over);
     EXPECT_EQ(h.iterations + rb.iterations, ra.iterations);
     EXPECT_EQ(a, b);
@@ -136,7 +134,7 @@ TEST(Newton, HandoverDoesNotChangeFiresPath) {
     // exactly as the uninterrupted run: the fallback path is FIRE's own.
     Configuration a = start(128, 0.9, 9), b = a;
     EnergyModel ma, mb;
-    const FireResult ra = minimize_fire(a, ma, FireParams{});
+    const MinimizeResult ra = minimize_fire(a, ma, {});
     expect_handover_resumes_exactly(b, mb, a, ra);
 }
 
@@ -149,7 +147,7 @@ TEST(Newton, LargeSystemInCellOrderKeepsParticlesAndResumesExactly) {
     Configuration a = start(n, 0.9, 10), b = a;
     const Configuration before = a;
     EnergyModel ma, mb;
-    const FireResult ra = minimize_fire(a, ma, FireParams{});
+    const MinimizeResult ra = minimize_fire(a, ma, {});
     ASSERT_EQ(ra.reason, StopReason::Converged);
     EXPECT_EQ(a.diameters, before.diameters);
     EXPECT_EQ(a.species, before.species);
@@ -160,7 +158,7 @@ TEST(Newton, LargeSystemInCellOrderKeepsParticlesAndResumesExactly) {
         nudged.positions.col(j) += 1e-3 * Vec2(std::cos(0.7 * j), std::sin(1.3 * j));
     const Configuration start_nudged = nudged;
     EnergyModel mn;
-    minimize_fire(nudged, mn, FireParams{});
+    minimize_fire(nudged, mn, {});
     double moved = 0;
     for (int j = 0; j < n; ++j)
         moved = std::max(
@@ -185,7 +183,7 @@ void expect_same_shear_series(int n, std::uint64_t seed, int steps) {
     Configuration c = start(n, 0.90, seed);
     ProtocolContext ctx;
     ctx.newton.enabled = false;
-    minimize(c, ctx.model, ctx.fire, ctx.newton);
+    minimize(c, ctx.model, {.fire = ctx.fire, .newton = ctx.newton});
     ShearParams sp;
     sp.schedule.fixed_dgamma = 1e-3;
     sp.schedule.gamma_max = steps * 1e-3;
@@ -240,9 +238,9 @@ TEST(Newton, SameMinimaStepByStepNearJamming) {
         EnergyModel mb = ctx.model;
         c.box.shear_affine(c.positions, inc[k]);
         Configuration b = c;
-        const FireResult ra = minimize_fire(c, ctx.model, ctx.fire);
-        const FireResult rb =
-            minimize(b, mb, ctx.fire, NewtonParams::on(), {}, nullptr, {}, 10000, &cache);
+        const MinimizeResult ra = minimize_fire(c, ctx.model, {.fire = ctx.fire});
+        const MinimizeResult rb =
+            minimize(b, mb, {.fire = ctx.fire, .newton = NewtonParams::on(), .cache = &cache});
         ASSERT_TRUE(ra.converged() && rb.converged()) << "step " << k;
         const double sxy = ra.stress(0, 1);
         const double scale = std::max(std::abs(sxy), pressure_from_stress(ra.stress));
@@ -264,7 +262,7 @@ TEST(Newton, KeptCacheChangesNoBit) {
     Configuration c = start(256, 0.90, 4);
     {
         EnergyModel m;
-        minimize_fire(c, m, FireParams{});
+        minimize_fire(c, m, {});
     }
     Configuration a = c, b = c;
     EnergyModel ma, mb;
@@ -275,11 +273,9 @@ TEST(Newton, KeptCacheChangesNoBit) {
         mb.neighbor_list().build(b);
         a.box.shear_affine(a.positions, 1e-3);
         b.box.shear_affine(b.positions, 1e-3);
-        const FireResult ra =
-            minimize(a, ma, FireParams{}, NewtonParams::on(), {}, nullptr, {}, 10000, &kept);
+        const MinimizeResult ra = minimize(a, ma, {.newton = NewtonParams::on(), .cache = &kept});
         NewtonCache fresh;
-        const FireResult rb =
-            minimize(b, mb, FireParams{}, NewtonParams::on(), {}, nullptr, {}, 10000, &fresh);
+        const MinimizeResult rb = minimize(b, mb, {.newton = NewtonParams::on(), .cache = &fresh});
         ASSERT_EQ(a, b) << "step " << k;
         EXPECT_EQ(ra.iterations, rb.iterations);
         EXPECT_EQ(ra.newton_stats.solves, rb.newton_stats.solves);

@@ -107,7 +107,7 @@ TEST(Training, NotJammedAtDepthIsReported) {
 TEST(LinearResponse, SlopeEqualsHessian) {
     Configuration c = random_packing({.n = 128, .phi = 0.87, .seed = 8});
     ProtocolContext ctx;
-    minimize_fire(c, ctx.model, ctx.fire, {.shear = true, .pressure = std::nullopt});
+    minimize_fire(c, ctx.model, {.fire = ctx.fire, .box = {.shear = true}});
     const LinearResponse lr = linear_response(c, ctx.model);
     ShearParams sp;
     sp.schedule.gamma_max = 1e-6;
@@ -238,7 +238,7 @@ namespace {
 TEST(ShearResume, EndsBitForBitWhereUninterruptedRunEnds) {
     Configuration start = random_packing({.n = 96, .phi = 0.87, .seed = 21});
     ProtocolContext c0;
-    minimize_fire(start, c0.model, c0.fire, {.shear = true, .pressure = std::nullopt});
+    minimize_fire(start, c0.model, {.fire = c0.fire, .box = {.shear = true}});
     ShearParams p;
     p.schedule.fixed_dgamma = 2e-3;
     p.schedule.gamma_max = 0.04;  // 20 steps
@@ -390,7 +390,7 @@ struct StopAfter : FrameSink {
 TEST(ShearCheckpoint, WrittenWhenTheRunEndsOrIsStoppedAndResumesExactly) {
     Configuration start = random_packing({.n = 96, .phi = 0.87, .seed = 21});
     ProtocolContext c0;
-    minimize_fire(start, c0.model, c0.fire, {.shear = true, .pressure = std::nullopt});
+    minimize_fire(start, c0.model, {.fire = c0.fire, .box = {.shear = true}});
     ShearParams p;
     p.schedule.fixed_dgamma = 2e-3;
     p.schedule.gamma_max = 0.04;  // 20 steps

@@ -99,7 +99,7 @@ Frame jammed(int n, double phi, std::uint64_t seed) {
     Configuration c = random_packing({.n = n, .phi = phi, .seed = seed});
     EnergyModel model;
     FireParams fp;
-    const FireResult r = minimize_fire(c, model, fp);
+    const MinimizeResult r = minimize_fire(c, model, {.fire = fp});
     EXPECT_TRUE(r.converged()) << to_string(r.reason);
     return *make_frame(c, model, "test", 0, 0);
 }

@@ -22,7 +22,7 @@ std::vector<Frame> frames(int count) {
     FireParams fp;
     std::vector<Frame> out;
     for (int k = 0; k < count; ++k) {
-        minimize_fire(c, model, fp);
+        minimize_fire(c, model, {.fire = fp});
         Frame f = *jam::make_frame(c, model, "test", k, k);
         out.push_back(f);
         c.set_packing_fraction(c.packing_fraction() - 0.012);  // towards and below jamming

@@ -435,7 +435,8 @@ TEST(Session, AlgorithmChoosesTheFireStep) {
     for (int k = 0; k < 2; ++k) {
         Configuration c = random_packing(rp);
         EnergyModel m;
-        const FireResult r = minimize_fire(c, m, k ? FireParams::lammps() : FireParams{});
+        const MinimizeResult r =
+            minimize_fire(c, m, {.fire = k ? FireParams::lammps() : FireParams{}});
         engine_its[k] = r.iterations;
         engine_u[k] = r.energy / c.size();
     }

@@ -19,7 +19,7 @@ Frame relaxed_frame(int n, double phi, double gamma, std::uint64_t seed) {
     fp.ftol = 1e-12;
     if (gamma != 0) c.box.shear_affine(c.positions, gamma);
     c.wrap();
-    minimize_fire(c, model, fp);
+    minimize_fire(c, model, {.fire = fp});
     c.wrap();
     Frame f;
     f.config = c;

@@ -37,7 +37,7 @@ Frame make_frame(int n, EnergyModel& model, double ftol) {
     FireParams fp;
     fp.ftol = ftol;
     fp.max_iterations = 40000;
-    minimize_fire(c, model, fp);
+    minimize_fire(c, model, {.fire = fp});
     Frame f;
     f.config = c;
     f.contacts = model.contacts(f.config);
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
             const auto t0 = Clock::now();
             for (int k = 0; k < aqs_steps; ++k) {
                 f.config.box.shear_affine(f.config.positions, 1e-3);
-                minimize_fire(f.config, model, fp);
+                minimize_fire(f.config, model, {.fire = fp});
                 f.config.wrap();
                 f.step = k;
                 f.obs.gamma = f.config.box.strain();
