@@ -139,7 +139,7 @@ ShearCurve average_runs(const Table& t, const std::vector<std::vector<std::size_
             g.clear();
             for (const auto& r : runs)
                 g.push_back(mu       ? v[r[s]] / (*p)[r[s]]
-                            : jammed ? double(v[r[s]] > kJammedFloor)
+                            : jammed ? double(is_jammed(v[r[s]]))
                                      : v[r[s]]);
             out.push_back(mean_and_error(g));
         }

@@ -13,7 +13,7 @@
 #include "engine/errors.hpp"
 #include "engine/mean_error.hpp"
 #include "engine/measure.hpp"
-#include "engine/protocols/analysis.hpp"
+#include "engine/protocols/stress_strain.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/rng.hpp"
 

@@ -75,7 +75,7 @@ struct StatePoint {
     int n_rattlers = 0;
     double g_hessian = 0, bulk_hessian = 0;
     double g_slope = 0, yield_stress = 0;
-    double gamma_s = NAN;  // elastic-to-softening crossover strain (analysis.hpp)
+    double gamma_s = NAN;  // elastic-to-softening crossover strain (stress_strain.hpp)
     std::vector<ShearRecord> shear;
 };
 

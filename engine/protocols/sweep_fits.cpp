@@ -173,7 +173,7 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
             const double g = gam[r] - gam[k], xr = per_dphi ? g / dp[k] : g;
             // Jammed records only, judged by P for every column: kJammedFloor is a stress, and
             // U ~ 24 P^2 here, so a floor on U itself would drop jammed records up to P ~ 6e-6.
-            if (!(pv[r] > kJammedFloor)) continue;
+            if (!is_jammed(pv[r])) continue;
             const double v = mu ? yv[r] / pv[r] : yv[r];
             if (xr >= lo && xr <= hi && v > 0) x.push_back(g), y.push_back(v);
         }
@@ -193,7 +193,7 @@ std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double ph
     std::map<std::pair<double, bool>, JammingBoundary> by;
     for_each_run(shear, [&](std::size_t k, std::size_t e) {
         if (!same_value(pm[k], phi_max)) return;
-        const bool start = pr[k] > kJammedFloor;
+        const bool start = is_jammed(pr[k]);
         JammingBoundary& b = by[{dp[k], start}];
         b.dphi = dp[k];
         b.starts_jammed = start;
@@ -204,7 +204,7 @@ std::vector<JammingBoundary> jamming_boundaries(const CsvTable& shear, double ph
         std::size_t run_from = 0;  // first record of the current stretch of changed records
         for (std::size_t r = k + 1; r < e; ++r) {
             const double g = gam[r] - gam[k];
-            const bool jammed = pr[r] > kJammedFloor;
+            const bool jammed = is_jammed(pr[r]);
             if (jammed == start) {
                 run_from = 0;
             } else {

@@ -16,6 +16,7 @@
 #include "engine/csv_table.hpp"
 #include "engine/mean_error.hpp"
 #include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/stress_strain.hpp"
 
 namespace jam {
 
@@ -36,9 +37,6 @@ double snap_to(std::vector<double>& seen, double v);
 
 // Linear interpolation of y(x) at xq on a monotone x (in log-log when x, xq > 0); NaN outside.
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq);
-
-// Stress below which a sheared state counts as unjammed (round-off level).
-inline constexpr double kJammedFloor = 1e-9;
 
 // Fig. 8: one point per (gamma of phij.csv, dphi) at one phi_MAX, over the replicas that have
 // both a shear run at dphi and phi_J(gamma): x = phi - phi_J(gamma) of the replica, y = P (or
@@ -77,7 +75,7 @@ JammingDistanceFit jamming_distance_fit(const CsvTable& shear, const CsvTable& p
                                         double gamma_hi = INFINITY);
 
 // The exponent a of column = A gamma^a fitted per run (replica, dphi) of one phi_MAX over the
-// jammed records (P above kJammedFloor, whatever the column) with lo <= x <= hi and a positive
+// jammed records (is_jammed(P), whatever the column) with lo <= x <= hi and a positive
 // value (at least 3 of them), where x is the applied strain gamma - gamma_0, or with `per_dphi`
 // gamma / dphi (Fig. 9c's scaled strain; runs with dphi > 0 only), then averaged over the runs
 // at each dphi. Column "mu" is sigma_xy / P.
@@ -93,7 +91,7 @@ std::vector<StrainExponent> strain_exponents(const CsvTable& shear, double phi_m
                                              bool per_dphi = false);
 
 // Fig. 4's boundaries: per run (replica, dphi) of one phi_MAX, whether its state starts jammed
-// (P above kJammedFloor at step 0), the first applied strain from which it is not as it started
+// (is_jammed(P) at step 0), the first applied strain from which it is not as it started
 // (it jams under shear, or melts) for at least `persist` consecutive records (or to the run's
 // end: a flicker of fewer records is not a change), and the fraction of its records with applied
 // strain >= `late_from` that are jammed (the large-strain state: 0.2, the yield-stress window).

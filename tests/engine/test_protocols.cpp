@@ -273,7 +273,7 @@ TEST(ShearResume, EndsBitForBitWhereUninterruptedRunEnds) {
 
 }  // namespace
 
-#include "engine/protocols/analysis.hpp"
+#include "engine/protocols/stress_strain.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "engine/protocols/analysis.hpp"
+#include "engine/protocols/stress_strain.hpp"
 
 #include <cmath>
 
@@ -39,16 +39,6 @@ double crossover_strain(const std::vector<ShearRecord>& records, double slope) {
         prev_g = lg[k];
     }
     return NAN;
-}
-
-double mean_sigma_after(const std::vector<ShearRecord>& records, double gamma_from) {
-    if (records.empty()) return NAN;
-    const double g0 = records.front().gamma;
-    double sum = 0;
-    long n = 0;
-    for (const ShearRecord& r : records)
-        if (r.gamma - g0 > gamma_from) sum += r.sigma_xy, ++n;
-    return n ? sum / n : NAN;
 }
 
 JammingChange jamming_change(const std::vector<ShearRecord>& records, double p_jammed,
