@@ -13,8 +13,8 @@
 #include "engine/errors.hpp"
 #include "engine/mean_error.hpp"
 #include "engine/measure.hpp"
-#include "engine/protocols/stress_strain.hpp"
 #include "engine/protocols/linear_response.hpp"
+#include "engine/protocols/stress_strain.hpp"
 #include "engine/rng.hpp"
 
 namespace jam {
@@ -79,153 +79,192 @@ StatePoint measure_point(Configuration& c, ProtocolContext& ctx, double dphi, bo
 
 }  // namespace
 
-ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const RunControl* control,
-                          const std::function<void(const Progress&)>& progress) {
-    const auto t0 = std::chrono::steady_clock::now();
-    ReplicaResult res;
-    res.replica = spec.replica;
-    res.seed_index = spec.seed_index;
-    res.seed = spec.seed;
-    res.phi_max = spec.phi_max;
-    ProtocolContext ctx;
-    ctx.model = make_energy_model(p.model);
-    ctx.fire = p.fire;
-    ctx.newton = p.newton;
-    ctx.control = control;
-    ctx.progress = progress;
-    double seconds_before = 0;  // a resumed replica's time before it was cut short
-    auto seconds = [&] {
-        return seconds_before +
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    auto finish = [&] {
-        res.seconds = seconds();
-        return res;
-    };
-    // Resumed: the saved result and phi_J0 state, and the stages still to run.
-    std::optional<ReplicaProgress> saved;
-    try {
-        if (p.load_progress) saved = p.load_progress(spec);
-    } catch (const std::exception& e) {
-        res.failure = std::string("resuming: ") + e.what();
+namespace {
+
+// One replica's run (run_replica): its stages (ReplicaStages), each a member function that
+// returns false when the replica ends there (stopped, or no phi_J0 to go on from), and what
+// they share: the result, the phi_J0 state every later stage starts from, and the saving of
+// progress after each stage.
+class ReplicaRun {
+  public:
+    ReplicaRun(const SweepParams& p, const ReplicaSpec& spec, const RunControl* control,
+               const std::function<void(const Progress&)>& progress)
+        : p_(p), spec_(spec), stages_(p), t0_(std::chrono::steady_clock::now()) {
+        name_result();
+        ctx_.model = make_energy_model(p.model);
+        ctx_.fire = p.fire;
+        ctx_.newton = p.newton;
+        ctx_.control = control;
+        ctx_.progress = progress;
+    }
+
+    ReplicaResult run() {
+        int first = ReplicaStages::training();  // the first stage still to run
+        try {
+            if (p_.load_progress) first = resume();
+        } catch (const std::exception& e) {
+            res_.failure = std::string("resuming: ") + e.what();
+            return finish();
+        }
+        struct Stage {
+            int number;
+            std::function<bool()> run;
+        };
+        std::vector<Stage> stages;
+        stages.push_back({ReplicaStages::training(), [this] { return train(); }});
+        for (size_t k = 0; k < p_.dphis.size(); ++k)
+            stages.push_back({stages_.state_point(k), [this, k] { return state_point(k); }});
+        if (p_.np_pressure)
+            stages.push_back({stages_.constant_pressure(), [this] { return constant_pressure(); }});
+        stages.push_back({stages_.phi_j_gamma(), [this] { return phi_j_gamma(); }});
+        try {
+            for (const Stage& stage : stages) {
+                if (stage.number < first) continue;
+                if (!stage.run()) break;
+                save(stage.number);
+            }
+        } catch (const std::exception& e) {
+            res_.failure = e.what();
+        }
         return finish();
     }
-    if (saved) {
-        seconds_before = saved->result.seconds;
-        res = std::move(saved->result);
-        res.replica = spec.replica;
-        res.seed_index = spec.seed_index;
-        res.seed = spec.seed;
-        res.phi_max = spec.phi_max;
-        res.stopped = false;
+
+  private:
+    void name_result() {
+        res_.replica = spec_.replica;
+        res_.seed_index = spec_.seed_index;
+        res_.seed = spec_.seed;
+        res_.phi_max = spec_.phi_max;
     }
-    const int stage0 = saved ? saved->stage + 1 : 0;
-    ReplicaProgress kept;  // what save_progress gets after each stage
-    auto save = [&](int stage) {
-        if (!p.save_progress) return;
-        kept.stage = stage;
-        kept.result = res;
-        kept.result.seconds = seconds();
-        p.save_progress(spec, kept);
-    };
-    try {
-        if (stage0 == 0 && p.load_trained) {
-            std::optional<SweepParams::TrainedState> t = p.load_trained(spec);
+
+    // A replica cut short: its saved result and phi_J0 state; returns the stage to go on with.
+    int resume() {
+        std::optional<ReplicaProgress> saved = p_.load_progress(spec_);
+        if (!saved) return ReplicaStages::training();
+        seconds_before_ = saved->result.seconds;
+        res_ = std::move(saved->result);
+        name_result();
+        res_.stopped = false;
+        kept_.at_phi_j0 = std::move(saved->at_phi_j0);
+        return saved->stage + 1;
+    }
+
+    double seconds() const {
+        return seconds_before_ +
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    }
+    ReplicaResult finish() {
+        res_.seconds = seconds();
+        return res_;
+    }
+    bool stop() {
+        res_.stopped = true;
+        return false;
+    }
+    void save(int stage) {
+        if (!p_.save_progress) return;
+        kept_.stage = stage;
+        kept_.result = res_;
+        kept_.result.seconds = seconds();
+        p_.save_progress(spec_, kept_);
+    }
+
+    // The phi_J0 state: trained from the replica's random start, or one trained earlier.
+    bool train() {
+        if (p_.load_trained) {
+            std::optional<SweepParams::TrainedState> t = p_.load_trained(spec_);
             if (!t) {
-                res.failure = "no trained state from " + p.trained_from;
-                return finish();
+                res_.failure = "no trained state from " + p_.trained_from;
+                return false;
             }
-            res.phi_j0 = t->phi_j0;
-            if (p.on_trained) p.on_trained(spec, t->at_phi_j0, t->phi_j0);
-            kept.at_phi_j0 = std::move(t->at_phi_j0);
-            save(0);
-        } else if (stage0 == 0) {
-            RandomPackingParams rp = p.packing;
-            rp.seed = spec.seed;
-            Configuration c = random_packing(rp);
-            TrainingParams tp = p.training;
-            tp.phi_max = spec.phi_max;
-            const TrainingResult tr = train(c, tp, ctx);
-            res.training_curve = tr.curve;
-            if (tr.stopped) {
-                res.stopped = true;
-                return finish();
-            }
-            if (!tr.failure.empty()) res.failure = "training: " + tr.failure;
-            res.phi_j0 = tr.phi_j0;
-            if (!std::isfinite(tr.phi_j0)) return finish();
-            if (p.on_trained) p.on_trained(spec, tr.at_phi_j0, tr.phi_j0);
-            kept.at_phi_j0 = tr.at_phi_j0;
-            save(0);
-        } else {
-            kept.at_phi_j0 = std::move(saved->at_phi_j0);
+            res_.phi_j0 = t->phi_j0;
+            if (p_.on_trained) p_.on_trained(spec_, t->at_phi_j0, t->phi_j0);
+            kept_.at_phi_j0 = std::move(t->at_phi_j0);
+            return true;
         }
-        const Configuration& at_phi_j0 = kept.at_phi_j0;
-        const double phi_j0 = res.phi_j0;
-        const int n_dphi = static_cast<int>(p.dphis.size());
-        for (int k = std::max(0, stage0 - 1); k < n_dphi; ++k) {
-            const double dphi = p.dphis[static_cast<size_t>(k)];
-            Configuration s = at_phi_j0;
-            const MinimizeResult fr = prepare_at_phi(s, phi_j0 + dphi, true, ctx);
-            if (fr.reason == StopReason::Stopped) {
-                res.stopped = true;
-                return finish();
-            }
-            StatePoint sp = measure_point(s, ctx, dphi, p.linear_response);
-            if (p.do_shear) {
-                ShearResult sr = shear(s, p.shear, ctx);
-                if (sr.stopped) {
-                    res.stopped = true;
-                    return finish();
-                }
-                sp.g_slope = sr.g_slope();
-                sp.yield_stress = sr.yield_stress();
-                sp.gamma_s = crossover_strain(sr.records);
-                if (p.keep_shear_records) sp.shear = std::move(sr.records);
-            }
-            res.points.push_back(std::move(sp));
-            save(k + 1);
-        }
-        if (p.np_pressure && stage0 <= n_dphi + 1) {
-            Configuration s = at_phi_j0;
-            ShearParams sp = p.shear;
-            sp.pressure = p.np_pressure;
-            ShearResult sr = shear(s, sp, ctx);  // relaxes at P0 first (record 0), then shears
-            if (sr.stopped) {
-                res.stopped = true;
-                return finish();
-            }
-            res.np_shear = std::move(sr.records);
-            save(n_dphi + 1);
-        }
-        if (!p.phij_gammas.empty() && stage0 <= n_dphi + 2) {
-            Configuration s = at_phi_j0;
-            const MinimizeResult fr = prepare_at_phi(s, p.phij_phi, true, ctx);
-            if (fr.reason == StopReason::Stopped) {
-                res.stopped = true;
-                return finish();
-            }
-            if (!fr.converged() && res.failure.empty())
-                res.failure = "phi_J(gamma): the state at phi = " + std::to_string(p.phij_phi) +
-                              " did not converge (" + to_string(fr.reason) + ")";
-            PhiJGammaParams pg;
-            pg.strains = p.phij_gammas;
-            pg.schedule = p.shear.schedule;
-            pg.probe = p.phij;
-            const PhiJGammaResult pr = phi_j_along_shear(s, pg, ctx);
-            if (pr.stopped) {
-                res.stopped = true;
-                return finish();
-            }
-            if (!pr.failure.empty() && res.failure.empty())
-                res.failure = "phi_J(gamma) shear: " + pr.failure;
-            for (const PhiJGammaPoint& q : pr.points) res.phij_gamma.push_back({q.strain, q.phi_j});
-        }
-        if (stage0 <= n_dphi + 2) save(n_dphi + 2);
-    } catch (const std::exception& e) {
-        res.failure = e.what();
+        RandomPackingParams rp = p_.packing;
+        rp.seed = spec_.seed;
+        Configuration c = random_packing(rp);
+        TrainingParams tp = p_.training;
+        tp.phi_max = spec_.phi_max;
+        const TrainingResult tr = jam::train(c, tp, ctx_);
+        res_.training_curve = tr.curve;
+        if (tr.stopped) return stop();
+        if (!tr.failure.empty()) res_.failure = "training: " + tr.failure;
+        res_.phi_j0 = tr.phi_j0;
+        if (!std::isfinite(tr.phi_j0)) return false;
+        if (p_.on_trained) p_.on_trained(spec_, tr.at_phi_j0, tr.phi_j0);
+        kept_.at_phi_j0 = tr.at_phi_j0;
+        return true;
     }
-    return finish();
+
+    // The state at phi_J0 + dphis[k]: its static measurements, then its AQS shear.
+    bool state_point(size_t k) {
+        const double dphi = p_.dphis[k];
+        Configuration s = kept_.at_phi_j0;
+        const MinimizeResult fr = prepare_at_phi(s, res_.phi_j0 + dphi, true, ctx_);
+        if (fr.reason == StopReason::Stopped) return stop();
+        StatePoint sp = measure_point(s, ctx_, dphi, p_.linear_response);
+        if (p_.do_shear) {
+            ShearResult sr = shear(s, p_.shear, ctx_);
+            if (sr.stopped) return stop();
+            sp.g_slope = sr.g_slope();
+            sp.yield_stress = sr.yield_stress();
+            sp.gamma_s = crossover_strain(sr.records);
+            if (p_.keep_shear_records) sp.shear = std::move(sr.records);
+        }
+        res_.points.push_back(std::move(sp));
+        return true;
+    }
+
+    // Constant-pressure AQS of the phi_J0 state (relaxed at P0 first: record 0).
+    bool constant_pressure() {
+        Configuration s = kept_.at_phi_j0;
+        ShearParams sp = p_.shear;
+        sp.pressure = p_.np_pressure;
+        ShearResult sr = shear(s, sp, ctx_);
+        if (sr.stopped) return stop();
+        res_.np_shear = std::move(sr.records);
+        return true;
+    }
+
+    // phi_J(gamma): the state at phij_phi sheared to each strain, then decompressed (the last
+    // stage; saved even when there are no strains, so that a finished replica says so).
+    bool phi_j_gamma() {
+        if (p_.phij_gammas.empty()) return true;
+        Configuration s = kept_.at_phi_j0;
+        const MinimizeResult fr = prepare_at_phi(s, p_.phij_phi, true, ctx_);
+        if (fr.reason == StopReason::Stopped) return stop();
+        if (!fr.converged() && res_.failure.empty())
+            res_.failure = "phi_J(gamma): the state at phi = " + std::to_string(p_.phij_phi) +
+                           " did not converge (" + to_string(fr.reason) + ")";
+        PhiJGammaParams pg;
+        pg.strains = p_.phij_gammas;
+        pg.schedule = p_.shear.schedule;
+        pg.probe = p_.phij;
+        const PhiJGammaResult pr = phi_j_along_shear(s, pg, ctx_);
+        if (pr.stopped) return stop();
+        if (!pr.failure.empty() && res_.failure.empty())
+            res_.failure = "phi_J(gamma) shear: " + pr.failure;
+        for (const PhiJGammaPoint& q : pr.points) res_.phij_gamma.push_back({q.strain, q.phi_j});
+        return true;
+    }
+
+    const SweepParams& p_;
+    const ReplicaSpec& spec_;
+    const ReplicaStages stages_;
+    const std::chrono::steady_clock::time_point t0_;
+    double seconds_before_ = 0;  // a resumed replica's time before it was cut short
+    ProtocolContext ctx_;
+    ReplicaResult res_;
+    ReplicaProgress kept_;  // what save_progress gets after each stage
+};
+
+}  // namespace
+
+ReplicaResult run_replica(const SweepParams& p, const ReplicaSpec& spec, const RunControl* control,
+                          const std::function<void(const Progress&)>& progress) {
+    return ReplicaRun(p, spec, control, progress).run();
 }
 
 std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const RunControl* control,

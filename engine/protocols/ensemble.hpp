@@ -94,12 +94,28 @@ struct ReplicaResult {
     std::string failure;
 };
 
+// A replica's stages in the order they run, by the number ReplicaProgress::stage saves them
+// under (progress stores keep it): the training 0, the state point of dphis[k] k + 1, the
+// constant-pressure run D + 1 and the phi_J(gamma) leg D + 2, the last (D = dphis.size()).
+class ReplicaStages {
+  public:
+    explicit ReplicaStages(const SweepParams& p) : n_dphi_(static_cast<int>(p.dphis.size())) {}
+    static constexpr int training() { return 0; }
+    int state_point(size_t k) const { return static_cast<int>(k) + 1; }
+    int constant_pressure() const { return n_dphi_ + 1; }
+    int phi_j_gamma() const { return n_dphi_ + 2; }
+    int last() const { return phi_j_gamma(); }
+
+  private:
+    int n_dphi_;
+};
+
 // A replica's result after `stage` (see SweepParams::save_progress) and its phi_J0 state.
 struct ReplicaProgress {
     int stage = 0;
     ReplicaResult result;
     Configuration at_phi_j0;
-    static int last_stage(const SweepParams& p) { return static_cast<int>(p.dphis.size()) + 2; }
+    static int last_stage(const SweepParams& p) { return ReplicaStages(p).last(); }
 };
 
 // The replicas of a sweep in a fixed order (what each would run).
