@@ -1,4 +1,4 @@
-// Benchmark of the contact-network analyses (issue 16) beside one AQS step, one core:
+// Benchmark of the contact-network analyses (engine/analysis/) beside one AQS step, one core:
 //   - a packing of N disks (default 1156) at phi (default 0.845, near jamming, where the
 //     rigid cluster is largest and the pebble game slowest; 0.90 is also reported) relaxed
 //     by FIRE to mean |f| < 1e-14;

@@ -1,5 +1,5 @@
-// Where an AQS run's FIRE iterations go near jamming, and what each way of saving them buys
-// (issue 10). One trajectory, FIRE alone's, on the paper's schedule from a trained state at
+// Where an AQS run's FIRE iterations go near jamming, and what each way of saving them buys.
+// One trajectory, FIRE alone's, on the paper's schedule from a trained state at
 // phi_J0 + dphi; at every step, from that step's start state (the previous FIRE minimum after
 // the affine strain increment):
 //   - FIRE alone, with the iteration at which its rms force first falls below each decade of
@@ -12,10 +12,10 @@
 //     field H^-1 Xi dgamma of its Hessian, then the affine increment), from the same start.
 // For each way: FIRE iterations, Newton solves, CPU time, and how many steps end on another
 // minimum than FIRE alone's: sigma_xy more than 1e-9 apart relative to max(P, |sigma_xy|) (the
-// issue's criterion; the scale is the plastic-event test's, as sigma_xy itself is ~1e-9 P at the
-// first strain points) and more than 1e-6 apart (another minimum); and the largest displacement
-// of a non-rattler beyond a common translation. (A control of FIRE alone to 1e-15 is left out:
-// near jamming it stalls at round-off, about 1e6 iterations a step.)
+// criterion the Newton finish is held to; the scale is the plastic-event test's, as sigma_xy itself
+// is ~1e-9 P at the first strain points) and more than 1e-6 apart (another minimum); and the
+// largest displacement of a non-rattler beyond a common translation. (A control of FIRE alone to
+// 1e-15 is left out: near jamming it stalls at round-off, about 1e6 iterations a step.)
 //   bench_aqs_budget [--state CKPT] [--phimax X] [--n N] [--seed S] [--dphi D] [--steps K]
 //                    [--switch X] [--max-step X]
 // --state: a phi_J0 state (`repro_sweep --states`, or the console's `save` after `train`); without

@@ -1,5 +1,6 @@
-// Benchmark of the sparse factorisations the Newton finish could use (issue 10), on the Newton
-// model of a relaxed packing (N disks, default 1156, at phi = 0.85 and 0.90, FIRE to 1e-14):
+// Benchmark of the sparse factorisations the Newton finish (engine/newton.hpp) could use, on
+// the Newton model of a relaxed packing (N disks, default 1156, at phi = 0.85 and 0.90, FIRE to
+// 1e-14):
 //   - the fill-reducing order jamscope computes (AMD on the contact graph) and the factor's fill;
 //   - Eigen's SimplicialLDLT and SimplicialLLT in that order (the finish uses SimplicialLDLT);
 //   - when built with CHOLMOD (libsuitesparse-dev present at configure time, not a dependency of

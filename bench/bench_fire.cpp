@@ -1,4 +1,4 @@
-// Benchmark of the engine core (issue 2): FIRE from random starts at phi = 0.85 and 0.90 to mean
+// Benchmark of the engine core: FIRE from random starts at phi = 0.85 and 0.90 to mean
 // |f| < 1e-14, N = 1156, one core. Prints per-iteration cost, iterations (median over seeds), and
 // the cost per particle at larger N.
 //   bench_fire [--seeds K] [--dt DT] [--bitzek] [--style jamscope|lammps] [--norm mean|two]

@@ -1,4 +1,4 @@
-// Benchmark of the paper's protocols (issue 3), one core, N = 1156 unless --n is given:
+// Benchmark of the paper's protocols, one core, N = 1156 unless --n is given:
 //   - the full training to phi_MAX (default 1.2) with phi_J0 detection, one seed (target < 60 s);
 //   - one AQS step of dgamma = 1e-3 at phi = 0.90 (FIRE to mean |f| < 1e-14), median of 20
 //     (target <= 25 ms);
@@ -6,7 +6,7 @@
 //   - with --ensemble R: R replicas of the sweep pipeline (training to --ensemble-phimax, default
 //     0.8415, then the state at phi_J0 + 1e-3 with its Hessian G) on one thread and on two,
 //     and the throughput ratio (target >= 1.9 on the 2 cores). Run it on an idle machine.
-//   Each measure runs with FIRE alone and with FIRE then Newton (issue 10) side by side, with
+//   Each measure runs with FIRE alone and with FIRE then Newton (newton.hpp) side by side, with
 //   FIRE iterations, Newton solves and factorisation times beside the times (--minimizer picks
 //   one; --switch sets the hand-over tolerance; --gamma the shear run's end).
 //   bench_protocols [--n N] [--phimax X] [--seed S] [--skip-train] [--skip-run]
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     RandomPackingParams rp;
     rp.n = n;
     rp.seed = seed;
-    // The minimisers side by side (issue 10): FIRE alone and FIRE then Newton.
+    // The minimisers side by side: FIRE alone and FIRE then Newton.
     std::vector<NewtonParams> ways;
     if (minimizer != "newton") {
         NewtonParams off;

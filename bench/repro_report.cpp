@@ -6,9 +6,9 @@
 // from phij.csv or partial_phij.csv.
 //   repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] [--pressure [--n N]]
 //                [--probe CSV]... [--hardening LO:HI]
-// --pressure adds the analysis of P's prefactor against the paper's (issue 14; N for the paper's
-// U read as a total energy, default 1156). --probe summarises a table written by
-// assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts, issue 14).
+// --pressure adds the analysis of P's prefactor against the paper's (--n: N for the paper's U
+// read as a total energy, default 1156). --probe summarises a table written by
+// assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts).
 // With shear.csv it adds the shear-hardening exponents of P and U in the strain window
 // --hardening LO:HI (default 0.01:0.1) and mu's elastic and softening exponents (Fig. 9), and
 // with phij.csv the Fig. 8 collapse fits, and where each state jams or melts under shear (Fig. 4);
@@ -136,7 +136,7 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
     }
 }
 
-// Issue 14: where P's prefactor differs from the paper's (P = 0.2866 dphi^1.0266). Per phi_MAX:
+// Where P's prefactor differs from the paper's (P = 0.2866 dphi^1.0266). Per phi_MAX:
 // P/dphi per dphi against the paper's law, the identity P = (phi^2/a_bar) dU/dphi on the kept
 // replicas, what the paper's own U fit (C = 325.14 read as the total energy, C/N per particle)
 // implies for P, and the P prefactor for several fit ranges and averagings.
@@ -186,7 +186,7 @@ std::string pressure_fits(const std::map<double, Rows>& byd, double lo, double h
 
 void report_pressure(const std::map<double, std::map<double, Rows>>& pts, int n_particles) {
     std::printf(
-        "\nPressure prefactor (issue 14). Paper: P = %.4f dphi^%.4f; its U = %.2f dphi^%.5f "
+        "\nPressure prefactor. Paper: P = %.4f dphi^%.4f; its U = %.2f dphi^%.5f "
         "read as the total energy (C/N = %.4f per particle at N = %d) implies through "
         "P = (phi^2/a_bar) dU/dphi, a_bar = %.5f, P_U = (phi^2/a_bar) %.5f (C/N) dphi^%.5f.\n",
         kPaperA, kPaperAlpha, kPaperC, kPaperGammaU, kPaperC / n_particles, n_particles, kABar,
@@ -241,7 +241,7 @@ void report_pressure(const std::map<double, std::map<double, Rows>>& pts, int n_
         pressure_fits(pooled, 1e-5, 1e-2, false).c_str());
 }
 
-// Issue 14: the table of assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts
+// The table of assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts
 // against the phi_J0 of the same training), summarised per N and probe.
 void report_probe(const std::string& file) {
     std::map<std::pair<int, std::string>, std::vector<double>> by;
@@ -315,7 +315,7 @@ void report_np(const std::string& dir) {
     }
 }
 
-// Issue 14: from the shear records, the shear-hardening exponents of P and U (paper, Figs. 2b,
+// From the shear records, the shear-hardening exponents of P and U (paper, Figs. 2b,
 // 2c: P ~ gamma^1.5, U ~ gamma^3) in the strain window [g_lo, g_hi], per replica then averaged;
 // with phij.csv, the Fig. 8 collapse fits P = P0 (phi - phi_J(gamma))^a over every gamma and
 // sigma_xy = sigma_0 (phi - phi_J(gamma))^b over gamma >= 0.01 (the figure's points and fit).

@@ -67,8 +67,9 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
         // (1) Gather whole segments until the block is full. Which pairs touch is a pattern
         // the branch predictor learns in a small system (the same few thousand outcomes every
         // iteration) but not in a large one, where the branch mispredicted on a third of the
-        // pairs: large (spatially ordered) systems gather branch-free, small ones branch (the
-        // branch-free gather measured 10% slower at N = 1156). The same contacts either way.
+        // pairs: large (spatially ordered) systems gather branch-free, small ones branch (there
+        // the branch-free gather is the slower; JAM_BENCH_FORCES=1 bench/bench_fire prints the
+        // kernel's time per call). The same contacts either way.
         int m = 0, t1 = t0;
         seg[0] = 0;
         auto gather = [&](auto branch_free) {

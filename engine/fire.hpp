@@ -52,7 +52,8 @@ enum class FireVariant { Fire2, Bitzek };
 // (tests/engine/test_fire_lammps.cpp). Measured one at a time on LAMMPS' references, the mixing
 // magnitude, the order of alpha's shrink and the dmax rule each change the minimum; the fresh
 // forces after a half step back change the path (not the minimum there); LAMMPS' 1e-20 guard
-// costs 5-17% more iterations at the end; the dt_min and initial-delay rules did not act.
+// costs iterations at the end (bench/bench_fire --style lammps prints them); the dt_min and
+// initial-delay rules did not act.
 enum class FireStep { Jamscope, Lammps };
 
 // The force measure `ftol` bounds. Mean: mean per-particle |f_j| (the paper's, 1e-14); Two: the

@@ -8,13 +8,11 @@
 namespace jam {
 
 struct NewtonParams {
-    // On by default (every protocol, the console's `set minimizer`, sweeps). Measured step by
-    // step from FIRE alone's own step starts (bench/bench_aqs_budget, N = 1156, phi_MAX = 1.2):
-    // at phi_J0 + 1e-3 the finish reaches FIRE alone's minimum on 150 of 150 AQS steps (sigma_xy
-    // within 1e-9 of max(P, |sigma_xy|)) in 0.76x its CPU time, at phi_J0 + 1e-4 within 1e-6 on
-    // 150 of 150 in 0.84x; FIRE alone itself lands on another minimum at one of those steps when
-    // its start is perturbed at round-off. false: FIRE alone, exactly minimize_fire (console:
-    // `set minimizer fire`).
+    // On by default (every protocol, the console's `set minimizer`, sweeps): near jamming it
+    // reaches FIRE alone's minimum from the same AQS step starts in less CPU time
+    // (bench/bench_aqs_budget prints both, and on how many steps each parts from FIRE alone's
+    // minimum beside a control of FIRE alone from a start perturbed at round-off). false: FIRE
+    // alone, exactly minimize_fire (console: `set minimizer fire`).
     bool enabled = true;
     static NewtonParams on() {
         NewtonParams p;
@@ -26,9 +24,10 @@ struct NewtonParams {
         p.enabled = false;
         return p;
     }
-    // Hand-over: mean |f_j| < switch_tol * mean contact force. Chosen on AQS at phi = 0.90,
-    // N = 1156, dgamma = 1e-3 against FIRE alone (test_newton's slow test): 1e-4 parted from
-    // FIRE's minimum at 5 of 200 steps, 1e-5 at 1 of 600, 1e-6 at none of 600 (issue 10).
+    // Hand-over: mean |f_j| < switch_tol * mean contact force. The loosest power of ten at
+    // which AQS at phi = 0.90, N = 1156, dgamma = 1e-3 ends on FIRE alone's minimum at every step
+    // (Newton.SlowSameAqsStressSeriesN1156 in tests/engine/test_newton.cpp checks it; looser
+    // tolerances part from it at some steps: bench/bench_aqs_budget --switch counts them).
     double switch_tol = 1e-6;
     int max_solves = 30;         // Newton iterations per finish before going back to FIRE
     double max_step = 0.05;      // largest particle displacement of a Newton step (sigma_S)

@@ -85,7 +85,7 @@ Plot jamming_distance_plot(const Table& shear, const Table& phij, double phi_max
 
 // Fig. 9b: gamma_s vs dphi per phi_MAX, log-log, with the power-law fit.
 Plot gamma_s_plot(const std::vector<StateStats>& stats);
-// The finite-size test of G (issue 14): G N against dphi N^2, one series per (N, phi_MAX) from
+// The finite-size test of G: G N against dphi N^2, one series per (N, phi_MAX) from
 // each N's state points, with the large-system law G = B dphi^b drawn in those variables for
 // the N given as `law_n` (b = 0.5 collapses it for every N). Goodrich et al. (2012): where
 // dphi N^2 is small G crosses over to ~1/N, i.e. G N to a constant.

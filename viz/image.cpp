@@ -53,8 +53,8 @@ void write_png(const Image& img, const std::string& path) {
         throw InputError("libpng failed writing '" + path + "'");
     }
     png_init_io(png, f.get());
-    // Fast compression: frames are written at movie rates; level 3 is ~3x faster than the
-    // default and ~10% larger.
+    // Fast compression: frames are written at movie rates, and level 3 is much faster than the
+    // default for slightly larger files.
     png_set_compression_level(png, 3);
     png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);

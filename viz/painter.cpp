@@ -301,15 +301,16 @@ void Painter::read(Image& img) {
     const GlApi& g = gl();
     g.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     g.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    // Buffers are reused: on this VM a fresh 8 MB allocation costs ~40 ms in page faults.
+    // Buffers are reused: a fresh frame-sized allocation would cost page faults on every read.
     const std::size_t bytes = 4 * std::size_t(width_) * height_;
     img.width = width_;
     img.height = height_;
     if (img.rgba.size() != bytes) img.rgba.resize(bytes);
     if (raw_.size() != bytes) raw_.resize(bytes);
     std::vector<std::uint8_t>& raw = raw_;
-    // BGRA is llvmpipe's native layout: reading GL_RGBA takes a generic conversion path that
-    // is ~15x slower at 1080p (128 ms vs 7 ms). Swizzle while flipping the rows instead.
+    // BGRA is llvmpipe's native layout: reading GL_RGBA takes a generic conversion path, an
+    // order of magnitude slower (bench_render prints the ms per frame). Swizzle while flipping
+    // the rows instead.
     g.ReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, raw.data());
     gl().check("Painter::read");
     const std::size_t row = 4 * std::size_t(width_);

@@ -1,4 +1,4 @@
-// The explorer experience (issue 12), end to end through the jamscope executable: the REPL's
+// The explorer experience, end to end through the jamscope executable: the REPL's
 // pause and background output (tmux), the dashboard's State panel, log, small layout and
 // preview (tmux), movies with a frame budget (ffprobe), and the demos' outcomes.
 #include <gtest/gtest.h>

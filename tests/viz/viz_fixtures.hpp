@@ -15,7 +15,7 @@ Frame relaxed_frame(int n, double phi, double gamma = 0.0, std::uint64_t seed = 
 Frame manual_frame(double l, const std::vector<Vec2>& pos, const std::vector<double>& diam,
                    double strain = 0.0);
 
-// One Renderer per test executable (GL context creation costs ~50 ms).
+// One Renderer per test executable (creating a GL context is slow).
 Renderer& shared_renderer();
 
 // Mean of channel c (0..3) over the pixel rectangle, in [0, 1].

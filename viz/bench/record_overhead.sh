@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Wall-time cost of recording a movie of an AQS run (issue 12): the same `shear to=0.3` of a
+# Wall-time cost of recording a movie of an AQS run: the same `shear to=0.3` of a
 # jammed N = 1156 packing, without a movie, with `record ... width=1280 height=720 forces=on`
 # (the default budget, frames=250), and with JAM_BENCH_EVERY=1 also with every frame (frames=0,
-# as before the budget).
+# no budget).
 # Usage: viz/bench/record_overhead.sh [BUILD_DIR] [N] [STRAIN]
 set -euo pipefail
 build=${1:-build}
