@@ -4,14 +4,20 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace jam::tui::test {
 
 namespace fs = std::filesystem;
 
+const std::string& checkout_tag() {
+    static const std::string tag = std::to_string(std::hash<std::string>{}(JAM_SOURCE_DIR) % 1000000);
+    return tag;
+}
+
 fs::path temp_dir(const std::string& name, const std::string& prefix) {
-    const fs::path d = fs::temp_directory_path() / (prefix + name);
+    const fs::path d = fs::temp_directory_path() / (prefix + name + "_" + checkout_tag());
     fs::remove_all(d);
     fs::create_directories(d);
     return d;

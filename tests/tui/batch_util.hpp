@@ -14,8 +14,12 @@ struct Result {
     std::string out, err;
 };
 
-// A fresh, empty directory `prefix + name` under the system's temporary directory (each test
-// file has its own prefix, so parallel tests of different files never share one).
+// A short tag of this checkout's path: tests of two checkouts run at once on one machine
+// never share a directory or a tmux session.
+const std::string& checkout_tag();
+// A fresh, empty directory `prefix + name + "_" + checkout_tag()` under the system's temporary
+// directory (each test file has its own prefix, so parallel tests of different files never
+// share one).
 std::filesystem::path temp_dir(const std::string& name,
                                const std::string& prefix = "jamscope_batch_");
 std::string slurp(const std::filesystem::path& p);

@@ -229,7 +229,8 @@ bool wait_for_text(const std::string& session, const std::string& text, double s
 
 struct TmuxSession {
     std::string name;
-    TmuxSession(const std::string& n, const std::string& command) : name(n) {
+    TmuxSession(const std::string& n, const std::string& command)
+        : name(n + "_" + test::checkout_tag()) {
         std::system(("tmux kill-session -t " + name + " 2>/dev/null").c_str());
         const fs::path home = temp_dir("home_" + n);  // history file goes here
         std::system(("tmux new-session -d -s " + name + " -x 150 -y 45 \"env HOME='" +

@@ -44,7 +44,7 @@ bool have(const char* tool) {
 struct Tmux {
     std::string name;
     Tmux(const std::string& n, const std::string& command, int cols = 150, int rows = 45)
-        : name(n) {
+        : name(n + "_" + test::checkout_tag()) {
         std::system(("tmux kill-session -t " + name + " 2>/dev/null").c_str());
         const fs::path home = temp_dir("home_" + n);
         std::system(("tmux new-session -d -s " + name + " -x " + std::to_string(cols) + " -y " +
