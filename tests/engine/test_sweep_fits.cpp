@@ -9,30 +9,15 @@
 
 #include "engine/errors.hpp"
 #include "engine/protocols/sweep_fits.hpp"
+#include "support/sweep_rows.hpp"
 
 using namespace jam;
 
 namespace {
 
-// shear.csv rows of one run: P = a_p gamma^1.5 (U = a_u gamma^3) on log-spaced strains from
-// gamma0 (step 0 carries the start strain, as a shear-stabilised state does).
-void add_run(std::ostringstream& os, int replica, double phi_max, double dphi, double phi,
-             double a_p, double a_u, double gamma0) {
-    os.precision(17);
-    for (int step = 0; step <= 40; ++step) {
-        const double g = step == 0 ? 0.0 : 1e-4 * std::pow(10.0, step / 10.0);  // 1e-4 .. 1
-        os << replica << ',' << phi_max << ',' << dphi << ',' << step << ',' << gamma0 + g << ','
-           << phi << ',' << a_p * std::pow(g, 1.5) << ',' << 0.1 * a_p * std::pow(g, 1.5) << ','
-           << a_u * std::pow(g, 3.0) << '\n';
-    }
-}
-
-CsvTable table(const std::string& text, const std::string& name) {
-    std::istringstream in(text);
-    return CsvTable::parse(in, name);
-}
-
-const char* kShearHeader = "replica,phi_max,dphi,step,gamma,phi,pressure,sigma_xy,energy\n";
+using test::add_run;
+using test::kShearHeader;
+using test::table;
 
 TEST(SweepFits, StrainExponentsArePerSeedFitsInTheWindow) {
     std::ostringstream os;
