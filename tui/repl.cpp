@@ -244,6 +244,10 @@ struct LineSlot {
 LineSlot* g_line = nullptr;
 
 extern "C" void on_line(char* raw) {
+    // Removed here, inside the handler: left installed, readline draws the prompt for the next
+    // line as soon as this returns, and what the command prints lands on top of it
+    // ("pausedpe>").
+    rl_callback_handler_remove();
     if (!g_line) return;
     g_line->ready = true;
     if (!raw) {
@@ -337,7 +341,7 @@ int run_repl(Interpreter& interp, std::ostream& out, std::ostream& err) {
             if (FD_ISSET(STDIN_FILENO, &fds)) rl_callback_read_char();
         }
         printer.set_prompt_active(false);
-        rl_callback_handler_remove();
+        if (!slot.ready) rl_callback_handler_remove();  // on_line removed it otherwise
         if (termination_signal()) {  // SIGTERM or SIGHUP: leave; the app closes the files
             out << "\n";
             break;

@@ -98,6 +98,9 @@ TEST(Explorer, ReplPauseHoldsAcrossTypedLinesUntilResume) {
     std::this_thread::sleep_for(std::chrono::milliseconds(800));
     t.keys("'pause' Enter");
     ASSERT_TRUE(t.wait_for("paused", 3)) << t.screen();
+    // The acknowledgement has its own line: not written over a prompt drawn too early.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(t.line_with("paused").find("pe>"), std::string::npos) << t.screen();
     // Lines typed while paused must not resume the job.
     t.keys("'echo hi' Enter");
     ASSERT_TRUE(t.wait_for("hi", 3)) << t.screen();
