@@ -20,6 +20,11 @@ namespace {
 constexpr int kMaxIncludeDepth = 16;
 
 std::string read_file(const std::string& path, const std::string& what) {
+    // A directory opens as an empty stream on Linux: without this, `jamscope DIR`, `--check
+    // DIR` and `include DIR` ran nothing and succeeded.
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
+        throw InputError(what + ": '" + path + "' is a directory, not a script");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(what + ": cannot open '" + path + "'");
     std::ostringstream ss;

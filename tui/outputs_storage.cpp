@@ -25,6 +25,9 @@ bool have_storage() { return JAM_TUI_HAVE_IO; }
 
 std::string format_from_path(const std::string& path, const std::string& format,
                              const std::string& what) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(what + ": '" + path + "' is a directory; give a file name");
     if (format != "auto") return format;
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);

@@ -200,12 +200,16 @@ void Session::set_result(const std::string& key, double v) {
 void Session::check_writable(const std::string& path, bool force, const std::string& what) const {
     namespace fs = std::filesystem;
     std::error_code ec;
+    if (fs::is_directory(path, ec))  // --force could not replace it either
+        throw InputError(what + ": '" + path + "' is a directory; give a file name");
     if (fs::exists(path, ec) && !force && !params_.overwrite)
         throw InputError(what + ": '" + path +
                          "' exists (add --force, or `set overwrite on`, to replace it)");
     const fs::path dir = fs::path(path).parent_path();
     if (!dir.empty() && !fs::is_directory(dir, ec))
-        throw InputError(what + ": directory '" + dir.string() + "' does not exist");
+        throw InputError(what + ": " +
+                         (fs::exists(dir, ec) ? "'" + dir.string() + "' is a file, not a directory"
+                                              : "directory '" + dir.string() + "' does not exist"));
 }
 
 void Session::execute(const Command& c) {

@@ -561,6 +561,31 @@ TEST(Explorer, RecordRefusesBothABudgetAndEvery) {
     EXPECT_NE(out.find("not both"), std::string::npos) << out;
 }
 
+// A directory where a file is wanted is named as such, with a non-zero exit, instead of a
+// run of nothing that succeeds or a hint (--force, format=) that cannot help.
+TEST(Explorer, DirectoriesWhereFilesAreWantedAreRefusedByName) {
+    const fs::path d = temp_dir("dirs");
+    fs::create_directories(d / "scripts");
+    fs::create_directories(d / "dir.h5");
+    std::ofstream(d / "file.data") << "not a directory\n";
+    const std::string j = "cd '" + d.string() + "' && " JAMSCOPE_EXE " ";
+    struct Case {
+        std::string args, expect;
+    };
+    for (const Case& k : std::vector<Case>{
+             {"scripts", "'scripts' is a directory, not a script"},
+             {"--check scripts", "'scripts' is a directory, not a script"},
+             {"-c 'include scripts'", "include: 'scripts' is a directory, not a script"},
+             {"-c 'load scripts'", "load: 'scripts' is a directory; give a file name"},
+             {"-c 'packing random n=10; save dir.h5'", "save: 'dir.h5' is a directory"},
+             {"-c 'packing random n=10; render file.data/x.png'",
+              "render: 'file.data' is a file, not a directory"}}) {
+        const auto [code, out] = sh(j + k.args);
+        EXPECT_NE(code, 0) << k.args << "\n" << out;
+        EXPECT_NE(out.find(k.expect), std::string::npos) << k.args << "\n" << out;
+    }
+}
+
 // ---- demos: each shows what its name says ----
 
 struct RunRows {
