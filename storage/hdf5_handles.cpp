@@ -38,9 +38,11 @@ std::string error_detail() {
 }
 
 void fail(const std::string& file, const std::string& what) {
-    const std::string detail = error_detail();
+    // The message says what failed in the reader's terms; HDF5's own innermost text ("truncated
+    // file: eof = 3000, sblock->base_addr = 0, ...") is kept out of it (open_file reads it to
+    // choose the message).
     H5Eclear2(H5E_DEFAULT);
-    throw InputError(file + ": " + what + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
+    throw InputError(file + ": " + what);
 }
 
 hid_t file_type(Type t) {

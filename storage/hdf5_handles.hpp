@@ -3,7 +3,7 @@
 //
 // Error policy: HDF5's automatic error-stack printing is switched off (per thread: the Debian
 // build is thread-safe, where the setting is thread-local), and every failing call becomes a
-// jam::InputError "<file>: <what failed> (<innermost HDF5 message>)".
+// jam::InputError "<file>: <what failed>" (HDF5's own stack text stays out of it).
 #pragma once
 
 #include <hdf5.h>

@@ -66,6 +66,13 @@ TEST(RunFileErrors, TruncatedFile) {
         std::filesystem::remove(p);
         test::write_text(p, bytes.substr(0, static_cast<size_t>(frac * bytes.size())));
         expect_input_error([&] { RunReader r(p); }, {p});
+        // In the reader's words only: none of HDF5's stack text ("eof = ...").
+        try {
+            RunReader r(p);
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).find("HDF5:"), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).find("eof ="), std::string::npos) << e.what();
+        }
     }
 }
 
