@@ -118,7 +118,8 @@ bool show_key(const SceneLegend& legend, bool compact) {
 // The legend column's height in font sizes (HUD, bars, key, notes), for fitting the font.
 float legend_units(const SceneLegend& legend, const OverlayStyle& o, int hud_rows) {
     float u = 0.8f;
-    if (o.hud) u += 1.3f * float(hud_rows + (o.title.empty() ? 0 : 1)) + 0.8f;
+    // The HUD's "plastic event" row is reserved in every frame, so a movie's font never jumps.
+    if (o.hud) u += 1.3f * float(hud_rows + 1 + (o.title.empty() ? 0 : 1)) + 0.8f;
     if (o.color_bar) {
         if (legend.has_color_bar) u += 3.8f + 0.4f + (legend.value_max > legend.range.hi ? 1.1f : 0);
         if (legend.has_force_bar) u += 3.8f + 0.4f;

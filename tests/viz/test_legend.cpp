@@ -153,7 +153,8 @@ TEST(Legend, ZoomMarksTheParticle) {
 // The quick look (320 x 180): the side panel holds the short HUD, the force bar and the
 // stress-strain panel (its curve drawn in the panel's blue).
 TEST(Legend, SmallFrameKeepsTheStressStrainPanel) {
-    const Frame f = test::relaxed_frame(300, 0.86, 0.0);
+    Frame f = test::relaxed_frame(300, 0.86, 0.0);
+    f.obs.plastic = true;  // the HUD's extra "plastic event" row must not push the panel out
     StressStrainHistory h;
     for (int k = 0; k <= 50; ++k) h.push_back({1e-3 * k, 1e-4 * std::sin(0.2 * k), k % 7 == 3});
     RenderStyle s;
