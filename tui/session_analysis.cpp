@@ -17,8 +17,6 @@ namespace jam::tui {
 
 namespace {
 
-std::string num(double v) { return format_number(v); }
-
 void rigidity_report(const Command& c, const Frame& f, std::ostream& os) {
     RigidityParams p;
     p.min_force = c.number("min_force");
@@ -26,47 +24,56 @@ void rigidity_report(const Command& c, const Frame& f, std::ostream& os) {
     std::vector<int> sizes;
     for (const RigidCluster& k : r.clusters)
         if (k.particles.size() >= 3) sizes.push_back(static_cast<int>(k.particles.size()));
-    if (c.flag("json")) {
-        JsonWriter w(os);
-        w.begin_object().field("index", f.index).field("gamma", f.obs.gamma);
-        w.field("n", r.n).field("n_rattlers", r.n_rattlers).field("n_network", r.n_network);
-        w.field("n_bonds", r.n_bonds).field("independent_bonds", r.independent_bonds);
-        w.field("redundant_bonds", r.redundant_bonds).field("n_clusters", r.n_clusters);
-        w.field("largest_cluster", r.largest_cluster);
-        w.field("largest_cluster_fraction", r.largest_cluster_fraction);
-        w.field("percolates", r.percolates).field("floppy_modes", r.floppy_modes);
-        w.field("free_dof", r.free_dof);
-        w.key("cluster_sizes").begin_array();
-        for (int s : sizes) w.value(s);
-        w.end_array().end_object();
-        return;
-    }
-    os << "rigidity (pebble game on the fixed periodic box), frame index " << f.index
-       << ", gamma = " << num(f.obs.gamma) << "\n";
-    os << "  network      " << r.n_network << " of " << r.n << " disks (" << r.n_rattlers
-       << " rattlers), " << r.n_bonds << " bonds: " << r.independent_bonds << " independent, "
-       << r.redundant_bonds << " redundant\n";
-    os << "  clusters     " << r.n_clusters << " rigid clusters of >= 3 disks";
+    Report t;
+    t.add("index", f.index).add("gamma", f.obs.gamma);
+    t.add("n", r.n).add("n_rattlers", r.n_rattlers).add("n_network", r.n_network);
+    t.add("n_bonds", r.n_bonds).add("independent_bonds", r.independent_bonds);
+    t.add("redundant_bonds", r.redundant_bonds).add("n_clusters", r.n_clusters);
+    t.add("largest_cluster", r.largest_cluster);
+    t.add("largest_cluster_fraction", r.largest_cluster_fraction);
+    t.add("percolates", r.percolates).add("floppy_modes", r.floppy_modes);
+    t.add("free_dof", r.free_dof);
+    t.add("cluster_sizes", sizes);
+    t.text("rigidity (pebble game on the fixed periodic box), frame index {index}, gamma = "
+           "{gamma}\n");
+    t.text("  network      {n_network} of {n} disks ({n_rattlers} rattlers), {n_bonds} bonds: "
+           "{independent_bonds} independent, {redundant_bonds} redundant\n");
+    t.text("  clusters     {n_clusters} rigid clusters of >= 3 disks");
     if (r.largest_cluster > 0)
-        os << "; largest " << r.largest_cluster << " disks (" << num(r.largest_cluster_fraction)
-           << " of N)";
-    os << "\n  percolates   " << (r.percolates ? "yes" : "no");
+        t.text("; largest {largest_cluster} disks ({largest_cluster_fraction} of N)");
+    t.note("yes_no", r.percolates ? "yes" : "no");
+    t.text("\n  percolates   {yes_no}");
     if (r.percolates && !r.clusters.empty()) {
         for (const RigidCluster& k : r.clusters)
             if (k.percolates) {
-                os << " (a cluster of " << k.particles.size() << " disks wraps the box, winding ("
-                   << k.wrap_x << ", " << k.wrap_y << ") cells)";
+                t.note("wrap", "a cluster of " + std::to_string(k.particles.size()) +
+                                   " disks wraps the box, winding (" + std::to_string(k.wrap_x) +
+                                   ", " + std::to_string(k.wrap_y) + ") cells");
+                t.text(" ({wrap})");
                 break;
             }
     }
-    os << "\n  floppy modes " << r.floppy_modes << " (2 N' - independent bonds = " << r.free_dof
-       << " zero modes, minus the 2 global translations)\n";
+    t.text("\n  floppy modes {floppy_modes} (2 N' - independent bonds = {free_dof} zero modes, "
+           "minus the 2 global translations)\n");
     if (sizes.size() > 1) {
-        os << "  sizes       ";
-        for (size_t k = 0; k < sizes.size() && k < 12; ++k) os << " " << sizes[k];
-        if (sizes.size() > 12) os << " ... (" << sizes.size() << " clusters)";
-        os << "\n";
+        std::string list;
+        for (size_t k = 0; k < sizes.size() && k < 12; ++k) list += " " + std::to_string(sizes[k]);
+        if (sizes.size() > 12) list += " ... (" + std::to_string(sizes.size()) + " clusters)";
+        t.note("sizes", list).text("  sizes       {sizes}\n");
     }
+    os << t.render(c.flag("json"));
+}
+
+// A fabric tensor, with its text row under `label`.
+Report fabric_report(const Fabric& fb, const std::string& label) {
+    Report r;
+    r.add("contacts", fb.contacts).add("tensor", fb.tensor);
+    r.add("anisotropy", fb.anisotropy).add("angle_deg", fb.angle_deg);
+    const auto num = [](double v) { return format_number(v); };
+    r.note("r", "[[" + num(fb.tensor(0, 0)) + ", " + num(fb.tensor(0, 1)) + "], [" +
+                    num(fb.tensor(1, 0)) + ", " + num(fb.tensor(1, 1)) + "]]");
+    r.text("  " + label + " anisotropy {anisotropy}, major axis at {angle_deg} deg, R = {r}\n");
+    return r;
 }
 
 void forces_report(const Command& c, const Frame& f, std::ostream& os) {
@@ -74,70 +81,50 @@ void forces_report(const Command& c, const Frame& f, std::ostream& os) {
     p.bins = static_cast<int>(c.integer("bins"));
     p.max_ratio = c.number("max_ratio");
     const ForceStats s = force_stats(f, p);
-    if (c.flag("json")) {
-        JsonWriter w(os);
-        w.begin_object().field("index", f.index).field("gamma", f.obs.gamma);
-        w.field("n_contacts", s.n_contacts).field("mean_force", s.mean);
-        w.field("max_force", s.max).field("max_ratio", s.max_ratio);
-        w.key("edges").begin_array();
-        for (double e : s.edges) w.value(e);
-        w.end_array().key("density").begin_array();
-        for (double d : s.density) w.value(d);
-        w.end_array().key("count").begin_array();
-        for (int k : s.count) w.value(k);
-        w.end_array().key("tail").begin_array();
-        for (size_t k = 0; k < s.tail_thresholds.size(); ++k)
-            w.begin_object()
-                .field("above", s.tail_thresholds[k])
-                .field("fraction", s.tail_fraction[k])
-                .end_object();
-        w.end_array().field("tail_beta", s.tail_beta);
-        w.field("n_strong", s.n_strong).field("n_weak", s.n_weak);
-        w.field("strong_force_share", s.strong_force_share);
-        w.field("strong_pressure_share", s.strong_pressure_share);
-        for (const auto& [name, fb] : {std::pair<const char*, const Fabric*>{"fabric", &s.all},
-                                       {"fabric_strong", &s.strong},
-                                       {"fabric_weak", &s.weak}}) {
-            w.key(name).begin_object().field("contacts", fb->contacts);
-            w.key("tensor").begin_array();
-            for (int a = 0; a < 2; ++a)
-                w.begin_array().value(fb->tensor(a, 0)).value(fb->tensor(a, 1)).end_array();
-            w.end_array().field("anisotropy", fb->anisotropy).field("angle_deg", fb->angle_deg);
-            w.end_object();
+    std::vector<Report> tail;
+    for (size_t k = 0; k < s.tail_thresholds.size(); ++k) {
+        Report q;
+        q.add("above", s.tail_thresholds[k]).add("fraction", s.tail_fraction[k]);
+        q.text(std::string(k ? ", " : "") + "P(f/<f> > {above}) = {fraction}");
+        tail.push_back(std::move(q));
+    }
+    const Report all = fabric_report(s.all, "fabric all  ");
+    const Report strong = fabric_report(s.strong, "fabric strong");
+    const Report weak = fabric_report(s.weak, "fabric weak ");
+    Report t;
+    t.add("index", f.index).add("gamma", f.obs.gamma);
+    t.add("n_contacts", s.n_contacts).add("mean_force", s.mean);
+    t.add("max_force", s.max).add("max_ratio", s.max_ratio);
+    t.add("edges", s.edges).add("density", s.density).add("count", s.count);
+    t.add("tail", tail).add("tail_beta", s.tail_beta);
+    t.add("n_strong", s.n_strong).add("n_weak", s.n_weak);
+    t.add("strong_force_share", s.strong_force_share);
+    t.add("strong_pressure_share", s.strong_pressure_share);
+    t.add("fabric", all).add("fabric_strong", strong).add("fabric_weak", weak);
+    t.text("contact forces, frame index {index}, gamma = {gamma}: {n_contacts} contacts, <f> = "
+           "{mean_force} eps/sigma_S, max f/<f> = {max_ratio}\n");
+    if (s.n_contacts > 0) {
+        t.text("  tail         ");
+        for (const Report& q : tail) t.text_from(q);
+        t.text("; exponential rate above <f>: beta = {tail_beta}\n");
+        t.text("  strong       {n_strong} contacts (f > <f>) carry {strong_force_share} of the "
+               "force, {strong_pressure_share} of the pressure; weak {n_weak}\n");
+        t.text_from(all).text_from(strong).text_from(weak);
+        std::vector<double> xs, ys;
+        for (size_t k = 0; k < s.density.size(); ++k) {
+            xs.push_back(0.5 * (s.edges[k] + s.edges[k + 1]));
+            ys.push_back(s.density[k]);
         }
-        w.end_object();
-        return;
+        BrailleOptions o;
+        o.cols = static_cast<int>(c.integer("width"));
+        o.rows = static_cast<int>(c.integer("height"));
+        o.log_y = c.str("log") == "y";
+        o.title = std::string("P(f/<f>)") + (o.log_y ? " (log)" : "") + " against f/<f>";
+        std::string plot;
+        for (const auto& line : braille_plot(xs, ys, o)) plot += line + "\n";
+        t.note("plot", plot).text("{plot}");
     }
-    os << "contact forces, frame index " << f.index << ", gamma = " << num(f.obs.gamma) << ": "
-       << s.n_contacts << " contacts, <f> = " << num(s.mean)
-       << " eps/sigma_S, max f/<f> = " << num(s.max_ratio) << "\n";
-    if (s.n_contacts == 0) return;
-    os << "  tail         ";
-    for (size_t k = 0; k < s.tail_thresholds.size(); ++k)
-        os << (k ? ", " : "") << "P(f/<f> > " << num(s.tail_thresholds[k])
-           << ") = " << num(s.tail_fraction[k]);
-    os << "; exponential rate above <f>: beta = " << num(s.tail_beta) << "\n";
-    os << "  strong       " << s.n_strong << " contacts (f > <f>) carry "
-       << num(s.strong_force_share) << " of the force, " << num(s.strong_pressure_share)
-       << " of the pressure; weak " << s.n_weak << "\n";
-    for (const auto& [name, fb] : {std::pair<const char*, const Fabric*>{"fabric all  ", &s.all},
-                                   {"fabric strong", &s.strong},
-                                   {"fabric weak ", &s.weak}})
-        os << "  " << name << " anisotropy " << num(fb->anisotropy) << ", major axis at "
-           << num(fb->angle_deg) << " deg, R = [[" << num(fb->tensor(0, 0)) << ", "
-           << num(fb->tensor(0, 1)) << "], [" << num(fb->tensor(1, 0)) << ", "
-           << num(fb->tensor(1, 1)) << "]]\n";
-    std::vector<double> xs, ys;
-    for (size_t k = 0; k < s.density.size(); ++k) {
-        xs.push_back(0.5 * (s.edges[k] + s.edges[k + 1]));
-        ys.push_back(s.density[k]);
-    }
-    BrailleOptions o;
-    o.cols = static_cast<int>(c.integer("width"));
-    o.rows = static_cast<int>(c.integer("height"));
-    o.log_y = c.str("log") == "y";
-    o.title = std::string("P(f/<f>)") + (o.log_y ? " (log)" : "") + " against f/<f>";
-    for (const auto& line : braille_plot(xs, ys, o)) os << line << "\n";
+    os << t.render(c.flag("json"));
 }
 
 }  // namespace
@@ -186,46 +173,31 @@ void Session::cmd_analyze(const Command& c) {
             umean += u / std::max(1, n);
             umax = std::max(umax, u);
         }
-        if (c.flag("json")) {
-            JsonWriter w(os);
-            w.begin_object().field("from", from).field("to", to);
-            w.field("gamma_from", a->obs.gamma).field("gamma_to", b->obs.gamma);
-            w.field("radius", p.radius).field("n", n).field("d2min_mean", r.mean);
-            w.field("d2min_max", r.max).field("d2min_argmax", r.argmax);
-            w.field("nonaffine_mean", umean).field("nonaffine_max", umax);
-            w.field("contacts_made", static_cast<int>(r.made.size()));
-            w.field("contacts_broken", static_cast<int>(r.broken.size()));
-            w.key("top").begin_array();
-            for (int k = 0; k < top; ++k)
-                w.begin_object()
-                    .field("index", order[k])
-                    .field("d2min", r.d2min[order[k]])
-                    .end_object();
-            w.end_array();
-            for (const auto& [name, list] :
-                 {std::pair<const char*, const std::vector<std::pair<int, int>>*>{"made", &r.made},
-                  {"broken", &r.broken}}) {
-                w.key(name).begin_array();
-                for (const auto& [i, j] : *list) w.begin_array().value(i).value(j).end_array();
-                w.end_array();
-            }
-            w.end_object();
-        } else {
-            os << "d2min: frames " << from << " -> " << to << " (gamma " << num(a->obs.gamma)
-               << " -> " << num(b->obs.gamma) << "), radius " << num(p.radius) << " sigma_S, " << n
-               << " disks\n";
-            os << "  D2_min       mean " << num(r.mean) << ", max " << num(r.max) << " (disk "
-               << r.argmax << ")  sigma_S^2\n";
-            os << "  non-affine   |u| mean " << num(umean) << ", max " << num(umax)
-               << "  sigma_S\n";
-            os << "  contacts     made " << r.made.size() << ", broken " << r.broken.size() << "\n";
-            if (top > 0) {
-                os << "  largest     ";
-                for (int k = 0; k < top; ++k)
-                    os << " " << order[k] << " (" << num(r.d2min[order[k]]) << ")";
-                os << "\n";
-            }
+        Report t;
+        t.add("from", from).add("to", to);
+        t.add("gamma_from", a->obs.gamma).add("gamma_to", b->obs.gamma);
+        t.add("radius", p.radius).add("n", n).add("d2min_mean", r.mean);
+        t.add("d2min_max", r.max).add("d2min_argmax", r.argmax);
+        t.add("nonaffine_mean", umean).add("nonaffine_max", umax);
+        t.add("contacts_made", static_cast<int>(r.made.size()));
+        t.add("contacts_broken", static_cast<int>(r.broken.size()));
+        std::vector<Report> largest;
+        std::string largest_text;
+        for (int k = 0; k < top; ++k) {
+            Report q;
+            q.add("index", order[k]).add("d2min", r.d2min[order[k]]);
+            largest_text += " " + q.text_of("index") + " (" + q.text_of("d2min") + ")";
+            largest.push_back(std::move(q));
         }
+        t.add("top", largest).add("made", r.made).add("broken", r.broken);
+        t.text("d2min: frames {from} -> {to} (gamma {gamma_from} -> {gamma_to}), radius {radius} "
+               "sigma_S, {n} disks\n");
+        t.text("  D2_min       mean {d2min_mean}, max {d2min_max} (disk {d2min_argmax})  "
+               "sigma_S^2\n");
+        t.text("  non-affine   |u| mean {nonaffine_mean}, max {nonaffine_max}  sigma_S\n");
+        t.text("  contacts     made {contacts_made}, broken {contacts_broken}\n");
+        if (top > 0) t.note("largest", largest_text).text("  largest     {largest}\n");
+        os << t.render(c.flag("json"));
         print(os.str());
         return;
     }

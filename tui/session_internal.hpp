@@ -11,6 +11,7 @@
 #include "engine/errors.hpp"
 #include "engine/protocols/protocol.hpp"
 #include "tui/json.hpp"
+#include "tui/report.hpp"
 #include "tui/session.hpp"
 
 namespace jam::tui {
@@ -71,10 +72,15 @@ private:
 HistoryPoint history_point(const Frame& f);
 bool is_shear_protocol(const std::string& protocol);
 
-// Text and JSON renderings of reports (session_report.cpp).
-// `show`: every observable, the applied strain (`strain`) beside the box strain (`gamma`).
-void write_observables_text(std::ostream& os, const Frame& f);
-void write_observables_json(JsonWriter& w, const Frame& f);
-std::string format_number(double v);
+// `show`'s values (session_report.cpp): every observable, the applied strain (`strain`)
+// beside the box strain (`gamma`); and their text rows.
+void add_observables(Report& r, const Frame& f);
+void observable_rows(Report& r, const Frame& f);
+
+// A job's report: the text, or the JSON object on a line of its own.
+inline void put_report(std::ostream& os, const Report& r, bool json) {
+    os << r.render(json);
+    if (json) os << "\n";
+}
 
 }  // namespace jam::tui

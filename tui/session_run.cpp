@@ -213,24 +213,19 @@ void finish_relaxation(Session::Job& job, const MinimizeResult& r, const std::st
 
 void report_fire(Session::Job& job, const Command& c, const MinimizeResult& r) {
     const Observables o = measure(job.config, job.ctx.model);
-    if (c.flag("json")) {
-        JsonWriter w(job.report);
-        w.begin_object().field("command", c.name).field("stop_reason", to_string(r.reason));
-        w.field("iterations", r.iterations).field("newton_solves", r.newton_stats.solves);
-        w.field("minimizer", minimizer_name(job.ctx.newton)).field("newton_finish", r.newton);
-        w.field("mean_force", r.mean_force);
-        w.field("energy", o.energy).field("pressure", o.pressure).field("sigma_xy", o.sigma_xy);
-        w.field("phi", o.phi).field("gamma", o.gamma).end_object();
-        job.report << "\n";
-    } else {
-        job.report << c.name << ": " << to_string(r.reason) << " after " << r.iterations
-                   << " FIRE iterations";
-        if (r.newton_stats.solves > 0)
-            job.report << " and " << r.newton_stats.solves << " Newton solves"
-                       << (r.newton ? "" : " (FIRE finished)");
-        job.report << "; mean |f| = " << num(r.mean_force) << ", U/N = " << num(o.energy)
-                   << ", P = " << num(o.pressure) << ", phi = " << num(o.phi) << "\n";
-    }
+    Report t;
+    t.add("command", c.name).add("stop_reason", to_string(r.reason));
+    t.add("iterations", r.iterations).add("newton_solves", r.newton_stats.solves);
+    t.add("minimizer", minimizer_name(job.ctx.newton)).add("newton_finish", r.newton);
+    t.add("mean_force", r.mean_force);
+    t.add("energy", o.energy).add("pressure", o.pressure).add("sigma_xy", o.sigma_xy);
+    t.add("phi", o.phi).add("gamma", o.gamma);
+    t.text("{command}: {stop_reason} after {iterations} FIRE iterations");
+    if (r.newton_stats.solves > 0)
+        t.text(std::string(" and {newton_solves} Newton solves") +
+               (r.newton ? "" : " (FIRE finished)"));
+    t.text("; mean |f| = {mean_force}, U/N = {energy}, P = {pressure}, phi = {phi}\n");
+    put_report(job.report, t, c.flag("json"));
 }
 
 // FIRE's progress has no planned length: measure it on the log scale from the first force to
@@ -428,19 +423,16 @@ void Session::train_or_jam(const Command& c, bool jam_only) {
         job.results["train_steps"] = static_cast<double>(r.steps);
         job.ctx.emit(
             make_frame(job.config, job.ctx.model, job.protocol, job.ctx.frame_counter++, r.steps));
-        if (c.flag("json")) {
-            JsonWriter w(job.report);
-            w.begin_object().field("command", c.name).field("phi_j0", r.phi_j0);
-            w.field("steps", r.steps).field("iterations", r.iterations);
-            w.field("newton_solves", r.newton_solves);
-            w.field("stopped", r.stopped).field("failure", r.failure);
-            w.field("curve_points", static_cast<long>(r.curve.size())).end_object();
-            job.report << "\n";
-        } else if (!r.stopped) {
-            job.report << c.name << ": phi_J0 = " << num(r.phi_j0) << " after " << r.steps
-                       << " steps (" << r.iterations << " FIRE iterations, " << r.newton_solves
-                       << " Newton solves)\n";
-        }
+        Report t;
+        t.add("command", c.name).add("phi_j0", r.phi_j0);
+        t.add("steps", r.steps).add("iterations", r.iterations);
+        t.add("newton_solves", r.newton_solves);
+        t.add("stopped", r.stopped).add("failure", r.failure);
+        t.add("curve_points", static_cast<long>(r.curve.size()));
+        if (!r.stopped)
+            t.text("{command}: phi_J0 = {phi_j0} after {steps} steps ({iterations} FIRE "
+                   "iterations, {newton_solves} Newton solves)\n");
+        put_report(job.report, t, c.flag("json"));
         if (!r.failure.empty()) job.report << c.name << ": warning: " << r.failure << "\n";
     });
 }
@@ -568,34 +560,29 @@ void Session::run_shear(const Command& c, const ShearParams& p, bool cyclic) {
             job.results["gamma"] = last->gamma;
             job.results["strain"] = last->gamma - origin;
         }
-        if (c.flag("json")) {
-            JsonWriter w(job.report);
-            w.begin_object().field("command", c.name).field("mode", job.protocol);
-            w.field("steps", static_cast<long>(r.records.empty() ? 0 : r.records.size() - 1));
-            if (last) {
-                w.field("strain", last->gamma - origin).field("gamma", last->gamma);
-                w.field("sigma_xy", last->sigma_xy);
-                w.field("pressure", last->pressure).field("energy", last->energy);
-                w.field("z", last->z).field("phi", last->phi);
-            }
-            w.field("plastic_events", plastic);
-            w.field("iterations", fire_iterations).field("newton_solves", newton_solves);
-            if (has_g) w.field("g_slope", r.g_slope());
-            if (has_y) w.field("yield_stress", r.yield_stress());
-            w.field("stopped", r.stopped).field("failure", r.failure).end_object();
-            job.report << "\n";
-        } else if (last) {
-            job.report << job.protocol << ": " << r.records.size() - 1
-                       << " steps to strain = " << num(last->gamma - origin)
-                       << " (box gamma = " << num(last->gamma) << ")"
-                       << "; sigma_xy = " << num(last->sigma_xy) << ", P = " << num(last->pressure)
-                       << ", z = " << num(last->z) << ", " << plastic << " plastic events ("
-                       << fire_iterations << " FIRE iterations, " << newton_solves
-                       << " Newton solves)";
-            if (has_g) job.report << "; G(slope) = " << num(r.g_slope());
-            if (has_y) job.report << "; sigma_Y = " << num(r.yield_stress());
-            job.report << "\n";
+        Report t;
+        t.add("command", c.name).add("mode", job.protocol);
+        t.add("steps", static_cast<long>(r.records.empty() ? 0 : r.records.size() - 1));
+        if (last) {
+            t.add("strain", last->gamma - origin).add("gamma", last->gamma);
+            t.add("sigma_xy", last->sigma_xy);
+            t.add("pressure", last->pressure).add("energy", last->energy);
+            t.add("z", last->z).add("phi", last->phi);
         }
+        t.add("plastic_events", plastic);
+        t.add("iterations", fire_iterations).add("newton_solves", newton_solves);
+        if (has_g) t.add("g_slope", r.g_slope());
+        if (has_y) t.add("yield_stress", r.yield_stress());
+        t.add("stopped", r.stopped).add("failure", r.failure);
+        if (last) {
+            t.text("{mode}: {steps} steps to strain = {strain} (box gamma = {gamma}); sigma_xy = "
+                   "{sigma_xy}, P = {pressure}, z = {z}, {plastic_events} plastic events "
+                   "({iterations} FIRE iterations, {newton_solves} Newton solves)");
+            if (has_g) t.text("; G(slope) = {g_slope}");
+            if (has_y) t.text("; sigma_Y = {yield_stress}");
+            t.text("\n");
+        }
+        put_report(job.report, t, c.flag("json"));
         if (!r.failure.empty()) job.report << "shear: warning: " << r.failure << "\n";
     });
 }
@@ -614,18 +601,15 @@ void Session::cmd_phij(const Command& c) {
         if (r.found) job.results["phi_j_gamma"] = r.phi_j;
         job.ctx.emit(
             make_frame(job.config, job.ctx.model, "phij", job.ctx.frame_counter++, r.steps));
-        if (c.flag("json")) {
-            JsonWriter w(job.report);
-            w.begin_object().field("command", c.name).field("found", r.found);
-            w.field("phi_j", r.phi_j).field("gamma", job.config.box.strain());
-            w.field("steps", r.steps).field("stopped", r.stopped).end_object();
-            job.report << "\n";
-        } else if (r.found) {
-            job.report << "phij: phi_J(gamma = " << num(job.config.box.strain())
-                       << ") = " << num(r.phi_j) << " after " << r.steps << " steps\n";
-        } else if (!r.stopped) {
-            job.report << "phij: no transition found inside the search window\n";
-        }
+        Report t;
+        t.add("command", c.name).add("found", r.found);
+        t.add("phi_j", r.phi_j).add("gamma", job.config.box.strain());
+        t.add("steps", r.steps).add("stopped", r.stopped);
+        if (r.found)
+            t.text("phij: phi_J(gamma = {gamma}) = {phi_j} after {steps} steps\n");
+        else if (!r.stopped)
+            t.text("phij: no transition found inside the search window\n");
+        put_report(job.report, t, c.flag("json"));
     });
 }
 
@@ -636,18 +620,14 @@ void Session::cmd_modulus(const Command& c) {
         job.protocol = "modulus";
         job.results["g"] = r.g;
         job.results["bulk"] = r.bulk;
-        if (c.flag("json")) {
-            JsonWriter w(job.report);
-            w.begin_object().field("command", c.name).field("g", r.g);
-            w.field("g_affine", r.g_affine).field("bulk", r.bulk);
-            w.field("n_rattlers", r.n_rattlers).field("cg_iterations", r.cg_iterations);
-            w.field("cg_error", r.cg_error).end_object();
-            job.report << "\n";
-        } else {
-            job.report << "modulus: G = " << num(r.g) << " (affine " << num(r.g_affine)
-                       << "), K = " << num(r.bulk) << "; " << r.n_rattlers << " rattlers, "
-                       << r.cg_iterations << " CG iterations\n";
-        }
+        Report t;
+        t.add("command", c.name).add("g", r.g);
+        t.add("g_affine", r.g_affine).add("bulk", r.bulk);
+        t.add("n_rattlers", r.n_rattlers).add("cg_iterations", r.cg_iterations);
+        t.add("cg_error", r.cg_error);
+        t.text("modulus: G = {g} (affine {g_affine}), K = {bulk}; {n_rattlers} rattlers, "
+               "{cg_iterations} CG iterations\n");
+        put_report(job.report, t, c.flag("json"));
     });
 }
 

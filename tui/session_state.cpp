@@ -64,59 +64,42 @@ void Session::cmd_show(const Command& c) {
     const std::string what = c.args.empty() ? "state" : c.args[0].text;
     if (what == "progress") return cmd_status(c);
     const bool json = c.flag("json");
-    std::ostringstream os;
-    JsonWriter w(os);
+    Report r;
     if (what == "params") {
-        if (json) w.begin_object();
         for (const ParameterSpec& p : parameter_table()) {
-            const std::string v = p.show(params_);
-            if (json) w.field(p.name, v);
-            else os << "  " << p.name << " = " << v << "\n";
+            r.add(p.name, p.show(params_));
+            r.text("  " + p.name + " = {" + p.name + "}\n");
         }
-        if (json) w.end_object();
-        print(os.str());
+        print(r.render(json));
         return;
     }
     if (what == "run") {
         std::lock_guard lock(state_mutex_);
-        const std::string d = frames_ ? frames_->describe() : "no run loaded";
-        if (json) {
-            w.begin_object().field("source", d);
-            w.field("frames", frames_ ? frames_->count() : 0L).field("position", frame_pos_);
-            w.field("outputs", outputs_->describe());
-            w.end_object();
-        } else {
-            os << "  frames: " << d << ", at frame " << frame_pos_ << "\n  outputs: "
-               << outputs_->describe();
-        }
-        print(os.str());
+        r.add("source", frames_ ? frames_->describe() : "no run loaded");
+        r.add("frames", frames_ ? frames_->count() : 0L).add("position", frame_pos_);
+        r.add("outputs", outputs_->describe());
+        r.text("  frames: {source}, at frame {position}\n  outputs: {outputs}");
+        print(r.render(json));
         return;
     }
     if (what == "history") {
-        const auto h = history();
-        if (json) {
-            w.begin_object().key("history").begin_array();
-            for (const auto& p : h) {
-                w.begin_object().field("strain", p.strain).field("gamma", p.gamma);
-                w.field("sigma_xy", p.sigma_xy);
-                w.field("pressure", p.pressure).field("energy", p.energy).field("z", p.z);
-                w.field("phi", p.phi).field("n_contacts", p.n_contacts);
-                w.field("plastic", p.plastic).end_object();
-            }
-            w.end_array().end_object();
-        } else {
-            os << "  strain            gamma (box)       sigma_xy          pressure          "
-                  "energy            z\n";
+        std::vector<Report> points;
+        r.text("  strain            gamma (box)       sigma_xy          pressure          "
+               "energy            z\n");
+        for (const auto& p : history()) {
+            Report q;
+            q.add("strain", p.strain).add("gamma", p.gamma).add("sigma_xy", p.sigma_xy);
+            q.add("pressure", p.pressure).add("energy", p.energy).add("z", p.z);
+            q.add("phi", p.phi).add("n_contacts", p.n_contacts).add("plastic", p.plastic);
+            points.push_back(std::move(q));
             char buf[200];
-            for (const auto& p : h) {
-                std::snprintf(buf, sizeof buf,
-                              "  %-17.10g %-17.10g %-17.10g %-17.10g %-17.10g %.6g%s\n",
-                              p.strain, p.gamma, p.sigma_xy, p.pressure, p.energy, p.z,
-                              p.plastic ? "  plastic" : "");
-                os << buf;
-            }
+            std::snprintf(buf, sizeof buf, "  %-17.10g %-17.10g %-17.10g %-17.10g %-17.10g %.6g%s\n",
+                          p.strain, p.gamma, p.sigma_xy, p.pressure, p.energy, p.z,
+                          p.plastic ? "  plastic" : "");
+            r.text(buf);
         }
-        print(os.str());
+        r.add("history", points);
+        print(r.render(json));
         return;
     }
     if (what == "vars") throw InputError("show vars: handled by the interpreter");
@@ -125,25 +108,22 @@ void Session::cmd_show(const Command& c) {
     const bool live = worker_.running() && live_->latest() != nullptr;
     FramePtr f = live ? live_frame() : current_frame();
     if (!f) require_config("show");
-    if (json) {
-        w.begin_object();
-        write_observables_json(w, *f);
-        {
-            std::lock_guard lock(state_mutex_);
-            if (phi_j0_) w.field("phi_j0", *phi_j0_);
-        }
-        w.field("busy", worker_.running());
-        w.end_object();
-    } else {
-        if (live) os << "  (live: latest frame of the running command)\n";
-        else if (worker_.running())
-            os << "  (the state '" << worker_.progress().command
-               << "' started from: it has not emitted a frame yet)\n";
-        write_observables_text(os, *f);
+    std::optional<double> phi_j0;
+    {
         std::lock_guard lock(state_mutex_);
-        if (phi_j0_) os << "  phi_j0       " << num(*phi_j0_) << "\n";
+        phi_j0 = phi_j0_;
     }
-    print(os.str());
+    add_observables(r, *f);
+    if (phi_j0) r.add("phi_j0", *phi_j0);
+    r.add("busy", worker_.running());
+    if (live)
+        r.text("  (live: latest frame of the running command)\n");
+    else if (worker_.running())
+        r.text("  (the state '" + worker_.progress().command +
+               "' started from: it has not emitted a frame yet)\n");
+    observable_rows(r, *f);
+    if (phi_j0) r.text("  phi_j0       {phi_j0}\n");
+    print(r.render(json));
 }
 
 void Session::check_inspect_contact(const Command& c, std::vector<std::string>& p) {
@@ -162,41 +142,32 @@ void Session::cmd_inspect(const Command& c) {
                              std::to_string(n - 1) + ")");
         return static_cast<int>(i);
     };
-    const bool json = c.flag("json");
-    std::ostringstream os;
-    JsonWriter w(os);
+    Report r;
     if (c.name == "inspect particle") {
         const int i = index(0);
         const auto z = contact_numbers(n, f->contacts);
         const auto rattler = find_rattlers(n, f->contacts);
         const auto pp = particle_pressure(f->config, f->contacts);
-        const Vec2 r = f->config.positions.col(i);
+        const Vec2 pos = f->config.positions.col(i);
         const Vec2 fn = net_force(*f, i);
-        if (json) {
-            w.begin_object().field("index", i).key("position").begin_array().value(r.x());
-            w.value(r.y()).end_array().field("diameter", f->config.diameters[i]);
-            w.field("species", f->config.species[i]).field("z", z[i]);
-            w.field("rattler", static_cast<bool>(rattler[i])).field("pressure", pp[i]);
-            w.key("net_force").begin_array().value(fn.x()).value(fn.y()).end_array();
-            w.key("contacts").begin_array();
-        } else {
-            os << "particle " << i << ": r = (" << num(r.x()) << ", " << num(r.y())
-               << "), diameter " << num(f->config.diameters[i]) << ", species "
-               << f->config.species[i] << (rattler[i] ? ", RATTLER" : "") << "\n  z = " << z[i]
-               << ", p_i = " << num(pp[i]) << ", |net force| = " << num(fn.norm()) << "\n";
-        }
+        r.add("index", i).add("position", pos).add("diameter", f->config.diameters[i]);
+        r.add("species", f->config.species[i]).add("z", z[i]);
+        r.add("rattler", static_cast<bool>(rattler[i])).add("pressure", pp[i]);
+        r.add("net_force", fn);
+        r.note("x", num(pos.x())).note("y", num(pos.y())).note("net", num(fn.norm()));
+        r.note("is_rattler", rattler[i] ? ", RATTLER" : "");
+        r.text("particle {index}: r = ({x}, {y}), diameter {diameter}, species {species}"
+               "{is_rattler}\n  z = {z}, p_i = {pressure}, |net force| = {net}\n");
+        std::vector<Report> contacts;
         for (const Contact& k : f->contacts) {
             if (k.i != i && k.j != i) continue;
-            const int other = k.i == i ? k.j : k.i;
-            if (json) {
-                w.begin_object().field("with", other).field("overlap", k.overlap);
-                w.field("force", k.force).end_object();
-            } else {
-                os << "  contact with " << other << ": overlap " << num(k.overlap) << ", force "
-                   << num(k.force) << "\n";
-            }
+            Report q;
+            q.add("with", k.i == i ? k.j : k.i).add("overlap", k.overlap).add("force", k.force);
+            q.text("  contact with {with}: overlap {overlap}, force {force}\n");
+            r.text_from(q);
+            contacts.push_back(std::move(q));
         }
-        if (json) w.end_array().end_object();
+        r.add("contacts", contacts);
     } else {
         int i = index(0), j = index(1);
         if (i == j) throw InputError(c.name + ": I and J must differ");
@@ -207,22 +178,19 @@ void Session::cmd_inspect(const Command& c) {
         const Vec2 d = f->config.box.minimum_image(
             Vec2(f->config.positions.col(j) - f->config.positions.col(i)));
         const double s = 0.5 * (f->config.diameters[i] + f->config.diameters[j]);
-        if (json) {
-            w.begin_object().field("i", i).field("j", j).field("in_contact", hit != nullptr);
-            w.field("distance", d.norm()).field("contact_distance", s);
-            w.key("rij").begin_array().value(d.x()).value(d.y()).end_array();
-            w.field("overlap", hit ? hit->overlap : 1.0 - d.norm() / s);
-            w.field("force", hit ? hit->force : 0.0).end_object();
-        } else if (hit) {
-            os << "contact " << i << "-" << j << ": overlap 1 - r/s = " << num(hit->overlap)
-               << ", force " << num(hit->force) << ", rij = (" << num(d.x()) << ", "
-               << num(d.y()) << ")\n";
-        } else {
-            os << "no contact between " << i << " and " << j << ": r = " << num(d.norm())
-               << ", s = " << num(s) << " (gap " << num(d.norm() / s - 1.0) << " s)\n";
-        }
+        r.add("i", i).add("j", j).add("in_contact", hit != nullptr);
+        r.add("distance", d.norm()).add("contact_distance", s).add("rij", d);
+        r.add("overlap", hit ? hit->overlap : 1.0 - d.norm() / s);
+        r.add("force", hit ? hit->force : 0.0);
+        r.note("x", num(d.x())).note("y", num(d.y())).note("gap", num(d.norm() / s - 1.0));
+        if (hit)
+            r.text("contact {i}-{j}: overlap 1 - r/s = {overlap}, force {force}, rij = ({x}, "
+                   "{y})\n");
+        else
+            r.text("no contact between {i} and {j}: r = {distance}, s = {contact_distance} (gap "
+                   "{gap} s)\n");
     }
-    print(os.str());
+    print(r.render(c.flag("json")));
 }
 
 void Session::cmd_set_param(const Command& c) {
@@ -243,19 +211,15 @@ void Session::cmd_set_param(const Command& c) {
 
 void Session::cmd_status(const Command& c) {
     const ProgressInfo p = worker_.progress();
-    std::ostringstream os;
-    if (c.flag("json")) {
-        JsonWriter w(os);
-        w.begin_object().field("running", p.running).field("paused", p.paused);
-        w.field("command", p.command).field("protocol", p.protocol).field("step", p.step);
-        w.field("fraction", p.fraction).field("elapsed_s", p.elapsed_s).field("eta_s", p.eta_s);
-        w.field("message", p.message).end_object();
-    } else if (p.running) {
-        os << p.line();
-    } else {
-        os << "idle" << (p.command.empty() ? "" : " (last: " + p.command + ")");
-    }
-    print(os.str());
+    Report r;
+    r.add("running", p.running).add("paused", p.paused);
+    r.add("command", p.command).add("protocol", p.protocol).add("step", p.step);
+    r.add("fraction", p.fraction).add("elapsed_s", p.elapsed_s).add("eta_s", p.eta_s);
+    r.add("message", p.message);
+    r.note("line", p.running ? p.line()
+                             : "idle" + (p.command.empty() ? "" : " (last: " + p.command + ")"));
+    r.text("{line}");
+    print(r.render(c.flag("json")));
 }
 
 void Session::cmd_frame(const Command& c) {
@@ -283,20 +247,13 @@ void Session::cmd_frame(const Command& c) {
     last_iterations_ = f->obs.iterations;
     last_stop_reason_ = f->obs.stop_reason;
     lock.unlock();
-    std::ostringstream os;
-    if (c.flag("json")) {
-        JsonWriter jw(os);
-        jw.begin_object().field("frame", target).field("frames", n).field("index", f->index);
-        write_observables_json(jw, *f);
-        jw.end_object();
-    } else {
-        os << "frame " << target << "/" << n - 1 << " (index " << f->index << ", " << f->protocol
-           << ", step " << f->step << "): strain = " << num(f->obs.gamma - f->strain_origin)
-           << " (box gamma = " << num(f->obs.gamma) << "), phi = " << num(f->obs.phi)
-           << ", sigma_xy = " << num(f->obs.sigma_xy) << ", P = " << num(f->obs.pressure)
-           << ", z = " << num(f->obs.z);
-    }
-    print(os.str());
+    Report r;
+    r.add("frame", target).add("frames", n).add("index", f->index);
+    add_observables(r, *f);
+    r.note("last", std::to_string(n - 1));
+    r.text("frame {frame}/{last} (index {index}, {protocol}, step {step}): strain = {strain} (box "
+           "gamma = {gamma}), phi = {phi}, sigma_xy = {sigma_xy}, P = {pressure}, z = {z}");
+    print(r.render(c.flag("json")));
     // `set follow ANALYSIS`: the analysis follows the frame walk, with its default keys.
     if (params_.follow == "d2min" && target == 0)
         print("  (follow d2min: frame 0 has no frame before it)");

@@ -147,34 +147,31 @@ void Session::cmd_sweep(const Command& c) {
             job.stopped = job.ctx.control && job.ctx.control->stop_requested();
             if (!so.root()) return;  // rank 0 reports for everyone
             if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0;
-            if (c.flag("json")) {
-                JsonWriter w(job.report);
-                w.begin_object().field("command", "sweep").field("replicas", static_cast<long>(total));
-                w.field("stopped", job.stopped).key("points").begin_array();
-                for (const Aggregate& a : agg) {
-                    w.begin_object().field("phimax", a.phi_max).field("dphi", a.dphi);
-                    w.field("count", a.count).field("phi_j0", a.phi_j0).field("phi_j0_err", a.phi_j0_err);
-                    w.field("pressure", a.pressure).field("pressure_err", a.pressure_err);
-                    w.field("g", a.g_hessian).field("g_err", a.g_hessian_err);
-                    w.field("z", a.z).field("z_err", a.z_err);
-                    w.field("yield_stress", a.yield_stress).field("yield_stress_err", a.yield_stress_err);
-                    w.end_object();
-                }
-                w.end_array().end_object();
-                job.report << "\n";
-            } else {
-                job.report << "sweep: " << total << " replicas\n"
-                           << "  phimax     dphi       count  phi_J0              P                   G\n";
-                for (const Aggregate& a : agg) {
-                    char buf[200];
-                    std::snprintf(buf, sizeof buf,
-                                  "  %-10.5g %-10.3g %-6d %.6f+-%.1e  %.4e+-%.1e  %.4e+-%.1e\n",
-                                  a.phi_max, a.dphi, a.count, a.phi_j0, a.phi_j0_err, a.pressure,
-                                  a.pressure_err, a.g_hessian, a.g_hessian_err);
-                    job.report << buf;
-                }
-                if (!out_dir.empty()) job.report << "  tables in " << out_dir << "/\n";
+            Report t;
+            t.add("command", "sweep").add("replicas", static_cast<long>(total));
+            t.add("stopped", job.stopped);
+            t.text("sweep: {replicas} replicas\n"
+                   "  phimax     dphi       count  phi_J0              P                   G\n");
+            std::vector<Report> points;
+            for (const Aggregate& a : agg) {
+                Report q;
+                q.add("phimax", a.phi_max).add("dphi", a.dphi);
+                q.add("count", a.count).add("phi_j0", a.phi_j0).add("phi_j0_err", a.phi_j0_err);
+                q.add("pressure", a.pressure).add("pressure_err", a.pressure_err);
+                q.add("g", a.g_hessian).add("g_err", a.g_hessian_err);
+                q.add("z", a.z).add("z_err", a.z_err);
+                q.add("yield_stress", a.yield_stress).add("yield_stress_err", a.yield_stress_err);
+                points.push_back(std::move(q));
+                char buf[200];
+                std::snprintf(buf, sizeof buf,
+                              "  %-10.5g %-10.3g %-6d %.6f+-%.1e  %.4e+-%.1e  %.4e+-%.1e\n",
+                              a.phi_max, a.dphi, a.count, a.phi_j0, a.phi_j0_err, a.pressure,
+                              a.pressure_err, a.g_hessian, a.g_hessian_err);
+                t.text(buf);
             }
+            t.add("points", points);
+            if (!out_dir.empty()) t.note("out", out_dir).text("  tables in {out}/\n");
+            put_report(job.report, t, c.flag("json"));
             for (const auto& r : results)
                 if (!r.failure.empty())
                     job.report << "sweep: replica " << r.replica << ": " << r.failure << "\n";
