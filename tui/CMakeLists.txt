@@ -20,7 +20,8 @@ string(APPEND demo_header "};\n}  // namespace jam::tui\n")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/tui_demo_scripts.hpp
      CONTENT "${demo_header}" @ONLY)
 
-file(GLOB JAM_TUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB JAM_TUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 list(REMOVE_ITEM JAM_TUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(jam_tui STATIC ${JAM_TUI_SOURCES})
 target_include_directories(jam_tui PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CURSES_INCLUDE_DIRS}

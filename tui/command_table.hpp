@@ -1,6 +1,8 @@
 // The one table of console commands. Help, tab completion, validation, value checks, execution
 // and docs/console.md all come from it, so a key documented is a key accepted and vice versa,
-// and a command is one entry: its keys, its checks and its executor.
+// and a command is one entry: its keys, its checks and its executor. The entries live in the
+// files of their groups (tui/commands/*.cpp), beside their executors; tui/commands/registry.cpp
+// lists them in order.
 #pragma once
 
 #include <limits>
@@ -9,15 +11,15 @@
 
 namespace jam::tui {
 
-class Session;
+class CommandContext;
 class Interpreter;
 struct Command;
 struct Value;
 struct SourceLocation;
 struct SessionParams;
 
-// Runs a command of the session (state, protocols, files, job control).
-using SessionExecutor = void (Session::*)(const Command&);
+// Runs a command against the console's state, jobs and outputs (tui/commands/context.hpp).
+using CommandExecutor = void (*)(CommandContext&, const Command&);
 // Runs a command of the language (variables, include, help, ...); the interpreter's own.
 using BuiltinExecutor = void (Interpreter::*)(const Command&, const SourceLocation&);
 // Value checks that need no state: appends every problem (without the command name) to
@@ -64,14 +66,25 @@ struct CommandSpec {
     std::string example;               // one example line
 
     // Execution. The interpreter runs `builtin` if there is one, else hands the command to
-    // Session::execute, which runs `run`. A builtin may hand on to `run` itself (show: `show
-    // vars` is the interpreter's, the rest the session's; quit: the session stops its job, the
-    // interpreter stops reading).
-    SessionExecutor run = nullptr;
+    // Session::execute, which runs `run`. A builtin may hand on to `run` itself (quit: the
+    // session stops its job, the interpreter stops reading).
+    CommandExecutor run = nullptr;
     BuiltinExecutor builtin = nullptr;
     bool while_busy = false;           // runs while a job runs (job control, show, status)
     CommandCheck check = nullptr;      // value checks, nullptr: none beyond the keys' ranges
     std::vector<std::string> results;  // script variables it defines (${phi_j0}, ...)
+    // Forms chosen by the first argument's word, each with its own executor (show state|params|
+    // ...); an absent argument is its default word. Empty: `run` / `builtin` above.
+    struct Form {
+        std::string word;
+        CommandExecutor run = nullptr;
+        BuiltinExecutor builtin = nullptr;
+    };
+    std::vector<Form> forms;
+
+    // The executors for `c`: its form's, or the entry's own.
+    CommandExecutor executor(const Command& c) const;
+    BuiltinExecutor builtin_executor(const Command& c) const;
 
     std::string first_word() const;
     std::string sub_word() const;      // "" for one-word commands
@@ -79,11 +92,12 @@ struct CommandSpec {
     std::string usage() const;         // "shear to=GAMMA [dgamma=X] ... [--json]"
 };
 
-// Every command, in the order help lists them.
+// Every command, in the order help lists them (tui/commands/registry.cpp).
 const std::vector<CommandSpec>& command_table();
 
 // A session parameter (`set NAME VALUE`, `show params`): the same spec as a key, with how it is
-// stored in and read back from SessionParams (tui/session.hpp).
+// stored in and read back from SessionParams (tui/session.hpp). The table is
+// tui/commands/parameters.cpp.
 struct ParameterSpec : ValueSpec {
     void (*assign)(SessionParams&, const Value&) = nullptr;
     std::string (*show)(const SessionParams&) = nullptr;
@@ -103,13 +117,6 @@ struct ParameterSpec : ValueSpec {
     void set_number(SessionParams& s, double v) const;  // InputError for an unknown code
 };
 const std::vector<ParameterSpec>& parameter_table();
-
-// Builds both tables (commands.cpp). Session and Interpreter befriend it: an entry names their
-// private executors, which nothing else calls.
-struct CommandTableBuilder {
-    static std::vector<CommandSpec> commands();
-    static std::vector<ParameterSpec> parameters();
-};
 
 // Names of the script variables that commands define (every entry's `results`, once each).
 const std::vector<std::string>& result_variable_names();

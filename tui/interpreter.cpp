@@ -116,9 +116,9 @@ void Interpreter::run_statement(const Statement& st, const SourceLocation& where
     const Command& c = st.command;
     script_log_ += c.text + "\n";
     session_.set_script_text(script_log_);
-    if (c.spec->builtin) {
+    if (const BuiltinExecutor builtin = c.spec->builtin_executor(c)) {
         throw_if_problems(static_problems(c), c.name);
-        (this->*c.spec->builtin)(c, where);
+        (this->*builtin)(c, where);
         return;
     }
     session_.execute(c);  // runs the checks, then the session's executor
@@ -146,8 +146,7 @@ void Interpreter::run_help(const Command& c, const SourceLocation&) {
     session_.print(help_text(c.args.empty() ? "" : c.args[0].text));
 }
 
-void Interpreter::run_show(const Command& c, const SourceLocation&) {
-    if (c.args.empty() || c.args[0].text != "vars") return session_.execute(c);
+void Interpreter::run_show_vars(const Command&, const SourceLocation&) {
     std::ostringstream os;
     for (const auto& [k, v] : visible_variables()) os << "  " << k << " = " << v << "\n";
     if (vars_.empty() && session_.results().empty()) os << "  (no variables)\n";

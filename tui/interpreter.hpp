@@ -56,21 +56,21 @@ public:
     std::function<void()> on_dashboard;
     Session& session() { return session_; }
 
-private:
-    friend struct CommandTableBuilder;  // the command table names the builtins below
-
-    void run_statement(const Statement& st, const SourceLocation& where);
-    // Builtins: the executors of the language's commands (CommandSpec::builtin).
+    // Builtins: the executors of the language's commands (CommandSpec::builtin; their entries
+    // are tui/commands/language.cpp).
     void run_set_var(const Command& c, const SourceLocation& where);
     static void check_set_var(const Command& c, std::vector<std::string>& p);
     void run_echo(const Command& c, const SourceLocation& where);
     void run_help(const Command& c, const SourceLocation& where);
-    void run_show(const Command& c, const SourceLocation& where);  // vars; the rest: session
+    void run_show_vars(const Command& c, const SourceLocation& where);  // `show vars`
     void run_include(const Command& c, const SourceLocation& where);
     void run_check(const Command& c, const SourceLocation& where);
     void run_demo(const Command& c, const SourceLocation& where);
     void run_dashboard(const Command& c, const SourceLocation& where);
     void run_quit(const Command& c, const SourceLocation& where);
+
+private:
+    void run_statement(const Statement& st, const SourceLocation& where);
     void check_lines(const std::string& text, const std::string& name, Variables& vars,
                      std::vector<std::string>& out, int depth);
     Variables visible_variables() const;  // vars_ + the session's results

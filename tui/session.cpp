@@ -1,4 +1,5 @@
-// Session core: dispatch, printing, the worker hand-off and the live sink.
+// Session core: dispatch, printing, the worker hand-off, the live sink, and the state as the
+// commands' context sees it.
 #include "tui/session.hpp"
 
 #include <algorithm>
@@ -7,7 +8,9 @@
 #include <thread>
 
 #include "engine/measure.hpp"
+#include "tui/command_table.hpp"
 #include "tui/outputs.hpp"
+#include "tui/report.hpp"
 #include "tui/session_internal.hpp"
 
 namespace jam::tui {
@@ -126,7 +129,7 @@ void Session::require_idle(const std::string& what) const {
                          "' (use wait, pause, resume or stop)");
 }
 
-Configuration& Session::require_config(const std::string& what) {
+const Configuration& Session::require_config(const std::string& what) {
     if (!config_)
         throw InputError(what + ": no configuration yet (start with `packing random` or `load`)");
     return *config_;
@@ -135,17 +138,6 @@ Configuration& Session::require_config(const std::string& what) {
 bool Session::has_configuration() const {
     std::lock_guard lock(state_mutex_);
     return config_.has_value();
-}
-
-void Session::set_config(Configuration c, const std::string& protocol) {
-    std::lock_guard lock(state_mutex_);
-    strain_origin_ = c.box.strain();
-    last_step_ = 0;
-    last_protocol_ = "state";
-    config_ = std::move(c);
-    current_.reset();
-    last_iterations_ = 0;
-    last_stop_reason_ = protocol;
 }
 
 FramePtr Session::current_frame() {
@@ -172,6 +164,8 @@ FramePtr Session::live_frame() {
     return current_frame();  // idle: the committed state, measured when it changed
 }
 
+FramePtr Session::job_frame() { return worker_.running() ? live_->latest() : nullptr; }
+
 FramePtr Session::position_frame() const {
     std::lock_guard lock(state_mutex_);
     if (!frames_ || frame_pos_ < 0 || frame_pos_ >= frames_->count()) return nullptr;
@@ -192,68 +186,18 @@ std::map<std::string, std::string> Session::results() const {
     return results_;
 }
 
-void Session::set_result(const std::string& key, double v) {
-    std::lock_guard lock(state_mutex_);
-    results_[key] = format_number(v);
-}
-
-void Session::check_writable(const std::string& path, bool force, const std::string& what) const {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::is_directory(path, ec))  // --force could not replace it either
-        throw InputError(what + ": '" + path + "' is a directory; give a file name");
-    if (fs::exists(path, ec) && !force && !params_.overwrite)
-        throw InputError(what + ": '" + path +
-                         "' exists (add --force, or `set overwrite on`, to replace it)");
-    const fs::path dir = fs::path(path).parent_path();
-    if (!dir.empty() && !fs::is_directory(dir, ec))
-        throw InputError(what + ": " +
-                         (fs::exists(dir, ec) ? "'" + dir.string() + "' is a file, not a directory"
-                                              : "directory '" + dir.string() + "' does not exist"));
-}
-
 void Session::execute(const Command& c) {
     JAM_ASSERT(c.spec != nullptr, "Session::execute: a Command comes from parse_statement");
     const CommandSpec& spec = *c.spec;
-    if (spec.run == nullptr) throw InputError(c.name + ": not available in this context");
+    const CommandExecutor executor = spec.executor(c);
+    if (executor == nullptr) throw InputError(c.name + ": not available in this context");
     if (spec.check) {
         std::vector<std::string> problems;
         spec.check(c, problems);
         throw_if_problems(problems, c.name);
     }
     if (!spec.while_busy) require_idle(c.name);
-    (this->*spec.run)(c);
-}
-
-// ---- job control (works while busy) ----
-
-bool Session::job_running(const Command& c) {
-    if (!worker_.running()) print(c.name + ": nothing is running");
-    return worker_.running();
-}
-
-void Session::cmd_pause(const Command& c) {
-    if (!job_running(c)) return;
-    worker_.control().pause();
-    print("paused");
-}
-
-void Session::cmd_resume(const Command& c) {
-    if (!job_running(c)) return;
-    worker_.control().resume();
-    print("resumed");
-}
-
-void Session::cmd_stop(const Command& c) {
-    if (!job_running(c)) return;
-    worker_.control().request_stop();
-    print("stopping");
-}
-
-void Session::cmd_wait(const Command&) { wait(); }
-
-void Session::cmd_quit(const Command&) {
-    if (worker_.running()) worker_.control().request_stop();
+    executor(*this, c);
 }
 
 // ---- jobs ----
@@ -285,7 +229,7 @@ void Session::launch(const Command& c, std::function<void(Job&)> body, bool need
                 JAM_ASSERT(std::find(spec->results.begin(), spec->results.end(), k) !=
                                spec->results.end(),
                            "a result variable must be declared in its command's .results "
-                           "(tui/commands.cpp)");
+                           "(tui/commands/)");
         } catch (const std::exception& e) {
             live_->take_frames();
             {
@@ -314,6 +258,13 @@ void Session::commit(Job& job) {
         if (!job.history.empty()) {
             history_.resize(std::min(history_.size(), live_->history_start()));
             history_.insert(history_.end(), job.history.begin(), job.history.end());
+        }
+        if (job.new_story) {  // a new packing
+            history_.clear();
+            phi_j0_.reset();
+            at_phi_j0_.reset();
+            frames_.reset();
+            frame_pos_ = -1;
         }
         if (job.at_phi_j0) at_phi_j0_ = job.at_phi_j0;
         if (job.phi_j0) phi_j0_ = job.phi_j0;
@@ -391,6 +342,125 @@ void Session::wait() {
         }
     }
     wait_foreground();
+}
+
+// ---- the context of the commands ----
+
+void Session::set_param(const ParameterSpec& p, const Value& v) {
+    p.assign(params_, v);
+    explicit_params_.insert(p.name);
+    if (p.energy_model) {
+        std::lock_guard lock(state_mutex_);
+        current_.reset();  // the energy model changed: re-measure
+    }
+}
+
+bool Session::set_explicitly(const std::string& name) const {
+    return explicit_params_.count(name) != 0;
+}
+
+void Session::adopt_params(const SessionParams& p) {
+    params_ = p;
+    std::lock_guard lock(state_mutex_);
+    current_.reset();
+}
+
+std::optional<PhiJ0> Session::phi_j0() const {
+    std::lock_guard lock(state_mutex_);
+    if (!phi_j0_) return std::nullopt;
+    return PhiJ0{*phi_j0_, at_phi_j0_};
+}
+
+void Session::replace_state(NewState s) {
+    std::lock_guard lock(state_mutex_);
+    const FramePtr& f = s.frame;
+    config_ = std::move(s.config);
+    current_ = f;
+    // A frame read back reports what the session that wrote it reported.
+    strain_origin_ = f ? f->strain_origin : config_->box.strain();
+    last_step_ = f ? f->step : 0;
+    last_protocol_ = f ? f->protocol : "state";
+    last_iterations_ = f ? f->obs.iterations : 0;
+    last_stop_reason_ = f ? f->obs.stop_reason : s.stop_reason;
+    history_ = std::move(s.history);
+    phi_j0_.reset();
+    at_phi_j0_.reset();
+    if (s.phi_j0) {
+        phi_j0_ = s.phi_j0->phi_j0;
+        at_phi_j0_ = s.phi_j0->state;
+    }
+    if (s.frames) {
+        frames_ = std::move(s.frames);
+        frame_pos_ = s.position;
+        // Continue frame numbering after the loaded frame so a later dump stays monotone.
+        if (f) frame_counter_ = std::max(frame_counter_, f->index + 1);
+    }
+}
+
+void Session::continue_from(const Configuration& c, std::optional<long> frame_counter) {
+    std::lock_guard lock(state_mutex_);
+    config_ = c;
+    current_.reset();
+    if (frame_counter) frame_counter_ = *frame_counter;
+}
+
+long Session::take_frame_index() {
+    std::lock_guard lock(state_mutex_);
+    return frame_counter_++;
+}
+
+RunInfo Session::run_info() const {
+    std::lock_guard lock(state_mutex_);
+    RunInfo r;
+    if (frames_) {
+        r.source = frames_->describe();
+        r.frames = frames_->count();
+    }
+    r.position = frame_pos_;
+    return r;
+}
+
+FramePtr Session::run_frame(long i) const {
+    std::lock_guard lock(state_mutex_);
+    if (!frames_) throw InputError("no run loaded (load a run file, or run shear/train first)");
+    return frames_->get(i);
+}
+
+FramePtr Session::go_to_frame(long i) {
+    std::lock_guard lock(state_mutex_);
+    JAM_ASSERT(frames_ != nullptr, "go_to_frame: check run_info() first");
+    FramePtr f = frames_->get(i);
+    frame_pos_ = i;
+    config_ = f->config;
+    current_ = f;
+    strain_origin_ = f->strain_origin;
+    last_step_ = f->step;
+    last_protocol_ = f->protocol;
+    last_iterations_ = f->obs.iterations;
+    last_stop_reason_ = f->obs.stop_reason;
+    return f;
+}
+
+Renderer& Session::renderer() {
+    if (!renderer_) renderer_ = make_renderer();
+    return *renderer_;
+}
+
+Metadata Session::metadata() const {
+    Metadata m;
+    m.script = script_text_;
+    // The physics settings (ParameterSpec::physics): numbers as numbers, words as words.
+    for (const ParameterSpec& p : parameter_table()) {
+        if (!p.physics()) continue;
+        if (p.codes.empty())
+            m.numbers[p.name] = p.number(params_);
+        else
+            m.texts[p.name] = p.show(params_);
+    }
+    m.texts["program"] = "jamscope " JAM_VERSION;
+    std::lock_guard lock(state_mutex_);
+    if (phi_j0_) m.numbers["phi_j0"] = *phi_j0_;
+    return m;
 }
 
 }  // namespace jam::tui

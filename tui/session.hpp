@@ -1,6 +1,7 @@
 // Session: the state the console works on (current configuration, parameters, the loaded or
-// last run for frame navigation, open outputs) and the executors of every command that is not
-// part of the language itself (interpreter.hpp handles variables, include, help, demo).
+// last run for frame navigation, open outputs) and the job runner. It is the context every
+// command runs against (tui/commands/context.hpp); the commands themselves live in
+// tui/commands/, the language's in interpreter.hpp.
 //
 // Threads: long commands run on the Worker with a private copy of the configuration, which is
 // committed back when they end (also when stopped). Reports and job messages go through
@@ -27,12 +28,9 @@
 #include "engine/frame.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "tui/command.hpp"
+#include "tui/commands/context.hpp"
 #include "tui/history.hpp"
 #include "tui/worker.hpp"
-
-namespace jam::io {
-struct Checkpoint;
-}
 
 namespace jam::tui {
 
@@ -52,11 +50,11 @@ class LiveSink;
 class Outputs;
 class Renderer;
 
-class Session {
+class Session : public CommandContext {
 public:
     // out: reports; err: progress lines and warnings.
     Session(std::ostream& out, std::ostream& err);
-    ~Session();
+    ~Session() override;
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
 
@@ -81,10 +79,10 @@ public:
     // Redirects print() (the dashboard's log pane); empty: back to `out`.
     void set_printer(std::function<void(const std::string&)> f);
 
-    bool busy() const { return worker_.running(); }
-    void wait();  // waits for the job; rethrows its error
-    RunControl& control() { return worker_.control(); }
-    ProgressInfo progress() const { return worker_.progress(); }
+    bool busy() const override { return worker_.running(); }
+    void wait() override;  // waits for the job; rethrows its error
+    RunControl& control() override { return worker_.control(); }
+    ProgressInfo progress() const override { return worker_.progress(); }
     // True if the last job ended because of a stop request (stop, Ctrl-C).
     bool last_job_stopped() const { return last_stopped_; }
     // Closes open outputs (movie, run file) so they are valid files. Idempotent.
@@ -97,91 +95,47 @@ public:
     // The frame that `frame` navigation is at (the last run's or the loaded run file's), or
     // null; the dashboard shows it when it is the current state (it names run, step, strain).
     FramePtr position_frame() const;
-    std::vector<HistoryPoint> history() const;
+    std::vector<HistoryPoint> history() const override;
     bool has_configuration() const;
     // Values that scripts can use as ${name}: phi_j0, g, yield_stress, ... (after commands).
     std::map<std::string, std::string> results() const;
     void set_script_text(std::string s) { script_text_ = std::move(s); }
-    const SessionParams& params() const { return params_; }
+    const SessionParams& params() const override { return params_; }
 
     // Writes text (a complete line or more) to the output, from any thread.
-    void print(const std::string& text);
+    void print(const std::string& text) override;
 
-    struct Job;  // a running command's private state (session_internal.hpp)
+    // ---- the context of the commands (tui/commands/context.hpp) ----
+    void set_param(const ParameterSpec& p, const Value& v) override;
+    bool set_explicitly(const std::string& name) const override;
+    void adopt_params(const SessionParams& p) override;
+    // The current state measured (contacts, observables), recomputed after a change.
+    FramePtr current_frame() override;
+    FramePtr job_frame() override;
+    const Configuration& require_config(const std::string& what) override;
+    std::optional<PhiJ0> phi_j0() const override;
+    void replace_state(NewState s) override;
+    void continue_from(const Configuration& c, std::optional<long> frame_counter) override;
+    long take_frame_index() override;
+    RunInfo run_info() const override;
+    const FrameSource* run_frames() const override { return frames_.get(); }
+    FramePtr run_frame(long i) const override;
+    FramePtr go_to_frame(long i) override;
+    // Runs `body` on the worker with a copy of the configuration (committed at the end).
+    void launch(const Command& c, std::function<void(Job&)> body,
+                bool needs_config = true) override;
+    Outputs& outputs() override { return *outputs_; }
+    Renderer& renderer() override;
+    Metadata metadata() const override;
 
 private:
     friend class LiveSink;
 
-    // The command table (commands.cpp) names the executors and checks below.
-    friend struct CommandTableBuilder;
-
-    // Executors, one per command table entry (session_state.cpp, session_run.cpp,
-    // session_files.cpp, session_analysis.cpp, session_sweep.cpp; job control here).
-    void cmd_pause(const Command& c);
-    void cmd_resume(const Command& c);
-    void cmd_stop(const Command& c);
-    void cmd_wait(const Command& c);
-    void cmd_quit(const Command& c);
-    void cmd_packing(const Command& c);
-    void cmd_show(const Command& c);
-    void cmd_inspect(const Command& c);
-    void cmd_set_param(const Command& c);
-    void cmd_status(const Command& c);
-    void cmd_frame(const Command& c);
-    void cmd_analyze(const Command& c);  // analyze rigidity|d2min|forces (session_analysis.cpp)
-    void cmd_minimize(const Command& c);
-    void cmd_set_phi(const Command& c);
-    void cmd_train(const Command& c) { train_or_jam(c, false); }
-    void cmd_jam(const Command& c) { train_or_jam(c, true); }
-    void cmd_prepare(const Command& c);
-    void cmd_shear(const Command& c);
-    void cmd_phij(const Command& c);
-    void cmd_modulus(const Command& c);
-    void cmd_sweep(const Command& c);
-    void cmd_load(const Command& c);
-    void cmd_save(const Command& c) { save_or_export(c, false); }
-    void cmd_export(const Command& c) { save_or_export(c, true); }
-    void cmd_dump(const Command& c);
-    void cmd_record(const Command& c);
-    void cmd_render(const Command& c);
-    void cmd_plot(const Command& c);
-
-    // Value checks (CommandCheck), beside their executors.
-    static void check_shear(const Command& c, std::vector<std::string>& p);
-    static void check_inspect_contact(const Command& c, std::vector<std::string>& p);
-    static void check_render_file(const Command& c, std::vector<std::string>& p);
-    static void check_plot_file(const Command& c, std::vector<std::string>& p);
-    static void check_movie_file(const Command& c, std::vector<std::string>& p);    // record
-    static void check_run_file(const Command& c, std::vector<std::string>& p);      // dump
-    static void check_file_format(const Command& c, std::vector<std::string>& p);   // load, save
-
-    bool job_running(const Command& c);  // else prints "NAME: nothing is running"
-    void train_or_jam(const Command& c, bool jam_only);
-    void save_or_export(const Command& c, bool export_form);
-    void shear_continue(const Command& c);
-    // `train|shear continue=FILE`: the checkpoint, after refusing the keys that come from it
-    // and checking it is one of `protocol`; then the state, frame counter and run file it
-    // recorded are restored.
-    io::Checkpoint read_continue_checkpoint(const Command& c, const std::string& protocol,
-                                            const std::string& run_kind,
-                                            std::initializer_list<const char*> from_file);
-    void restore_checkpoint(const io::Checkpoint& ck, const std::string& protocol);
-    void run_shear(const Command& c, const ShearParams& p, bool cyclic);
-
-    // Runs `body` on the worker with a copy of the configuration (committed at the end).
-    void launch(const Command& c, std::function<void(Job&)> body, bool needs_config = true);
     void wait_foreground();
     // The live line of a foreground job: its progress (when on) and what is being typed.
     std::string foreground_line(const std::string& typed) const;
     void commit(Job& job);
     void require_idle(const std::string& what) const;
-    Configuration& require_config(const std::string& what);
-    // The current state measured (contacts, observables), recomputed after a change.
-    FramePtr current_frame();
-    void set_config(Configuration c, const std::string& protocol);
-    void set_result(const std::string& key, double v);
-    void check_writable(const std::string& path, bool force, const std::string& what) const;
-    struct Metadata metadata() const;
 
     std::ostream& out_;
     std::ostream& err_;

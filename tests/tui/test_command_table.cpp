@@ -19,7 +19,20 @@ namespace {
 
 TEST(CommandTable, EveryCommandHasOneExecutor) {
     for (const CommandSpec& c : command_table()) {
-        EXPECT_TRUE(c.run != nullptr || c.builtin != nullptr) << c.name << ": no executor";
+        EXPECT_TRUE(c.run != nullptr || c.builtin != nullptr || !c.forms.empty())
+            << c.name << ": no executor";
+        // A command with forms (show state|params|...) has one per word of its first argument,
+        // each with one executor, and none of its own.
+        if (!c.forms.empty()) {
+            EXPECT_TRUE(c.run == nullptr && c.builtin == nullptr) << c.name;
+            ASSERT_FALSE(c.args.empty()) << c.name;
+            ASSERT_EQ(c.forms.size(), c.args[0].choices.size()) << c.name;
+            for (size_t k = 0; k < c.forms.size(); ++k) {
+                EXPECT_EQ(c.forms[k].word, c.args[0].choices[k]) << c.name;
+                EXPECT_TRUE((c.forms[k].run != nullptr) != (c.forms[k].builtin != nullptr))
+                    << c.name << " " << c.forms[k].word;
+            }
+        }
         // A session command is long-running or not; a builtin that runs on the worker would
         // bypass the job machinery.
         if (c.long_running) {

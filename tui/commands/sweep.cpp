@@ -9,12 +9,21 @@
 #include "engine/protocols/ensemble.hpp"
 #include "mpi/distributed_sweep.hpp"
 #include "mpi/sweep_progress.hpp"
-#include "tui/session_internal.hpp"
+#include "tui/commands/common.hpp"
+#include "tui/commands/keys.hpp"
+#include "tui/session.hpp"
 #if JAM_TUI_HAVE_IO
 #include "storage/checkpoint.hpp"
 #endif
 
 namespace jam::tui {
+
+using namespace keys;
+
+// Table entries use designated initialisers that leave most members at their in-class
+// defaults on purpose; GCC's -Wextra would flag every entry.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+using T = ValueType;
 
 namespace {
 
@@ -30,16 +39,17 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
     return out;
 }
 
-
 }  // namespace
 
-void Session::cmd_sweep(const Command& c) {
+namespace {
+
+void run_sweep(CommandContext& ctx, const Command& c) {
     SweepParams p;
     p.packing.n = static_cast<int>(c.integer("n"));
     p.packing.seed = static_cast<std::uint64_t>(c.integer("seed"));
-    p.fire = params_.fire;
-    p.newton = params_.newton;
-    p.model = params_.model;  // the session's whole pair model, as the single commands use it
+    p.fire = ctx.params().fire;
+    p.newton = ctx.params().newton;
+    p.model = ctx.params().model;  // the session's whole pair model, as the single commands use it
     p.phi_maxes = parse_list(c.str("phimax"), "phimax");
     p.dphis = parse_list(c.str("dphi"), "dphi");
     p.seeds = static_cast<int>(c.integer("seeds"));
@@ -99,9 +109,9 @@ void Session::cmd_sweep(const Command& c) {
                                    sweep_replicas(p));
     int threads = static_cast<int>(c.integer("threads"));
     if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    launch(
+    ctx.launch(
         c,
-        [this, c, sp = p, threads, out_dir](Job& job) mutable {
+        [c, sp = p, threads, out_dir](Job& job) mutable {
             const size_t total = sweep_replicas(sp).size();
             size_t done = 0;
             // The progress fraction counts finished stages (training, each state, ...) of the
@@ -175,9 +185,51 @@ void Session::cmd_sweep(const Command& c) {
             for (const auto& r : results)
                 if (!r.failure.empty())
                     job.report << "sweep: replica " << r.replica << ": " << r.failure << "\n";
-            (void)this;
         },
         /*needs_config=*/false);
+}
+
+}  // namespace
+
+CommandSpec sweep_command() {
+    return {.name = "sweep",
+            .summary =
+                "ensemble: seeds x phimax x dphi: train, prepare, moduli, shear; mean +- error",
+            .keys = {integer("seeds", "4", "replicas (seeds) per point", 1, 100000),
+                     integer("seed", "1", "base seed (replica seeds derive from it)", 0, 9.0e18),
+                     integer("first_seed", "0", "first seed index (split a sweep across runs)",
+                             0, 1e9),
+                     integer("n", "256", "disks per replica", 2, 1e7),
+                     word("phimax", T::String, "1.2", "comma-separated phi_MAX values"),
+                     word("dphi", T::String, "1e-3", "comma-separated phi - phi_J0 values"),
+                     word("moduli", T::Bool, "on", "G and K from the Hessian at each state"),
+                     num("to", "0", "AQS shear of each state to this strain (0: no shear)", 0),
+                     pos("dgamma", "", "sweep shear: constant step (default: paper schedule)"),
+                     integer("threads", "0", "worker threads (0: all cores)", 0, 1024),
+                     word("phij", T::String, "",
+                          "phi_J(gamma) at these comma-separated strains (Fig. 5a)"),
+                     pos("phij_phi", "0.843", "the state phi_J(gamma) starts from"),
+                     pos("np", "",
+                         "shear at constant pressure P0 (to strain `to`) instead of volume "
+                         "(Fig. 5b)"),
+                     word("out", T::Path, "",
+                          "directory for aggregate.csv, replicas.csv, shear.csv, phij.csv, ..."),
+                     word("states", T::Bool, "off",
+                          "save each replica's phi_J0 state to OUT/states/phimax-X_seed-K.ckpt "
+                          "(`load` it, then `prepare`)"),
+                     word("trained", T::Path, "",
+                          "start each replica from the phi_J0 state of its seed and phimax in "
+                          "this directory (another sweep's OUT/states or OUT/progress) instead "
+                          "of training it again; every file is checked first"),
+                     word("resume", T::Bool, "off",
+                          "continue a sweep cut short in OUT with the same parameters: finished "
+                          "replicas are read back, the others go on after their last finished "
+                          "stage (each replica's progress is kept in OUT/progress)")},
+            .flags = {json_flag()},
+            .long_running = true,
+            .example = "sweep seeds=8 phimax=0.8415,1.2 dphi=1e-3,1e-2 n=256 out=sweep1",
+            .run = &run_sweep,
+            .results = {"phi_j0"}};
 }
 
 }  // namespace jam::tui

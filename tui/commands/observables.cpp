@@ -1,7 +1,8 @@
-// The observables report (`show`), shared by other reports (`frame`).
+// The observables of a frame as report values and rows: `show`, and `frame` after a move.
 #include <type_traits>
 
-#include "tui/session_internal.hpp"
+#include "engine/observables.hpp"
+#include "tui/commands/common.hpp"
 
 namespace jam::tui {
 

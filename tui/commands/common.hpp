@@ -1,0 +1,35 @@
+// Pieces several command groups share: the observables report of a frame, a job's report, the
+// status report, and the short number format of text reports.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "engine/errors.hpp"
+#include "engine/frame.hpp"
+#include "tui/command.hpp"
+#include "tui/commands/context.hpp"
+#include "tui/report.hpp"
+
+namespace jam::tui {
+
+inline std::string num(double v) { return format_number(v); }
+
+// `show`'s values (observables.cpp): every observable, the applied strain (`strain`) beside the
+// box strain (`gamma`); and their text rows.
+void add_observables(Report& r, const Frame& f);
+void observable_rows(Report& r, const Frame& f);
+
+// A job's report: the text, or the JSON object on a line of its own.
+inline void put_report(std::ostream& os, const Report& r, bool json) {
+    os << r.render(json);
+    if (json) os << "\n";
+}
+
+// `status` and `show progress` (jobs.cpp).
+void print_status(CommandContext& ctx, const Command& c);
+
+// The extension of a path, lower case (".png").
+std::string lower_extension(const std::string& path);
+
+}  // namespace jam::tui

@@ -1,0 +1,288 @@
+// AQS shear and the jamming density of a sheared state: shear (the paper's schedule, cyclic,
+// constant pressure; checkpoints and exact continuation), phij (phi_J(gamma) at fixed strain).
+#include "engine/measure.hpp"
+#include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/phi_j_gamma.hpp"
+#include "tui/commands/checkpoints.hpp"
+#include "tui/commands/common.hpp"
+#include "tui/commands/keys.hpp"
+#include "tui/outputs.hpp"
+#include "tui/session.hpp"
+#if JAM_TUI_HAVE_IO
+#include "storage/checkpoint.hpp"
+#endif
+
+namespace jam::tui {
+
+using namespace keys;
+
+// Table entries use designated initialisers that leave most members at their in-class
+// defaults on purpose; GCC's -Wextra would flag every entry.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
+namespace {
+
+#if JAM_TUI_HAVE_IO
+// The shear parameters a checkpoint needs to continue the same run (the schedule fixes every
+// increment, so the step number says where the run is).
+void put_shear_params(const ShearParams& p, io::Checkpoint& ck) {
+    const ShearSchedule& s = p.schedule;
+    ck.numbers["gamma_max"] = s.gamma_max;
+    ck.numbers["dgamma_first"] = s.dgamma_first;
+    ck.numbers["gamma_switch"] = s.gamma_switch;
+    ck.numbers["dgamma_max"] = s.dgamma_max;
+    ck.integers["per_decade"] = s.per_decade;
+    if (s.fixed_dgamma) ck.numbers["fixed_dgamma"] = *s.fixed_dgamma;
+    ck.numbers["amplitude"] = s.amplitude;
+    ck.integers["cycles"] = s.cycles;
+    if (p.pressure) ck.numbers["pressure"] = *p.pressure;
+    ck.integers["frame_every"] = p.frame_every;
+}
+
+// The shear protocol's checkpoint hook. It runs on the worker right after the step's frame went
+// to the sinks, so the open run file's row count matches the checkpointed state.
+std::function<void(const Configuration&, long, long)> checkpoint_writer(
+    ShearParams p, std::string path, Outputs* outputs, const SessionParams& settings) {
+    p.on_checkpoint = nullptr;
+    return [p, path, outputs, settings](const Configuration& conf, long steps, long next_frame) {
+        io::Checkpoint ck;
+        ck.config = conf;
+        ck.protocol = "shear";
+        put_shear_params(p, ck);
+        put_physics_settings(settings, ck);
+        ck.integers["step"] = steps;
+        ck.integers["frame_counter"] = next_frame;
+        stamp_run_position(outputs, ck);
+        io::write_checkpoint(path, ck);
+    };
+}
+
+ShearParams get_shear_params(const io::Checkpoint& ck, const std::string& path) {
+    const CheckpointFields f{ck, "shear continue: checkpoint " + path};
+    ShearParams p;
+    ShearSchedule& s = p.schedule;
+    s.gamma_max = f.number("gamma_max");
+    s.dgamma_first = f.number("dgamma_first");
+    s.gamma_switch = f.number("gamma_switch");
+    s.dgamma_max = f.number("dgamma_max");
+    s.per_decade = static_cast<int>(f.integer("per_decade"));
+    if (ck.numbers.count("fixed_dgamma")) s.fixed_dgamma = f.number("fixed_dgamma");
+    s.amplitude = f.number("amplitude");
+    s.cycles = static_cast<int>(f.integer("cycles"));
+    if (ck.numbers.count("pressure")) p.pressure = f.number("pressure");
+    p.frame_every = static_cast<int>(f.integer("frame_every"));
+    p.start_step = f.integer("step");
+    return p;
+}
+
+#endif
+
+std::vector<ValueSpec> schedule_keys() {
+    return {
+        pos("dgamma", "", "constant strain step (default: the paper's log-spaced schedule)"),
+        pos("dgamma_first", "1e-7", "first strain point of the log schedule (paper: 1e-7, 1e-9)"),
+        pos("gamma_switch", "1e-3", "end of the log-spaced part"),
+        pos("dgamma_max", "1e-3", "constant step after gamma_switch"),
+        integer("per_decade", "10", "log-spaced strain points per decade", 1, 1000),
+        pos("amplitude", "", "cyclic shear: strain amplitude (0 -> +A -> -A -> 0)"),
+        integer("cycles", "1", "cyclic shear: number of cycles", 1, 1e6),
+        pos("pressure", "", "constant-pressure AQS at P0 (box area relaxed)"),
+        integer("frame_every", "1", "emit a frame every k steps (observables every step)", 1),
+    };
+}
+
+void run_shear(CommandContext& ctx, const Command& c, const ShearParams& p, bool cyclic);
+void shear_continue(CommandContext& ctx, const Command& c);
+
+bool is_cyclic(const Command& c) {
+    return c.flag("cyclic") || (!c.args.empty() && c.args[0].text == "cyclic");
+}
+void check_shear(const Command& c, std::vector<std::string>& p) {
+    if (c.has("continue")) return;  // a continued run takes all from its checkpoint
+    const bool cyclic = is_cyclic(c);
+    if (cyclic && !c.has("amplitude")) p.push_back("cyclic shear needs amplitude=A");
+    if (cyclic && c.has("to")) p.push_back("cyclic: `to` does not apply (use cycles=)");
+    if (!cyclic && !c.has("to"))
+        p.push_back("needs to=STRAIN (the applied strain of the run), or `cyclic amplitude=A`");
+    if (!cyclic && c.has("amplitude")) p.push_back("amplitude= needs the word cyclic");
+}
+
+void run_shear_command(CommandContext& ctx, const Command& c) {
+    if (c.has("continue")) return shear_continue(ctx, c);
+    ShearParams p;
+    const bool cyclic = is_cyclic(c);
+    auto& s = p.schedule;
+    if (c.has("dgamma")) s.fixed_dgamma = c.number("dgamma");
+    s.dgamma_first = c.number("dgamma_first");
+    s.gamma_switch = c.number("gamma_switch");
+    s.dgamma_max = c.number("dgamma_max");
+    s.per_decade = static_cast<int>(c.integer("per_decade"));
+    if (cyclic) {  // check_shear: amplitude given, to not
+        s.amplitude = c.number("amplitude");
+        s.cycles = static_cast<int>(c.integer("cycles"));
+    } else {  // check_shear: to given, amplitude not
+        s.gamma_max = c.number("to");
+    }
+    if (c.has("pressure")) p.pressure = c.number("pressure");
+    p.frame_every = static_cast<int>(c.integer("frame_every"));
+    throw_if_problems(p.problems(), c.name);
+    const std::string ckpt_path = c.has("checkpoint") ? c.str("checkpoint") : "";
+    if (!ckpt_path.empty()) {
+#if JAM_TUI_HAVE_IO
+        p.checkpoint_every = c.integer("checkpoint_every");
+        p.on_checkpoint = checkpoint_writer(p, ckpt_path, &ctx.outputs(), ctx.params());
+#else
+        throw InputError("shear: checkpoint= needs the storage library (built without HDF5)");
+#endif
+    }
+    run_shear(ctx, c, p, cyclic);
+}
+
+void shear_continue(CommandContext& ctx, const Command& c) {
+#if JAM_TUI_HAVE_IO
+    const std::string path = c.str("continue");
+    const io::Checkpoint ck = read_continue_checkpoint(ctx, c, "shear", "a shear run",
+                                                       {"to", "dgamma", "amplitude", "pressure"});
+    ShearParams p = get_shear_params(ck, path);
+    throw_if_problems(p.problems(), "shear continue (" + path + ")");
+    restore_checkpoint(ctx, ck, "shear");
+    if (c.has("checkpoint")) {
+        p.checkpoint_every = c.integer("checkpoint_every");
+        p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), &ctx.outputs(), ctx.params());
+    }
+    ctx.print("shear continue: from step " + std::to_string(p.start_step) + " of " + path);
+    run_shear(ctx, c, p, p.schedule.amplitude > 0);
+#else
+    (void)ctx, (void)c;
+    throw InputError("shear continue: needs the storage library (built without HDF5)");
+#endif
+}
+
+void run_shear(CommandContext& ctx, const Command& c, const ShearParams& p, bool cyclic) {
+    // A movie with a frame budget spreads it over this run's schedule.
+    ctx.outputs().plan_run(cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear"),
+                       p.schedule.increments(),
+                       cyclic || p.schedule.fixed_dgamma ? 0.0 : p.schedule.gamma_switch);
+    ctx.launch(c, [c, p, cyclic](Job& job) {
+        const ShearResult r = shear(job.config, p, job.ctx);
+        job.protocol = cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear");
+        job.stopped = r.stopped;
+        const double origin = r.strain_origin;
+        job.strain_origin = origin;
+        for (const ShearRecord& rec : r.records) job.history.emplace_back(rec, origin);
+        int plastic = 0;
+        long fire_iterations = 0, newton_solves = 0;  // the relaxation of the start included
+        for (size_t k = 0; k < r.records.size(); ++k) {
+            plastic += r.records[k].plastic;
+            fire_iterations += r.records[k].iterations;
+            newton_solves += r.records[k].newton_solves;
+        }
+        const ShearRecord* last = r.records.empty() ? nullptr : &r.records.back();
+        if (last) {
+            job.iterations = last->iterations;
+            job.stop_reason = last->stop_reason;
+        }
+        const double span = last ? last->gamma - r.records.front().gamma : 0;
+        const bool has_g = !cyclic && !p.schedule.fixed_dgamma && r.records.size() > 1;
+        const bool has_y = !cyclic && span > 0.2;
+        if (has_g) job.results["g_slope"] = r.g_slope();
+        if (has_y) job.results["yield_stress"] = r.yield_stress();
+        if (last) {
+            job.results["sigma_xy"] = last->sigma_xy;
+            job.results["pressure"] = last->pressure;
+            job.results["gamma"] = last->gamma;
+            job.results["strain"] = last->gamma - origin;
+        }
+        Report t;
+        t.add("command", c.name).add("mode", job.protocol);
+        t.add("steps", static_cast<long>(r.records.empty() ? 0 : r.records.size() - 1));
+        if (last) {
+            t.add("strain", last->gamma - origin).add("gamma", last->gamma);
+            t.add("sigma_xy", last->sigma_xy);
+            t.add("pressure", last->pressure).add("energy", last->energy);
+            t.add("z", last->z).add("phi", last->phi);
+        }
+        t.add("plastic_events", plastic);
+        t.add("iterations", fire_iterations).add("newton_solves", newton_solves);
+        if (has_g) t.add("g_slope", r.g_slope());
+        if (has_y) t.add("yield_stress", r.yield_stress());
+        t.add("stopped", r.stopped).add("failure", r.failure);
+        if (last) {
+            t.text("{mode}: {steps} steps to strain = {strain} (box gamma = {gamma}); sigma_xy = "
+                   "{sigma_xy}, P = {pressure}, z = {z}, {plastic_events} plastic events "
+                   "({iterations} FIRE iterations, {newton_solves} Newton solves)");
+            if (has_g) t.text("; G(slope) = {g_slope}");
+            if (has_y) t.text("; sigma_Y = {yield_stress}");
+            t.text("\n");
+        }
+        put_report(job.report, t, c.flag("json"));
+        if (!r.failure.empty()) job.report << "shear: warning: " << r.failure << "\n";
+    });
+}
+
+void run_phij(CommandContext& ctx, const Command& c) {
+    PhiJParams p;
+    p.dphi = c.number("dphi");
+    p.dphi_fine = c.number("dphi_fine");
+    p.u_fine = c.number("u_fine");
+    p.u_jam = c.number("u_jam");
+    throw_if_problems(p.problems(), c.name);
+    ctx.launch(c, [c, p](Job& job) {
+        const PhiJResult r = find_phi_j_fixed_strain(job.config, p, job.ctx);
+        job.protocol = "phij";
+        job.stopped = r.stopped;
+        if (r.found) job.results["phi_j_gamma"] = r.phi_j;
+        job.ctx.emit(
+            make_frame(job.config, job.ctx.model, "phij", job.ctx.frame_counter++, r.steps));
+        Report t;
+        t.add("command", c.name).add("found", r.found);
+        t.add("phi_j", r.phi_j).add("gamma", job.config.box.strain());
+        t.add("steps", r.steps).add("stopped", r.stopped);
+        if (r.found)
+            t.text("phij: phi_J(gamma = {gamma}) = {phi_j} after {steps} steps\n");
+        else if (!r.stopped)
+            t.text("phij: no transition found inside the search window\n");
+        put_report(job.report, t, c.flag("json"));
+    });
+}
+
+}  // namespace
+
+CommandSpec shear_command() {
+    CommandSpec s{.name = "shear",
+                  .summary = "athermal quasi-static simple shear",
+                  .args = {word("MODE", ValueType::Enum, "", "cyclic: oscillatory shear",
+                                {"cyclic"})},
+                  .long_running = true,
+                  .details = "Default schedule (paper): strain points log-spaced from "
+                             "dgamma_first up to gamma_switch,\nthen steps of dgamma_max. "
+                             "`to` is the applied strain of the run (the paper's gamma), counted\n"
+                             "from the state the run starts at; reports, plots and the HUD call "
+                             "it `strain`.\n`gamma` is the box strain (the Lees-Edwards offset "
+                             "over L_y), which shear-stabilised\nrelaxations also move.",
+                  .example = "shear to=1 checkpoint=run.ckpt"};
+    s.keys = schedule_keys();
+    s.keys.insert(s.keys.begin(),
+                  pos("to", "", "applied strain of the run (required unless cyclic)"));
+    for (ValueSpec& k : checkpoint_keys("100", "shear run")) s.keys.push_back(std::move(k));
+    s.flags = {json_flag(), {"cyclic", "same as the MODE word cyclic"}};
+    s.run = &run_shear_command;
+    s.check = &check_shear;
+    s.results = {"g_slope", "yield_stress", "sigma_xy", "pressure", "gamma", "strain"};
+    return s;
+}
+
+CommandSpec phij_command() {
+    return {.name = "phij",
+            .summary = "phi_J(gamma) of the current sheared state at fixed strain (Fig. 5a)",
+            .keys = {pos("dphi", "1e-4", "coarse step in phi"),
+                     pos("dphi_fine", "1e-6", "fine step near the transition"),
+                     pos("u_fine", "1e-8", "energy per particle that starts fine steps"),
+                     pos("u_jam", "1e-16", "jamming threshold on U per particle")},
+            .flags = {json_flag()},
+            .long_running = true,
+            .run = &run_phij,
+            .results = {"phi_j_gamma"}};
+}
+
+}  // namespace jam::tui
