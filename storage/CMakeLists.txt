@@ -7,7 +7,7 @@ find_package(ZLIB REQUIRED)  # gzipped CSV tables (read_csv_table)
 
 add_library(jam_io STATIC
   hdf5_handles.cpp hdf5_rows.cpp schedule.cpp run_writer.cpp run_truncate.cpp run_reader.cpp run_layout.cpp checkpoint.cpp
-  text_io.cpp lammps.cpp xyz.cpp csv.cpp table_files.cpp)
+  protocol_checkpoints.cpp text_io.cpp lammps.cpp xyz.cpp csv.cpp table_files.cpp)
 target_link_libraries(jam_io PUBLIC jam_engine PRIVATE ZLIB::ZLIB jam_warnings)
 if(TARGET hdf5::hdf5)
   target_link_libraries(jam_io PUBLIC hdf5::hdf5)

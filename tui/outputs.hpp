@@ -4,6 +4,7 @@
 // built, the message says so.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -11,6 +12,9 @@
 #include <vector>
 
 #include "engine/frame.hpp"
+#include "engine/protocols/aqs_shear.hpp"
+#include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/training.hpp"
 #include "tui/command.hpp"
 #include "tui/history.hpp"
 #include "tui/preview.hpp"
@@ -24,6 +28,8 @@
 #endif
 
 namespace jam::tui {
+
+class Outputs;
 
 bool have_storage();   // jam_io linked
 bool have_renderer();  // jam_viz linked
@@ -72,6 +78,46 @@ struct PictureOptions {
     double zoom_width = 6.0;  // half-width of the zoomed view (sigma_S)
 };
 PictureOptions picture_options(const Command& c);
+
+// ---- checkpoints of the long runs (train, shear; the schema is the storage layer's,
+// storage/protocol_checkpoints.hpp) ----
+
+// What a checkpoint of a training or shear run gives back to continue it.
+struct RunCheckpoint {
+    std::string protocol;  // "train", "shear", or what else wrote it
+    Configuration config;
+    // Physics settings it was run with (ParameterSpec::physics), NAME -> number; empty if an
+    // older jamscope wrote it.
+    std::map<std::string, double> settings;
+    std::optional<long> frame_counter;  // the next run-wide frame index
+    // The run file that was open (path, cadence, rows written at the checkpoint).
+    std::optional<std::string> run_path;
+    long run_frames = 0;
+    long run_every = 1;
+    TrainingParams training;  // protocol "train": its parameters, `resume` its state
+    ShearParams shear;        // protocol "shear": its parameters from its start_step
+};
+// Reads PATH; `where` starts its messages ("train continue"). Without the storage layer:
+// "WHERE: needs the storage library (built without HDF5)".
+RunCheckpoint read_run_checkpoint(const std::string& path, const std::string& where);
+
+// What every checkpoint records beside the protocol's own fields.
+struct CheckpointStamp {
+    std::map<std::string, double> settings;  // as RunCheckpoint::settings
+    std::string minimizer;                   // for a reader of the file
+    const Outputs* outputs = nullptr;  // the open run file's position, if any
+};
+// Hooks that write PATH when the protocol calls them (on the worker). The shear's runs right
+// after the step's frame went to the sinks, so the open run file's row count matches the
+// checkpointed state; the training's reads the next frame index from `frame_counter`.
+std::function<void(const Configuration&, long, long)> shear_checkpointer(
+    const ShearParams& p, const std::string& path, CheckpointStamp stamp);
+std::function<void(const Configuration&, const TrainingState&)> training_checkpointer(
+    const TrainingParams& p, const std::string& path, CheckpointStamp stamp,
+    const long* frame_counter);
+// `sweep states=on`: each replica's phi_J0 state into DIR (storage/checkpoint.hpp).
+std::function<void(const ReplicaSpec&, const Configuration&, double)> trained_state_writer(
+    const std::string& dir);
 
 class Renderer;  // the console's renderer (lazy GL context), defined in outputs_media.cpp
 std::shared_ptr<Renderer> make_renderer();  // shared_ptr: the deleter is bound where complete

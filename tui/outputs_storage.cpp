@@ -14,6 +14,7 @@
 #include "storage/checkpoint.hpp"
 #include "storage/csv.hpp"
 #include "storage/lammps.hpp"
+#include "storage/protocol_checkpoints.hpp"
 #include "storage/run_reader.hpp"
 #include "storage/run_writer.hpp"
 #include "storage/xyz.hpp"
@@ -65,6 +66,29 @@ std::vector<std::string> save_state(const Frame&, const FrameSource*, const std:
 void Outputs::open_run(const std::string&, long, bool, const Metadata&, bool) { no_io("dump"); }
 void Outputs::append_run(const std::string&, long, long) { no_io("shear continue"); }
 std::optional<Outputs::RunPosition> Outputs::run_position() const { return std::nullopt; }
+
+namespace {
+[[noreturn]] void no_storage(const std::string& what) {
+    throw InputError(what + " needs the storage library (built without HDF5)");
+}
+}  // namespace
+
+RunCheckpoint read_run_checkpoint(const std::string&, const std::string& where) {
+    no_storage(where + ":");
+}
+std::function<void(const Configuration&, long, long)> shear_checkpointer(const ShearParams&,
+                                                                         const std::string&,
+                                                                         CheckpointStamp) {
+    no_storage("shear: checkpoint=");
+}
+std::function<void(const Configuration&, const TrainingState&)> training_checkpointer(
+    const TrainingParams&, const std::string&, CheckpointStamp, const long*) {
+    no_storage("train: checkpoint=");
+}
+std::function<void(const ReplicaSpec&, const Configuration&, double)> trained_state_writer(
+    const std::string&) {
+    no_storage("sweep: states=on");
+}
 
 #else
 
@@ -358,6 +382,84 @@ std::optional<Outputs::RunPosition> Outputs::run_position() const {
     for (const auto& s : slots_)
         if (s->kind == "dump" && s->frames) return RunPosition{s->path, s->frames(), s->every};
     return std::nullopt;
+}
+
+// ---- checkpoints of the long runs ----
+
+namespace {
+
+// The physics settings (ParameterSpec::physics) as "setting.NAME", and where the open run
+// file is (path, cadence, rows written), so a continue can cut it back and append to it.
+void stamp(const CheckpointStamp& st, io::Checkpoint& ck) {
+    for (const auto& [name, v] : st.settings) ck.numbers["setting." + name] = v;
+    ck.texts["minimizer"] = st.minimizer;
+    if (!st.outputs) return;
+    if (const auto pos = st.outputs->run_position()) {
+        ck.texts["run_path"] = pos->path;
+        ck.integers["run_every"] = pos->every;
+        ck.run_frames = pos->frames;
+    }
+}
+
+}  // namespace
+
+RunCheckpoint read_run_checkpoint(const std::string& path, const std::string& where) {
+    const io::Checkpoint ck = io::read_checkpoint(path);
+    RunCheckpoint r;
+    r.protocol = ck.protocol;
+    r.config = ck.config;
+    const std::string prefix = "setting.";
+    for (const auto& [k, v] : ck.numbers)
+        if (k.rfind(prefix, 0) == 0) r.settings[k.substr(prefix.size())] = v;
+    if (const auto fc = ck.integers.find("frame_counter"); fc != ck.integers.end())
+        r.frame_counter = fc->second;
+    if (const auto run = ck.texts.find("run_path"); run != ck.texts.end()) {
+        r.run_path = run->second;
+        r.run_frames = ck.run_frames;
+        const auto every = ck.integers.find("run_every");
+        r.run_every = every == ck.integers.end() ? 1 : every->second;
+    }
+    const std::string named = where + ": checkpoint " + path;
+    if (ck.protocol == "train") r.training = io::get_training(ck, named);
+    if (ck.protocol == "shear") r.shear = io::get_shear(ck, named);
+    return r;
+}
+
+std::function<void(const Configuration&, long, long)> shear_checkpointer(
+    const ShearParams& params, const std::string& path, CheckpointStamp st) {
+    ShearParams p = params;
+    p.on_checkpoint = nullptr;
+    return [p, path, st](const Configuration& conf, long steps, long next_frame) {
+        io::Checkpoint ck;
+        ck.config = conf;
+        io::put_shear(p, steps, ck);
+        stamp(st, ck);
+        ck.integers["frame_counter"] = next_frame;
+        io::write_checkpoint(path, ck);
+    };
+}
+
+std::function<void(const Configuration&, const TrainingState&)> training_checkpointer(
+    const TrainingParams& params, const std::string& path, CheckpointStamp st,
+    const long* frame_counter) {
+    TrainingParams p = params;
+    p.on_checkpoint = nullptr;
+    p.resume.reset();
+    return [p, path, st, frame_counter](const Configuration& conf, const TrainingState& state) {
+        io::Checkpoint ck;
+        ck.config = conf;
+        io::put_training(p, state, ck);
+        stamp(st, ck);
+        ck.integers["frame_counter"] = *frame_counter;
+        io::write_checkpoint(path, ck);
+    };
+}
+
+std::function<void(const ReplicaSpec&, const Configuration&, double)> trained_state_writer(
+    const std::string& dir) {
+    return [dir](const ReplicaSpec& r, const Configuration& conf, double phi_j0) {
+        io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, conf, phi_j0);
+    };
 }
 
 #endif

@@ -1,36 +1,27 @@
 #include "tui/commands/checkpoints.hpp"
 
-#include "tui/outputs.hpp"
+#include "engine/newton.hpp"
 #include "tui/session.hpp"
-#if JAM_TUI_HAVE_IO
-#include "storage/checkpoint.hpp"
-#endif
 
 namespace jam::tui {
 
-#if JAM_TUI_HAVE_IO
-void stamp_run_position(const Outputs* outputs, io::Checkpoint& ck) {
-    if (const auto pos = outputs->run_position()) {
-        ck.texts["run_path"] = pos->path;
-        ck.integers["run_every"] = pos->every;
-        ck.run_frames = pos->frames;
-    }
-}
-
-void put_physics_settings(const SessionParams& s, io::Checkpoint& ck) {
+CheckpointStamp checkpoint_stamp(CommandContext& ctx) {
+    CheckpointStamp st;
     for (const ParameterSpec& p : parameter_table())
-        if (p.physics()) ck.numbers["setting." + p.name] = p.number(s);
-    ck.texts["minimizer"] = minimizer_name(s.newton);  // for a reader of the file
+        if (p.physics()) st.settings[p.name] = p.number(ctx.params());
+    st.minimizer = minimizer_name(ctx.params().newton);
+    st.outputs = &ctx.outputs();
+    return st;
 }
 
-io::Checkpoint read_continue_checkpoint(CommandContext& ctx, const Command& c,
-                                        const std::string& protocol, const std::string& run_kind,
-                                        std::initializer_list<const char*> from_file) {
+RunCheckpoint read_continue_checkpoint(CommandContext& ctx, const Command& c,
+                                       const std::string& protocol, const std::string& run_kind,
+                                       std::initializer_list<const char*> from_file) {
     const std::string path = c.str("continue");
     for (const char* k : from_file)
         if (c.given(k))
             throw InputError(protocol + " continue: " + k + "= comes from the checkpoint; drop it");
-    io::Checkpoint ck = io::read_checkpoint(path);
+    RunCheckpoint ck = read_run_checkpoint(path, protocol + " continue");
     if (ck.protocol != protocol)
         throw InputError(protocol + " continue: " + path + " is a checkpoint of '" + ck.protocol +
                          "', not of " + run_kind);
@@ -41,8 +32,8 @@ io::Checkpoint read_continue_checkpoint(CommandContext& ctx, const Command& c,
     bool recorded = false;
     for (const ParameterSpec& s : parameter_table()) {
         if (!s.physics()) continue;
-        const auto it = ck.numbers.find("setting." + s.name);
-        if (it == ck.numbers.end()) continue;
+        const auto it = ck.settings.find(s.name);
+        if (it == ck.settings.end()) continue;
         recorded = true;
         if (it->second == s.number(ctx.params())) continue;
         if (ctx.set_explicitly(s.name))
@@ -68,19 +59,14 @@ io::Checkpoint read_continue_checkpoint(CommandContext& ctx, const Command& c,
     return ck;
 }
 
-void restore_checkpoint(CommandContext& ctx, const io::Checkpoint& ck, const std::string& protocol) {
-    const auto run = ck.texts.find("run_path");
-    if (run != ck.texts.end()) {
-        const auto every = ck.integers.find("run_every");
-        ctx.outputs().append_run(run->second, ck.run_frames,
-                             every == ck.integers.end() ? 1 : every->second);
-        ctx.print(protocol + " continue: " + run->second + " cut back to " +
-              std::to_string(ck.run_frames) + " rows and continued");
+void restore_checkpoint(CommandContext& ctx, const RunCheckpoint& ck,
+                        const std::string& protocol) {
+    if (ck.run_path) {
+        ctx.outputs().append_run(*ck.run_path, ck.run_frames, ck.run_every);
+        ctx.print(protocol + " continue: " + *ck.run_path + " cut back to " +
+                  std::to_string(ck.run_frames) + " rows and continued");
     }
-    const auto fc = ck.integers.find("frame_counter");
-    ctx.continue_from(ck.config, fc != ck.integers.end() ? std::optional<long>(fc->second)
-                                                         : std::nullopt);
+    ctx.continue_from(ck.config, ck.frame_counter);
 }
-#endif
 
 }  // namespace jam::tui

@@ -8,9 +8,6 @@
 #include "tui/commands/keys.hpp"
 #include "tui/outputs.hpp"
 #include "tui/session.hpp"
-#if JAM_TUI_HAVE_IO
-#include "storage/checkpoint.hpp"
-#endif
 
 namespace jam::tui {
 
@@ -22,60 +19,6 @@ using namespace keys;
 
 namespace {
 
-#if JAM_TUI_HAVE_IO
-// The shear parameters a checkpoint needs to continue the same run (the schedule fixes every
-// increment, so the step number says where the run is).
-void put_shear_params(const ShearParams& p, io::Checkpoint& ck) {
-    const ShearSchedule& s = p.schedule;
-    ck.numbers["gamma_max"] = s.gamma_max;
-    ck.numbers["dgamma_first"] = s.dgamma_first;
-    ck.numbers["gamma_switch"] = s.gamma_switch;
-    ck.numbers["dgamma_max"] = s.dgamma_max;
-    ck.integers["per_decade"] = s.per_decade;
-    if (s.fixed_dgamma) ck.numbers["fixed_dgamma"] = *s.fixed_dgamma;
-    ck.numbers["amplitude"] = s.amplitude;
-    ck.integers["cycles"] = s.cycles;
-    if (p.pressure) ck.numbers["pressure"] = *p.pressure;
-    ck.integers["frame_every"] = p.frame_every;
-}
-
-// The shear protocol's checkpoint hook. It runs on the worker right after the step's frame went
-// to the sinks, so the open run file's row count matches the checkpointed state.
-std::function<void(const Configuration&, long, long)> checkpoint_writer(
-    ShearParams p, std::string path, Outputs* outputs, const SessionParams& settings) {
-    p.on_checkpoint = nullptr;
-    return [p, path, outputs, settings](const Configuration& conf, long steps, long next_frame) {
-        io::Checkpoint ck;
-        ck.config = conf;
-        ck.protocol = "shear";
-        put_shear_params(p, ck);
-        put_physics_settings(settings, ck);
-        ck.integers["step"] = steps;
-        ck.integers["frame_counter"] = next_frame;
-        stamp_run_position(outputs, ck);
-        io::write_checkpoint(path, ck);
-    };
-}
-
-ShearParams get_shear_params(const io::Checkpoint& ck, const std::string& path) {
-    const CheckpointFields f{ck, "shear continue: checkpoint " + path};
-    ShearParams p;
-    ShearSchedule& s = p.schedule;
-    s.gamma_max = f.number("gamma_max");
-    s.dgamma_first = f.number("dgamma_first");
-    s.gamma_switch = f.number("gamma_switch");
-    s.dgamma_max = f.number("dgamma_max");
-    s.per_decade = static_cast<int>(f.integer("per_decade"));
-    if (ck.numbers.count("fixed_dgamma")) s.fixed_dgamma = f.number("fixed_dgamma");
-    s.amplitude = f.number("amplitude");
-    s.cycles = static_cast<int>(f.integer("cycles"));
-    if (ck.numbers.count("pressure")) p.pressure = f.number("pressure");
-    p.frame_every = static_cast<int>(f.integer("frame_every"));
-    p.start_step = f.integer("step");
-    return p;
-}
-
-#endif
 
 std::vector<ValueSpec> schedule_keys() {
     return {
@@ -128,34 +71,25 @@ void run_shear_command(CommandContext& ctx, const Command& c) {
     throw_if_problems(p.problems(), c.name);
     const std::string ckpt_path = c.has("checkpoint") ? c.str("checkpoint") : "";
     if (!ckpt_path.empty()) {
-#if JAM_TUI_HAVE_IO
         p.checkpoint_every = c.integer("checkpoint_every");
-        p.on_checkpoint = checkpoint_writer(p, ckpt_path, &ctx.outputs(), ctx.params());
-#else
-        throw InputError("shear: checkpoint= needs the storage library (built without HDF5)");
-#endif
+        p.on_checkpoint = shear_checkpointer(p, ckpt_path, checkpoint_stamp(ctx));
     }
     run_shear(ctx, c, p, cyclic);
 }
 
 void shear_continue(CommandContext& ctx, const Command& c) {
-#if JAM_TUI_HAVE_IO
     const std::string path = c.str("continue");
-    const io::Checkpoint ck = read_continue_checkpoint(ctx, c, "shear", "a shear run",
-                                                       {"to", "dgamma", "amplitude", "pressure"});
-    ShearParams p = get_shear_params(ck, path);
+    const RunCheckpoint ck = read_continue_checkpoint(ctx, c, "shear", "a shear run",
+                                                      {"to", "dgamma", "amplitude", "pressure"});
+    ShearParams p = ck.shear;
     throw_if_problems(p.problems(), "shear continue (" + path + ")");
     restore_checkpoint(ctx, ck, "shear");
     if (c.has("checkpoint")) {
         p.checkpoint_every = c.integer("checkpoint_every");
-        p.on_checkpoint = checkpoint_writer(p, c.str("checkpoint"), &ctx.outputs(), ctx.params());
+        p.on_checkpoint = shear_checkpointer(p, c.str("checkpoint"), checkpoint_stamp(ctx));
     }
     ctx.print("shear continue: from step " + std::to_string(p.start_step) + " of " + path);
     run_shear(ctx, c, p, p.schedule.amplitude > 0);
-#else
-    (void)ctx, (void)c;
-    throw InputError("shear continue: needs the storage library (built without HDF5)");
-#endif
 }
 
 void run_shear(CommandContext& ctx, const Command& c, const ShearParams& p, bool cyclic) {

@@ -11,10 +11,8 @@
 #include "mpi/sweep_progress.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
+#include "tui/outputs.hpp"
 #include "tui/session.hpp"
-#if JAM_TUI_HAVE_IO
-#include "storage/checkpoint.hpp"
-#endif
 
 namespace jam::tui {
 
@@ -86,17 +84,13 @@ void run_sweep(CommandContext& ctx, const Command& c) {
     if (c.boolean("states")) {
         if (out_dir.empty())
             throw InputError("sweep: states=on saves into OUT/states: give out=DIR as well");
-#if JAM_TUI_HAVE_IO
+        if (!have_storage())
+            throw InputError("sweep: states=on needs the storage library (built without HDF5)");
         const std::string dir = (std::filesystem::path(out_dir) / "states").string();
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);
         if (ec) throw InputError("sweep: cannot create '" + dir + "': " + ec.message());
-        p.on_trained = [dir](const ReplicaSpec& r, const Configuration& conf, double phi_j0) {
-            io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, conf, phi_j0);
-        };
-#else
-        throw InputError("sweep: states=on needs the storage library (built without HDF5)");
-#endif
+        p.on_trained = trained_state_writer(dir);
     }
     // Each replica's progress goes to OUT/progress, so `resume=on` can continue the sweep.
     const bool resume = c.boolean("resume");
