@@ -446,21 +446,4 @@ Renderer& Session::renderer() {
     return *renderer_;
 }
 
-Metadata Session::metadata() const {
-    Metadata m;
-    m.script = script_text_;
-    // The physics settings (ParameterSpec::physics): numbers as numbers, words as words.
-    for (const ParameterSpec& p : parameter_table()) {
-        if (!p.physics()) continue;
-        if (p.codes.empty())
-            m.numbers[p.name] = p.number(params_);
-        else
-            m.texts[p.name] = p.show(params_);
-    }
-    m.texts["program"] = "jamscope " JAM_VERSION;
-    std::lock_guard lock(state_mutex_);
-    if (phi_j0_) m.numbers["phi_j0"] = *phi_j0_;
-    return m;
-}
-
 }  // namespace jam::tui

@@ -126,7 +126,7 @@ public:
                 bool needs_config = true) override;
     Outputs& outputs() override { return *outputs_; }
     Renderer& renderer() override;
-    Metadata metadata() const override;
+    std::string script() const override { return script_text_; }
 
 private:
     friend class LiveSink;

@@ -167,11 +167,7 @@ public:
         if (!drawer) drawer = make_renderer();
         return *drawer;
     }
-    Metadata metadata() const override {
-        Metadata m;
-        if (j0) m.numbers["phi_j0"] = j0->phi_j0;
-        return m;
-    }
+    std::string script() const override { return "(test)"; }
 };
 
 // A small jammed state: 40 disks at phi = 0.88, relaxed.

@@ -27,7 +27,6 @@
 namespace jam::tui {
 
 struct SessionParams;
-struct Metadata;
 class Outputs;
 class Renderer;
 
@@ -129,8 +128,8 @@ public:
     // ---- outputs ----
     virtual Outputs& outputs() = 0;
     virtual Renderer& renderer() = 0;  // made on first use
-    // Run-file metadata: the script so far, the physics settings, phi_J0.
-    virtual Metadata metadata() const = 0;
+    // The commands run so far (run files record them).
+    virtual std::string script() const = 0;
 
     // Runs another command through its table entry (`set follow`: the analysis after `frame`).
     void run(const Command& c);

@@ -48,6 +48,23 @@ void check_run_file(const Command& c, std::vector<std::string>& p) {
         p.push_back("'" + path + "' is not a run file name (.h5, .h5md or .hdf5)");
 }
 
+// What a run file or a saved state records of the session: the script so far, the physics
+// settings (ParameterSpec::physics: numbers as numbers, words as words), phi_J0.
+Metadata run_metadata(CommandContext& ctx) {
+    Metadata m;
+    m.script = ctx.script();
+    for (const ParameterSpec& p : parameter_table()) {
+        if (!p.physics()) continue;
+        if (p.codes.empty())
+            m.numbers[p.name] = p.number(ctx.params());
+        else
+            m.texts[p.name] = p.show(ctx.params());
+    }
+    m.texts["program"] = "jamscope " JAM_VERSION;
+    if (const auto j0 = ctx.phi_j0()) m.numbers["phi_j0"] = j0->phi_j0;
+    return m;
+}
+
 void run_load(CommandContext& ctx, const Command& c) {
     const std::string& path = c.args[0].text;
     LoadedState s = load_state(path, c.str("format"), static_cast<long>(c.integer("frame")),
@@ -100,7 +117,7 @@ void save_or_export(CommandContext& ctx, const Command& c, bool export_form) {
     // Checkpoints replace the previous one by design (written to a temporary, renamed).
     const bool force = c.flag("force") || ctx.params().overwrite;
     if (format != "checkpoint") check_writable(ctx, path, force, what);
-    const auto files = save_state(*f, ctx.run_frames(), path, format, force, ctx.metadata());
+    const auto files = save_state(*f, ctx.run_frames(), path, format, force, run_metadata(ctx));
     if (files.size() == 1) {
         ctx.print(what + ": wrote " + path + " (" + format + ")");
     } else {
@@ -125,7 +142,7 @@ void run_dump(CommandContext& ctx, const Command& c) {
         throw InputError("dump: run files are HDF5 (.h5); use export for other forms");
     const bool force = c.flag("force") || ctx.params().overwrite;
     check_writable(ctx, path, force, "dump");
-    outputs.open_run(path, static_cast<long>(c.integer("every")), force, ctx.metadata(),
+    outputs.open_run(path, static_cast<long>(c.integer("every")), force, run_metadata(ctx),
                      c.boolean("rigidity"));
     // The current state is the run's first frame, so the file starts where the run starts.
     if (const FramePtr f = ctx.current_frame()) {
