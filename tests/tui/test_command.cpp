@@ -76,7 +76,7 @@ TEST(ParserErrors, Commands) {
     EXPECT_EQ(error_of("packing lattice"),
               "packing: unknown sub-command 'lattice' (expected random)");
     EXPECT_EQ(error_of("inspect pq 1"),
-              "inspect: unknown sub-command 'pq' (expected particle or contact)");
+              "inspect: unknown sub-command 'pq' (expected particle or contact or rattlers)");
     EXPECT_EQ(error_of("set p 1"), "set: ambiguous 'p': could be phi, progress, plot_log");
     EXPECT_EQ(error_of("--json"), "a line starts with a command, not the flag '--json'");
 }

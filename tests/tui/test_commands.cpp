@@ -10,6 +10,7 @@
 #include "engine/analysis/rigidity.hpp"
 #include "engine/energy_model.hpp"
 #include "engine/measure.hpp"
+#include "engine/observables.hpp"
 #include "json_reader.hpp"
 #include "tui/commands/context.hpp"
 #include "tui/command_table.hpp"
@@ -292,6 +293,23 @@ TEST(Commands, ShowFormsEachHaveTheirOwnExecutor) {
     const Command vars = t.parse("show vars");
     EXPECT_EQ(vars.spec->executor(vars), nullptr);  // the interpreter's
     EXPECT_NE(vars.spec->builtin_executor(vars), nullptr);
+}
+
+TEST(Commands, InspectRattlersListsTheShowCount) {
+    TestContext t;
+    EXPECT_THROW(t.exec("inspect rattlers"), InputError);  // no state
+    t.exec("packing random n=40 phi=0.86 seed=5");  // a random packing: some disks rattle
+    const auto j = t.json("inspect rattlers --json");
+    const Frame& f = *t.current_frame();
+    EXPECT_EQ(j["n"].number, 40);
+    EXPECT_EQ(j["n_rattlers"].number, f.obs.n_rattlers);
+    EXPECT_GT(f.obs.n_rattlers, 0);
+    ASSERT_EQ(j["rattlers"].array.size(), static_cast<size_t>(f.obs.n_rattlers));
+    const std::vector<bool> mask = find_rattlers(40, f.contacts);
+    for (const test::Json& i : j["rattlers"].array) EXPECT_TRUE(mask[static_cast<int>(i.number)]);
+    const std::string text = t.exec("inspect rattlers");
+    EXPECT_EQ(text.rfind("rattlers: " + std::to_string(f.obs.n_rattlers) + " of 40 disks", 0), 0u)
+        << text;
 }
 
 #if JAM_TUI_TEST_IO

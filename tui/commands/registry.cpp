@@ -11,7 +11,7 @@
     /* state */          X(packing) X(load) X(save) X(export)                               \
     /* protocols */      X(minimize) X(set_phi) X(train) X(jam) X(prepare) X(shear) X(phij) \
                          X(modulus) X(sweep)                                                \
-    /* reports */        X(show) X(inspect_particle) X(inspect_contact)                     \
+    /* reports */        X(show) X(inspect_particle) X(inspect_contact) X(inspect_rattlers) \
                          X(analyze_rigidity) X(analyze_d2min) X(analyze_forces) X(frame)    \
     /* pictures, files */X(render) X(record) X(dump) X(plot)                                \
     /* job control */    X(pause) X(resume) X(stop) X(wait) X(status)                       \

@@ -1,5 +1,5 @@
-// Commands that make, show or move the state: packing random, show, inspect particle|contact,
-// frame, set.
+// Commands that make, show or move the state: packing random, show, inspect particle|contact|
+// rattlers, frame, set.
 #include <algorithm>
 #include <cstdio>
 
@@ -203,6 +203,22 @@ void inspect_contact(CommandContext& ctx, const Command& c) {
     ctx.print(r.render(c.flag("json")));
 }
 
+void inspect_rattlers(CommandContext& ctx, const Command& c) {
+    const FramePtr f = inspected_frame(ctx, c);
+    const int n = f->config.size();
+    const std::vector<bool> rattler = find_rattlers(n, f->contacts);
+    std::vector<int> list;
+    for (int i = 0; i < n; ++i)
+        if (rattler[i]) list.push_back(i);
+    Report r;
+    r.add("n", n).add("n_rattlers", static_cast<int>(list.size())).add("rattlers", list);
+    std::string words;
+    for (int i : list) words += " " + std::to_string(i);
+    r.note("list", list.empty() ? "" : ":" + words);
+    r.text("rattlers: {n_rattlers} of {n} disks (fewer than 3 contacts, removed in turn){list}\n");
+    ctx.print(r.render(c.flag("json")));
+}
+
 // ---- frame ----
 
 void run_frame(CommandContext& ctx, const Command& c) {
@@ -299,6 +315,16 @@ CommandSpec inspect_contact_command() {
             .flags = {json_flag()},
             .run = &inspect_contact,
             .check = &check_inspect_contact};
+}
+
+CommandSpec inspect_rattlers_command() {
+    return {.name = "inspect rattlers",
+            .summary = "the rattlers of the current state: disks left out of the contact network",
+            .flags = {json_flag()},
+            .details = "A rattler has fewer than 3 contacts once the other rattlers are "
+                       "removed;\n`show` counts them (n_rattlers), `render` draws them grey.",
+            .example = "inspect rattlers --json",
+            .run = &inspect_rattlers};
 }
 
 CommandSpec frame_command() {
