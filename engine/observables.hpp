@@ -40,8 +40,9 @@ struct Observables {
 // that table, filtered by `views`, in its order: run files (/observables/NAME) and their CSV
 // export (storage/run_layout.cpp); shear records, i.e. the sweep's shear.csv, the MPI replica
 // records and the console history (engine/protocols/shear_record.cpp); the rows and JSON fields
-// of `show` (tui/commands/observables.cpp); the words of `plot Y` (tui/history.hpp). A new scalar is
-// a member above, computed in observables.cpp or measure.cpp, and one entry in the table.
+// of `show` (tui/commands/observables.cpp); the words of `plot Y` (tui/session/history.hpp).
+// A new scalar is a member above, computed in observables.cpp or measure.cpp, and one entry in
+// the table.
 struct ObservableField {
     using Member = std::variant<long Observables::*, int Observables::*, double Observables::*,
                                 bool Observables::*, std::string Observables::*>;

@@ -20,9 +20,9 @@ string(APPEND demo_header "};\n}  // namespace jam::tui\n")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/tui_demo_scripts.hpp
      CONTENT "${demo_header}" @ONLY)
 
-file(GLOB JAM_TUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-list(REMOVE_ITEM JAM_TUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# One folder per role: language/, session/, commands/, outputs/, frontends/.
+file(GLOB_RECURSE JAM_TUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM JAM_TUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/frontends/main.cpp)
 add_library(jam_tui STATIC ${JAM_TUI_SOURCES})
 target_include_directories(jam_tui PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CURSES_INCLUDE_DIRS}
                            ${JAM_READLINE_INCLUDE} ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -41,7 +41,7 @@ if(TARGET jam_viz)
   target_compile_definitions(jam_tui PUBLIC JAM_TUI_HAVE_VIZ=1)
 endif()
 
-add_executable(jamscope main.cpp)
+add_executable(jamscope frontends/main.cpp)
 target_link_libraries(jamscope PRIVATE jam_tui jam_warnings)
 
 # Fuzz targets (tests/fuzz; the top level does not know them): clang only, opt-in.

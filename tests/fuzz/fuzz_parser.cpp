@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "tui/command.hpp"
+#include "tui/language/parser.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string line(reinterpret_cast<const char*>(data), size);

@@ -44,8 +44,15 @@ expect() {
     echo "ok: $status: $file += $text"
   fi
 }
-# The first source file of a folder of the copy (whatever the other branches rename).
-first() { (cd "$copy" && find "$1" -maxdepth 1 -type f -name "*.$2" | sort | head -n 1); }
+# The first source file of a folder of the copy (whatever the other branches rename), or of its
+# subfolders when it has none of its own (tui/ keeps its sources in folders by role).
+first() {
+  (cd "$copy" && {
+    f=$(find "$1" -maxdepth 1 -type f -name "*.$2" | sort | head -n 1)
+    [ -n "$f" ] || f=$(find "$1" -type f -name "*.$2" | sort | head -n 1)
+    echo "$f"
+  })
+}
 
 eng=$(first engine cpp); engh=$(first engine hpp); prot=$(first engine/protocols cpp)
 sto=$(first storage cpp); viz=$(first viz cpp); mpi=$(first mpi cpp); tui=$(first tui cpp)
@@ -60,16 +67,16 @@ expect fail "$eng" 'namespace fs = std::filesystem;' "engine/ does file I/O"
 expect pass "$eng" '// a comment may name std::ifstream and fopen('
 expect fail "$engh" '#include "viz/renderer.hpp"' "engine/ includes viz/renderer.hpp"
 expect fail "$eng" '#include <storage/checkpoint.hpp>' "engine/ includes storage/checkpoint.hpp"
-expect fail "$prot" '#include "../../tui/session.hpp"' "a relative path that leaves its folder"
-expect fail "$sto" '#include "tui/session.hpp"' "storage/ includes tui/session.hpp"
+expect fail "$prot" '#include "../../tui/session/session.hpp"' "a relative path that leaves its folder"
+expect fail "$sto" '#include "tui/session/session.hpp"' "storage/ includes tui/session/session.hpp"
 expect fail "$sto" '#include "viz/renderer.hpp"' "storage/ includes viz/renderer.hpp"
 expect fail "$viz" '#include "storage/checkpoint.hpp"' "viz/ includes storage/checkpoint.hpp"
 expect fail "$viz" '#include <hdf5.h>' "belongs to storage/"
-expect fail "$mpi" '#include "tui/session.hpp"' "mpi/ includes tui/session.hpp"
+expect fail "$mpi" '#include "tui/session/session.hpp"' "mpi/ includes tui/session/session.hpp"
 expect fail "$tui" '#include <GL/osmesa.h>' "belongs to viz/"
 expect pass "$tui" '#include "storage/checkpoint.hpp"'
 expect pass "$mpi" '#include "viz/renderer.hpp"'
-expect pass "bench/$(cd "$copy" && ls bench | grep -m1 '\.cpp$')" '#include "tui/session.hpp"'
+expect pass "bench/$(cd "$copy" && ls bench | grep -m1 '\.cpp$')" '#include "tui/session/session.hpp"'
 expect fail engine/CMakeLists.txt 'target_link_libraries(jam_engine PUBLIC jam_io)' "jam_engine links jam_io"
 expect fail CMakeLists.txt 'target_link_libraries(jam_viz PRIVATE
   jam_tui)' "jam_viz links jam_tui"

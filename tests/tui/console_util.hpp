@@ -9,8 +9,8 @@
 
 #include "batch_util.hpp"
 #include "json_reader.hpp"
-#include "tui/interpreter.hpp"
-#include "tui/session.hpp"
+#include "tui/language/interpreter.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui::test {
 

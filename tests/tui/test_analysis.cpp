@@ -8,8 +8,8 @@
 
 #include "console_util.hpp"
 #include "json_reader.hpp"
-#include "tui/interpreter.hpp"
-#include "tui/session.hpp"
+#include "tui/language/interpreter.hpp"
+#include "tui/session/session.hpp"
 
 #if JAM_TUI_TEST_IO
 #include "storage/run_reader.hpp"

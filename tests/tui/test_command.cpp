@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "tui/braille.hpp"
-#include "tui/command.hpp"
-#include "tui/json.hpp"
+#include "tui/outputs/braille_plot.hpp"
+#include "tui/language/parser.hpp"
+#include "tui/language/json.hpp"
 
 namespace jam::tui {
 namespace {

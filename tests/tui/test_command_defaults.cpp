@@ -13,8 +13,8 @@
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/phi_j_gamma.hpp"
 #include "engine/protocols/training.hpp"
-#include "tui/command.hpp"
-#include "tui/command_table.hpp"
+#include "tui/language/parser.hpp"
+#include "tui/language/command_table.hpp"
 
 namespace jam::tui {
 namespace {

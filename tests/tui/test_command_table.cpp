@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
-#include "tui/command.hpp"
-#include "tui/history.hpp"
-#include "tui/interpreter.hpp"
-#include "tui/outputs.hpp"
-#include "tui/session.hpp"
+#include "tui/language/parser.hpp"
+#include "tui/session/history.hpp"
+#include "tui/language/interpreter.hpp"
+#include "tui/outputs/outputs.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 namespace {

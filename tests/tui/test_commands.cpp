@@ -13,9 +13,9 @@
 #include "engine/observables.hpp"
 #include "json_reader.hpp"
 #include "tui/commands/context.hpp"
-#include "tui/command_table.hpp"
-#include "tui/outputs.hpp"
-#include "tui/session.hpp"
+#include "tui/language/command_table.hpp"
+#include "tui/outputs/outputs.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 namespace {

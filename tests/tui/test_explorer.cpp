@@ -16,7 +16,7 @@
 
 #include "batch_util.hpp"
 #include "json_reader.hpp"
-#include "tui/dashboard_text.hpp"
+#include "tui/frontends/dashboard_text.hpp"
 
 namespace jam::tui {
 namespace {

@@ -18,8 +18,8 @@
 #include "engine/protocols/ensemble.hpp"
 #include "json_reader.hpp"
 #include "mpi/sweep_progress.hpp"
-#include "tui/interpreter.hpp"
-#include "tui/session.hpp"
+#include "tui/language/interpreter.hpp"
+#include "tui/session/session.hpp"
 
 #if JAM_TUI_TEST_IO
 #include "storage/run_reader.hpp"

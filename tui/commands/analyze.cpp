@@ -9,10 +9,10 @@
 #include "engine/analysis/d2min.hpp"
 #include "engine/analysis/force_stats.hpp"
 #include "engine/analysis/rigidity.hpp"
-#include "tui/braille.hpp"
+#include "tui/outputs/braille_plot.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/outputs.hpp"
+#include "tui/outputs/outputs.hpp"
 
 namespace jam::tui {
 

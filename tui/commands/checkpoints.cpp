@@ -1,7 +1,7 @@
 #include "tui/commands/checkpoints.hpp"
 
 #include "engine/newton.hpp"
-#include "tui/session.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 
@@ -39,8 +39,8 @@ RunCheckpoint read_continue_checkpoint(CommandContext& ctx, const Command& c,
         if (ctx.set_explicitly(s.name))
             throw InputError(protocol + " continue: " + path + " was run with " + s.name + " = " +
                              s.text(it->second) + ", but `set " + s.name + " " +
-                             s.text(s.number(ctx.params())) + "` is in force; `set " + s.name + " " +
-                             s.text(it->second) + "` to continue it, or start a new run");
+                             s.text(s.number(ctx.params())) + "` is in force; `set " + s.name +
+                             " " + s.text(it->second) + "` to continue it, or start a new run");
         try {
             s.set_number(adopted, it->second);
         } catch (const InputError& e) {
@@ -50,8 +50,8 @@ RunCheckpoint read_continue_checkpoint(CommandContext& ctx, const Command& c,
     }
     if (!recorded)
         ctx.print(protocol + " continue: " + path +
-              " does not record its pair potential and minimiser settings (an older "
-              "jamscope wrote it); continuing with this session's");
+                  " does not record its pair potential and minimiser settings (an older "
+                  "jamscope wrote it); continuing with this session's");
     if (!changed.empty()) {
         ctx.adopt_params(adopted);
         ctx.print(protocol + " continue: using the checkpoint's settings: " + changed);

@@ -7,9 +7,9 @@
 #include <initializer_list>
 #include <string>
 
-#include "tui/command.hpp"
+#include "tui/language/parser.hpp"
 #include "tui/commands/context.hpp"
-#include "tui/outputs.hpp"
+#include "tui/outputs/outputs.hpp"
 
 namespace jam::tui {
 

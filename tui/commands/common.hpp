@@ -7,9 +7,9 @@
 
 #include "engine/errors.hpp"
 #include "engine/frame.hpp"
-#include "tui/command.hpp"
+#include "tui/language/parser.hpp"
 #include "tui/commands/context.hpp"
-#include "tui/report.hpp"
+#include "tui/language/report.hpp"
 
 namespace jam::tui {
 

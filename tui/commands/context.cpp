@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "engine/errors.hpp"
-#include "tui/session.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 

@@ -20,9 +20,9 @@
 #include "engine/frame.hpp"
 #include "engine/protocols/protocol.hpp"
 #include "engine/run_control.hpp"
-#include "tui/command.hpp"
-#include "tui/history.hpp"
-#include "tui/worker.hpp"
+#include "tui/language/parser.hpp"
+#include "tui/session/history.hpp"
+#include "tui/session/worker.hpp"
 
 namespace jam::tui {
 

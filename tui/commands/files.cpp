@@ -1,5 +1,5 @@
 // Commands that read and write files: load, save, export, dump. The formats themselves live in
-// the storage layer (outputs_storage.cpp).
+// the storage layer (tui/outputs/storage.cpp).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include "engine/neighbor_list.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/outputs.hpp"
-#include "tui/session.hpp"
+#include "tui/outputs/outputs.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 

@@ -1,7 +1,7 @@
 // Job control, which works while a job runs: pause, resume, stop, wait, status, quit.
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/interpreter.hpp"
+#include "tui/language/interpreter.hpp"
 
 namespace jam::tui {
 

@@ -1,7 +1,7 @@
 #include "tui/commands/keys.hpp"
 
 #include "engine/fire.hpp"
-#include "tui/outputs.hpp"
+#include "tui/outputs/outputs.hpp"
 
 namespace jam::tui::keys {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tui/command_table.hpp"
+#include "tui/language/command_table.hpp"
 
 namespace jam::tui::keys {
 

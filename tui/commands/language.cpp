@@ -1,7 +1,7 @@
 // The language's own commands (variables, include, check, echo, help, demo, dashboard): table
 // entries whose executors are the interpreter's (interpreter.cpp).
 #include "tui/commands/keys.hpp"
-#include "tui/interpreter.hpp"
+#include "tui/language/interpreter.hpp"
 
 namespace jam::tui {
 

@@ -1,13 +1,13 @@
 // Commands that draw: render (a picture), record (a movie of the following runs), plot (the
 // history, in the terminal or as a picture). The drawing lives in the renderer layer
-// (outputs_media.cpp).
+// (tui/outputs/media.cpp).
 #include <algorithm>
 
-#include "tui/braille.hpp"
+#include "tui/outputs/braille_plot.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/outputs.hpp"
-#include "tui/session.hpp"
+#include "tui/outputs/outputs.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 

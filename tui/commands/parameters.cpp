@@ -5,8 +5,8 @@
 
 #include "engine/newton.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/report.hpp"
-#include "tui/session.hpp"
+#include "tui/language/report.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 

@@ -4,7 +4,7 @@
 // Adding a command: its entry in a group's file, and its name on one line here.
 #include <algorithm>
 
-#include "tui/command_table.hpp"
+#include "tui/language/command_table.hpp"
 
 // clang-format off
 #define JAM_COMMANDS(X)                                                                     \

@@ -10,7 +10,7 @@
 #include "engine/protocols/training.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/session.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 

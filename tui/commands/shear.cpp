@@ -6,8 +6,8 @@
 #include "tui/commands/checkpoints.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/outputs.hpp"
-#include "tui/session.hpp"
+#include "tui/outputs/outputs.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 
@@ -95,8 +95,8 @@ void shear_continue(CommandContext& ctx, const Command& c) {
 void run_shear(CommandContext& ctx, const Command& c, const ShearParams& p, bool cyclic) {
     // A movie with a frame budget spreads it over this run's schedule.
     ctx.outputs().plan_run(cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear"),
-                       p.schedule.increments(),
-                       cyclic || p.schedule.fixed_dgamma ? 0.0 : p.schedule.gamma_switch);
+                           p.schedule.increments(),
+                           cyclic || p.schedule.fixed_dgamma ? 0.0 : p.schedule.gamma_switch);
     ctx.launch(c, [c, p, cyclic](Job& job) {
         const ShearResult r = shear(job.config, p, job.ctx);
         job.protocol = cyclic ? "cyclic" : (p.pressure ? "npshear" : "shear");

@@ -6,9 +6,9 @@
 #include "engine/observables.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/outputs.hpp"
-#include "tui/interpreter.hpp"
-#include "tui/session.hpp"
+#include "tui/outputs/outputs.hpp"
+#include "tui/language/interpreter.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 

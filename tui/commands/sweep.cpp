@@ -11,8 +11,8 @@
 #include "mpi/sweep_progress.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
-#include "tui/outputs.hpp"
-#include "tui/session.hpp"
+#include "tui/outputs/outputs.hpp"
+#include "tui/session/session.hpp"
 
 namespace jam::tui {
 
