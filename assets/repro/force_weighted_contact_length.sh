@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 14: the paper's Eq. 3 taken literally (r^a r^b / r^2 times U') drops one factor of the
+# The paper's Eq. 3 taken literally (r^a r^b / r^2 times U') drops one factor of the
 # contact length r from the virial, so its P would be ours divided by the force-weighted mean
 # contact length <r>_f = sum f r / sum f. This prints <r>_f of a quenched jammed packing.
 # usage: force_weighted_contact_length.sh [N] [SEED] [PHI]   (JAMSCOPE=path/to/jamscope)

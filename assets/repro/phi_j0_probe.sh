@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 14: is phi_J(0) > phi_J0 at phi_MAX = 0.8415 caused by the probe compressing the packing
+# Is phi_J(0) > phi_J0 at phi_MAX = 0.8415 caused by the probe compressing the packing
 # past its training depth (the sweep probes from the state at phi = 0.843)?
 # Per seed: train to phi_MAX (state saved at phi_J0), then three phi_J probes at zero applied strain
 # (`phij`, fixed box strain), each from the saved phi_J0 state:

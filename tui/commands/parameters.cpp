@@ -122,7 +122,8 @@ std::vector<ParameterSpec> parameters() {
             {.exact = [](const P& p) { return p.model.eps; }, .energy_model = true}),
         param(
             pos("skin", "0.2",
-                "Verlet skin (sigma_S); 0.4 minimised 1e4-1e5 random disks ~20% faster"),
+                "Verlet skin (sigma_S); a larger skin rebuilds the list less often at large N "
+                "(bench_fire --skin X measures it)"),
             [](P& p, V v) { p.model.skin = v.number; },
             [](const P& p) { return format_number(p.model.skin); },
             {.exact = [](const P& p) { return p.model.skin; }, .energy_model = true}),

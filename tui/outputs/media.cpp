@@ -267,7 +267,7 @@ void Outputs::open_movie(const std::string& path, const PictureOptions& o, int f
         rp.style.height = mp.height;
         mp.fps = fps;
         // superfast: about half the CPU of x264's veryfast per 720p frame at the same crf, for
-        // files a little larger; the movie must not slow the run it records (issue 12).
+        // files a little larger; the movie must not slow the run it records.
         mp.preset = "superfast";
         mp.codec = viz::codec_for_path(path);
         throw_if_problems(mp.problems(), "record");
