@@ -16,6 +16,7 @@ option(JAM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(JAM_WERROR "Treat warnings as errors" OFF)
 option(JAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(JAM_MPI "Build MPI ensemble support (OpenMPI)" ON)
+option(JAM_PYTHON "Build the Python module jamscope (pybind11, for /usr/bin/python3 with numpy; skipped with a message when they are missing)" ON)
 
 # Bit-for-bit reproducibility across builds: no fused multiply-add contraction.
 add_library(jam_warnings INTERFACE)
@@ -51,6 +52,9 @@ endif()
 if(JAM_BUILD_TUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tui/CMakeLists.txt)
   add_subdirectory(tui)
   target_link_libraries(jam_tui PUBLIC jam_par)  # sweeps across MPI ranks
+endif()
+if(JAM_PYTHON)
+  add_subdirectory(python)  # after tui: its tests compare with the jamscope executable
 endif()
 add_subdirectory(bench)
 if(JAM_BUILD_TESTS)
