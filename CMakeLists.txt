@@ -53,11 +53,11 @@ if(JAM_BUILD_TUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tui/CMakeLists.txt)
   add_subdirectory(tui)
   target_link_libraries(jam_tui PUBLIC jam_par)  # sweeps across MPI ranks
 endif()
-if(JAM_PYTHON)
-  add_subdirectory(python)  # after tui: its tests compare with the jamscope executable
-endif()
 add_subdirectory(bench)
 if(JAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(JAM_PYTHON)
+  add_subdirectory(python)  # after tui and enable_testing(): its tests run the console too
 endif()

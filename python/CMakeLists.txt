@@ -10,6 +10,10 @@ set(jam_python_missing "")
 if(NOT TARGET jam_io OR NOT TARGET jam_viz)
   string(APPEND jam_python_missing " the storage and viz libraries (JAM_BUILD_IO, JAM_BUILD_VIZ);")
 endif()
+if(JAM_SANITIZE)
+  # An ASan-instrumented module cannot be loaded into an uninstrumented interpreter.
+  string(APPEND jam_python_missing " a build without JAM_SANITIZE;")
+endif()
 if(NOT EXISTS ${JAM_PYTHON_EXECUTABLE})
   string(APPEND jam_python_missing " ${JAM_PYTHON_EXECUTABLE};")
 else()
@@ -51,8 +55,12 @@ configure_file(jamscope/__init__.py ${jam_python_package}/__init__.py COPYONLY)
 if(JAM_BUILD_TESTS)
   # pytest, from the source tree's tests, against the module in the build tree. The console
   # comparison runs build/tui/jamscope.
-  set(jam_pytest_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1"
-      "JAMSCOPE_EXE=$<$<TARGET_EXISTS:jamscope>:$<TARGET_FILE:jamscope>>")
+  set(jam_pytest_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1")
+  if(TARGET jamscope)
+    list(APPEND jam_pytest_env "JAMSCOPE_EXE=$<TARGET_FILE:jamscope>")
+  else()
+    list(APPEND jam_pytest_env "JAMSCOPE_EXE=")  # the console tests are skipped
+  endif()
   foreach(suite configuration protocols files render console)
     add_test(NAME python.${suite}
              COMMAND ${JAM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider

@@ -1,4 +1,4 @@
-// Range checks of the keyword arguments, in the console's words ("phi must be (0, 4], got 5").
+// Range checks of the keyword arguments, in the console's words ("key 'phi' must be (0, 4], got 5").
 // The ranges and defaults are those of the console's command tables (tui/commands.cpp:
 // `packing random`, `minimize`, `shear`, `render`); the two must be kept alike until the module
 // reads them from one table.
@@ -42,7 +42,7 @@ inline std::string range_text(const KeyRange& k) {
 inline void check_key(const char* command, const KeyRange& k, double v) {
     const bool low = k.min_open ? !(v > k.min) : !(v >= k.min);
     if (low || !(v <= k.max))
-        throw pybind11::value_error(std::string(command) + ": " + k.name + " must be " +
+        throw pybind11::value_error(std::string(command) + ": key '" + k.name + "' must be " +
                                     range_text(k) + ", got " + bound_text(v));
 }
 
