@@ -61,7 +61,7 @@ if(JAM_BUILD_TESTS)
   else()
     list(APPEND jam_pytest_env "JAMSCOPE_EXE=")  # the console tests are skipped
   endif()
-  foreach(suite configuration protocols files render console)
+  foreach(suite configuration protocols files render console docs defaults)
     add_test(NAME python.${suite}
              COMMAND ${JAM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)
