@@ -25,7 +25,8 @@ std::string number_text(double v) {
 py::array checked_array(const py::object& obj, const char* name, const std::string& kinds, int ndim,
                         long n_expected, const char* shape_text) {
     py::array a = py::array::ensure(obj);
-    if (!a) bad(std::string(name) + ": not an array (give a numpy array of shape " + shape_text + ")");
+    if (!a)
+        bad(std::string(name) + ": not an array (give a numpy array of shape " + shape_text + ")");
     const char kind = a.dtype().kind();
     if (kinds.find(kind) == std::string::npos)
         bad(std::string(name) + ": dtype " + std::string(py::str(a.dtype())) + " is not " +
@@ -35,7 +36,8 @@ py::array checked_array(const py::object& obj, const char* name, const std::stri
     if (shape_ok && n_expected >= 0 && a.shape(0) != n_expected) shape_ok = false;
     if (!shape_ok) {
         std::string got = "(";
-        for (py::ssize_t k = 0; k < a.ndim(); ++k) got += (k ? ", " : "") + std::to_string(a.shape(k));
+        for (py::ssize_t k = 0; k < a.ndim(); ++k)
+            got += (k ? ", " : "") + std::to_string(a.shape(k));
         got += a.ndim() == 1 ? ",)" : ")";
         bad(std::string(name) + ": shape " + got + " is not " + shape_text +
             (n_expected >= 0 ? " with N = " + std::to_string(n_expected) : ""));
@@ -51,8 +53,8 @@ Positions positions_from(const py::object& obj, long n) {
     for (py::ssize_t j = 0; j < r.shape(0); ++j) {
         for (int d = 0; d < 2; ++d) {
             if (!std::isfinite(r(j, d)))
-                bad("positions: particle " + std::to_string(j) + " has " + (d ? "y" : "x") +
-                    " = " + number_text(r(j, d)) + " (positions must be finite)");
+                bad("positions: particle " + std::to_string(j) + " has " + (d ? "y" : "x") + " = " +
+                    number_text(r(j, d)) + " (positions must be finite)");
             p(d, j) = r(j, d);
         }
     }
@@ -175,11 +177,15 @@ the properties return copies; setting a property checks and replaces the whole a
              py::arg("species") = py::none(), py::arg("images") = py::none())
         .def_property(
             "positions", &positions_array,
-            [](Configuration& c, const py::object& v) { c.positions = positions_from(v, c.size()); },
+            [](Configuration& c, const py::object& v) {
+                c.positions = positions_from(v, c.size());
+            },
             "(N, 2) float64, a copy (lab frame; may lie outside the primary cell)")
         .def_property(
             "diameters",
-            [](const Configuration& c) { return py::array_t<double>(c.size(), c.diameters.data()); },
+            [](const Configuration& c) {
+                return py::array_t<double>(c.size(), c.diameters.data());
+            },
             [](Configuration& c, const py::object& v) {
                 Configuration t = c;  // the box check needs the new diameters
                 t.diameters = diameters_from(v, c.size());
@@ -197,7 +203,8 @@ the properties return copies; setting a property checks and replaces the whole a
             [](const Configuration& c) {
                 py::array_t<int> a({static_cast<py::ssize_t>(c.size()), py::ssize_t{2}});
                 auto w = a.mutable_unchecked<2>();
-                for (int j = 0; j < c.size(); ++j) w(j, 0) = c.images(0, j), w(j, 1) = c.images(1, j);
+                for (int j = 0; j < c.size(); ++j)
+                    w(j, 0) = c.images(0, j), w(j, 1) = c.images(1, j);
                 return a;
             },
             [](Configuration& c, const py::object& v) { c.images = images_from(v, c.size()); },
@@ -207,7 +214,9 @@ the properties return copies; setting a property checks and replaces the whole a
         .def_property_readonly("ly", [](const Configuration& c) { return c.box.ly(); })
         .def_property(
             "strain", [](const Configuration& c) { return c.box.strain(); },
-            [](Configuration& c, double g) { c.box = box_from(c.box.lx(), py::float_(c.box.ly()), g); },
+            [](Configuration& c, double g) {
+                c.box = box_from(c.box.lx(), py::float_(c.box.ly()), g);
+            },
             "box strain gamma (Lees-Edwards offset / L_y)")
         .def_property_readonly("phi", &Configuration::packing_fraction, "packing fraction")
         .def("wrapped", &Configuration::wrapped, "a copy with positions wrapped into the cell")

@@ -28,11 +28,16 @@ std::string format_of(const std::string& path, const std::string& format, const 
     if (f == "auto") {
         std::string ext = std::filesystem::path(path).extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-        if (ext == ".h5" || ext == ".h5md" || ext == ".hdf5") f = "h5";
-        else if (ext == ".ckpt" || ext == ".checkpoint" || ext == ".chk") f = "checkpoint";
-        else if (ext == ".data" || ext == ".lmp" || ext == ".lammps") f = "lammps";
-        else if (ext == ".dump" || ext == ".lammpstrj") f = "dump";
-        else if (ext == ".xyz" || ext == ".extxyz") f = "xyz";
+        if (ext == ".h5" || ext == ".h5md" || ext == ".hdf5")
+            f = "h5";
+        else if (ext == ".ckpt" || ext == ".checkpoint" || ext == ".chk")
+            f = "checkpoint";
+        else if (ext == ".data" || ext == ".lmp" || ext == ".lammps")
+            f = "lammps";
+        else if (ext == ".dump" || ext == ".lammpstrj")
+            f = "dump";
+        else if (ext == ".xyz" || ext == ".extxyz")
+            f = "xyz";
         else
             throw InputError(what + ": cannot tell the format of '" + path +
                              "' from its extension" + (ext.empty() ? "" : " '" + ext + "'") +
@@ -125,8 +130,7 @@ void bind_files(py::module_& m) {
           "Reads a configuration: a run file's particle frame (h5; frame=-1: the last), a "
           "checkpoint, LAMMPS data (diameters={type: diameter} for atomic style) or dump, or "
           "extended XYZ. The format comes from the extension unless format= is given.");
-    m.def("save", &save, "c"_a, "path"_a, py::kw_only(), "format"_a = "auto",
-          "overwrite"_a = false,
+    m.def("save", &save, "c"_a, "path"_a, py::kw_only(), "format"_a = "auto", "overwrite"_a = false,
           "Writes c as a one-frame run file (h5), a checkpoint (exact, .ckpt), LAMMPS data or "
           "extended XYZ. An existing file is refused unless overwrite=True.");
 }

@@ -1,5 +1,5 @@
-// Range checks of the keyword arguments, in the console's words ("key 'phi' must be (0, 4], got 5").
-// The ranges and defaults are those of the console's command tables (tui/commands.cpp:
+// Range checks of the keyword arguments, in the console's words ("key 'phi' must be (0, 4], got
+// 5"). The ranges and defaults are those of the console's command tables (tui/commands.cpp:
 // `packing random`, `minimize`, `shear`, `render`); the two must be kept alike until the module
 // reads them from one table.
 #pragma once

@@ -25,8 +25,7 @@ py::object to_py(const T& v) {
 py::dict observables_dict(const Observables& o, unsigned view) {
     py::dict d;
     for (const ObservableField& f : observable_fields())
-        if (f.views & view)
-            visit_observable(o, f, [&](const auto& v) { d[f.name] = to_py(v); });
+        if (f.views & view) visit_observable(o, f, [&](const auto& v) { d[f.name] = to_py(v); });
     return d;
 }
 
@@ -44,9 +43,9 @@ py::dict records_dict(const std::vector<ShearRecord>& records, double origin) {
                     for (const ShearRecord& r : records) words.append(r.*member);
                     d[f.name] = py::module_::import("numpy").attr("array")(words, "U");
                 } else {
-                    using Out = std::conditional_t<std::is_same_v<T, bool>, bool,
-                                                   std::conditional_t<std::is_same_v<T, double>,
-                                                                      double, std::int64_t>>;
+                    using Out = std::conditional_t<
+                        std::is_same_v<T, bool>, bool,
+                        std::conditional_t<std::is_same_v<T, double>, double, std::int64_t>>;
                     py::array_t<Out> a(n);
                     auto w = a.template mutable_unchecked<1>();
                     for (py::ssize_t k = 0; k < n; ++k) w(k) = static_cast<Out>(records[k].*member);
@@ -91,7 +90,8 @@ FireParams fire_params(const char* command, double tolerance, const std::string&
     fp.ftol = tolerance;
     if (!fp.set_algorithm(algorithm)) {
         std::string words;
-        for (const std::string& a : FireParams::algorithms()) words += (words.empty() ? "" : ", ") + a;
+        for (const std::string& a : FireParams::algorithms())
+            words += (words.empty() ? "" : ", ") + a;
         throw py::value_error(std::string(command) + ": algorithm must be one of " + words +
                               ", got '" + algorithm + "'");
     }
@@ -177,7 +177,8 @@ py::dict shear(py::object conf, OptDouble to, OptDouble dgamma, double dgamma_fi
     check_key("shear", {"cycles", 1, 1e6}, static_cast<double>(cycles));
     if (pressure) check_key("shear", {"pressure", 0, kUnbounded, true}, *pressure);
     check_key("shear", {"frame_every", 1}, static_cast<double>(frame_every));
-    if (cyclic && to) throw py::value_error("shear: to= does not apply to cyclic shear (give amplitude=)");
+    if (cyclic && to)
+        throw py::value_error("shear: to= does not apply to cyclic shear (give amplitude=)");
     if (cyclic && !amplitude) throw py::value_error("shear: cyclic shear needs amplitude=A");
     if (!cyclic && !to)
         throw py::value_error(
@@ -218,7 +219,8 @@ py::dict shear(py::object conf, OptDouble to, OptDouble dgamma, double dgamma_fi
         d["failure"] = r.failure;
         d["strain_origin"] = r.strain_origin;
         const bool has_g = !cyclic && !dgamma && r.records.size() > 1;
-        const double span = r.records.empty() ? 0 : r.records.back().gamma - r.records.front().gamma;
+        const double span =
+            r.records.empty() ? 0 : r.records.back().gamma - r.records.front().gamma;
         d["g_slope"] = has_g ? py::cast(r.g_slope()) : py::none();
         d["yield_stress"] = !cyclic && span > 0.2 ? py::cast(r.yield_stress()) : py::none();
         d["mode"] = cyclic ? "cyclic" : (pressure ? "npshear" : "shear");
@@ -259,7 +261,8 @@ py::list field_table() {
         e["unit"] = f.unit;
         e["record"] = (f.views & ObservableField::kRecord) != 0;
         e["show"] = (f.views & ObservableField::kShow) != 0;
-        e["run_file"] = (f.views & ObservableField::kRunFile) ? py::cast(f.run_file_name()) : py::none();
+        e["run_file"] =
+            (f.views & ObservableField::kRunFile) ? py::cast(f.run_file_name()) : py::none();
         out.append(e);
     }
     return out;

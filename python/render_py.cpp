@@ -87,9 +87,9 @@ py::array_t<std::uint8_t> render(py::object conf, long long width, long long hei
 void bind_render(py::module_& m) {
     using namespace pybind11::literals;
     m.def("render", &render, "c"_a, py::kw_only(), "width"_a = 800, "height"_a = 800,
-          "color"_a = "species", "contacts"_a = false, "forces"_a = py::none(),
-          "rattlers"_a = true, "overlay"_a = true, "images"_a = true, "zoom"_a = -1,
-          "zoom_width"_a = 6.0, "path"_a = py::none(),
+          "color"_a = "species", "contacts"_a = false, "forces"_a = py::none(), "rattlers"_a = true,
+          "overlay"_a = true, "images"_a = true, "zoom"_a = -1, "zoom_width"_a = 6.0,
+          "path"_a = py::none(),
           "Renders c as an RGB array (height x width x 3, uint8, row 0 at the top); path= also "
           "writes it as a PNG or JPEG. forces (chains, width ~ f/<f>) defaults to on except "
           "over color='rigid'.");
