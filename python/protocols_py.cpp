@@ -61,6 +61,46 @@ py::dict records_dict(const std::vector<ShearRecord>& records, double origin) {
     return d;
 }
 
+// Hands every frame a protocol emits to a Python callable, as callback(record): a dict of the
+// record fields (the observables marked kRecord), with step and strain. It runs on the engine's
+// worker thread and takes the GIL for the call. The callable returning False stops the run as
+// Ctrl-C does; an exception it raises stops it too and is raised once the run has returned.
+class CallbackSink : public FrameSink {
+  public:
+    CallbackSink(py::object fn, RunControl& control) : fn_(std::move(fn)), control_(control) {}
+    ~CallbackSink() override {
+        py::gil_scoped_acquire acquire;
+        fn_ = py::object();
+        error_.reset();
+    }
+    void consume(const FramePtr& frame) override {
+        if (error_ || control_.stop_requested()) return;
+        py::gil_scoped_acquire acquire;
+        try {
+            py::dict d = observables_dict(frame->obs, ObservableField::kRecord);
+            d["step"] = frame->step;
+            d["strain"] = frame->obs.gamma - frame->strain_origin;
+            const py::object r = fn_(d);
+            if (r.is(py::bool_(false))) control_.request_stop();
+        } catch (py::error_already_set& e) {
+            error_.emplace(std::move(e));
+            control_.request_stop();
+        }
+    }
+    // Raises what the callable raised, if it did (with the GIL held).
+    void raise_if_failed() {
+        if (!error_) return;
+        py::error_already_set e = std::move(*error_);
+        error_.reset();
+        throw e;
+    }
+
+  private:
+    py::object fn_;
+    RunControl& control_;
+    std::optional<py::error_already_set> error_;
+};
+
 Configuration packing(long long n, double phi, long long seed, double ratio, double large_fraction,
                       double aspect) {
     // tui/commands.cpp, `packing random`.
@@ -164,8 +204,11 @@ py::dict minimize(py::object conf, double tolerance, const std::string& algorith
 
 py::dict shear(py::object conf, OptDouble to, OptDouble dgamma, double dgamma_first,
                double gamma_switch, double dgamma_max, long long per_decade, bool cyclic,
-               OptDouble amplitude, long long cycles, OptDouble pressure, long long frame_every) {
+               OptDouble amplitude, long long cycles, OptDouble pressure, long long frame_every,
+               py::object callback) {
     Configuration& c = configuration_of(conf);
+    if (!callback.is_none() && !PyCallable_Check(callback.ptr()))
+        throw py::type_error("shear: callback must be callable (it is given each step's record)");
     // tui/commands.cpp, `shear`, and its check (check_shear).
     if (to) check_key("shear", {"to", 0, kUnbounded, true}, *to);
     if (dgamma) check_key("shear", {"dgamma", 0, kUnbounded, true}, *dgamma);
@@ -203,6 +246,8 @@ py::dict shear(py::object conf, OptDouble to, OptDouble dgamma, double dgamma_fi
     c.validate();
     auto work = std::make_shared<Configuration>(c);
     RunControl control;
+    std::optional<CallbackSink> sink;
+    if (!callback.is_none()) sink.emplace(callback, control);
     py::dict d;
     try {
         const ShearResult r = run_interruptible(control, [&] {
@@ -210,9 +255,11 @@ py::dict shear(py::object conf, OptDouble to, OptDouble dgamma, double dgamma_fi
             ProtocolContext ctx;
             ctx.model = make_energy_model(ModelParams{});
             ctx.control = &control;
+            if (sink) ctx.sinks.push_back(&*sink);
             return jam::shear(*work, p, ctx);
         });
         c = *work;
+        if (sink) sink->raise_if_failed();
         d["records"] = records_dict(r.records, r.strain_origin);
         d["steps"] = r.records.empty() ? 0 : static_cast<long>(r.records.size()) - 1;
         d["stopped"] = r.stopped;
@@ -282,7 +329,7 @@ void bind_protocols(py::module_& m) {
     m.def("_shear", &shear, "c"_a, py::kw_only(), "to"_a = py::none(), "dgamma"_a = py::none(),
           "dgamma_first"_a = 1e-7, "gamma_switch"_a = 1e-3, "dgamma_max"_a = 1e-3,
           "per_decade"_a = 10, "cyclic"_a = false, "amplitude"_a = py::none(), "cycles"_a = 1,
-          "pressure"_a = py::none(), "frame_every"_a = 1);
+          "pressure"_a = py::none(), "frame_every"_a = 1, "callback"_a = py::none());
     m.def("measure", &measure_dict, "c"_a,
           "The observables of c, keyed as the console's `show --json` (with stress, lx, ly).");
     m.def("observable_fields", &field_table,

@@ -78,12 +78,15 @@ def minimize(c, *, tolerance=1e-14, algorithm="fire2", stabilize="none", pressur
 
 def shear(c, *, to=None, dgamma=None, dgamma_first=1e-7, gamma_switch=1e-3, dgamma_max=1e-3,
           per_decade=10, cyclic=False, amplitude=None, cycles=1, pressure=None,
-          frame_every=1) -> ShearResult:
+          frame_every=1, callback=None) -> ShearResult:
     """Athermal quasi-static simple shear of c in place (the console's `shear`): to= applied
     strain; dgamma= constant steps, else the paper's schedule (log-spaced from dgamma_first to
     gamma_switch, then dgamma_max); cyclic=True with amplitude=, cycles=; pressure=P0 for
-    constant-pressure AQS."""
+    constant-pressure AQS. callback(record), if given, is called with a dict of the record
+    fields (step, strain, gamma, sigma_xy, ...) of the start state, every frame_every-th step and
+    the last; returning False stops the run (result.stopped), an exception stops it and is
+    raised."""
     return ShearResult(**_core._shear(
         c, to=to, dgamma=dgamma, dgamma_first=dgamma_first, gamma_switch=gamma_switch,
         dgamma_max=dgamma_max, per_decade=per_decade, cyclic=cyclic, amplitude=amplitude,
-        cycles=cycles, pressure=pressure, frame_every=frame_every))
+        cycles=cycles, pressure=pressure, frame_every=frame_every, callback=callback))

@@ -176,3 +176,35 @@ def test_ctrl_c_during_shear():
     timer.join()
     assert 0 < c.strain < 10 and c != start
     assert np.isfinite(jamscope.measure(c)["sigma_xy"])
+
+
+def test_shear_callback_sees_every_record(relaxed):
+    c = relaxed.copy()
+    seen = []
+    run = jamscope.shear(c, to=0.004, dgamma=1e-3, callback=seen.append)
+    assert [r["step"] for r in seen] == list(range(5))
+    assert [r["sigma_xy"] for r in seen] == list(run.records["sigma_xy"])
+    assert [r["strain"] for r in seen] == list(run.records["strain"])
+    assert set(seen[0]) == {f["name"] for f in jamscope.observable_fields()
+                            if f["record"]} | {"step", "strain"}
+    every = []
+    jamscope.shear(relaxed.copy(), to=0.005, dgamma=1e-3, frame_every=2, callback=every.append)
+    assert [r["step"] for r in every] == [0, 2, 4, 5]
+
+
+def test_shear_callback_can_stop_the_run_and_its_errors_are_raised(relaxed):
+    c = relaxed.copy()
+    run = jamscope.shear(c, to=0.01, dgamma=1e-3, callback=lambda r: r["step"] < 3)
+    assert run.stopped and run.steps == 3
+    assert c.strain == pytest.approx(0.003, abs=1e-15)
+
+    def broken(record):
+        if record["step"] == 2:
+            raise RuntimeError("my observable failed")
+
+    c = relaxed.copy()
+    with pytest.raises(RuntimeError, match="my observable failed"):
+        jamscope.shear(c, to=0.01, dgamma=1e-3, callback=broken)
+    assert c.strain == pytest.approx(0.002, abs=1e-15)  # where it stopped
+    with pytest.raises(TypeError, match="callback must be callable"):
+        jamscope.shear(relaxed.copy(), to=0.01, callback=3)
