@@ -15,4 +15,5 @@ PYBIND11_MODULE(_core, m) {
     jam::python::bind_protocols(m);
     jam::python::bind_files(m);
     jam::python::bind_render(m);
+    jam::python::bind_analysis(m);
 }

@@ -19,13 +19,13 @@ from typing import Dict, Optional
 
 import numpy as _np
 
-from ._core import (Configuration, InputError, ProtocolError, load, measure, observable_fields,
-                    packing, render, save, version)
+from ._core import (Configuration, InputError, ProtocolError, contacts, load, measure,
+                    observable_fields, packing, render, rigidity, save, version)
 from . import _core
 
 __all__ = ["Configuration", "InputError", "ProtocolError", "MinimizeResult", "ShearResult",
-           "packing", "minimize", "shear", "measure", "observable_fields", "load", "save",
-           "render", "version"]
+           "packing", "minimize", "shear", "measure", "observable_fields", "contacts", "rigidity",
+           "load", "save", "render", "version"]
 
 
 @dataclass(frozen=True)
