@@ -46,7 +46,7 @@ set_target_properties(jam_engine jam_io jam_viz PROPERTIES POSITION_INDEPENDENT_
 set(jam_python_package ${PROJECT_BINARY_DIR}/python/jamscope)
 # NO_EXTRAS: no LTO, so the engine code the module runs is compiled as the console's is.
 pybind11_add_module(jam_python NO_EXTRAS module.cpp configuration_py.cpp protocols_py.cpp
-                    files_py.cpp render_py.cpp analysis_py.cpp)
+                    files_py.cpp render_py.cpp analysis_py.cpp run_file_py.cpp)
 set_target_properties(jam_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${jam_python_package})
 target_link_libraries(jam_python PRIVATE jam_engine jam_io jam_viz jam_warnings)

@@ -25,6 +25,7 @@ void bind_protocols(py::module_& m);
 void bind_files(py::module_& m);
 void bind_render(py::module_& m);
 void bind_analysis(py::module_& m);
+void bind_run_file(py::module_& m);
 
 // The Configuration held by a Python `Configuration` object.
 Configuration& configuration_of(py::handle c);

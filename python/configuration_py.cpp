@@ -218,6 +218,10 @@ the properties return copies; setting a property checks and replaces the whole a
                 c.box = box_from(c.box.lx(), py::float_(c.box.ly()), g);
             },
             "box strain gamma (Lees-Edwards offset / L_y)")
+        .def_property_readonly(
+            "shift", [](const Configuration& c) { return c.box.shift(); },
+            "Lees-Edwards offset: x shift of the image one cell up, gamma L_y reduced into "
+            "[-L_x/2, L_x/2]")
         .def_property_readonly("phi", &Configuration::packing_fraction, "packing fraction")
         .def("wrapped", &Configuration::wrapped, "a copy with positions wrapped into the cell")
         .def("copy", [](const Configuration& c) { return Configuration(c); })

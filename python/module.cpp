@@ -16,4 +16,5 @@ PYBIND11_MODULE(_core, m) {
     jam::python::bind_files(m);
     jam::python::bind_render(m);
     jam::python::bind_analysis(m);
+    jam::python::bind_run_file(m);
 }

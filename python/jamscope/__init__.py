@@ -19,11 +19,11 @@ from typing import Dict, Optional
 
 import numpy as _np
 
-from ._core import (Configuration, InputError, ProtocolError, contacts, load, measure,
+from ._core import (Configuration, InputError, ProtocolError, RunFile, contacts, load, measure,
                     observable_fields, packing, render, rigidity, save, version)
 from . import _core
 
-__all__ = ["Configuration", "InputError", "ProtocolError", "MinimizeResult", "ShearResult",
+__all__ = ["Configuration", "RunFile", "InputError", "ProtocolError", "MinimizeResult", "ShearResult",
            "packing", "minimize", "shear", "measure", "observable_fields", "contacts", "rigidity",
            "load", "save", "render", "version"]
 

@@ -148,3 +148,11 @@ def test_copy_and_equality():
     assert (c == "text") is False
     w = jamscope.Configuration(xy + [l, 0], d, lx=l).wrapped()
     assert np.allclose(w.positions, xy) and np.array_equal(w.images[:, 0], np.ones(16))
+
+
+def test_lees_edwards_shift():
+    xy, d, l = square_lattice()
+    c = jamscope.Configuration(xy, d, lx=l, strain=0.25)
+    assert c.shift == 0.25 * l
+    c.strain = 1.25  # gamma L_y modulo L_x
+    assert c.shift == pytest.approx(0.25 * l, abs=1e-12)

@@ -85,3 +85,29 @@ def test_lammps_atomic_needs_type_diameters(tmp_path):
         jamscope.load(str(path))
     c = jamscope.load(str(path), diameters={1: 1.0})
     assert c.n == 4 and np.array_equal(c.diameters, np.ones(4))
+
+
+def test_run_file_series_and_frames(relaxed, tmp_path, console):
+    path = tmp_path / "run.h5"
+    script = (f"packing random n=64 phi=0.86 seed=3; minimize; dump {path} every=2; "
+              "shear to=0.004 dgamma=1e-3; dump stop")
+    subprocess.run([console, "-c", script], check=True, capture_output=True)
+    c = relaxed.copy()
+    run = jamscope.shear(c, to=0.004, dgamma=1e-3)
+    f = jamscope.RunFile(str(path))
+    assert f.rows == 6 and f.frames == 3  # minimize, then shear steps 0..4 (every 2nd frame)
+    assert {"gamma", "sigma_xy", "pressure", "strain_origin"} <= set(f.observables)
+    shear_rows = slice(1, None)
+    assert np.array_equal(f.series("sigma_xy")[shear_rows], run.records["sigma_xy"])
+    strain = f.series("gamma") - f.series("strain_origin")
+    assert np.array_equal(strain[shear_rows], run.records["strain"])
+    assert f.text_series("protocol")[-1] == "shear"
+    assert f.stress().shape == (6, 2, 2)
+    assert np.array_equal(f.stress()[:, 0, 1], f.series("sigma_xy"))
+    assert f.frame(-1) == c.wrapped() and f.frame(0) == relaxed.wrapped()
+    with pytest.raises(IndexError, match="has 3 particle frames; frame 3 does not exist"):
+        f.frame(3)
+    with pytest.raises(KeyError, match="no series 'nonsense'"):
+        f.series("nonsense")
+    with pytest.raises(jamscope.InputError):
+        jamscope.RunFile(str(tmp_path / "missing.h5"))
