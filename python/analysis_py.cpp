@@ -41,7 +41,7 @@ py::dict contacts(py::object conf) { return contact_arrays(contact_list(configur
 
 py::dict rigidity(py::object conf, double min_force) {
     const Configuration& c = configuration_of(conf);
-    check_key("analyze", {"min_force", 0}, min_force);  // tui/commands.cpp, analyze rigidity
+    check_key("analyze", {"min_force", 0}, min_force);  // tui/commands/analyze.cpp
     RigidityParams p;
     p.min_force = min_force;
     const ContactList list = contact_list(c);

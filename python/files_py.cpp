@@ -1,5 +1,5 @@
 // load and save: the formats storage (jam_io) reads and writes, chosen by file extension as the
-// console's `load` and `save` choose them (tui/outputs_storage.cpp, format_from_path; the table
+// console's `load` and `save` choose them (tui/outputs/storage.cpp, format_from_path; the table
 // is copied here until it moves into storage).
 #include <algorithm>
 #include <filesystem>

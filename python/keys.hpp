@@ -1,7 +1,9 @@
 // Range checks of the keyword arguments, in the console's words ("key 'phi' must be (0, 4], got
-// 5"). The ranges and defaults are those of the console's command tables (tui/commands.cpp:
-// `packing random`, `minimize`, `shear`, `render`); the two must be kept alike until the module
-// reads them from one table.
+// 5"). The ranges and defaults are those of the console's command entries (tui/commands/:
+// state.cpp `packing random`, relax.cpp `minimize` with keys.cpp fire_keys(), shear.cpp `shear`
+// with schedule_keys(), keys.cpp's picture keys for `render`, analyze.cpp `analyze rigidity`,
+// parameters.cpp for the session defaults); python/tests/test_defaults.py compares them with
+// the console's `help`, until the module reads them from the same table.
 #pragma once
 
 #include <cmath>

@@ -103,7 +103,7 @@ class CallbackSink : public FrameSink {
 
 Configuration packing(long long n, double phi, long long seed, double ratio, double large_fraction,
                       double aspect) {
-    // tui/commands.cpp, `packing random`.
+    // tui/commands/state.cpp, `packing random`.
     check_key("packing", {"n", 6, 1e7}, static_cast<double>(n));
     check_key("packing", {"phi", 0, 4, true}, phi);
     check_key("packing", {"seed", 0, 9.0e18}, static_cast<double>(seed));
@@ -124,7 +124,7 @@ Configuration packing(long long n, double phi, long long seed, double ratio, dou
 
 FireParams fire_params(const char* command, double tolerance, const std::string& algorithm,
                        long long max_iterations) {
-    FireParams fp;  // the console's session defaults are FireParams' (tui/commands.cpp, set)
+    FireParams fp;  // the console's session defaults are FireParams' (tui/commands/parameters.cpp)
     check_key(command, {"tolerance", 0, kUnbounded, true}, tolerance);
     check_key(command, {"max_iterations", 1}, static_cast<double>(max_iterations));
     fp.ftol = tolerance;
@@ -209,7 +209,7 @@ py::dict shear(py::object conf, OptDouble to, OptDouble dgamma, double dgamma_fi
     Configuration& c = configuration_of(conf);
     if (!callback.is_none() && !PyCallable_Check(callback.ptr()))
         throw py::type_error("shear: callback must be callable (it is given each step's record)");
-    // tui/commands.cpp, `shear`, and its check (check_shear).
+    // tui/commands/shear.cpp: schedule_keys(), `shear` and its check (check_shear).
     if (to) check_key("shear", {"to", 0, kUnbounded, true}, *to);
     if (dgamma) check_key("shear", {"dgamma", 0, kUnbounded, true}, *dgamma);
     check_key("shear", {"dgamma_first", 0, kUnbounded, true}, dgamma_first);

@@ -1,6 +1,6 @@
 // render: a configuration as an RGB numpy array (H x W x 3, uint8), through the offscreen
 // renderer (jam_viz), optionally written to a PNG or JPEG. Options and defaults are the
-// console's `render` (tui/commands.cpp, the `style` keys; tui/outputs_media.cpp,
+// console's `render` (tui/commands/keys.cpp, the picture keys; tui/outputs/media.cpp,
 // picture_options). The colourings that compare with a previous frame (nonaffine, d2min) need a
 // run's frames and are not offered here.
 #include <optional>
