@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <type_traits>
 
+#include <omp.h>
+
+#include "engine/errors.hpp"
+
 namespace jam {
 
 namespace {
@@ -158,6 +162,178 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
     return res;
 }
 
+// The pair loop of compute() on threads_ threads, with the serial pass's bits (pair_loop with
+// forces). Blocks of kBlockParticles particles of the visiting order (fixed, whatever the
+// thread count) first find their contacts and evaluate the potential, storing each contact's
+// separation, energy and U'(r)/r, and sum each particle's own pairs. Then, at once, one thread
+// adds energy and virial over the contacts in pair order (the serial pass's single chain of
+// additions; it cannot be split without changing the bits), while the others add up the force
+// on each particle from the stored contacts in the serial pass's order (NeighborList::Transpose):
+// each particle is written by one thread, and no sum depends on which.
+template <class Pot>
+ForceResult EnergyModel::pair_loop_threaded(const Pot& pot, const Configuration& c, double* f) {
+    constexpr int kBlockParticles = 128;
+    const double* __restrict x = c.positions.data();
+    double ox[NeighborList::kImages], oy[NeighborList::kImages];
+    NeighborList::image_offsets(c.box, ox, oy);
+    const std::span<const NeighborPair> pairs = list_.pairs();
+    const NeighborPair* __restrict pp = pairs.data();
+    const int* __restrict starts = list_.starts().data();
+    const int* __restrict order = list_.order().data();
+    const NeighborList::Transpose& tr = list_.transpose();
+    const int* __restrict tstart = tr.start.data();
+    const int* __restrict tpair = tr.pair.data();
+    const int* __restrict tbefore = tr.before.data();
+    const int n = c.size();
+    const int nb = (n + kBlockParticles - 1) / kBlockParticles;
+    const size_t np = pairs.size();
+    Shared& sh = shared_;
+    if (sh.dx.size() < np)
+        for (auto* v : {&sh.dx, &sh.dy, &sh.energy, &sh.fr}) v->resize(np);
+    if (sh.contact_of.size() < np) sh.contact_of.resize(np);
+    if (sh.own.size() < 2 * static_cast<size_t>(n)) sh.own.resize(2 * static_cast<size_t>(n));
+    if (sh.count.size() < static_cast<size_t>(nb)) sh.count.resize(static_cast<size_t>(nb));
+    if (per_thread_.size() < static_cast<size_t>(threads_)) per_thread_.resize(threads_);
+    double* __restrict sdx = sh.dx.data();
+    double* __restrict sdy = sh.dy.data();
+    double* __restrict sen = sh.energy.data();
+    double* __restrict sfr = sh.fr.data();
+    double* __restrict own = sh.own.data();
+    int* __restrict cof = sh.contact_of.data();
+    int* __restrict count = sh.count.data();
+    const bool branch_free = list_.spatially_ordered();
+    double e = 0, vxx = 0, vxy = 0, vyy = 0;
+    int total = 0;
+#pragma omp parallel num_threads(threads_)
+    {
+        PerThread& mine = per_thread_[static_cast<size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+        for (int b = 0; b < nb; ++b) {
+            const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
+            const int base = starts[t0];
+            const size_t cap = static_cast<size_t>(starts[t1] - base);
+            if (mine.r2.size() < cap) mine.r2.resize(cap), mine.inv_s.resize(cap);
+            if (mine.seg.size() < kBlockParticles + 1) mine.seg.resize(kBlockParticles + 1);
+            double* __restrict br2 = mine.r2.data();
+            double* __restrict binv = mine.inv_s.data();
+            int* __restrict seg = mine.seg.data();
+            double* __restrict bdx = sdx + base;
+            double* __restrict bdy = sdy + base;
+            double* __restrict en = sen + base;
+            double* __restrict fr = sfr + base;
+            // (1) The block's contacts (branch-free in a large, spatially ordered system, as in
+            // pair_loop).
+            int m = 0;
+            seg[0] = 0;
+            for (int t = t0; t < t1; ++t) {
+                const int i = order[t];
+                const double xi = x[2 * i], yi = x[2 * i + 1];
+                const int k1 = starts[t + 1];
+                for (int k = starts[t]; k < k1; ++k) {
+                    const NeighborPair& p = pp[k];
+                    const double dx = x[2 * p.j] - xi + ox[p.image];
+                    const double dy = x[2 * p.j + 1] - yi + oy[p.image];
+                    const double r2 = dx * dx + dy * dy;
+                    const bool touch = r2 < p.s * p.s;
+                    if (branch_free) {
+                        bdx[m] = dx;
+                        bdy[m] = dy;
+                        br2[m] = r2;
+                        binv[m] = p.inv_s;
+                        cof[k] = touch ? base + m : -1;
+                        m += touch;
+                    } else if (touch) {
+                        bdx[m] = dx;
+                        bdy[m] = dy;
+                        br2[m] = r2;
+                        binv[m] = p.inv_s;
+                        cof[k] = base + m;
+                        ++m;
+                    } else {
+                        cof[k] = -1;
+                    }
+                }
+                seg[t - t0 + 1] = m;
+            }
+            // (2) The potential on them.
+            if constexpr (std::is_same_v<Pot, Harmonic>) {
+                evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
+            } else {
+                const Pot local_pot = pot;
+                for (int q = 0; q < m; ++q) {
+                    const double r = std::sqrt(br2[q]);
+                    const PairTerm term = local_pot.evaluate_inv(r, binv[q]);
+                    en[q] = term.energy;
+                    fr[q] = term.dudr / r;
+                }
+            }
+            // (3) Each particle's own pairs, in pair order.
+            for (int t = t0; t < t1; ++t) {
+                double fxi = 0, fyi = 0;
+                for (int q = seg[t - t0]; q < seg[t - t0 + 1]; ++q) {
+                    fxi += fr[q] * bdx[q];
+                    fyi += fr[q] * bdy[q];
+                }
+                own[2 * order[t]] = fxi;
+                own[2 * order[t] + 1] = fyi;
+            }
+            count[b] = m;
+        }
+        // (4) Energy and virial in pair order on one thread ...
+#pragma omp single nowait
+        {
+            for (int b = 0; b < nb; ++b) {
+                const int base = starts[b * kBlockParticles];
+                for (int q = base; q < base + count[b]; ++q) {
+                    const double dx = sdx[q], dy = sdy[q], g = sfr[q];
+                    e += sen[q];
+                    vxx += dx * dx * g;
+                    vxy += dx * dy * g;
+                    vyy += dy * dy * g;
+                }
+                total += count[b];
+            }
+        }
+        // ... and the forces, particle by particle, on the others: the pairs in which k is j
+        // before k's own pairs, its own sum, then the rest (force on j is -U'(r) r_ij/r).
+#pragma omp for schedule(dynamic, 1)
+        for (int b = 0; b < nb; ++b) {
+            const int k0 = b * kBlockParticles, k1 = std::min(n, k0 + kBlockParticles);
+            for (int k = k0; k < k1; ++k) {
+                double fx = 0, fy = 0;
+                const int r0 = tstart[k], rb = r0 + tbefore[k], r1 = tstart[k + 1];
+                for (int r = r0; r < rb; ++r) {
+                    const int q = cof[tpair[r]];
+                    if (q < 0) continue;
+                    fx -= sfr[q] * sdx[q];
+                    fy -= sfr[q] * sdy[q];
+                }
+                fx += own[2 * k];
+                fy += own[2 * k + 1];
+                for (int r = rb; r < r1; ++r) {
+                    const int q = cof[tpair[r]];
+                    if (q < 0) continue;
+                    fx -= sfr[q] * sdx[q];
+                    fy -= sfr[q] * sdy[q];
+                }
+                f[2 * k] = fx;
+                f[2 * k + 1] = fy;
+            }
+        }
+    }
+    ForceResult res;
+    res.energy = e;
+    res.virial << vxx, vxy, vxy, vyy;
+    res.n_contacts = total;
+    return res;
+}
+
+void EnergyModel::set_threads(int threads, int min_particles) {
+    JAM_ASSERT(threads >= 1, "the thread count must be at least 1");
+    threads_ = threads;
+    thread_min_ = min_particles;
+}
+
 namespace {
 void sort_contacts(ContactList& out) {  // the documented order, (i, j)
     std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) {
@@ -177,8 +353,14 @@ const Configuration& EnergyModel::readable(const Configuration& c,
 // The pair loop with forces on a list that is fresh for c.
 ForceResult EnergyModel::force_pass(const Configuration& c, Eigen::Ref<Positions> forces,
                                     ContactList* contacts) {
-    forces.setZero();
     double* f = forces.data();
+    if (!contacts && threaded(c.size()))
+        return std::visit(
+            [&](const auto& pot) {
+                return pair_loop_threaded<std::decay_t<decltype(pot)>>(pot, c, f);
+            },
+            pot_);
+    forces.setZero();
     const ForceResult r = std::visit(
         [&](const auto& pot) {
             return pair_loop<std::decay_t<decltype(pot)>, true>(pot, c, f, contacts);

@@ -23,6 +23,17 @@ class EnergyModel {
     explicit EnergyModel(Potential pot = Harmonic{}, double skin = 0.2) : pot_(pot), list_(skin) {}
 
     const Potential& potential() const { return pot_; }
+
+    // Threads for the force pass of compute() and for the minimiser's per-dof loops (fire.cpp).
+    // The work is cut into blocks that do not depend on the thread count, and every sum runs in
+    // the serial pass's order, so the results are the same bits on any number of threads (and
+    // the same as with one). Systems of fewer than min_particles particles run serially, where
+    // starting the threads costs more than they give.
+    static constexpr int kThreadMinParticles = 1024;
+    void set_threads(int threads, int min_particles = kThreadMinParticles);
+    int threads() const { return threads_; }
+    // Whether a system of n particles is worked on by more than one thread.
+    bool threaded(int n) const { return threads_ > 1 && n >= thread_min_; }
     NeighborList& neighbor_list() { return list_; }
     const NeighborList& neighbor_list() const { return list_; }
 
@@ -51,6 +62,8 @@ class EnergyModel {
                            ContactList* contacts);
     template <class Pot, bool kForces>
     ForceResult pair_loop(const Pot& pot, const Configuration& c, double* f, ContactList* out);
+    template <class Pot>
+    ForceResult pair_loop_threaded(const Pot& pot, const Configuration& c, double* f);
 
     // Per-call work arrays of the pair loop (kept to avoid reallocation; not state).
     struct Scratch {
@@ -66,9 +79,26 @@ class EnergyModel {
         }
     };
 
+    // The threaded pass's arrays: per contact (stored from the first pair of its block on)
+    // the separation, energy and U'(r)/r; per pair the index of its contact (-1: none); per
+    // particle the sum over its own pairs; per block its number of contacts. Per thread, the
+    // block's r^2 and 1/s and the contact segments of its particles.
+    struct Shared {
+        std::vector<double> dx, dy, energy, fr, own;
+        std::vector<int> contact_of, count;
+    };
+    struct PerThread {
+        std::vector<double> r2, inv_s;
+        std::vector<int> seg;
+    };
+
     Potential pot_;
     NeighborList list_;
     Scratch scratch_;
+    int threads_ = 1;
+    int thread_min_ = kThreadMinParticles;
+    Shared shared_;
+    std::vector<PerThread> per_thread_;
 };
 
 // Stress tensor sigma = virial / A and the derived scalars.

@@ -56,9 +56,15 @@ double lane_sum(const double (&s)[kLanes]) { return (s[0] + s[1]) + (s[2] + s[3]
 class System {
   public:
     System(Configuration& c, EnergyModel& model, const BoxDofs& box)
-        : c_(c), model_(model), box_(box), n2_(2 * c.size()) {
+        : c_(c),
+          model_(model),
+          box_(box),
+          n2_(2 * c.size()),
+          threads_(model.threaded(c.size()) ? model.threads() : 1) {
         k_ = (box.shear ? 1 : 0) + (box.pressure ? 1 : 0);
     }
+    // Threads for the per-dof loops: elementwise, so any split gives the same bits.
+    int threads() const { return threads_; }
     Eigen::Index dof() const { return n2_ + k_; }
     Eigen::Index particle_dof() const { return n2_; }
 
@@ -78,7 +84,14 @@ class System {
     }
 
     void displace(const VecX& dx) {
-        c_.positions += Eigen::Map<const Positions>(dx.data(), 2, c_.size());
+        if (threads_ > 1) {
+            double* const x = c_.positions.data();
+            const double* const d = dx.data();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+            for (Eigen::Index j = 0; j < n2_; ++j) x[j] += d[j];
+        } else {
+            c_.positions += Eigen::Map<const Positions>(dx.data(), 2, c_.size());
+        }
         Eigen::Index k = n2_;
         if (box_.shear) c_.box.shear_affine(c_.positions, dx[k++] / c_.box.ly());
         if (box_.pressure) {
@@ -104,6 +117,7 @@ class System {
     EnergyModel& model_;
     BoxDofs box_;
     Eigen::Index n2_, k_ = 0;
+    int threads_ = 1;
     Mat2 stress_ = Mat2::Zero();
     int n_contacts_ = 0;
 };
@@ -328,12 +342,30 @@ class FireDynamics {
         const double* const fp = f_.data();
         double* const dxp = dx_.data();
         const double dt = s_.dt;
-        for (Eigen::Index j = 0; j < ndof; ++j) {
-            vp[j] = a * vp[j] + b * fp[j];
-            dxp[j] = dt * vp[j];
-        }
         double max2 = 0;
-        {
+        if (const int threads = sys_.threads(); threads > 1) {
+            // The same per-dof arithmetic; a maximum is exact in any order.
+            const Eigen::Index np = n2_ / 2;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : max2)
+            for (Eigen::Index p = 0; p < np; ++p) {
+                const Eigen::Index j = 2 * p;
+                vp[j] = a * vp[j] + b * fp[j];
+                dxp[j] = dt * vp[j];
+                vp[j + 1] = a * vp[j + 1] + b * fp[j + 1];
+                dxp[j + 1] = dt * vp[j + 1];
+                const double d2 = dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1];
+                max2 = max2 > d2 ? max2 : d2;
+            }
+            for (Eigen::Index j = n2_; j < ndof; ++j) {
+                vp[j] = a * vp[j] + b * fp[j];
+                dxp[j] = dt * vp[j];
+                max2 = std::max(max2, dxp[j] * dxp[j]);
+            }
+        } else {
+            for (Eigen::Index j = 0; j < ndof; ++j) {
+                vp[j] = a * vp[j] + b * fp[j];
+                dxp[j] = dt * vp[j];
+            }
             double m[kLanes] = {};  // a maximum is exact in any order
             Eigen::Index j = 0;
             for (; j + 2 * kLanes <= n2_; j += 2 * kLanes)
@@ -408,8 +440,9 @@ void reorder_dofs(VecX& v, const std::vector<int>& order, bool back) {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(JAM_NO_CLONES)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-MinimizeResult fire_loop(Configuration& c, EnergyModel& model, const MinimizeSettings& set,
-                         double handover, FireState* state) {
+MinimizeResult
+fire_loop(Configuration& c, EnergyModel& model, const MinimizeSettings& set, double handover,
+          FireState* state) {
     const FireParams& prm = set.fire;
     const BoxDofs& box = set.box;
     System sys(c, model, box);

@@ -68,6 +68,28 @@ bool NeighborList::needs_rebuild(const Configuration& c) const {
     return 2.0 * d + affine >= skin_;
 }
 
+const NeighborList::Transpose& NeighborList::transpose() const {
+    if (transposed_) return transpose_;
+    const int n = ref_n_;
+    Transpose& tr = transpose_;
+    tr.start.assign(static_cast<size_t>(n) + 1, 0);
+    tr.before.assign(static_cast<size_t>(n), 0);
+    tr.pair.resize(pairs_.size());
+    for (const NeighborPair& p : pairs_) ++tr.start[p.j + 1];
+    for (int k = 0; k < n; ++k) tr.start[k + 1] += tr.start[k];
+    std::vector<int> own(static_cast<size_t>(n));  // first pair of particle k's own segment
+    for (int t = 0; t < n; ++t) own[order_[t]] = starts_[t];
+    std::vector<int> fill(tr.start.begin(), tr.start.end() - 1);
+    const int np = static_cast<int>(pairs_.size());
+    for (int p = 0; p < np; ++p) {
+        const int k = pairs_[p].j;
+        tr.pair[fill[k]++] = p;
+        tr.before[k] += p < own[k];
+    }
+    transposed_ = true;
+    return tr;
+}
+
 bool NeighborList::update(Configuration& c) {
     if (!needs_rebuild(c)) return false;
     build(c);
@@ -140,6 +162,7 @@ void NeighborList::build(Configuration& c) {
     ref_box_ = c.box;
     ref_n_ = c.size();
     if (track_.on) track_.scanned_at(c, 0.0);  // the positions are the reference: none moved
+    transposed_ = false;
     built_ = true;
     ++builds_;
 }

@@ -96,6 +96,17 @@ class NeighborList {
     const std::vector<int>& order() const { return order_; }
     bool spatially_ordered() const { return spatial_; }
     int most_pairs() const { return most_pairs_; }  // the most pairs of one particle
+
+    // The list seen from j: for particle k, pair[start[k] .. start[k + 1]) are the indices of
+    // the pairs (i, k), ascending, and the first before[k] of them come before k's own pairs
+    // (those of visiting position t with order()[t] = k). A sum over them in that order, with
+    // k's own pairs inserted after before[k], adds up the force on k in exactly the order of
+    // the serial pair loop, which scatters to j as it goes (energy_model.cpp). Built on first
+    // use after a build, so a list that is never used so costs nothing.
+    struct Transpose {
+        std::vector<int> start, pair, before;
+    };
+    const Transpose& transpose() const;
     long builds() const { return builds_; }
     long scans() const { return scans_; }  // full displacement scans of needs_rebuild
 
@@ -143,6 +154,8 @@ class NeighborList {
     std::vector<int> order_;
     bool spatial_ = false;
     int most_pairs_ = 0;
+    mutable Transpose transpose_;
+    mutable bool transposed_ = false;
     // Reference state at build time.
     Positions ref_positions_;
     Box ref_box_;
@@ -159,8 +172,9 @@ class NeighborList {
         long steps = 0;
         // After a scan (or a build) of c found `largest`: the bounds start again from it.
         void scanned_at(const Configuration& c, double largest) {
-            *this = {true, true, c.positions.data(), c.box.lx(), c.box.ly(), c.box.strain(),
-                     largest, 0.0, 0};
+            *this = {true,       true,       c.positions.data(),
+                     c.box.lx(), c.box.ly(), c.box.strain(),
+                     largest,    0.0,        0};
         }
     };
     mutable Tracking track_;
