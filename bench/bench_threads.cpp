@@ -1,0 +1,160 @@
+// Threads inside one replica (EnergyModel::set_threads), side by side in one run: 1 and 2
+// threads, and all cores when there are more, at each N, for
+//  - FIRE iterations from a random start at phi = 0.90 (a fixed number of them: the early
+//    iterations, where the list is rebuilt often), and
+//  - AQS steps at phi = 0.90 (dgamma = 1e-4, FIRE then the Newton finish with a kept cache)
+//    from a state relaxed once on all threads,
+// with iterations, list builds and factorisations beside wall times (threads make CPU time
+// the wrong clock), and whether every thread count ended on the same bits as one thread.
+//   bench_threads [--sizes N,N,...] [--fire-iterations K] [--aqs-steps S] [--aqs-max-n N]
+// On a shared machine compare the ratios of one run; the absolute times move with the load.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/configuration.hpp"
+#include "engine/energy_model.hpp"
+#include "engine/newton.hpp"
+
+using namespace jam;
+
+namespace {
+
+double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+struct Timed {
+    double seconds = 0;
+    long iterations = 0, builds = 0, factorizations = 0, solves = 0;
+    Positions end;
+};
+
+// K FIRE iterations from the random start (max_iterations stops them).
+Timed fire_from_random(const Configuration& start, int threads, long k) {
+    Configuration c = start;
+    EnergyModel m;
+    m.set_threads(threads);
+    FireParams fp;
+    fp.max_iterations = k;
+    const double t0 = now();
+    const MinimizeResult r = minimize_fire(c, m, {.fire = fp});
+    Timed out;
+    out.seconds = now() - t0;
+    out.iterations = r.iterations;
+    out.builds = r.list_builds;
+    out.end = c.positions;
+    return out;
+}
+
+// S AQS steps from the relaxed state (the list built on it first, as the protocol does).
+Timed aqs_steps(const Configuration& relaxed, int threads, int steps) {
+    Configuration c = relaxed;
+    EnergyModel m;
+    m.set_threads(threads);
+    NewtonCache cache;
+    m.neighbor_list().build(c);
+    Timed out;
+    const double t0 = now();
+    for (int s = 0; s < steps; ++s) {
+        c.box.shear_affine(c.positions, 1e-4);
+        const MinimizeResult r =
+            minimize(c, m, {.newton = NewtonParams::on(), .box = {}, .cache = &cache});
+        out.iterations += r.iterations;
+        out.builds += r.list_builds;
+        out.factorizations += r.newton_stats.factorizations;
+        out.solves += r.newton_stats.solves;
+    }
+    out.seconds = now() - t0;
+    out.end = c.positions;
+    return out;
+}
+
+std::vector<int> parse_list(const char* s) {
+    std::vector<int> out;
+    for (const char* p = s; *p;) {
+        out.push_back(std::atoi(p));
+        while (*p && *p != ',') ++p;
+        if (*p == ',') ++p;
+    }
+    return out;
+}
+
+bool same(const Positions& a, const Positions& b) {
+    return a.size() == b.size() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<int> sizes = {1156, 10000, 100000};
+    long fire_iterations = 2000;
+    int aqs = 5;
+    int aqs_max_n = 100000;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) {
+            sizes = parse_list(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--fire-iterations") && i + 1 < argc) {
+            fire_iterations = std::atol(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--aqs-steps") && i + 1 < argc) {
+            aqs = std::atoi(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--aqs-max-n") && i + 1 < argc) {
+            aqs_max_n = std::atoi(argv[++i]);
+        } else {
+            std::fprintf(stderr,
+                         "usage: bench_threads [--sizes N,N,...] [--fire-iterations K] "
+                         "[--aqs-steps S] [--aqs-max-n N]\n");
+            return 2;
+        }
+    }
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<int> counts = {1, 2};
+    if (cores > 2) counts.push_back(cores);
+    std::printf("threads compared: 1, 2%s (hardware threads: %d; threaded from N = %d)\n",
+                cores > 2 ? ", all" : "", cores, EnergyModel::kThreadMinParticles);
+    for (int n : sizes) {
+        const Configuration start = random_packing({.n = n, .phi = 0.90, .seed = 1});
+        std::printf("\nN = %d\n", n);
+        std::printf("  FIRE from random, %ld iterations:\n", fire_iterations);
+        Timed base;
+        for (int t : counts) {
+            const Timed r = fire_from_random(start, t, fire_iterations);
+            if (t == 1) base = r;
+            std::printf(
+                "    %2d threads: %8.2f us/iteration  %5.2fx  (%ld iterations, %ld builds: %.1f "
+                "per 1000)  %s\n",
+                t, 1e6 * r.seconds / std::max(1L, r.iterations), base.seconds / r.seconds,
+                r.iterations, r.builds, 1000.0 * r.builds / std::max(1L, r.iterations),
+                same(r.end, base.end) ? "same bits" : "BITS DIFFER");
+        }
+        if (n > aqs_max_n || aqs <= 0) continue;
+        Configuration relaxed = start;
+        {
+            EnergyModel m;
+            m.set_threads(counts.back());
+            const double t0 = now();
+            const MinimizeResult r = minimize(relaxed, m, {.newton = NewtonParams::on()});
+            std::printf("  relaxed once on %d threads: %ld iterations, %.1f s, %s\n", counts.back(),
+                        r.iterations, now() - t0, to_string(r.reason));
+        }
+        std::printf("  AQS steps at dgamma = 1e-4, FIRE + Newton, %d steps:\n", aqs);
+        for (int t : counts) {
+            const Timed r = aqs_steps(relaxed, t, aqs);
+            if (t == 1) base = r;
+            std::printf(
+                "    %2d threads: %8.2f ms/step  %5.2fx  (%.2f us per FIRE iteration of %ld, %ld "
+                "builds, %ld factorisations, %ld solves)  %s\n",
+                t, 1e3 * r.seconds / aqs, base.seconds / r.seconds,
+                1e6 * r.seconds / std::max(1L, r.iterations), r.iterations, r.builds,
+                r.factorizations, r.solves, same(r.end, base.end) ? "same bits" : "BITS DIFFER");
+        }
+    }
+    return 0;
+}
