@@ -332,6 +332,7 @@ void EnergyModel::set_threads(int threads, int min_particles) {
     JAM_ASSERT(threads >= 1, "the thread count must be at least 1");
     threads_ = threads;
     thread_min_ = min_particles;
+    list_.set_threads(threads, min_particles);
 }
 
 namespace {

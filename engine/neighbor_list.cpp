@@ -4,6 +4,8 @@
 #include <cmath>
 #include <memory>
 
+#include <omp.h>
+
 #include "engine/errors.hpp"
 
 namespace jam {
@@ -48,6 +50,19 @@ bool NeighborList::needs_rebuild(const Configuration& c) const {
     const double* __restrict r0 = ref_positions_.data();
     const double sdg = dg * s;
     ++scans_;
+    if (threaded(static_cast<int>(n))) {
+        double mx = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : mx)
+        for (Eigen::Index q = 0; q < n; ++q) {
+            const double dx = r[2 * q] - (s * r0[2 * q] + sdg * r0[2 * q + 1]);
+            const double dy = r[2 * q + 1] - s * r0[2 * q + 1];
+            const double d2 = dx * dx + dy * dy;
+            mx = mx > d2 ? mx : d2;
+        }
+        const double d = std::sqrt(mx);
+        if (tr.on) tr.scanned_at(c, d);
+        return 2.0 * d + affine >= skin_;
+    }
     Eigen::Index j = 0;
     for (; j + kLanes <= n; j += kLanes)
         for (int l = 0; l < kLanes; ++l) {
@@ -211,7 +226,6 @@ void NeighborList::build_cells(const Configuration& c) {
     // image offsets, so no minimum-image rounding is needed (rc < L/3 makes the image unique).
     const double shift = c.box.shift();
     const Binned* __restrict bins = bin_.data();
-    size_t used = 0;  // pairs written so far
     // Per particle: the stencil's (at most 3 x 3) cells with their image, and the candidates
     // that are kept, as bin position << 4 | stencil entry (a few per particle, so the search
     // itself stores 4 bytes per candidate, not a pair).
@@ -219,79 +233,123 @@ void NeighborList::build_cells(const Configuration& c) {
         std::int16_t nx, ny;
         std::uint8_t code;
     };
-    Stencil stencil[9];
     JAM_ASSERT(n < (1 << 27), "too many particles for the cell search's candidate codes");
-    for (int t = 0; t < n; ++t) {
-        // i's own data: from the bins in the spatial order (contiguous there), else by index.
-        const int i = order_[t];
-        const double xi = spatial_ ? bins[t].x : c.positions(0, i);
-        const double yi = spatial_ ? bins[t].y : c.positions(1, i);
-        const double si = spatial_ ? bins[t].diameter : c.diameters[i];
-        const int cy = cell_y(yi);
-        int kept = 0, entry = 0;
-        for (int dy = -1; dy <= 1; ++dy) {
-            int row = cy + dy, ny = 0;
-            if (row >= ncy) {
-                row -= ncy;
-                ny = 1;
-            }
-            if (row < 0) {
-                row += ncy;
-                ny = -1;
-            }
-            const double xs = ny * shift;
-            const int lo = static_cast<int>(std::floor((xi - xs - rc) / csx));
-            const int hi = static_cast<int>(std::floor((xi - xs + rc) / csx));
-            const int count = std::min(hi - lo + 1, ncx);
-            // The first column's cell and image column (lo lies within two box widths).
-            int col = lo, nx = 0;
-            while (col < 0) col += ncx, --nx;
-            while (col >= ncx) col -= ncx, ++nx;
-            const int* row_start = cell_start_.data() + static_cast<size_t>(row) * ncx;
-            for (int k = 0; k < count; ++k, ++col, ++entry) {
-                if (col == ncx) col = 0, ++nx;
-                JAM_ASSERT(entry < 9, "a cell stencil of more than 3 x 3 cells");
-                stencil[entry] = {static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny),
-                                  image_code(nx, ny)};
-                const double ox = nx * lx + xs, oy = ny * ly;
-                const int q0 = row_start[col], q1 = row_start[col + 1];
-                if (cand_.size() < static_cast<size_t>(kept + q1 - q0))
-                    cand_.resize(2 * static_cast<size_t>(kept + q1 - q0) + 64);
-                int* __restrict out = cand_.data();
-                // Branch-free: every candidate is written, the count advances for the kept
-                // ones (which candidates are kept is unpredictable).
-                for (int q = q0; q < q1; ++q) {
-                    const Binned& b = bins[q];
-                    const double dxx = b.x + ox - xi;
-                    const double dyy = b.y + oy - yi;
-                    const double rcp = 0.5 * (si + b.diameter) + skin_;
-                    out[kept] = q << 4 | entry;
-                    kept += (b.index > i) & (dxx * dxx + dyy * dyy < rcp * rcp);
+    // The pairs of visiting positions [t0, t1), appended to `dst` from `used` on; ends[t - t0]:
+    // the end of t's pairs there. cand: the kept candidates of one particle.
+    auto search = [&](int t0, int t1, PairVector& dst, size_t& used, int* ends,
+                      std::vector<int>& cand) {
+        Stencil stencil[9];
+        for (int t = t0; t < t1; ++t) {
+            // i's own data: from the bins in the spatial order (contiguous there), else by index.
+            const int i = order_[t];
+            const double xi = spatial_ ? bins[t].x : c.positions(0, i);
+            const double yi = spatial_ ? bins[t].y : c.positions(1, i);
+            const double si = spatial_ ? bins[t].diameter : c.diameters[i];
+            const int cy = cell_y(yi);
+            int kept = 0, entry = 0;
+            for (int dy = -1; dy <= 1; ++dy) {
+                int row = cy + dy, ny = 0;
+                if (row >= ncy) {
+                    row -= ncy;
+                    ny = 1;
+                }
+                if (row < 0) {
+                    row += ncy;
+                    ny = -1;
+                }
+                const double xs = ny * shift;
+                const int lo = static_cast<int>(std::floor((xi - xs - rc) / csx));
+                const int hi = static_cast<int>(std::floor((xi - xs + rc) / csx));
+                const int count = std::min(hi - lo + 1, ncx);
+                // The first column's cell and image column (lo lies within two box widths).
+                int col = lo, nx = 0;
+                while (col < 0) col += ncx, --nx;
+                while (col >= ncx) col -= ncx, ++nx;
+                const int* row_start = cell_start_.data() + static_cast<size_t>(row) * ncx;
+                for (int k = 0; k < count; ++k, ++col, ++entry) {
+                    if (col == ncx) col = 0, ++nx;
+                    JAM_ASSERT(entry < 9, "a cell stencil of more than 3 x 3 cells");
+                    stencil[entry] = {static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny),
+                                      image_code(nx, ny)};
+                    const double ox = nx * lx + xs, oy = ny * ly;
+                    const int q0 = row_start[col], q1 = row_start[col + 1];
+                    if (cand.size() < static_cast<size_t>(kept + q1 - q0))
+                        cand.resize(2 * static_cast<size_t>(kept + q1 - q0) + 64);
+                    int* __restrict out = cand.data();
+                    // Branch-free: every candidate is written, the count advances for the kept
+                    // ones (which candidates are kept is unpredictable).
+                    for (int q = q0; q < q1; ++q) {
+                        const Binned& b = bins[q];
+                        const double dxx = b.x + ox - xi;
+                        const double dyy = b.y + oy - yi;
+                        const double rcp = 0.5 * (si + b.diameter) + skin_;
+                        out[kept] = q << 4 | entry;
+                        kept += (b.index > i) & (dxx * dxx + dyy * dyy < rcp * rcp);
+                    }
                 }
             }
+            // j increasing within the group (a few pairs: insertion sort). A pair (i, j) appears
+            // once: rc < L/3 makes its image unique.
+            int* __restrict cd = cand.data();
+            for (int a = 1; a < kept; ++a) {
+                const int v = cd[a];
+                const int jv = bins[v >> 4].index;
+                int b = a;
+                for (; b > 0 && bins[cd[b - 1] >> 4].index > jv; --b) cd[b] = cd[b - 1];
+                cd[b] = v;
+            }
+            if (dst.size() < used + static_cast<size_t>(kept))
+                dst.resize(2 * (used + static_cast<size_t>(kept)) + 64);
+            NeighborPair* __restrict pb = dst.data();
+            for (int a = 0; a < kept; ++a) {
+                const Binned& b = bins[cd[a] >> 4];
+                const Stencil& e = stencil[cd[a] & 15];
+                const double s = 0.5 * (si + b.diameter);
+                pb[used++] = {i, b.index, e.nx, e.ny, e.code, s, 1.0 / s};
+            }
+            ends[t - t0] = static_cast<int>(used);
         }
-        // j increasing within the group (a few pairs: insertion sort). A pair (i, j) appears
-        // once: rc < L/3 makes its image unique.
-        int* __restrict cd = cand_.data();
-        for (int a = 1; a < kept; ++a) {
-            const int v = cd[a];
-            const int jv = bins[v >> 4].index;
-            int b = a;
-            for (; b > 0 && bins[cd[b - 1] >> 4].index > jv; --b) cd[b] = cd[b - 1];
-            cd[b] = v;
-        }
-        if (pairs_.size() < used + static_cast<size_t>(kept))
-            pairs_.resize(2 * (used + static_cast<size_t>(kept)) + 64);
-        NeighborPair* __restrict pb = pairs_.data();
-        for (int a = 0; a < kept; ++a) {
-            const Binned& b = bins[cd[a] >> 4];
-            const Stencil& e = stencil[cd[a] & 15];
-            const double s = 0.5 * (si + b.diameter);
-            pb[used++] = {i, b.index, e.nx, e.ny, e.code, s, 1.0 / s};
-        }
-        starts_[t + 1] = static_cast<int>(used);
+    };
+    if (!threaded(n)) {
+        size_t used = 0;  // pairs written so far
+        search(0, n, pairs_, used, starts_.data() + 1, cand_);
+        pairs_.resize(used);
+        return;
     }
-    pairs_.resize(used);
+    // On threads: fixed blocks of the visiting order, each into its own buffer, then joined in
+    // block order, which is the serial list entry for entry.
+    constexpr int kBlockParticles = 512;
+    const int nb = (n + kBlockParticles - 1) / kBlockParticles;
+    if (blocks_.size() < static_cast<size_t>(nb)) blocks_.resize(static_cast<size_t>(nb));
+    if (block_cand_.size() < static_cast<size_t>(threads_))
+        block_cand_.resize(static_cast<size_t>(threads_));
+#pragma omp parallel num_threads(threads_)
+    {
+        std::vector<int>& cand = block_cand_[static_cast<size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 1)
+        for (int b = 0; b < nb; ++b) {
+            const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
+            blocks_[b].used = 0;
+            search(t0, t1, blocks_[b].pairs, blocks_[b].used, starts_.data() + t0 + 1, cand);
+        }
+#pragma omp single
+        {
+            size_t total = 0;
+            for (int b = 0; b < nb; ++b) {
+                blocks_[b].offset = total;
+                total += blocks_[b].used;
+            }
+            pairs_.resize(total);
+        }
+#pragma omp for schedule(dynamic, 1)
+        for (int b = 0; b < nb; ++b) {
+            const Block& k = blocks_[b];
+            std::copy(k.pairs.begin(), k.pairs.begin() + static_cast<std::ptrdiff_t>(k.used),
+                      pairs_.begin() + static_cast<std::ptrdiff_t>(k.offset));
+            const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
+            for (int t = t0; t < t1; ++t) starts_[t + 1] += static_cast<int>(k.offset);
+        }
+    }
 }
 
 }  // namespace jam

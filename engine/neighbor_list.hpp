@@ -44,12 +44,22 @@ class NeighborList {
         invalidate();
     }
     void invalidate() { built_ = false; }
+    // Threads for the build's pair search and the rebuild test's scan (EnergyModel::set_threads
+    // sets them); the list is the same, entry for entry, on any number.
+    void set_threads(int threads, int min_particles) {
+        threads_ = threads;
+        thread_min_ = min_particles;
+    }
+    bool threaded(int n) const { return threads_ > 1 && n >= thread_min_; }
     // Becomes a copy of `saved` (a list kept from earlier), its build counter going on.
     void restore(const NeighborList& saved) {
         const long b = builds_;
         const bool tracking = track_.on;
+        const int threads = threads_, thread_min = thread_min_;
         *this = saved;
         builds_ = b;
+        threads_ = threads;
+        thread_min_ = thread_min;
         track_ = {tracking};
     }
 
@@ -149,7 +159,8 @@ class NeighborList {
             ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
         }
     };
-    std::vector<NeighborPair, Uninitialised<NeighborPair>> pairs_;
+    using PairVector = std::vector<NeighborPair, Uninitialised<NeighborPair>>;
+    PairVector pairs_;
     std::vector<int> starts_;
     std::vector<int> order_;
     bool spatial_ = false;
@@ -187,6 +198,16 @@ class NeighborList {
     std::vector<int> cell_of_, cell_start_, cell_fill_;
     std::vector<Binned> bin_;
     std::vector<int> cand_;  // one particle's kept candidates during a build
+    // A threaded build's blocks of the visiting order (their pairs, how many, where they go)
+    // and each thread's candidates.
+    struct Block {
+        PairVector pairs;
+        size_t used = 0, offset = 0;
+    };
+    std::vector<Block> blocks_;
+    std::vector<std::vector<int>> block_cand_;
+    int threads_ = 1;
+    int thread_min_ = 1 << 30;
 };
 
 }  // namespace jam

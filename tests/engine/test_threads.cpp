@@ -58,6 +58,41 @@ TEST(Threads, ForcePassSameBitsOnAnyThreadCount) {
         }
 }
 
+// The list a threaded build makes is the serial one, entry for entry (the force pass's bits
+// depend on its order), in index and in cell order; the rebuild test decides alike.
+TEST(Threads, NeighborListSameOnAnyThreadCount) {
+    for (int n : {300, NeighborList::kSpatialOrderMin + 100}) {
+        SCOPED_TRACE(testing::Message() << "N = " << n);
+        const Configuration start = test::random_config(n, 0.88, 9, 0.3);
+        Configuration c1 = start;
+        NeighborList one(0.2);
+        one.build(c1);
+        for (int t : {2, 3}) {
+            Configuration c = start;
+            NeighborList l(0.2);
+            l.set_threads(t, 0);
+            l.build(c);
+            ASSERT_EQ(l.pairs().size(), one.pairs().size());
+            EXPECT_EQ(l.starts(), one.starts());
+            EXPECT_EQ(l.order(), one.order());
+            EXPECT_EQ(l.most_pairs(), one.most_pairs());
+            bool same = true;
+            for (size_t k = 0; k < l.pairs().size(); ++k) {
+                const NeighborPair &a = l.pairs()[k], &b = one.pairs()[k];
+                same = same && a.i == b.i && a.j == b.j && a.nx == b.nx && a.ny == b.ny &&
+                       a.image == b.image && same_bits(a.s, b.s) && same_bits(a.inv_s, b.inv_s);
+            }
+            EXPECT_TRUE(same) << t << " threads";
+            // Moved by just under and just over what the skin allows.
+            for (double d : {0.049, 0.051}) {
+                Configuration moved = c;
+                moved.positions.col(n / 2).x() += d * 2;
+                EXPECT_EQ(l.needs_rebuild(moved), one.needs_rebuild(moved)) << d;
+            }
+        }
+    }
+}
+
 // The threshold keeps small systems serial; a system at or above it is threaded.
 TEST(Threads, SmallSystemsRunSerially) {
     EnergyModel m;
