@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <type_traits>
 
-#include <omp.h>
-
 #include "engine/errors.hpp"
 
 namespace jam {
@@ -165,11 +163,11 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
 // The pair loop of compute() on threads_ threads, with the serial pass's bits (pair_loop with
 // forces). Blocks of kBlockParticles particles of the visiting order (fixed, whatever the
 // thread count) first find their contacts and evaluate the potential, storing each contact's
-// separation, energy and U'(r)/r, and sum each particle's own pairs. Then, at once, one thread
+// separation, energy and U'(r)/r, and sum each particle's own pairs. Then, at once, one task
 // adds energy and virial over the contacts in pair order (the serial pass's single chain of
 // additions; it cannot be split without changing the bits), while the others add up the force
 // on each particle from the stored contacts in the serial pass's order (NeighborList::Transpose):
-// each particle is written by one thread, and no sum depends on which.
+// each particle is written by one task, and no sum depends on which thread runs it.
 template <class Pot>
 ForceResult EnergyModel::pair_loop_threaded(const Pot& pot, const Configuration& c, double* f) {
     constexpr int kBlockParticles = 128;
@@ -193,7 +191,9 @@ ForceResult EnergyModel::pair_loop_threaded(const Pot& pot, const Configuration&
     if (sh.contact_of.size() < np) sh.contact_of.resize(np);
     if (sh.own.size() < 2 * static_cast<size_t>(n)) sh.own.resize(2 * static_cast<size_t>(n));
     if (sh.count.size() < static_cast<size_t>(nb)) sh.count.resize(static_cast<size_t>(nb));
-    if (per_thread_.size() < static_cast<size_t>(threads_)) per_thread_.resize(threads_);
+    if (sh.r2.size() < np) sh.r2.resize(np), sh.inv_s.resize(np);
+    if (sh.seg.size() < static_cast<size_t>(n + nb)) sh.seg.resize(static_cast<size_t>(n + nb));
+    ThreadPool& pool = pool_.get(threads_);
     double* __restrict sdx = sh.dx.data();
     double* __restrict sdy = sh.dy.data();
     double* __restrict sen = sh.energy.data();
@@ -204,123 +204,120 @@ ForceResult EnergyModel::pair_loop_threaded(const Pot& pot, const Configuration&
     const bool branch_free = list_.spatially_ordered();
     double e = 0, vxx = 0, vxy = 0, vyy = 0;
     int total = 0;
-#pragma omp parallel num_threads(threads_)
-    {
-        PerThread& mine = per_thread_[static_cast<size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
+    // (1)-(3) per block.
+    pool.run(nb, [&](int b) {
+        const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
+        const int base = starts[t0];
+        double* __restrict br2 = sh.r2.data() + base;
+        double* __restrict binv = sh.inv_s.data() + base;
+        int* __restrict seg = sh.seg.data() + t0 + b;  // t1 - t0 + 1 entries
+        double* __restrict bdx = sdx + base;
+        double* __restrict bdy = sdy + base;
+        double* __restrict en = sen + base;
+        double* __restrict fr = sfr + base;
+        // (1) The block's contacts (branch-free in a large, spatially ordered system, as in
+        // pair_loop).
+        int m = 0;
+        seg[0] = 0;
+        for (int t = t0; t < t1; ++t) {
+            const int i = order[t];
+            const double xi = x[2 * i], yi = x[2 * i + 1];
+            const int k1 = starts[t + 1];
+            for (int k = starts[t]; k < k1; ++k) {
+                const NeighborPair& p = pp[k];
+                const double dx = x[2 * p.j] - xi + ox[p.image];
+                const double dy = x[2 * p.j + 1] - yi + oy[p.image];
+                const double r2 = dx * dx + dy * dy;
+                const bool touch = r2 < p.s * p.s;
+                if (branch_free) {
+                    bdx[m] = dx;
+                    bdy[m] = dy;
+                    br2[m] = r2;
+                    binv[m] = p.inv_s;
+                    cof[k] = touch ? base + m : -1;
+                    m += touch;
+                } else if (touch) {
+                    bdx[m] = dx;
+                    bdy[m] = dy;
+                    br2[m] = r2;
+                    binv[m] = p.inv_s;
+                    cof[k] = base + m;
+                    ++m;
+                } else {
+                    cof[k] = -1;
+                }
+            }
+            seg[t - t0 + 1] = m;
+        }
+        // (2) The potential on them.
+        if constexpr (std::is_same_v<Pot, Harmonic>) {
+            evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
+        } else {
+            const Pot local_pot = pot;
+            for (int q = 0; q < m; ++q) {
+                const double r = std::sqrt(br2[q]);
+                const PairTerm term = local_pot.evaluate_inv(r, binv[q]);
+                en[q] = term.energy;
+                fr[q] = term.dudr / r;
+            }
+        }
+        // (3) Each particle's own pairs, in pair order.
+        for (int t = t0; t < t1; ++t) {
+            double fxi = 0, fyi = 0;
+            for (int q = seg[t - t0]; q < seg[t - t0 + 1]; ++q) {
+                fxi += fr[q] * bdx[q];
+                fyi += fr[q] * bdy[q];
+            }
+            own[2 * order[t]] = fxi;
+            own[2 * order[t] + 1] = fyi;
+        }
+        count[b] = m;
+    });
+    // (4) Energy and virial in pair order as one task, while the others ...
+    auto chain = [&] {
         for (int b = 0; b < nb; ++b) {
-            const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
-            const int base = starts[t0];
-            const size_t cap = static_cast<size_t>(starts[t1] - base);
-            if (mine.r2.size() < cap) mine.r2.resize(cap), mine.inv_s.resize(cap);
-            if (mine.seg.size() < kBlockParticles + 1) mine.seg.resize(kBlockParticles + 1);
-            double* __restrict br2 = mine.r2.data();
-            double* __restrict binv = mine.inv_s.data();
-            int* __restrict seg = mine.seg.data();
-            double* __restrict bdx = sdx + base;
-            double* __restrict bdy = sdy + base;
-            double* __restrict en = sen + base;
-            double* __restrict fr = sfr + base;
-            // (1) The block's contacts (branch-free in a large, spatially ordered system, as in
-            // pair_loop).
-            int m = 0;
-            seg[0] = 0;
-            for (int t = t0; t < t1; ++t) {
-                const int i = order[t];
-                const double xi = x[2 * i], yi = x[2 * i + 1];
-                const int k1 = starts[t + 1];
-                for (int k = starts[t]; k < k1; ++k) {
-                    const NeighborPair& p = pp[k];
-                    const double dx = x[2 * p.j] - xi + ox[p.image];
-                    const double dy = x[2 * p.j + 1] - yi + oy[p.image];
-                    const double r2 = dx * dx + dy * dy;
-                    const bool touch = r2 < p.s * p.s;
-                    if (branch_free) {
-                        bdx[m] = dx;
-                        bdy[m] = dy;
-                        br2[m] = r2;
-                        binv[m] = p.inv_s;
-                        cof[k] = touch ? base + m : -1;
-                        m += touch;
-                    } else if (touch) {
-                        bdx[m] = dx;
-                        bdy[m] = dy;
-                        br2[m] = r2;
-                        binv[m] = p.inv_s;
-                        cof[k] = base + m;
-                        ++m;
-                    } else {
-                        cof[k] = -1;
-                    }
-                }
-                seg[t - t0 + 1] = m;
+            const int base = starts[b * kBlockParticles];
+            for (int q = base; q < base + count[b]; ++q) {
+                const double dx = sdx[q], dy = sdy[q], g = sfr[q];
+                e += sen[q];
+                vxx += dx * dx * g;
+                vxy += dx * dy * g;
+                vyy += dy * dy * g;
             }
-            // (2) The potential on them.
-            if constexpr (std::is_same_v<Pot, Harmonic>) {
-                evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
-            } else {
-                const Pot local_pot = pot;
-                for (int q = 0; q < m; ++q) {
-                    const double r = std::sqrt(br2[q]);
-                    const PairTerm term = local_pot.evaluate_inv(r, binv[q]);
-                    en[q] = term.energy;
-                    fr[q] = term.dudr / r;
-                }
-            }
-            // (3) Each particle's own pairs, in pair order.
-            for (int t = t0; t < t1; ++t) {
-                double fxi = 0, fyi = 0;
-                for (int q = seg[t - t0]; q < seg[t - t0 + 1]; ++q) {
-                    fxi += fr[q] * bdx[q];
-                    fyi += fr[q] * bdy[q];
-                }
-                own[2 * order[t]] = fxi;
-                own[2 * order[t] + 1] = fyi;
-            }
-            count[b] = m;
+            total += count[b];
         }
-        // (4) Energy and virial in pair order on one thread ...
-#pragma omp single nowait
-        {
-            for (int b = 0; b < nb; ++b) {
-                const int base = starts[b * kBlockParticles];
-                for (int q = base; q < base + count[b]; ++q) {
-                    const double dx = sdx[q], dy = sdy[q], g = sfr[q];
-                    e += sen[q];
-                    vxx += dx * dx * g;
-                    vxy += dx * dy * g;
-                    vyy += dy * dy * g;
-                }
-                total += count[b];
+    };
+    // ... add up the forces, particle by particle: the pairs in which k is j before k's own
+    // pairs, its own sum, then the rest (force on j is -U'(r) r_ij/r).
+    auto fold = [&](int b) {
+        const int k0 = b * kBlockParticles, k1 = std::min(n, k0 + kBlockParticles);
+        for (int k = k0; k < k1; ++k) {
+            double fx = 0, fy = 0;
+            const int r0 = tstart[k], rb = r0 + tbefore[k], r1 = tstart[k + 1];
+            for (int r = r0; r < rb; ++r) {
+                const int q = cof[tpair[r]];
+                if (q < 0) continue;
+                fx -= sfr[q] * sdx[q];
+                fy -= sfr[q] * sdy[q];
             }
-        }
-        // ... and the forces, particle by particle, on the others: the pairs in which k is j
-        // before k's own pairs, its own sum, then the rest (force on j is -U'(r) r_ij/r).
-#pragma omp for schedule(dynamic, 1)
-        for (int b = 0; b < nb; ++b) {
-            const int k0 = b * kBlockParticles, k1 = std::min(n, k0 + kBlockParticles);
-            for (int k = k0; k < k1; ++k) {
-                double fx = 0, fy = 0;
-                const int r0 = tstart[k], rb = r0 + tbefore[k], r1 = tstart[k + 1];
-                for (int r = r0; r < rb; ++r) {
-                    const int q = cof[tpair[r]];
-                    if (q < 0) continue;
-                    fx -= sfr[q] * sdx[q];
-                    fy -= sfr[q] * sdy[q];
-                }
-                fx += own[2 * k];
-                fy += own[2 * k + 1];
-                for (int r = rb; r < r1; ++r) {
-                    const int q = cof[tpair[r]];
-                    if (q < 0) continue;
-                    fx -= sfr[q] * sdx[q];
-                    fy -= sfr[q] * sdy[q];
-                }
-                f[2 * k] = fx;
-                f[2 * k + 1] = fy;
+            fx += own[2 * k];
+            fy += own[2 * k + 1];
+            for (int r = rb; r < r1; ++r) {
+                const int q = cof[tpair[r]];
+                if (q < 0) continue;
+                fx -= sfr[q] * sdx[q];
+                fy -= sfr[q] * sdy[q];
             }
+            f[2 * k] = fx;
+            f[2 * k + 1] = fy;
         }
-    }
+    };
+    pool.run(nb + 1, [&](int task) {
+        if (task == 0)
+            chain();
+        else
+            fold(task - 1);
+    });
     ForceResult res;
     res.energy = e;
     res.virial << vxx, vxy, vxy, vyy;

@@ -9,6 +9,7 @@
 #include "engine/contact.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/potentials.hpp"
+#include "engine/thread_pool.hpp"
 
 namespace jam {
 
@@ -34,6 +35,8 @@ class EnergyModel {
     int threads() const { return threads_; }
     // Whether a system of n particles is worked on by more than one thread.
     bool threaded(int n) const { return threads_ > 1 && n >= thread_min_; }
+    // The model's threads (started on first use; a copied model starts its own).
+    ThreadPool& pool() { return pool_.get(threads_); }
     NeighborList& neighbor_list() { return list_; }
     const NeighborList& neighbor_list() const { return list_; }
 
@@ -80,16 +83,12 @@ class EnergyModel {
     };
 
     // The threaded pass's arrays: per contact (stored from the first pair of its block on)
-    // the separation, energy and U'(r)/r; per pair the index of its contact (-1: none); per
-    // particle the sum over its own pairs; per block its number of contacts. Per thread, the
-    // block's r^2 and 1/s and the contact segments of its particles.
+    // the separation, r^2, 1/s, energy and U'(r)/r; per pair the index of its contact (-1:
+    // none); per particle the sum over its own pairs; per block its number of contacts and the
+    // contact segments of its particles.
     struct Shared {
-        std::vector<double> dx, dy, energy, fr, own;
-        std::vector<int> contact_of, count;
-    };
-    struct PerThread {
-        std::vector<double> r2, inv_s;
-        std::vector<int> seg;
+        std::vector<double> dx, dy, r2, inv_s, energy, fr, own;
+        std::vector<int> contact_of, count, seg;
     };
 
     Potential pot_;
@@ -98,7 +97,7 @@ class EnergyModel {
     int threads_ = 1;
     int thread_min_ = kThreadMinParticles;
     Shared shared_;
-    std::vector<PerThread> per_thread_;
+    PoolSlot pool_;
 };
 
 // Stress tensor sigma = virial / A and the derived scalars.

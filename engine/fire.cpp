@@ -60,11 +60,19 @@ class System {
           model_(model),
           box_(box),
           n2_(2 * c.size()),
-          threads_(model.threaded(c.size()) ? model.threads() : 1) {
+          pool_(model.threaded(c.size()) ? &model.pool() : nullptr) {
         k_ = (box.shear ? 1 : 0) + (box.pressure ? 1 : 0);
     }
-    // Threads for the per-dof loops: elementwise, so any split gives the same bits.
-    int threads() const { return threads_; }
+    // Threads for the per-dof loops (null: one): elementwise, so any split gives the same bits.
+    ThreadPool* pool() const { return pool_; }
+    // fn(j0, j1, part) on the particle dofs [j0, j1) of part k of pool()->threads() (even
+    // bounds: whole particles), on the pool's threads.
+    template <class Fn>
+    void split(Fn&& fn) const {
+        const int parts = pool_->threads();
+        const Eigen::Index np = n2_ / 2;
+        pool_->run(parts, [&](int k) { fn(2 * (np * k / parts), 2 * (np * (k + 1) / parts), k); });
+    }
     Eigen::Index dof() const { return n2_ + k_; }
     Eigen::Index particle_dof() const { return n2_; }
 
@@ -84,11 +92,12 @@ class System {
     }
 
     void displace(const VecX& dx) {
-        if (threads_ > 1) {
+        if (pool_) {
             double* const x = c_.positions.data();
             const double* const d = dx.data();
-#pragma omp parallel for num_threads(threads_) schedule(static)
-            for (Eigen::Index j = 0; j < n2_; ++j) x[j] += d[j];
+            split([&](Eigen::Index j0, Eigen::Index j1, int) {
+                for (Eigen::Index j = j0; j < j1; ++j) x[j] += d[j];
+            });
         } else {
             c_.positions += Eigen::Map<const Positions>(dx.data(), 2, c_.size());
         }
@@ -117,7 +126,7 @@ class System {
     EnergyModel& model_;
     BoxDofs box_;
     Eigen::Index n2_, k_ = 0;
-    int threads_ = 1;
+    ThreadPool* pool_ = nullptr;
     Mat2 stress_ = Mat2::Zero();
     int n_contacts_ = 0;
 };
@@ -343,19 +352,22 @@ class FireDynamics {
         double* const dxp = dx_.data();
         const double dt = s_.dt;
         double max2 = 0;
-        if (const int threads = sys_.threads(); threads > 1) {
+        if (sys_.pool()) {
             // The same per-dof arithmetic; a maximum is exact in any order.
-            const Eigen::Index np = n2_ / 2;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : max2)
-            for (Eigen::Index p = 0; p < np; ++p) {
-                const Eigen::Index j = 2 * p;
-                vp[j] = a * vp[j] + b * fp[j];
-                dxp[j] = dt * vp[j];
-                vp[j + 1] = a * vp[j + 1] + b * fp[j + 1];
-                dxp[j + 1] = dt * vp[j + 1];
-                const double d2 = dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1];
-                max2 = max2 > d2 ? max2 : d2;
-            }
+            part_max_.assign(static_cast<size_t>(sys_.pool()->threads()), 0.0);
+            sys_.split([&](Eigen::Index j0, Eigen::Index j1, int k) {
+                double mk = 0;
+                for (Eigen::Index j = j0; j < j1; j += 2) {
+                    vp[j] = a * vp[j] + b * fp[j];
+                    dxp[j] = dt * vp[j];
+                    vp[j + 1] = a * vp[j + 1] + b * fp[j + 1];
+                    dxp[j + 1] = dt * vp[j + 1];
+                    const double d2 = dxp[j] * dxp[j] + dxp[j + 1] * dxp[j + 1];
+                    mk = mk > d2 ? mk : d2;
+                }
+                part_max_[static_cast<size_t>(k)] = mk;
+            });
+            for (const double mk : part_max_) max2 = std::max(max2, mk);
             for (Eigen::Index j = n2_; j < ndof; ++j) {
                 vp[j] = a * vp[j] + b * fp[j];
                 dxp[j] = dt * vp[j];
@@ -399,6 +411,7 @@ class FireDynamics {
     VecX& f_;
     double& energy_;
     VecX dx_;
+    std::vector<double> part_max_;  // per part of System::split
     const Eigen::Index n2_;
     const double dt_max_, dt_min_;
 };

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <memory>
 
-#include <omp.h>
-
 #include "engine/errors.hpp"
 
 namespace jam {
@@ -51,14 +49,23 @@ bool NeighborList::needs_rebuild(const Configuration& c) const {
     const double sdg = dg * s;
     ++scans_;
     if (threaded(static_cast<int>(n))) {
+        // Chunks per thread (a maximum is exact in any split).
+        ThreadPool& pool = pool_.get(threads_);
+        const int chunks = threads_;
+        std::vector<double> part(static_cast<size_t>(chunks));
+        pool.run(chunks, [&](int k) {
+            const Eigen::Index q0 = n * k / chunks, q1 = n * (k + 1) / chunks;
+            double mk = 0;
+            for (Eigen::Index q = q0; q < q1; ++q) {
+                const double dx = r[2 * q] - (s * r0[2 * q] + sdg * r0[2 * q + 1]);
+                const double dy = r[2 * q + 1] - s * r0[2 * q + 1];
+                const double d2 = dx * dx + dy * dy;
+                mk = mk > d2 ? mk : d2;
+            }
+            part[k] = mk;
+        });
         double mx = 0;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : mx)
-        for (Eigen::Index q = 0; q < n; ++q) {
-            const double dx = r[2 * q] - (s * r0[2 * q] + sdg * r0[2 * q + 1]);
-            const double dy = r[2 * q + 1] - s * r0[2 * q + 1];
-            const double d2 = dx * dx + dy * dy;
-            mx = mx > d2 ? mx : d2;
-        }
+        for (int k = 0; k < chunks; ++k) mx = std::max(mx, part[k]);
         const double d = std::sqrt(mx);
         if (tr.on) tr.scanned_at(c, d);
         return 2.0 * d + affine >= skin_;
@@ -321,35 +328,25 @@ void NeighborList::build_cells(const Configuration& c) {
     constexpr int kBlockParticles = 512;
     const int nb = (n + kBlockParticles - 1) / kBlockParticles;
     if (blocks_.size() < static_cast<size_t>(nb)) blocks_.resize(static_cast<size_t>(nb));
-    if (block_cand_.size() < static_cast<size_t>(threads_))
-        block_cand_.resize(static_cast<size_t>(threads_));
-#pragma omp parallel num_threads(threads_)
-    {
-        std::vector<int>& cand = block_cand_[static_cast<size_t>(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 1)
-        for (int b = 0; b < nb; ++b) {
-            const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
-            blocks_[b].used = 0;
-            search(t0, t1, blocks_[b].pairs, blocks_[b].used, starts_.data() + t0 + 1, cand);
-        }
-#pragma omp single
-        {
-            size_t total = 0;
-            for (int b = 0; b < nb; ++b) {
-                blocks_[b].offset = total;
-                total += blocks_[b].used;
-            }
-            pairs_.resize(total);
-        }
-#pragma omp for schedule(dynamic, 1)
-        for (int b = 0; b < nb; ++b) {
-            const Block& k = blocks_[b];
-            std::copy(k.pairs.begin(), k.pairs.begin() + static_cast<std::ptrdiff_t>(k.used),
-                      pairs_.begin() + static_cast<std::ptrdiff_t>(k.offset));
-            const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
-            for (int t = t0; t < t1; ++t) starts_[t + 1] += static_cast<int>(k.offset);
-        }
+    ThreadPool& pool = pool_.get(threads_);
+    pool.run(nb, [&](int b) {
+        const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
+        blocks_[b].used = 0;
+        search(t0, t1, blocks_[b].pairs, blocks_[b].used, starts_.data() + t0 + 1, blocks_[b].cand);
+    });
+    size_t total = 0;
+    for (int b = 0; b < nb; ++b) {
+        blocks_[b].offset = total;
+        total += blocks_[b].used;
     }
+    pairs_.resize(total);
+    pool.run(nb, [&](int b) {
+        const Block& k = blocks_[b];
+        std::copy(k.pairs.begin(), k.pairs.begin() + static_cast<std::ptrdiff_t>(k.used),
+                  pairs_.begin() + static_cast<std::ptrdiff_t>(k.offset));
+        const int t0 = b * kBlockParticles, t1 = std::min(n, t0 + kBlockParticles);
+        for (int t = t0; t < t1; ++t) starts_[t + 1] += static_cast<int>(k.offset);
+    });
 }
 
 }  // namespace jam

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/configuration.hpp"
+#include "engine/thread_pool.hpp"
 
 namespace jam {
 
@@ -198,14 +199,15 @@ class NeighborList {
     std::vector<int> cell_of_, cell_start_, cell_fill_;
     std::vector<Binned> bin_;
     std::vector<int> cand_;  // one particle's kept candidates during a build
-    // A threaded build's blocks of the visiting order (their pairs, how many, where they go)
-    // and each thread's candidates.
+    // A threaded build's blocks of the visiting order (their pairs, how many, where they go,
+    // and the candidates of the particle being searched).
     struct Block {
         PairVector pairs;
         size_t used = 0, offset = 0;
+        std::vector<int> cand;
     };
     std::vector<Block> blocks_;
-    std::vector<std::vector<int>> block_cand_;
+    mutable PoolSlot pool_;
     int threads_ = 1;
     int thread_min_ = 1 << 30;
 };
