@@ -3,12 +3,15 @@
 // pass, so these also pin the threaded pass to the serial one's results.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
+#include <vector>
 
 #include "engine/model_params.hpp"
 #include "engine/newton.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/training.hpp"
+#include "engine/thread_pool.hpp"
 #include "support/fixtures.hpp"
 
 using namespace jam;
@@ -90,6 +93,33 @@ TEST(Threads, NeighborListSameOnAnyThreadCount) {
                 EXPECT_EQ(l.needs_rebuild(moved), one.needs_rebuild(moved)) << d;
             }
         }
+    }
+}
+
+// Every task of every run exactly once, runs back to back (a worker late from one run must not
+// take a task of the next), with more tasks than threads and fewer.
+TEST(Threads, PoolRunsEveryTaskOnce) {
+    for (int threads : {2, 3, 5}) {
+        ThreadPool pool(threads);
+        EXPECT_EQ(pool.threads(), threads);
+        std::vector<std::atomic<int>> hits(97);
+        long expected = 0;
+        for (int run = 0; run < 2000; ++run) {
+            const int tasks = run % 97 + 1;
+            pool.run(tasks, [&](int k) { hits[static_cast<size_t>(k)].fetch_add(1); });
+            expected += tasks;
+        }
+        long total = 0;
+        for (int k = 0; k < 97; ++k) {
+            const int runs_with_k = [&] {
+                int r = 0;
+                for (int run = 0; run < 2000; ++run) r += run % 97 + 1 > k;
+                return r;
+            }();
+            EXPECT_EQ(hits[static_cast<size_t>(k)].load(), runs_with_k) << "task " << k;
+            total += hits[static_cast<size_t>(k)].load();
+        }
+        EXPECT_EQ(total, expected);
     }
 }
 
