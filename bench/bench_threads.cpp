@@ -4,8 +4,9 @@
 //    iterations, where the list is rebuilt often), and
 //  - AQS steps at phi = 0.90 (dgamma = 1e-4, FIRE then the Newton finish with a kept cache)
 //    from a state relaxed once on all threads,
-// with iterations, list builds and factorisations beside wall times (threads make CPU time
-// the wrong clock), and whether every thread count ended on the same bits as one thread.
+// with iterations, list builds and factorisations beside wall times (threads make a thread's
+// CPU time the wrong clock; the process's CPU time, every thread's work and waiting, is printed
+// beside it), and whether every thread count ended on the same bits as one thread.
 //   bench_threads [--sizes N,N,...] [--fire-iterations K] [--aqs-steps S] [--aqs-max-n N]
 // On a shared machine compare the ratios of one run; the absolute times move with the load.
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,13 +27,20 @@ using namespace jam;
 
 namespace {
 
+// CPU time of the whole process (every thread; a waiting thread's spinning included).
+double cpu() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
 }
 
 struct Timed {
-    double seconds = 0;
+    double seconds = 0, cpu_seconds = 0;
     long iterations = 0, builds = 0, factorizations = 0, solves = 0;
     Positions end;
 };
@@ -43,10 +52,11 @@ Timed fire_from_random(const Configuration& start, int threads, long k) {
     m.set_threads(threads);
     FireParams fp;
     fp.max_iterations = k;
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu();
     const MinimizeResult r = minimize_fire(c, m, {.fire = fp});
     Timed out;
     out.seconds = now() - t0;
+    out.cpu_seconds = cpu() - c0;
     out.iterations = r.iterations;
     out.builds = r.list_builds;
     out.end = c.positions;
@@ -61,7 +71,7 @@ Timed aqs_steps(const Configuration& relaxed, int threads, int steps) {
     NewtonCache cache;
     m.neighbor_list().build(c);
     Timed out;
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu();
     for (int s = 0; s < steps; ++s) {
         c.box.shear_affine(c.positions, 1e-4);
         const MinimizeResult r =
@@ -72,6 +82,7 @@ Timed aqs_steps(const Configuration& relaxed, int threads, int steps) {
         out.solves += r.newton_stats.solves;
     }
     out.seconds = now() - t0;
+    out.cpu_seconds = cpu() - c0;
     out.end = c.positions;
     return out;
 }
@@ -128,10 +139,11 @@ int main(int argc, char** argv) {
             const Timed r = fire_from_random(start, t, fire_iterations);
             if (t == 1) base = r;
             std::printf(
-                "    %2d threads: %8.2f us/iteration  %5.2fx  (%ld iterations, %ld builds: %.1f "
-                "per 1000)  %s\n",
+                "    %2d threads: %8.2f us/iteration  %5.2fx  (CPU %.2f us; %ld iterations, %ld "
+                "builds: %.1f per 1000)  %s\n",
                 t, 1e6 * r.seconds / std::max(1L, r.iterations), base.seconds / r.seconds,
-                r.iterations, r.builds, 1000.0 * r.builds / std::max(1L, r.iterations),
+                1e6 * r.cpu_seconds / std::max(1L, r.iterations), r.iterations, r.builds,
+                1000.0 * r.builds / std::max(1L, r.iterations),
                 same(r.end, base.end) ? "same bits" : "BITS DIFFER");
         }
         if (n > aqs_max_n || aqs <= 0) continue;
@@ -149,9 +161,10 @@ int main(int argc, char** argv) {
             const Timed r = aqs_steps(relaxed, t, aqs);
             if (t == 1) base = r;
             std::printf(
-                "    %2d threads: %8.2f ms/step  %5.2fx  (%.2f us per FIRE iteration of %ld, %ld "
-                "builds, %ld factorisations, %ld solves)  %s\n",
-                t, 1e3 * r.seconds / aqs, base.seconds / r.seconds,
+                "    %2d threads: %8.2f ms/step  %5.2fx  (CPU %.2f ms; %.2f us per FIRE iteration "
+                "of "
+                "%ld, %ld builds, %ld factorisations, %ld solves)  %s\n",
+                t, 1e3 * r.seconds / aqs, base.seconds / r.seconds, 1e3 * r.cpu_seconds / aqs,
                 1e6 * r.seconds / std::max(1L, r.iterations), r.iterations, r.builds,
                 r.factorizations, r.solves, same(r.end, base.end) ? "same bits" : "BITS DIFFER");
         }
