@@ -200,13 +200,19 @@ class NeighborList {
     std::vector<Binned> bin_;
     std::vector<int> cand_;  // one particle's kept candidates during a build
     // A threaded build's blocks of the visiting order (their pairs, how many, where they go,
-    // and the candidates of the particle being searched).
+    // and the candidates of the particle being searched). Work space only: a copied list (a
+    // minimiser's saved state) starts without it.
     struct Block {
         PairVector pairs;
         size_t used = 0, offset = 0;
         std::vector<int> cand;
     };
-    std::vector<Block> blocks_;
+    struct Blocks : std::vector<Block> {
+        Blocks() = default;
+        Blocks(const Blocks&) : std::vector<Block>() {}
+        Blocks& operator=(const Blocks&) { return *this; }
+    };
+    Blocks blocks_;
     mutable PoolSlot pool_;
     int threads_ = 1;
     int thread_min_ = 1 << 30;
