@@ -101,6 +101,17 @@ TEST(Batch, QuickDemoWritesARunFile) {
     EXPECT_NE(run.metadata().script.find("packing random"), std::string::npos);
 }
 
+// `set threads` is not physics (no checkpoint conflict) but a run file says what it ran on.
+TEST(Batch, RunFileRecordsTheThreads) {
+    const fs::path d = temp_dir("threads");
+    std::ofstream(d / "a.jam") << "packing random n=64 seed=1\nset threads 2\ndump r.h5\n"
+                                  "shear to=0.002 dgamma=1e-3\ndump stop\n";
+    const Result r = jamscope("--no-progress a.jam", d);
+    ASSERT_EQ(r.code, 0) << r.err;
+    io::RunReader run((d / "r.h5").string());
+    EXPECT_EQ(run.metadata().numbers.at("threads"), 2.0);
+}
+
 // Runs `jamscope SCRIPT > OUT 2> ERR` in d in the background, waits until `appears` exists
 // (at most `wait_s` seconds) and `settle_ms` more, sends `sig`, and waits for the process to
 // end. Returns the seconds from the signal to the exit, or -1 (and a test failure) if it could

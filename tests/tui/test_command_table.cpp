@@ -100,7 +100,7 @@ TEST(ParameterTable, EveryParameterIsStoredAndShownThroughItsEntry) {
     in.run_line("set ftol 1e-9; set algorithm bitzek; set minimizer fire+newton", {});
     in.run_line("set max_iterations 77; set alpha 2.5; set eps 3; set skin 0.3", {});
     in.run_line("set progress off; set overwrite on; set color off; set plot_log xy", {});
-    in.run_line("set follow forces", {});
+    in.run_line("set follow forces; set threads 3", {});
     const SessionParams& q = s.params();
     EXPECT_EQ(q.fire.ftol, 1e-9);
     EXPECT_EQ(q.fire.variant, FireVariant::Bitzek);
@@ -114,10 +114,13 @@ TEST(ParameterTable, EveryParameterIsStoredAndShownThroughItsEntry) {
     EXPECT_EQ(q.color, "off");
     EXPECT_EQ(q.plot_log, "xy");
     EXPECT_EQ(q.follow, "forces");
+    EXPECT_EQ(q.model.threads, 3);
+    EXPECT_EQ(make_energy_model(q.model).threads(), 3);
     out.str("");
     in.run_line("show params", {});
     EXPECT_NE(out.str().find("  ftol = 1e-09\n"), std::string::npos) << out.str();
     EXPECT_NE(out.str().find("  minimizer = fire+newton\n"), std::string::npos) << out.str();
+    EXPECT_NE(out.str().find("  threads = 3\n"), std::string::npos) << out.str();
 }
 
 TEST(ParameterTable, PhysicsSettingsRoundTripThroughTheirCheckpointNumber) {

@@ -49,7 +49,8 @@ void check_run_file(const Command& c, std::vector<std::string>& p) {
 }
 
 // What a run file or a saved state records of the session: the script so far, the physics
-// settings (ParameterSpec::physics: numbers as numbers, words as words), phi_J0.
+// settings (ParameterSpec::physics: numbers as numbers, words as words), phi_J0, and the threads
+// it ran on.
 Metadata run_metadata(CommandContext& ctx) {
     Metadata m;
     m.script = ctx.script();
@@ -61,6 +62,7 @@ Metadata run_metadata(CommandContext& ctx) {
             m.texts[p.name] = p.show(ctx.params());
     }
     m.texts["program"] = "jamscope " JAM_VERSION;
+    m.numbers["threads"] = ctx.params().model.threads;  // not physics: results do not depend on it
     if (const auto j0 = ctx.phi_j0()) m.numbers["phi_j0"] = j0->phi_j0;
     return m;
 }

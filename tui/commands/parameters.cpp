@@ -128,6 +128,14 @@ std::vector<ParameterSpec> parameters() {
             [](const P& p) { return format_number(p.model.skin); },
             {.exact = [](const P& p) { return p.model.skin; }, .energy_model = true}),
         param(
+            integer("threads", "1",
+                    "threads inside one replica from N = 1024 on (force pass, neighbour list, "
+                    "FIRE's per-dof loops): the same bits on any number; recorded in run files; "
+                    "a sweep runs its replicas one thread each",
+                    1, 1024),
+            [](P& p, V v) { p.model.threads = static_cast<int>(v.integer); },
+            [](const P& p) { return std::to_string(p.model.threads); }),
+        param(
             word("progress", T::Bool, "on", "print progress lines with ETA"),
             [](P& p, V v) { p.progress = v.boolean; },
             [](const P& p) { return on_off(p.progress); }),

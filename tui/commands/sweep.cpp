@@ -48,6 +48,7 @@ void run_sweep(CommandContext& ctx, const Command& c) {
     p.fire = ctx.params().fire;
     p.newton = ctx.params().newton;
     p.model = ctx.params().model;  // the session's whole pair model, as the single commands use it
+    p.model.threads = 1;  // the cores go to replicas, one thread each (`threads` is for one run)
     p.phi_maxes = parse_list(c.str("phimax"), "phimax");
     p.dphis = parse_list(c.str("dphi"), "dphi");
     p.seeds = static_cast<int>(c.integer("seeds"));
