@@ -78,7 +78,7 @@ std::string text_form(const Value& v) {
 }  // namespace
 
 Report& Report::push(std::string_view name, Value v) {
-    fields_.emplace_back(std::string(name), std::move(v));
+    fields_.push_back(Field{std::string(name), std::move(v)});
     return *this;
 }
 

@@ -30,6 +30,7 @@ std::string format_number(double v);
 
 class Report {
 public:
+    struct Field;
     // One value: a number, an integer, a truth value, a word, a list, or an object.
     struct Value {
         enum class Kind { Double, Integer, Bool, String, List, Object } kind = Kind::Double;
@@ -39,7 +40,13 @@ public:
         std::string text;  // String: the word
         std::string unit;  // what row() prints after a number
         std::vector<Value> items;                           // List
-        std::vector<std::pair<std::string, Value>> fields;  // Object
+        std::vector<Field> fields;  // Object
+    };
+    // A named value of an object. Not std::pair: a pair may not be instantiated with the
+    // incomplete Value inside Value's own definition (clang refuses; GCC lets it pass).
+    struct Field {
+        std::string name;
+        Value value;
     };
 
     // ---- values (JSON fields, in this order) ----
@@ -91,7 +98,7 @@ private:
     Report& push(std::string_view name, Value v);
     const Value* find(std::string_view name) const;
 
-    std::vector<std::pair<std::string, Value>> fields_;
+    std::vector<Field> fields_;
     std::vector<std::pair<std::string, std::string>> notes_;
     std::string text_;
 };
