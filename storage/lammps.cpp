@@ -377,7 +377,8 @@ struct LammpsDumpWriter::Files {
 LammpsDumpWriter::LammpsDumpWriter(const std::string& path, const std::string& contacts_path,
                                    bool overwrite)
     : files_(std::make_unique<Files>()) {
-    files_->atoms = std::make_unique<text::TextOut>(path, overwrite);
+    JAM_ASSERT(!path.empty() || !contacts_path.empty(), "LammpsDumpWriter needs a file to write");
+    if (!path.empty()) files_->atoms = std::make_unique<text::TextOut>(path, overwrite);
     if (!contacts_path.empty())
         files_->local = std::make_unique<text::TextOut>(contacts_path, overwrite);
 }
@@ -407,19 +408,21 @@ void box_bounds(text::TextOut& out, const Box& b) {
 }  // namespace
 
 void LammpsDumpWriter::write(const Frame& f) {
-    if (!files_->atoms) throw InputError("LAMMPS dump already closed");
+    if (!files_->atoms && !files_->local) throw InputError("LAMMPS dump already closed");
     using text::fmt17;
     const Configuration& c = f.config;
-    check_exportable(c, files_->atoms->path());
-    text::TextOut& out = *files_->atoms;
-    out.printf("ITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ATOMS\n%d\n", f.index, c.size());
-    box_bounds(out, c.box);
-    out.put("ITEM: ATOMS id type x y z radius diameter ix iy\n");
-    for (int j = 0; j < c.size(); ++j)
-        out.printf("%d %d %s %s 0 %s %s %d %d\n", j + 1, c.species[j] + 1,
-                   fmt17(c.positions(0, j)).c_str(), fmt17(c.positions(1, j)).c_str(),
-                   fmt17(0.5 * c.diameters[j]).c_str(), fmt17(c.diameters[j]).c_str(),
-                   c.images(0, j), c.images(1, j));
+    check_exportable(c, (files_->atoms ? files_->atoms : files_->local)->path());
+    if (files_->atoms) {
+        text::TextOut& out = *files_->atoms;
+        out.printf("ITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ATOMS\n%d\n", f.index, c.size());
+        box_bounds(out, c.box);
+        out.put("ITEM: ATOMS id type x y z radius diameter ix iy\n");
+        for (int j = 0; j < c.size(); ++j)
+            out.printf("%d %d %s %s 0 %s %s %d %d\n", j + 1, c.species[j] + 1,
+                       fmt17(c.positions(0, j)).c_str(), fmt17(c.positions(1, j)).c_str(),
+                       fmt17(0.5 * c.diameters[j]).c_str(), fmt17(c.diameters[j]).c_str(),
+                       c.images(0, j), c.images(1, j));
+    }
     if (files_->local) {
         text::TextOut& lo = *files_->local;
         lo.printf("ITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ENTRIES\n%zu\n", f.index,

@@ -47,6 +47,8 @@ void write_lammps_data(const std::string& path, const Configuration& c, bool ove
 // diameter ix iy) and, if contacts_path is non-empty, a `dump local` file of contacts
 // ("ITEM: ENTRIES index i j force overlap", i and j are atom IDs) that OVITO's
 // "Load trajectory" reads as bonds. TIMESTEP is Frame::index.
+// The disks go to `path` and, when `contacts_path` is given, the contacts with their forces to
+// a LAMMPS `dump local` file there; either path may be empty (not both).
 class LammpsDumpWriter : public FrameSink {
 public:
     LammpsDumpWriter(const std::string& path, const std::string& contacts_path = {},

@@ -81,6 +81,7 @@ void put_training(const TrainingParams& p, const TrainingState& st, Checkpoint& 
     ck.numbers["phi"] = st.phi;
     ck.numbers["phi_top"] = st.phi_top;
     ck.integers["iterations"] = st.iterations;
+    ck.integers["newton_solves"] = st.newton_solves;
     auto& a = ck.arrays;
     for (const char* k : {"curve_phi", "curve_energy", "curve_pressure", "curve_sigma_xy",
                           "curve_iterations", "curve_compressing"})
@@ -114,6 +115,9 @@ TrainingParams get_training(const Checkpoint& ck, const std::string& where) {
     st.phi = f.number("phi");
     st.phi_top = f.number("phi_top");
     st.iterations = f.integer("iterations");
+    // Checkpoints written before the count was kept lack it: the continued run counts from 0.
+    if (const auto it = ck.integers.find("newton_solves"); it != ck.integers.end())
+        st.newton_solves = it->second;
     const auto& phi = f.array("curve_phi");
     const auto& e = f.array("curve_energy");
     const auto& pr = f.array("curve_pressure");

@@ -47,7 +47,7 @@ struct Stepper {
     // (a stop lands mid-relaxation, so the live configuration is not a resumable state).
     std::optional<Configuration> done_config{};
     TrainingState done_state{};
-    long done_iterations = 0;
+    long done_iterations = 0, done_newton_solves = 0;
     long checkpointed_step = -1;
 
     // Returns false when stopped.
@@ -70,6 +70,7 @@ struct Stepper {
             done_config = c;
             done_state = state;
             done_iterations = res.iterations;
+            done_newton_solves = res.newton_solves;
         }
         if (p.checkpoint_every > 0 && p.on_checkpoint && step % p.checkpoint_every == 0)
             write_checkpoint();
@@ -88,6 +89,7 @@ struct Stepper {
         if (!done_config || done_state.step == checkpointed_step) return;
         TrainingState s = done_state;
         s.iterations = done_iterations;
+        s.newton_solves = done_newton_solves;
         s.curve = res.curve;  // one point per completed step (a stopped step adds none)
         ctx.model.neighbor_list().build(*done_config);  // wraps: the checkpoint holds the state
         p.on_checkpoint(*done_config, s);
@@ -136,6 +138,7 @@ void run_training(Configuration& c, const TrainingParams& p, ProtocolContext& ct
     if (p.resume) {
         res.curve = p.resume->curve;
         res.iterations = p.resume->iterations;
+        res.newton_solves = p.resume->newton_solves;
         if (res.curve.empty()) throw InputError("train: the resume state has no recorded steps");
         phi = p.resume->phi;
     } else {

@@ -30,7 +30,8 @@ struct TrainingState {
     double phi0 = 0;     // the start packing fraction
     double phi = 0;      // packing fraction of the configuration
     double phi_top = 0;  // where the compression ended (decompressing)
-    long iterations = 0;
+    long iterations = 0;     // FIRE iterations so far
+    long newton_solves = 0;  // Newton solves so far
     std::vector<TrainingPoint> curve;  // U(phi) so far
 };
 
@@ -56,7 +57,7 @@ struct TrainingResult {
     std::vector<TrainingPoint> curve;  // U(phi) along the cycle (Fig. 1a)
     long steps = 0;
     long iterations = 0;     // FIRE iterations
-    long newton_solves = 0;  // Newton solves (since the start or the resume)
+    long newton_solves = 0;  // Newton solves (a resumed run: since the original start)
     bool stopped = false;    // the user stopped it; phi_j0 is then 0
     std::string failure;     // a minimisation that did not converge (empty if none)
 };

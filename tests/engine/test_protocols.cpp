@@ -365,6 +365,10 @@ TEST(TrainingResume, EndsBitForBitWhereUninterruptedRunEnds) {
         const TrainingResult rr = train(r, tr, cr);
         EXPECT_EQ(rr.phi_j0, ra.phi_j0) << "checkpoint at step " << at;
         EXPECT_EQ(rr.steps, ra.steps);
+        // The counts run on from the checkpoint: the totals of the uninterrupted run.
+        EXPECT_EQ(rr.iterations, ra.iterations) << "checkpoint at step " << at;
+        EXPECT_GT(ra.newton_solves, 0);
+        EXPECT_EQ(rr.newton_solves, ra.newton_solves) << "checkpoint at step " << at;
         ASSERT_EQ(rr.curve.size(), ra.curve.size());
         EXPECT_EQ(rr.curve.back().energy, ra.curve.back().energy);
         Configuration x = ra.at_phi_j0.wrapped(), y = rr.at_phi_j0.wrapped();
@@ -462,6 +466,8 @@ TEST(TrainingCheckpoint, WrittenWhenTheTrainingEndsAndContinuesToTheSamePhiJ0) {
     const TrainingResult rr = train(r, tr, cr);
     EXPECT_EQ(rr.phi_j0, ra.phi_j0);
     EXPECT_EQ(rr.steps, ra.steps);
+    EXPECT_EQ(rr.iterations, ra.iterations);
+    EXPECT_EQ(rr.newton_solves, ra.newton_solves);
     EXPECT_FALSE(rr.stopped);
 }
 

@@ -81,6 +81,7 @@ TEST(ProtocolCheckpoints, TrainingRoundTripsWithItsState) {
     st.phi = 0.9;
     st.phi_top = 0.95;
     st.iterations = 777;
+    st.newton_solves = 55;
     st.curve = {{0.84, 1e-3, 0.1, 0.01, 100, true}, {0.9, 2e-3, 0.2, 0.02, 200, false}};
     Checkpoint ck;
     put_training(p, st, ck);
@@ -102,11 +103,15 @@ TEST(ProtocolCheckpoints, TrainingRoundTripsWithItsState) {
     EXPECT_EQ(q.resume->phi, 0.9);
     EXPECT_EQ(q.resume->phi_top, 0.95);
     EXPECT_EQ(q.resume->iterations, 777);
+    EXPECT_EQ(q.resume->newton_solves, 55);
     ASSERT_EQ(q.resume->curve.size(), 2u);
     EXPECT_EQ(q.resume->curve[1].phi, 0.9);
     EXPECT_EQ(q.resume->curve[1].iterations, 200);
     EXPECT_TRUE(q.resume->curve[0].compressing);
     EXPECT_FALSE(q.resume->curve[1].compressing);
+    // A checkpoint written before the Newton count was kept still loads, counting from 0.
+    ck.integers.erase("newton_solves");
+    EXPECT_EQ(get_training(ck, "here").resume->newton_solves, 0);
     // A curve that does not match the step count is refused.
     ck.integers["step"] = 3;
     EXPECT_THROW(get_training(ck, "here"), InputError);

@@ -93,7 +93,8 @@ TEST(Analyze, D2minOverTheFramesOfTheLastRun) {
     EXPECT_NE(c.error("analyze d2min from=0 to=9").find("to=9 is outside the frames 0..4"),
               std::string::npos);
     c.run("frame 0");
-    EXPECT_NE(c.error("analyze d2min").find("has none before it: give from="), std::string::npos);
+    EXPECT_NE(c.error("analyze d2min").find("frame 0 is the first frame of the run"),
+              std::string::npos);
     EXPECT_NE(c.error("analyze d2min from=0 to=1 radius=1000").find("half the box"),
               std::string::npos);
     EXPECT_NE(c.error("analyze rigidity from=1").find("from"), std::string::npos);

@@ -52,6 +52,7 @@ public:
     std::vector<HistoryPoint> hist;
     std::unique_ptr<VectorFrames> run;
     long position = -1;
+    bool at_position = false;  // as the session: the state is frame `position` of the run
     long counter = 0;
     std::string printed;
     std::map<std::string, double> results;
@@ -103,12 +104,14 @@ public:
     void replace_state(NewState s) override {
         config = s.config;
         frame = s.frame;
+        at_position = s.frames != nullptr;
         hist = std::move(s.history);
         j0 = s.phi_j0;
     }
     void continue_from(const Configuration& c, std::optional<long> fc) override {
         config = c;
         frame.reset();
+        at_position = false;
         if (fc) counter = *fc;
     }
     long take_frame_index() override { return counter++; }
@@ -119,6 +122,7 @@ public:
             r.frames = run->count();
         }
         r.position = position;
+        r.at_position = at_position && run && position >= 0;
         return r;
     }
     const FrameSource* run_frames() const override { return run.get(); }
@@ -128,6 +132,7 @@ public:
     }
     FramePtr go_to_frame(long i) override {
         position = i;
+        at_position = true;
         frame = run->get(i);
         config = frame->config;
         return frame;
@@ -148,6 +153,7 @@ public:
         body(job);
         config = job.config;
         frame.reset();
+        at_position = false;
         counter = job.ctx.frame_counter;
         last_protocol = job.protocol;
         if (job.phi_j0) j0 = PhiJ0{*job.phi_j0, job.at_phi_j0};
@@ -156,6 +162,7 @@ public:
             run = std::make_unique<VectorFrames>();
             run->frames = sink.frames;
             position = run->count() - 1;
+            at_position = !job.stopped;
         }
         print(job.report.str());
     }
@@ -246,7 +253,8 @@ TEST(Commands, AnalyzeReportsWhatTheEngineComputes) {
     EXPECT_EQ(j["n_clusters"].number, r.n_clusters);
     EXPECT_EQ(j["floppy_modes"].number, r.floppy_modes);
     EXPECT_EQ(j["percolates"].boolean, r.percolates);
-    EXPECT_EQ(j["index"].number, t.current_frame()->index);
+    EXPECT_EQ(j["frame"].number, 0);  // the one frame of minimize's run
+    EXPECT_NE(t.exec("analyze rigidity").find("frame 0, gamma"), std::string::npos);
     const auto f = t.json("analyze forces bins=5 --json");
     EXPECT_EQ(f["count"].array.size(), 5u);
     EXPECT_EQ(f["n_contacts"].number, t.current_frame()->obs.n_contacts);
@@ -265,6 +273,10 @@ TEST(Commands, AnalyzeReportsWhatTheEngineComputes) {
     const auto dflt = t.json("analyze d2min --json");  // to: the position, from: the one before
     EXPECT_EQ(dflt["to"].number, 2);
     EXPECT_EQ(dflt["from"].number, 1);
+    EXPECT_EQ(t.json("analyze rigidity --json")["frame"].number, 2);  // the run's last frame
+    t.exec("frame 1");
+    EXPECT_EQ(t.json("analyze forces --json")["frame"].number, 1);
+    EXPECT_NE(t.exec("analyze forces").find("contact forces, frame 1, gamma"), std::string::npos);
 }
 
 TEST(Commands, FrameMovesTheStateAndFollowRunsTheAnalysis) {

@@ -8,11 +8,14 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "batch_util.hpp"
 #include "json_reader.hpp"
@@ -584,6 +587,152 @@ TEST(Explorer, DirectoriesWhereFilesAreWantedAreRefusedByName) {
         EXPECT_NE(code, 0) << k.args << "\n" << out;
         EXPECT_NE(out.find(k.expect), std::string::npos) << k.args << "\n" << out;
     }
+}
+
+// ---- one frame number; messages that say what is meant ----
+
+// The lines of `text` that contain `key`.
+std::vector<std::string> lines_with(const std::string& text, const std::string& key) {
+    std::vector<std::string> out;
+    std::istringstream is(text);
+    for (std::string l; std::getline(is, l);)
+        if (l.find(key) != std::string::npos) out.push_back(l);
+    return out;
+}
+
+#ifdef JAM_TUI_TEST_IO
+// A person types a frame number (`frame N`, load frame=N, d2min from=/to=) and sees that
+// number in every title and report; the run file's row index (which counts rows without
+// particle data too) appears nowhere.
+TEST(Explorer, OneFrameNumberEverywhere) {
+    const fs::path d = temp_dir("frame_numbers");
+    const std::string j = "cd '" + d.string() + "' && " JAMSCOPE_EXE " --no-progress -c ";
+    // every=2: particle frames on every other row, so frame numbers and row indices differ.
+    auto [code, out] = sh(j + "'packing random n=40 phi=0.88 seed=1; minimize; dump run.h5 "
+                              "every=2; shear to=0.01 dgamma=1e-3; dump stop'");
+    ASSERT_EQ(code, 0) << out;
+    std::tie(code, out) =
+        sh(j + "'load run.h5 frame=2; analyze rigidity; analyze forces plot=f.png; frame 3; "
+               "analyze d2min --json; frame 3 --json; analyze rigidity --json; minimize; "
+               "analyze rigidity; export s.data; load s.data; analyze rigidity'");
+    ASSERT_EQ(code, 0) << out;
+    for (const std::string& l : lines_with(out, "index"))  // JSON lists particles by index
+        EXPECT_EQ(l.find('{'), 0u) << l;
+    const auto rigidity = lines_with(out, "rigidity (pebble game");
+    ASSERT_EQ(rigidity.size(), 3u) << out;
+    EXPECT_NE(rigidity[0].find("frame 2, gamma"), std::string::npos) << rigidity[0];
+    // minimize's run in memory is its one frame, which `frame 0` would show.
+    EXPECT_NE(rigidity[1].find("frame 0, gamma"), std::string::npos) << rigidity[1];
+    // A state read from a data file is no frame of a run.
+    EXPECT_NE(rigidity[2].find("the current state, gamma"), std::string::npos) << rigidity[2];
+    EXPECT_EQ(lines_with(out, "contact forces, frame 2, gamma").size(), 1u) << out;
+    EXPECT_EQ(lines_with(out, "frame 3/").size(), 1u) << out;
+    const auto json = lines_with(out, "{");
+    ASSERT_EQ(json.size(), 3u) << out;
+    const test::Json d2 = test::parse_json(json[0]);
+    EXPECT_EQ(d2["from"].number, 2);
+    EXPECT_EQ(d2["to"].number, 3);
+    EXPECT_EQ(test::parse_json(json[1])["frame"].number, 3);
+    EXPECT_FALSE(test::parse_json(json[1]).has("index"));
+    EXPECT_EQ(test::parse_json(json[2])["frame"].number, 3);
+    // At frame 0, d2min without from= says there is no frame before; it names no from=-1.
+    std::tie(code, out) = sh(j + "'load run.h5 frame=0; analyze d2min'");
+    EXPECT_NE(code, 0);
+    EXPECT_NE(out.find("frame 0 is the first frame of the run"), std::string::npos) << out;
+    EXPECT_EQ(out.find("-1"), std::string::npos) << out;
+}
+
+// Reports that would alarm or mislead: a load that warns about prepare unasked, a modulus and a
+// yield stress of round-off for an unjammed packing, "1 rigid clusters", "load: load:", -0,
+// and show's rows out of line.
+TEST(Explorer, MessagesSayWhatIsMeant) {
+    const fs::path d = temp_dir("messages");
+    const std::string j = "cd '" + d.string() + "' && " JAMSCOPE_EXE " --no-progress -c ";
+    auto [code, out] = sh(j + "'packing random n=40 seed=1; train phimax=0.9 dphi_up=1e-3 "
+                              "dphi_down=1e-3 dphi_fine=1e-5; save j0.h5; prepare dphi=1e-2; "
+                              "save above.h5; analyze rigidity'");
+    ASSERT_EQ(code, 0) << out;
+    EXPECT_NE(out.find("1 rigid cluster of"), std::string::npos) << out;
+    // Loading a state above phi_J0 says nothing of prepare; prepare then says why it cannot.
+    std::tie(code, out) = sh(j + "'load above.h5'");
+    EXPECT_EQ(code, 0) << out;
+    EXPECT_EQ(out.find("prepare"), std::string::npos) << out;
+    std::tie(code, out) = sh(j + "'load above.h5; prepare dphi=1e-3'");
+    EXPECT_NE(code, 0);
+    EXPECT_NE(out.find("prepare: the loaded file records phi_J0 = "), std::string::npos) << out;
+    std::tie(code, out) = sh(j + "'load j0.h5; prepare dphi=1e-3'");
+    EXPECT_EQ(code, 0) << out;
+    EXPECT_NE(out.find("this is the phi_J0 state"), std::string::npos) << out;
+    // The load prefix once, also when the run-file problem comes through the checkpoint probe.
+    std::tie(code, out) = sh(j + "'load j0.h5 frame=99'");
+    EXPECT_NE(code, 0);
+    EXPECT_NE(out.find("frame=99 does not exist"), std::string::npos) << out;
+    EXPECT_EQ(out.find("load: load:"), std::string::npos) << out;
+    // An unjammed packing sheared past 0.2 on the paper's schedule: no G, no sigma_Y numbers.
+    std::tie(code, out) = sh(j + "'packing random n=40 phi=0.6 seed=2; minimize; shear to=0.25; "
+                                 "shear to=0.25 --json; show history; show'");
+    ASSERT_EQ(code, 0) << out;
+    EXPECT_NE(out.find("G(slope): none, the start is not jammed"), std::string::npos) << out;
+    EXPECT_NE(out.find("sigma_Y: none, unjammed in"), std::string::npos) << out;
+    const auto json = lines_with(out, "{\"command\"");
+    ASSERT_EQ(json.size(), 1u) << out;
+    EXPECT_FALSE(test::parse_json(json[0]).has("g_slope")) << json[0];
+    EXPECT_FALSE(test::parse_json(json[0]).has("yield_stress")) << json[0];
+    EXPECT_FALSE(std::regex_search(out, std::regex("(^|\\s)-0(\\s|$)"))) << out;
+    EXPECT_FALSE(std::regex_search(out, std::regex(":-0[,}]"))) << out;  // nor in JSON
+    // show: every row's value starts in one column (n_contacts_nr is the longest name).
+    std::set<size_t> columns;
+    for (const char* name : {"box", "strain", "gamma", "n_contacts_nr", "mean_force", "stress"}) {
+        std::vector<std::string> rows;  // the rows that start with the name
+        for (const std::string& l : lines_with(out, std::string("  ") + name + " "))
+            if (l.rfind(std::string("  ") + name + " ", 0) == 0) rows.push_back(l);
+        ASSERT_FALSE(rows.empty()) << name << "\n" << out;
+        const std::string& row = rows.back();
+        columns.insert(row.find_first_not_of(' ', row.find(name) + std::strlen(name)));
+    }
+    EXPECT_EQ(columns.size(), 1u) << out;
+}
+
+// export format=contacts writes the contact forces alone, at the path given; format=dump the
+// disks and the contacts beside them.
+TEST(Explorer, ExportContactsWritesTheContactsAlone) {
+    const fs::path d = temp_dir("export_contacts");
+    const auto [code, out] =
+        sh("cd '" + d.string() + "' && " JAMSCOPE_EXE " --no-progress -c 'packing random n=40 "
+           "phi=0.88 seed=1; minimize; export c.dump format=contacts; export d.dump'");
+    ASSERT_EQ(code, 0) << out;
+    const std::string c = slurp(d / "c.dump");
+    EXPECT_NE(c.find("ITEM: ENTRIES index i j force overlap"), std::string::npos) << c;
+    EXPECT_EQ(c.find("ITEM: ATOMS"), std::string::npos);
+    EXPECT_FALSE(fs::exists(d / "c.contacts.dump"));
+    EXPECT_NE(slurp(d / "d.dump").find("ITEM: ATOMS"), std::string::npos);
+    EXPECT_NE(slurp(d / "d.contacts.dump").find("ITEM: ENTRIES"), std::string::npos);
+    EXPECT_EQ(out.find("d.dump (LAMMPS dump of the disks"), out.rfind("d.dump (LAMMPS dump of"))
+        << out;
+}
+#endif
+
+// In the dashboard a line "a; b" runs b when a (a job in the background) has ended, as in the
+// REPL; `stop` ends a and drops b.
+TEST(Explorer, DashboardRunsTheRestOfALineAfterItsJob) {
+    if (!have("tmux")) GTEST_SKIP() << "tmux not installed";
+    Tmux t("jx_dash_line", std::string(JAMSCOPE_EXE) + " --dashboard", 120, 40);
+    ASSERT_TRUE(t.wait_for("jamscope>", 5)) << t.screen();
+    t.keys("'packing random n=400 seed=1; train phimax=0.9; echo said-after-train' Enter");
+    ASSERT_TRUE(t.wait_for("train: phi_J0", 120)) << t.screen();
+    // The typed line shows the word once; echo's output is the second line with it.
+    bool echoed = false;
+    for (int k = 0; k < 50 && !echoed; ++k, std::this_thread::sleep_for(std::chrono::milliseconds(100)))
+        echoed = lines_with(t.screen(), "said-after-train").size() >= 2;
+    EXPECT_TRUE(echoed) << t.screen();
+    EXPECT_EQ(t.screen().find("busy"), std::string::npos) << t.screen();
+    t.keys("'train phimax=1.2; echo never-said' Enter");
+    ASSERT_TRUE(t.wait_for("ETA", 10)) << t.screen();
+    t.keys("'stop' Enter");
+    ASSERT_TRUE(t.wait_for("dropped the rest of the line: echo never-said", 5)) << t.screen();
+    ASSERT_TRUE(t.wait_for("train: stopped", 10)) << t.screen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_EQ(lines_with(t.screen(), "never-said").size(), 2u) << t.screen();  // typed, dropped
 }
 
 // ---- demos: each shows what its name says ----

@@ -209,9 +209,10 @@ TEST(Session, SavedPhiJ0StateIsReusedByPrepareInANewSession) {
         for (const char* k : {"phi", "energy", "pressure", "sigma_xy", "n_contacts"})
             EXPECT_EQ(j[k].number, direct[k].number) << k << " after loading " << file;
     }
-    Console c;  // a state away from phi_J0 only reports the recorded value
-    EXPECT_NE(c.run("load " + other).find("records phi_J0"), std::string::npos);
-    EXPECT_THROW(c.run("prepare dphi=1e-3"), ScriptError);
+    Console c;  // a state away from phi_J0: load is silent about it, prepare says why not
+    EXPECT_EQ(c.run("load " + other).find("prepare"), std::string::npos);
+    EXPECT_NE(c.error("prepare dphi=1e-3").find("records phi_J0"), std::string::npos);
+    EXPECT_TRUE(c.json("show --json").has("phi_j0"));  // show still tells the recorded value
 }
 
 TEST(Session, SweepSavesTrainedStatesThatPrepareReproduces) {

@@ -24,7 +24,8 @@ using namespace keys;
 
 namespace {
 
-void rigidity_report(const Command& c, const Frame& f, std::ostream& os) {
+void rigidity_report(const CommandContext& ctx, const Command& c, const Frame& f,
+                     std::ostream& os) {
     RigidityParams p;
     p.min_force = c.number("min_force");
     const RigidityResult r = rigid_clusters(f, p);
@@ -32,7 +33,8 @@ void rigidity_report(const Command& c, const Frame& f, std::ostream& os) {
     for (const RigidCluster& k : r.clusters)
         if (k.particles.size() >= 3) sizes.push_back(static_cast<int>(k.particles.size()));
     Report t;
-    t.add("index", f.index).add("gamma", f.obs.gamma);
+    add_frame_number(t, ctx);
+    t.add("gamma", f.obs.gamma);
     t.add("n", r.n).add("n_rattlers", r.n_rattlers).add("n_network", r.n_network);
     t.add("n_bonds", r.n_bonds).add("independent_bonds", r.independent_bonds);
     t.add("redundant_bonds", r.redundant_bonds).add("n_clusters", r.n_clusters);
@@ -41,11 +43,12 @@ void rigidity_report(const Command& c, const Frame& f, std::ostream& os) {
     t.add("percolates", r.percolates).add("floppy_modes", r.floppy_modes);
     t.add("free_dof", r.free_dof);
     t.add("cluster_sizes", sizes);
-    t.text("rigidity (pebble game on the fixed periodic box), frame index {index}, gamma = "
+    t.text("rigidity (pebble game on the fixed periodic box), {frame_words}, gamma = "
            "{gamma}\n");
     t.text("  network      {n_network} of {n} disks ({n_rattlers} rattlers), {n_bonds} bonds: "
            "{independent_bonds} independent, {redundant_bonds} redundant\n");
-    t.text("  clusters     {n_clusters} rigid clusters of >= 3 disks");
+    t.note("clusters_word", r.n_clusters == 1 ? "cluster" : "clusters");
+    t.text("  clusters     {n_clusters} rigid {clusters_word} of >= 3 disks");
     if (r.largest_cluster > 0)
         t.text("; largest {largest_cluster} disks ({largest_cluster_fraction} of N)");
     t.note("yes_no", r.percolates ? "yes" : "no");
@@ -83,7 +86,8 @@ Report fabric_report(const Fabric& fb, const std::string& label) {
     return r;
 }
 
-void forces_report(const Command& c, const Frame& f, std::ostream& os) {
+void forces_report(const CommandContext& ctx, const Command& c, const Frame& f,
+                   std::ostream& os) {
     ForceStatsParams p;
     p.bins = static_cast<int>(c.integer("bins"));
     p.max_ratio = c.number("max_ratio");
@@ -99,7 +103,8 @@ void forces_report(const Command& c, const Frame& f, std::ostream& os) {
     const Report strong = fabric_report(s.strong, "fabric strong");
     const Report weak = fabric_report(s.weak, "fabric weak ");
     Report t;
-    t.add("index", f.index).add("gamma", f.obs.gamma);
+    add_frame_number(t, ctx);
+    t.add("gamma", f.obs.gamma);
     t.add("n_contacts", s.n_contacts).add("mean_force", s.mean);
     t.add("max_force", s.max).add("max_ratio", s.max_ratio);
     t.add("edges", s.edges).add("density", s.density).add("count", s.count);
@@ -108,7 +113,7 @@ void forces_report(const Command& c, const Frame& f, std::ostream& os) {
     t.add("strong_force_share", s.strong_force_share);
     t.add("strong_pressure_share", s.strong_pressure_share);
     t.add("fabric", all).add("fabric_strong", strong).add("fabric_weak", weak);
-    t.text("contact forces, frame index {index}, gamma = {gamma}: {n_contacts} contacts, <f> = "
+    t.text("contact forces, {frame_words}, gamma = {gamma}: {n_contacts} contacts, <f> = "
            "{mean_force} eps/sigma_S, max f/<f> = {max_ratio}\n");
     if (s.n_contacts > 0) {
         t.text("  tail         ");
@@ -144,7 +149,7 @@ FramePtr analysed_frame(CommandContext& ctx, const Command& c) {
 void analyze_rigidity(CommandContext& ctx, const Command& c) {
     const FramePtr f = analysed_frame(ctx, c);
     std::ostringstream os;
-    rigidity_report(c, *f, os);
+    rigidity_report(ctx, c, *f, os);
     ctx.print(os.str());
 }
 
@@ -157,16 +162,17 @@ void analyze_d2min(CommandContext& ctx, const Command& c) {
     const long count = run.frames;
     const long to = c.given("to") ? static_cast<long>(c.integer("to"))
                                   : (run.position >= 0 ? run.position : count - 1);
+    if (to == 0 && !c.given("from"))
+        throw InputError("analyze d2min: frame 0 is the first frame of the run (" + run.source +
+                         "): there is no frame before it to compare with; move on (`frame "
+                         "next`) or give to=N, or from= and to=");
     const long from = c.given("from") ? static_cast<long>(c.integer("from")) : to - 1;
     for (const auto& [key, v] : {std::pair<const char*, long>{"to", to}, {"from", from}})
         if (v < 0 || v >= count)
             throw InputError(
                 "analyze d2min: " + std::string(key) + "=" + std::to_string(v) +
                 " is outside the frames 0.." + std::to_string(count - 1) + " (" +
-                run.source + ")" +
-                (std::string(key) == "from" && !c.given("from")
-                     ? "; frame " + std::to_string(to) + " has none before it: give from="
-                     : ""));
+                run.source + ")");
     const FramePtr a = ctx.run_frame(from), b = ctx.run_frame(to);
     D2minParams p;
     p.radius = c.number("radius");
@@ -215,13 +221,16 @@ void analyze_forces(CommandContext& ctx, const Command& c) {
     std::ostringstream os;
     const bool png = c.given("plot");
     if (png) check_writable(ctx, c.str("plot"), c.flag("force"), c.name);
-    forces_report(c, *f, os);
+    forces_report(ctx, c, *f, os);
     if (png) {
         ForceStatsParams p;
         p.bins = static_cast<int>(c.integer("bins"));
         p.max_ratio = c.number("max_ratio");
         const ForceStats s = force_stats(*f, p);
         if (s.n_contacts == 0) throw InputError(c.name + ": no contacts to plot");
+        Report words;
+        add_frame_number(words, ctx);
+        const std::string frame_words = words.text_of("frame_words");
         XYSeries hist{"P(f/<f>)", {}, {}, true}, fit{"exp. tail fit", {}, {}, false};
         for (size_t k = 0; k < s.density.size(); ++k) {
             hist.x.push_back(0.5 * (s.edges[k] + s.edges[k + 1]));
@@ -237,7 +246,7 @@ void analyze_forces(CommandContext& ctx, const Command& c) {
         std::vector<XYSeries> series = {hist};
         if (!fit.x.empty()) series.push_back(fit);
         plot_xy_png(ctx.renderer(),
-                    "contact forces, frame index " + std::to_string(f->index) + " (" +
+                    "contact forces, " + frame_words + " (" +
                         std::to_string(s.n_contacts) + " contacts)",
                     "f/<f>", "P(f/<f>)", c.str("log") == "y", series, c.str("plot"));
         os << "analyze forces: wrote " << c.str("plot") << "\n";

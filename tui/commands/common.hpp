@@ -2,6 +2,7 @@
 // status report, and the short number format of text reports.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -19,6 +20,22 @@ inline std::string num(double v) { return format_number(v); }
 // box strain (`gamma`); and their text rows.
 void add_observables(Report& r, const Frame& f);
 void observable_rows(Report& r, const Frame& f);
+
+// The frame number a person types (`frame N`, `load FILE frame=N`, d2min from=/to=) of the
+// state the commands look at, when that state is a frame of the loaded or last run; and the
+// words for it in a title: "frame N", or "the current state" (not a frame of a run).
+// Reports add it as "frame" (absent when the state is not a frame).
+inline std::optional<long> current_frame_number(const CommandContext& ctx) {
+    const RunInfo run = ctx.run_info();
+    if (!run.at_position) return std::nullopt;
+    return run.position;
+}
+inline void add_frame_number(Report& r, const CommandContext& ctx) {
+    if (const auto k = current_frame_number(ctx)) r.add("frame", *k);
+    r.note("frame_words",
+           current_frame_number(ctx) ? "frame " + std::to_string(*current_frame_number(ctx))
+                                     : std::string("the current state"));
+}
 
 // A job's report: the text, or the JSON object on a line of its own.
 inline void put_report(std::ostream& os, const Report& r, bool json) {

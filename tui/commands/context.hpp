@@ -74,6 +74,9 @@ struct RunInfo {
     std::string source = "no run loaded";
     long frames = 0;
     long position = -1;
+    // The state the commands look at is frame `position` of the run (not changed since a
+    // `frame N`, a load or the run that made it).
+    bool at_position = false;
 };
 
 class CommandContext {

@@ -88,23 +88,19 @@ void run_load(CommandContext& ctx, const Command& c) {
     n.frame = s.frame;  // the loaded frame reports what the session that wrote it reported
     n.history = std::move(s.history);
     // A state saved right after train/jam is the phi_J0 state itself: `prepare` can start
-    // from it exactly. Any other state only tells what phi_J0 was.
-    if (is_phi_j0_state) n.phi_j0 = PhiJ0{*s.phi_j0, s.config};
+    // from it exactly. Any other state only tells what phi_J0 was (`show`, and `prepare`'s
+    // refusal, say it).
+    if (s.phi_j0)
+        n.phi_j0 = PhiJ0{*s.phi_j0, is_phi_j0_state ? std::optional(s.config) : std::nullopt};
     n.frames = std::move(s.frames);
     n.position = s.position;
     ctx.replace_state(std::move(n));
     const FramePtr f = ctx.current_frame();
     ctx.print("load: " + s.description + "; " + std::to_string(f->obs.n) + " disks, phi = " +
               num(f->obs.phi) + ", gamma = " + num(f->obs.gamma));
-    if (s.phi_j0) {
-        if (is_phi_j0_state)
-            ctx.print("load: this is the phi_J0 state (phi_J0 = " + num(*s.phi_j0) +
-                      "): `prepare dphi=...` starts from it");
-        else
-            ctx.print("load: the file records phi_J0 = " + num(*s.phi_j0) +
-                      ", but this state is at another phi; `prepare` needs the phi_J0 state "
-                      "(save right after train or jam) or a new `jam`");
-    }
+    if (is_phi_j0_state)
+        ctx.print("load: this is the phi_J0 state (phi_J0 = " + num(*s.phi_j0) +
+                  "): `prepare dphi=...` starts from it");
 }
 
 // save and export: one state (or, for run-wide forms, the frames of the run) to a file.
@@ -165,7 +161,8 @@ CommandSpec load_command() {
             .keys = {enumeration("format", "auto", "file format (auto: from the extension)",
                                  {"auto", "h5", "checkpoint", "lammps", "dump", "xyz"}),
                      integer("frame", "-1",
-                             "run files and LAMMPS dumps: frame index (0, 1, ...; -1: the last)",
+                             "run files and LAMMPS dumps: the frame number, as `frame N` "
+                             "counts (0, 1, ...; -1: the last)",
                              -1, 1e12),
                      word("diameters", T::String, "",
                           "LAMMPS: type-to-diameter map, e.g. 1:1.0,2:1.4")},
@@ -193,7 +190,9 @@ CommandSpec export_command() {
             .summary = "write LAMMPS/OVITO (data, dump, contact bonds) or CSV forms",
             .args = {file_arg("file to write")},
             .keys = {enumeration("format", "auto",
-                                 "auto: .data/.lmp LAMMPS data, .dump dump, .xyz, .csv observables",
+                                 "auto: .data/.lmp LAMMPS data, .dump dump (disks, and the "
+                                 "contacts in FILE.contacts.dump), .xyz, .csv observables; "
+                                 "contacts: the contacts with forces alone (LAMMPS dump local)",
                                  {"auto", "lammps", "dump", "contacts", "xyz", "csv"})},
             .flags = {force_flag()},
             .example = "export state.dump",

@@ -116,7 +116,11 @@ void run_set_phi(CommandContext& ctx, const Command& c) {
 
 void run_prepare(CommandContext& ctx, const Command& c) {
     const std::optional<PhiJ0> j0 = ctx.phi_j0();
-    if (!j0 || !j0->state) throw InputError("prepare: phi_J0 unknown (run `train` or `jam` first)");
+    if (!j0) throw InputError("prepare: phi_J0 unknown (run `train` or `jam` first)");
+    if (!j0->state)
+        throw InputError("prepare: the loaded file records phi_J0 = " + num(j0->phi_j0) +
+                         ", but its state is not the phi_J0 state; prepare starts from that "
+                         "state: load a file saved right after train or jam, or run `jam`");
     const std::optional<Configuration> start = j0->state;
     const double phi_j0 = j0->phi_j0;
     const double dphi = c.number("dphi");

@@ -3,6 +3,7 @@
 #include "engine/measure.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/phi_j_gamma.hpp"
+#include "engine/protocols/stress_strain.hpp"
 #include "tui/commands/checkpoints.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
@@ -117,8 +118,20 @@ void run_shear(CommandContext& ctx, const Command& c, const ShearParams& p, bool
             job.stop_reason = last->stop_reason;
         }
         const double span = last ? last->gamma - r.records.front().gamma : 0;
-        const bool has_g = !cyclic && !p.schedule.fixed_dgamma && r.records.size() > 1;
-        const bool has_y = !cyclic && span > 0.2;
+        // A modulus and a yield stress are numbers of a jammed solid: for a start that is not
+        // jammed, or a window after strain 0.2 that is mostly not, the report says so instead
+        // of printing round-off (is_jammed: P above kJammedFloor).
+        const bool wants_g = !cyclic && !p.schedule.fixed_dgamma && r.records.size() > 1;
+        const bool wants_y = !cyclic && span > 0.2;
+        const bool jammed_start = !r.records.empty() && is_jammed(r.records.front().pressure);
+        long window = 0, jammed_in_window = 0;
+        for (const ShearRecord& rec : r.records)
+            if (rec.gamma - r.records.front().gamma > 0.2) {
+                ++window;
+                jammed_in_window += is_jammed(rec.pressure);
+            }
+        const bool has_g = wants_g && jammed_start;
+        const bool has_y = wants_y && 2 * jammed_in_window >= window;
         if (has_g) job.results["g_slope"] = r.g_slope();
         if (has_y) job.results["yield_stress"] = r.yield_stress();
         if (last) {
@@ -146,7 +159,14 @@ void run_shear(CommandContext& ctx, const Command& c, const ShearParams& p, bool
                    "{sigma_xy}, P = {pressure}, z = {z}, {plastic_events} plastic events "
                    "({iterations} FIRE iterations, {newton_solves} Newton solves)");
             if (has_g) t.text("; G(slope) = {g_slope}");
-            if (has_y) t.text("; sigma_Y = {yield_stress}");
+            else if (wants_g) t.text("; G(slope): none, the start is not jammed (P = 0)");
+            if (has_y) {
+                t.text("; sigma_Y = {yield_stress}");
+            } else if (wants_y) {
+                t.note("unjammed_steps", std::to_string(window - jammed_in_window) + " of " +
+                                             std::to_string(window));
+                t.text("; sigma_Y: none, unjammed in {unjammed_steps} steps after strain 0.2");
+            }
             t.text("\n");
         }
         put_report(job.report, t, c.flag("json"));

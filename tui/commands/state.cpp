@@ -71,7 +71,7 @@ void show_state(CommandContext& ctx, const Command& c) {
         r.text("  (the state '" + ctx.progress().command +
                "' started from: it has not emitted a frame yet)\n");
     observable_rows(r, *f);
-    if (j0) r.text("  phi_j0       {phi_j0}\n");
+    if (j0) r.text("  phi_j0        {phi_j0}\n");
     ctx.print(r.render(c.flag("json")));
 }
 
@@ -106,7 +106,9 @@ void show_history(CommandContext& ctx, const Command& c) {
         points.push_back(std::move(q));
         char buf[200];  // a table: the columns line up
         std::snprintf(buf, sizeof buf, "  %-17.10g %-17.10g %-17.10g %-17.10g %-17.10g %.6g%s\n",
-                      p.strain, p.gamma, p.sigma_xy, p.pressure, p.energy, p.z,
+                      // + 0.0: a -0 (a strain of zero less the origin) prints as 0
+                      p.strain + 0.0, p.gamma + 0.0, p.sigma_xy + 0.0, p.pressure + 0.0,
+                      p.energy + 0.0, p.z,
                       p.plastic ? "  plastic" : "");
         r.text(buf);
     }
@@ -238,10 +240,10 @@ void run_frame(CommandContext& ctx, const Command& c) {
                          std::to_string(n - 1) + " (" + run.source + ")");
     const FramePtr f = ctx.go_to_frame(target);
     Report r;
-    r.add("frame", target).add("frames", n).add("index", f->index);
+    r.add("frame", target).add("frames", n);
     add_observables(r, *f);
     r.note("last", std::to_string(n - 1));
-    r.text("frame {frame}/{last} (index {index}, {protocol}, step {step}): strain = {strain} (box "
+    r.text("frame {frame}/{last} ({protocol}, step {step}): strain = {strain} (box "
            "gamma = {gamma}), phi = {phi}, sigma_xy = {sigma_xy}, P = {pressure}, z = {z}");
     ctx.print(r.render(c.flag("json")));
     // `set follow ANALYSIS`: the analysis follows the frame walk, with its default keys.
@@ -330,7 +332,8 @@ CommandSpec inspect_rattlers_command() {
 CommandSpec frame_command() {
     return {.name = "frame",
             .summary = "move through the frames of the loaded or last run",
-            .args = {required(word("WHICH", T::Int, "", "frame index or next|prev|first|last",
+            .args = {required(word("WHICH", T::Int, "",
+                                   "frame number (0, 1, ...) or next|prev|first|last",
                                    {"next", "prev", "first", "last"}))},
             .flags = {json_flag()},
             .example = "frame next",

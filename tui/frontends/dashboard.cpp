@@ -4,6 +4,7 @@
 #include <ncurses.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <clocale>
 #include <cmath>
@@ -74,6 +75,8 @@ private:
     void draw_preview(const Layout& L, const FramePtr& f);
     void handle_key(int ch);
     void submit();
+    bool run_logged(const std::string& statement);
+    void run_pending();
     void zoom_by(double k);
     void pan(double dx, double dy);
     void full_repaint() {
@@ -85,6 +88,9 @@ private:
     Session& session_;
     Log log_;
     std::string line_;
+    // The statements of a typed line after the one that runs ("a; b": b waits for a to end,
+    // as in the REPL and scripts).
+    std::deque<std::string> pending_;
     std::vector<std::string> history_;
     size_t history_pos_ = 0;
     bool quit_ = false;
@@ -148,12 +154,15 @@ int Dashboard::run() {
     int interrupts = interrupt_count(), instant_errs = 0;
     bool was_busy = session_.busy();
     while (!quit_ && !interp_.quit_requested() && !termination_signal()) {
+        run_pending();
         draw();
         const auto asked = std::chrono::steady_clock::now();
         const int ch = getch();
         if (const int n = interrupt_count(); n != interrupts) {
             interrupts = n;
             if (!was_busy && !session_.busy()) break;  // Ctrl-C with nothing to stop
+            if (!pending_.empty()) log_.add("(Ctrl-C: dropped the rest of the line)");
+            pending_.clear();  // Ctrl-C stops the line, as `stop` does
         }
         was_busy = session_.busy();
         if (ch == ERR) {
@@ -447,12 +456,52 @@ void Dashboard::submit() {
     history_pos_ = history_.size();
     log_.add("> " + line);
     scroll_ = 0;  // a new command: back to the newest lines
+    std::vector<std::string> statements;
     try {
-        interp_.run_line(line, {"<dashboard>", 0});
+        statements = split_statements(line);
     } catch (const std::exception& e) {
         log_.add(std::string("error: ") + e.what());
+        return;
+    }
+    for (std::string& st : statements) {  // "a; b": b without the space after the ';'
+        st.erase(0, st.find_first_not_of(" \t"));
+        st.erase(st.find_last_not_of(" \t") + 1);
+    }
+    if (statements.empty()) return;
+    // `stop` ends what the last line asked for: the command that runs and the rest of its line.
+    const std::string& first = statements.front();
+    if (!pending_.empty() && first.compare(0, 4, "stop") == 0 &&
+        (first.size() == 4 || std::isspace(static_cast<unsigned char>(first[4])))) {
+        std::string rest;
+        for (const std::string& p : pending_) rest += (rest.empty() ? "" : "; ") + p;
+        log_.add("(dropped the rest of the line: " + rest + ")");
+        pending_.clear();
+    }
+    if (!run_logged(first)) return;  // an error ends the line, as in a script
+    pending_.insert(pending_.end(), statements.begin() + 1, statements.end());
+    run_pending();
+}
+
+// Runs one statement, its error into the log; false on an error.
+bool Dashboard::run_logged(const std::string& statement) {
+    bool ok = true;
+    try {
+        interp_.run_line(statement, {"<dashboard>", 0});
+    } catch (const std::exception& e) {
+        log_.add(std::string("error: ") + e.what());
+        ok = false;
     }
     if (interp_.quit_requested()) quit_ = true;
+    return ok;
+}
+
+// The waiting statements, in turn, while nothing runs.
+void Dashboard::run_pending() {
+    while (!pending_.empty() && !session_.busy() && !quit_) {
+        const std::string s = pending_.front();
+        pending_.pop_front();
+        if (!run_logged(s)) pending_.clear();
+    }
 }
 
 void Dashboard::zoom_by(double k) {

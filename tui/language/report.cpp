@@ -83,7 +83,7 @@ Report& Report::push(std::string_view name, Value v) {
 }
 
 Report& Report::add(std::string_view name, double v, std::string_view unit) {
-    Value x = number(v);
+    Value x = number(v + 0.0);  // + 0.0: -0 (e.g. a pressure of no contacts) reads as 0
     x.unit = unit;
     return push(name, std::move(x));
 }
@@ -211,7 +211,7 @@ Report& Report::text_from(const Report& other) {
 Report& Report::row(std::string_view label, const std::string& value, std::string_view unit) {
     char buf[160];
     const std::string l(label), u(unit);
-    std::snprintf(buf, sizeof buf, "  %-12s %s%s%s\n", l.c_str(), value.c_str(),
+    std::snprintf(buf, sizeof buf, "  %-13s %s%s%s\n", l.c_str(), value.c_str(),
                   u.empty() ? "" : "  ", u.c_str());
     text_ += buf;
     return *this;

@@ -254,7 +254,9 @@ LoadedState load_state(const std::string& path, const std::string& format_in, lo
                     s.phi_j0 = it->second;
                 return s;
             } catch (const InputError&) {
-                throw InputError(std::string("load: ") + run_error.what());
+                // The run file's problem, named once ("load: ..." from load_run stays as it is).
+                const std::string what = run_error.what();
+                throw InputError(what.rfind("load: ", 0) == 0 ? what : "load: " + what);
             }
         }
     }
@@ -308,13 +310,17 @@ std::vector<std::string> save_state(const Frame& frame, const FrameSource* run,
     } else if (format == "xyz") {
         io::write_xyz(path, frame.config, overwrite);
     } else if (format == "dump" || format == "contacts") {
-        // A LAMMPS dump of every frame of the run (or this frame), with a `dump local` contact
-        // file beside it that OVITO reads as bonds.
+        // dump: a LAMMPS dump of every frame of the run (or this frame), with a `dump local`
+        // contact file beside it that OVITO reads as bonds; contacts: that contact file alone,
+        // at the path given.
+        const bool only_contacts = format == "contacts";
         std::string contacts = path;
-        const auto dot = contacts.rfind('.');
-        contacts =
-            (dot == std::string::npos ? contacts : contacts.substr(0, dot)) + ".contacts.dump";
-        io::LammpsDumpWriter w(path, contacts, overwrite);
+        if (!only_contacts) {
+            const auto dot = contacts.rfind('.');
+            contacts =
+                (dot == std::string::npos ? contacts : contacts.substr(0, dot)) + ".contacts.dump";
+        }
+        io::LammpsDumpWriter w(only_contacts ? std::string() : path, contacts, overwrite);
         long frames = 0;
         if (run && run->count() > 0)
             for (long i = 0; i < run->count(); ++i, ++frames) w.write(*run->get(i));
@@ -322,9 +328,9 @@ std::vector<std::string> save_state(const Frame& frame, const FrameSource* run,
             w.write(frame), frames = 1;
         w.finish();
         const std::string n = std::to_string(frames) + (frames == 1 ? " frame" : " frames");
-        written = {path + " (LAMMPS dump of the disks, " + n + ")",
-                   contacts + " (LAMMPS `dump local` of the contacts with forces, " + n +
-                       "; OVITO reads it as bonds)"};
+        written = {contacts + " (LAMMPS `dump local` of the contacts with forces, " + n +
+                   "; OVITO reads it as bonds)"};
+        if (!only_contacts) written.insert(written.begin(), path + " (LAMMPS dump of the disks, " + n + ")");
     } else if (format == "csv") {
         std::vector<Frame> frames;
         if (run && run->count() > 0)

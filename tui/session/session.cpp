@@ -43,7 +43,7 @@ FramePtr MemoryFrames::get(long i) const {
 }
 
 std::string MemoryFrames::describe() const {
-    return "last run in memory: " + std::to_string(count()) + " frames";
+    return "last run in memory: " + std::to_string(count()) + (count() == 1 ? " frame" : " frames");
 }
 
 void LiveSink::begin() {
@@ -252,6 +252,7 @@ void Session::commit(Job& job) {
         std::lock_guard lock(state_mutex_);
         config_ = job.config;
         current_.reset();
+        at_frame_pos_ = false;
         frame_counter_ = job.ctx.frame_counter;
         last_iterations_ = job.iterations;
         last_stop_reason_ = job.stop_reason.empty() ? job.protocol : job.stop_reason;
@@ -276,6 +277,7 @@ void Session::commit(Job& job) {
             last_protocol_ = last->protocol;
             frames_ = std::move(frames);
             frame_pos_ = frames_->count() - 1;
+            at_frame_pos_ = !job.stopped;  // a stopped run's state can be past its last frame
         }
     }
     last_stopped_ = job.stopped;
@@ -376,6 +378,7 @@ void Session::replace_state(NewState s) {
     const FramePtr& f = s.frame;
     config_ = std::move(s.config);
     current_ = f;
+    at_frame_pos_ = s.frames != nullptr;
     // A frame read back reports what the session that wrote it reported.
     strain_origin_ = f ? f->strain_origin : config_->box.strain();
     last_step_ = f ? f->step : 0;
@@ -401,6 +404,7 @@ void Session::continue_from(const Configuration& c, std::optional<long> frame_co
     std::lock_guard lock(state_mutex_);
     config_ = c;
     current_.reset();
+    at_frame_pos_ = false;
     if (frame_counter) frame_counter_ = *frame_counter;
 }
 
@@ -417,6 +421,7 @@ RunInfo Session::run_info() const {
         r.frames = frames_->count();
     }
     r.position = frame_pos_;
+    r.at_position = at_frame_pos_ && frames_ && frame_pos_ >= 0;
     return r;
 }
 
@@ -431,6 +436,7 @@ FramePtr Session::go_to_frame(long i) {
     JAM_ASSERT(frames_ != nullptr, "go_to_frame: check run_info() first");
     FramePtr f = frames_->get(i);
     frame_pos_ = i;
+    at_frame_pos_ = true;
     config_ = f->config;
     current_ = f;
     strain_origin_ = f->strain_origin;

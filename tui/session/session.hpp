@@ -171,6 +171,7 @@ private:
 
     std::unique_ptr<FrameSource> frames_;
     long frame_pos_ = -1;
+    bool at_frame_pos_ = false;  // config_ is frame frame_pos_ of frames_
     std::unique_ptr<LiveSink> live_;
     std::unique_ptr<Outputs> outputs_;
     std::shared_ptr<Renderer> renderer_;  // GL context made on first use, console thread only
