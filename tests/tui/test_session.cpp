@@ -215,6 +215,28 @@ TEST(Session, SavedPhiJ0StateIsReusedByPrepareInANewSession) {
     EXPECT_TRUE(c.json("show --json").has("phi_j0"));  // show still tells the recorded value
 }
 
+// A sweep deals its cores to replicas first, and the cores beyond the replica count to each
+// replica's force pass, and says how.
+TEST(Session, SweepDividesItsCoresBetweenReplicasAndThreads) {
+    Console c;
+    struct Case {
+        int seeds, threads, workers, per_replica;
+    };
+    for (const Case& k : std::vector<Case>{{1, 3, 1, 3}, {2, 3, 2, 1}, {2, 5, 2, 2}}) {
+        const std::string cmd = "sweep seeds=" + std::to_string(k.seeds) +
+                                " n=32 phimax=0.86 dphi=1e-3 to=0 threads=" +
+                                std::to_string(k.threads);
+        const auto j = c.json(cmd + " --json");
+        EXPECT_EQ(j["workers"].number, k.workers) << cmd;
+        EXPECT_EQ(j["threads_per_replica"].number, k.per_replica) << cmd;
+        const std::string text = c.run(cmd);
+        EXPECT_NE(text.find(std::to_string(k.workers) + (k.workers == 1 ? " worker x " : " workers x ") +
+                            std::to_string(k.per_replica)),
+                  std::string::npos)
+            << text;
+    }
+}
+
 TEST(Session, SweepSavesTrainedStatesThatPrepareReproduces) {
     const fs::path d = temp_dir("sweep_states");
     Console c;

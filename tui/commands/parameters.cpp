@@ -131,7 +131,7 @@ std::vector<ParameterSpec> parameters() {
             integer("threads", "1",
                     "threads inside one replica from N = 1024 on (force pass, neighbour list, "
                     "FIRE's per-dof loops): the same bits on any number; recorded in run files; "
-                    "a sweep runs its replicas one thread each",
+                    "a sweep sets its own (sweep threads=)",
                     1, 1024),
             [](P& p, V v) { p.model.threads = static_cast<int>(v.integer); },
             [](const P& p) { return std::to_string(p.model.threads); }),

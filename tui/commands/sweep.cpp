@@ -48,7 +48,6 @@ void run_sweep(CommandContext& ctx, const Command& c) {
     p.fire = ctx.params().fire;
     p.newton = ctx.params().newton;
     p.model = ctx.params().model;  // the session's whole pair model, as the single commands use it
-    p.model.threads = 1;  // the cores go to replicas, one thread each (`threads` is for one run)
     p.phi_maxes = parse_list(c.str("phimax"), "phimax");
     p.dphis = parse_list(c.str("dphi"), "dphi");
     p.seeds = static_cast<int>(c.integer("seeds"));
@@ -104,9 +103,14 @@ void run_sweep(CommandContext& ctx, const Command& c) {
                                    sweep_replicas(p));
     int threads = static_cast<int>(c.integer("threads"));
     if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // The cores go to replicas first; when there are more cores than replicas, each replica's
+    // pair model gets the rest (same bits on any count; serial below its size threshold).
+    const int replicas = static_cast<int>(sweep_replicas(p).size());
+    const int workers = std::max(1, std::min(threads, replicas));
+    p.model.threads = std::max(1, threads / workers);
     ctx.launch(
         c,
-        [c, sp = p, threads, out_dir](Job& job) mutable {
+        [c, sp = p, workers, out_dir](Job& job) mutable {
             const size_t total = sweep_replicas(sp).size();
             size_t done = 0;
             // The progress fraction counts finished stages (training, each state, ...) of the
@@ -138,13 +142,16 @@ void run_sweep(CommandContext& ctx, const Command& c) {
                               r.phi_max, r.phi_j0);
                 job.ctx.report({"sweep", static_cast<long>(done), fraction(), buf});
             };
-            job.ctx.report({"sweep", 0, 0.0, std::to_string(total) + " replicas on " +
-                                                 std::to_string(threads) + " threads"});
+            job.ctx.report({"sweep", 0, 0.0,
+                            std::to_string(total) + " replicas on " + std::to_string(workers) +
+                                (workers == 1 ? " worker" : " workers") + " x " +
+                                std::to_string(sp.model.threads) +
+                                (sp.model.threads == 1 ? " thread" : " threads")});
             // Threads here, and replicas dealt across ranks under mpirun (jam_par); rank 0
             // gathers and writes the merged tables (aggregate.csv, replicas.csv, training.csv,
             // timing.csv, shear.csv, phij.csv, np_shear.csv), other ranks their rank-K.csv.
             const par::SweepOutput so = par::run_sweep_distributed(
-                sp, threads, job.ctx.control, std::filesystem::path(out_dir),
+                sp, workers, job.ctx.control, std::filesystem::path(out_dir),
                 on_done);
             const auto& results = so.results;
             const auto agg = aggregate(results);
@@ -154,8 +161,13 @@ void run_sweep(CommandContext& ctx, const Command& c) {
             if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0;
             Report t;
             t.add("command", "sweep").add("replicas", static_cast<long>(total));
+            t.add("workers", workers).add("threads_per_replica", sp.model.threads);
             t.add("stopped", job.stopped);
-            t.text("sweep: {replicas} replicas\n"
+            t.note("replica_word", total == 1 ? "replica" : "replicas");
+            t.note("worker_word", workers == 1 ? "worker" : "workers");
+            t.note("thread_word", sp.model.threads == 1 ? "thread" : "threads");
+            t.text("sweep: {replicas} {replica_word} on {workers} {worker_word} x "
+                   "{threads_per_replica} {thread_word}\n"
                    "  phimax     dphi       count  phi_J0              P                   G\n");
             std::vector<Report> points;
             for (const Aggregate& a : agg) {
@@ -200,7 +212,10 @@ CommandSpec sweep_command() {
                      word("moduli", T::Bool, "on", "G and K from the Hessian at each state"),
                      num("to", "0", "AQS shear of each state to this strain (0: no shear)", 0),
                      pos("dgamma", "", "sweep shear: constant step (default: paper schedule)"),
-                     integer("threads", "0", "worker threads (0: all cores)", 0, 1024),
+                     integer("threads", "0",
+                             "cores to use (0: all): replicas run side by side, one per core; "
+                             "cores beyond the replica count go to each replica's force pass",
+                             0, 1024),
                      word("phij", T::String, "",
                           "phi_J(gamma) at these comma-separated strains (Fig. 5a)"),
                      pos("phij_phi", "0.843", "the state phi_J(gamma) starts from"),
