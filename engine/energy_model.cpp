@@ -25,6 +25,25 @@ void evaluate_harmonic(const double* __restrict r2, const double* __restrict inv
     }
 }
 
+// Energy and U'(r)/r of m contacts from their r^2 and 1/s (the vectorised harmonic kernel, or
+// the potential's own evaluation).
+template <class Pot>
+inline void evaluate_block(const Pot& pot, const double* __restrict r2,
+                           const double* __restrict inv_s, double* __restrict en,
+                           double* __restrict fr, int m) {
+    if constexpr (std::is_same_v<Pot, Harmonic>) {
+        evaluate_harmonic(r2, inv_s, pot.eps, en, fr, m);
+    } else {
+        const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
+        for (int q = 0; q < m; ++q) {
+            const double r = std::sqrt(r2[q]);
+            const PairTerm t = local_pot.evaluate_inv(r, inv_s[q]);
+            en[q] = t.energy;
+            fr[q] = t.dudr / r;  // U'(r)/r
+        }
+    }
+}
+
 }  // namespace
 
 template <class Pot, bool kForces>
@@ -108,17 +127,7 @@ ForceResult EnergyModel::pair_loop(const Pot& pot, const Configuration& c, doubl
         else
             gather(std::false_type{});
         // (2) The potential on the block's contacts.
-        if constexpr (std::is_same_v<Pot, Harmonic>) {
-            evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
-        } else {
-            const Pot local_pot = pot;  // a local copy: the stores below cannot alias its fields
-            for (int q = 0; q < m; ++q) {
-                const double r = std::sqrt(br2[q]);
-                const PairTerm t = local_pot.evaluate_inv(r, binv[q]);
-                en[q] = t.energy;
-                fr[q] = t.dudr / r;  // U'(r)/r
-            }
-        }
+        evaluate_block(pot, br2, binv, en, fr, m);
         // (3) Sums and forces in pair order.
         for (int t = t0; t < t1; ++t) {
             const int i = order[t];
@@ -250,17 +259,7 @@ ForceResult EnergyModel::pair_loop_threaded(const Pot& pot, const Configuration&
             seg[t - t0 + 1] = m;
         }
         // (2) The potential on them.
-        if constexpr (std::is_same_v<Pot, Harmonic>) {
-            evaluate_harmonic(br2, binv, pot.eps, en, fr, m);
-        } else {
-            const Pot local_pot = pot;
-            for (int q = 0; q < m; ++q) {
-                const double r = std::sqrt(br2[q]);
-                const PairTerm term = local_pot.evaluate_inv(r, binv[q]);
-                en[q] = term.energy;
-                fr[q] = term.dudr / r;
-            }
-        }
+        evaluate_block(pot, br2, binv, en, fr, m);
         // (3) Each particle's own pairs, in pair order.
         for (int t = t0; t < t1; ++t) {
             double fxi = 0, fyi = 0;
