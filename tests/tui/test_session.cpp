@@ -237,6 +237,19 @@ TEST(Session, SweepDividesItsCoresBetweenReplicasAndThreads) {
     }
 }
 
+// A replica that fails is reported before the table (whose counts leave it out), and a point
+// of one replica prints its value without an error it cannot have.
+TEST(Session, SweepReportsAFailedReplicaBeforeTheTable) {
+    Console c;
+    // At N = 256 seed index 0 does not jam by phi_MAX = 0.8396; seed index 1 does.
+    const std::string text = c.run("sweep seeds=2 n=256 phimax=0.8396 threads=1");
+    const auto failed = text.find("sweep: replica 0: training: not jammed at phi_max");
+    ASSERT_NE(failed, std::string::npos) << text;
+    EXPECT_LT(failed, text.find("phimax     dphi")) << text;
+    EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+    EXPECT_NE(text.find(" 1      0.83"), std::string::npos) << text;  // count 1, phi_J0 alone
+}
+
 TEST(Session, SweepSavesTrainedStatesThatPrepareReproduces) {
     const fs::path d = temp_dir("sweep_states");
     Console c;

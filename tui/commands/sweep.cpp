@@ -179,19 +179,32 @@ void run_sweep(CommandContext& ctx, const Command& c) {
                 q.add("z", a.z).add("z_err", a.z_err);
                 q.add("yield_stress", a.yield_stress).add("yield_stress_err", a.yield_stress_err);
                 points.push_back(std::move(q));
+                // One replica has no spread to give an error from: the value alone.
+                auto value = [&](const char* format, double v, double err) {
+                    char b[64];
+                    std::snprintf(b, sizeof b, format, v);
+                    std::string out = b;
+                    if (a.count > 1) {
+                        std::snprintf(b, sizeof b, "+-%.1e", err);
+                        out += b;
+                    }
+                    return out;
+                };
                 char buf[200];
-                std::snprintf(buf, sizeof buf,
-                              "  %-10.5g %-10.3g %-6d %.6f+-%.1e  %.4e+-%.1e  %.4e+-%.1e\n",
-                              a.phi_max, a.dphi, a.count, a.phi_j0, a.phi_j0_err, a.pressure,
-                              a.pressure_err, a.g_hessian, a.g_hessian_err);
+                std::snprintf(buf, sizeof buf, "  %-10.5g %-10.3g %-6d %-19s %-19s %s\n",
+                              a.phi_max, a.dphi, a.count,
+                              value("%.6f", a.phi_j0, a.phi_j0_err).c_str(),
+                              value("%.4e", a.pressure, a.pressure_err).c_str(),
+                              value("%.4e", a.g_hessian, a.g_hessian_err).c_str());
                 t.text(buf);
             }
             t.add("points", points);
             if (!out_dir.empty()) t.note("out", out_dir).text("  tables in {out}/\n");
-            put_report(job.report, t, c.flag("json"));
+            // Failed replicas first: the table's counts leave them out.
             for (const auto& r : results)
                 if (!r.failure.empty())
                     job.report << "sweep: replica " << r.replica << ": " << r.failure << "\n";
+            put_report(job.report, t, c.flag("json"));
         },
         /*needs_config=*/false);
 }
