@@ -41,6 +41,7 @@ double now() {
 
 struct Timed {
     double seconds = 0, cpu_seconds = 0;
+    double build_seconds = 0;  // one neighbour-list build of the end state, on the same threads
     long iterations = 0, builds = 0, factorizations = 0, solves = 0;
     Positions end;
 };
@@ -60,6 +61,14 @@ Timed fire_from_random(const Configuration& start, int threads, long k) {
     out.iterations = r.iterations;
     out.builds = r.list_builds;
     out.end = c.positions;
+    // What one rebuild costs, so a reader can tell fewer builds from cheaper ones: the list
+    // built afresh on the end state, the best of 20.
+    out.build_seconds = 1e30;
+    for (int rep = 0; rep < 20; ++rep) {
+        const double b0 = now();
+        m.neighbor_list().build(c);
+        out.build_seconds = std::min(out.build_seconds, now() - b0);
+    }
     return out;
 }
 
@@ -140,10 +149,11 @@ int main(int argc, char** argv) {
             if (t == 1) base = r;
             std::printf(
                 "    %2d threads: %8.2f us/iteration  %5.2fx  (CPU %.2f us; %ld iterations, %ld "
-                "builds: %.1f per 1000)  %s\n",
+                "builds: %.1f per 1000, %.1f us each = %.0f%% of the time)  %s\n",
                 t, 1e6 * r.seconds / std::max(1L, r.iterations), base.seconds / r.seconds,
                 1e6 * r.cpu_seconds / std::max(1L, r.iterations), r.iterations, r.builds,
-                1000.0 * r.builds / std::max(1L, r.iterations),
+                1000.0 * r.builds / std::max(1L, r.iterations), 1e6 * r.build_seconds,
+                100.0 * r.builds * r.build_seconds / r.seconds,
                 same(r.end, base.end) ? "same bits" : "BITS DIFFER");
         }
         if (n > aqs_max_n || aqs <= 0) continue;
