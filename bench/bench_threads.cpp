@@ -115,6 +115,11 @@ bool same(const Positions& a, const Positions& b) {
 
 int main(int argc, char** argv) {
     std::vector<int> sizes = {1156, 10000, 100000};
+    std::vector<int> counts = {1, 2};
+    {
+        const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        if (all > 2) counts.push_back(all);
+    }
     long fire_iterations = 2000;
     int aqs = 5;
     int aqs_max_n = 100000;
@@ -125,20 +130,23 @@ int main(int argc, char** argv) {
             fire_iterations = std::atol(argv[++i]);
         } else if (!std::strcmp(argv[i], "--aqs-steps") && i + 1 < argc) {
             aqs = std::atoi(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+            counts = parse_list(argv[++i]);  // instead of 1, 2 and all cores
         } else if (!std::strcmp(argv[i], "--aqs-max-n") && i + 1 < argc) {
             aqs_max_n = std::atoi(argv[++i]);
         } else {
             std::fprintf(stderr,
-                         "usage: bench_threads [--sizes N,N,...] [--fire-iterations K] "
-                         "[--aqs-steps S] [--aqs-max-n N]\n");
+                         "usage: bench_threads [--sizes N,N,...] [--threads T,T,...] "
+                         "[--fire-iterations K] [--aqs-steps S] [--aqs-max-n N]\n");
             return 2;
         }
     }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<int> counts = {1, 2};
-    if (cores > 2) counts.push_back(cores);
-    std::printf("threads compared: 1, 2%s (hardware threads: %d; threaded from N = %d)\n",
-                cores > 2 ? ", all" : "", cores, EnergyModel::kThreadMinParticles);
+    std::string compared;
+    for (int t : counts) compared += (compared.empty() ? "" : ", ") + std::to_string(t);
+    std::printf("threads compared: %s (hardware threads: %d; threaded from N = %d; the first "
+                "count is the reference of the ratios)\n",
+                compared.c_str(), cores, EnergyModel::kThreadMinParticles);
     for (int n : sizes) {
         const Configuration start = random_packing({.n = n, .phi = 0.90, .seed = 1});
         std::printf("\nN = %d\n", n);
@@ -146,7 +154,7 @@ int main(int argc, char** argv) {
         Timed base;
         for (int t : counts) {
             const Timed r = fire_from_random(start, t, fire_iterations);
-            if (t == 1) base = r;
+            if (t == counts.front()) base = r;
             std::printf(
                 "    %2d threads: %8.2f us/iteration  %5.2fx  (CPU %.2f us; %ld iterations, %ld "
                 "builds: %.1f per 1000, %.1f us each = %.0f%% of the time)  %s\n",
@@ -169,7 +177,7 @@ int main(int argc, char** argv) {
         std::printf("  AQS steps at dgamma = 1e-4, FIRE + Newton, %d steps:\n", aqs);
         for (int t : counts) {
             const Timed r = aqs_steps(relaxed, t, aqs);
-            if (t == 1) base = r;
+            if (t == counts.front()) base = r;
             std::printf(
                 "    %2d threads: %8.2f ms/step  %5.2fx  (CPU %.2f ms; %.2f us per FIRE iteration "
                 "of "
