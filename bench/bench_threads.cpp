@@ -10,6 +10,7 @@
 //   bench_threads [--sizes N,N,...] [--fire-iterations K] [--aqs-steps S] [--aqs-max-n N]
 // On a shared machine compare the ratios of one run; the absolute times move with the load.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +43,7 @@ double now() {
 struct Timed {
     double seconds = 0, cpu_seconds = 0;
     double build_seconds = 0;  // one neighbour-list build of the end state, on the same threads
+    double sigma_xy = 0;       // AQS: the last step's shear stress
     long iterations = 0, builds = 0, factorizations = 0, solves = 0;
     Positions end;
 };
@@ -73,7 +75,7 @@ Timed fire_from_random(const Configuration& start, int threads, long k) {
 }
 
 // S AQS steps from the relaxed state (the list built on it first, as the protocol does).
-Timed aqs_steps(const Configuration& relaxed, int threads, int steps) {
+Timed aqs_steps(const Configuration& relaxed, int threads, int steps, bool newton = true) {
     Configuration c = relaxed;
     EnergyModel m;
     m.set_threads(threads);
@@ -84,7 +86,10 @@ Timed aqs_steps(const Configuration& relaxed, int threads, int steps) {
     for (int s = 0; s < steps; ++s) {
         c.box.shear_affine(c.positions, 1e-4);
         const MinimizeResult r =
-            minimize(c, m, {.newton = NewtonParams::on(), .box = {}, .cache = &cache});
+            minimize(c, m,
+                     {.newton = newton ? NewtonParams::on() : NewtonParams::off(), .box = {},
+                      .cache = &cache});
+        out.sigma_xy = r.stress(0, 1);
         out.iterations += r.iterations;
         out.builds += r.list_builds;
         out.factorizations += r.newton_stats.factorizations;
@@ -185,6 +190,18 @@ int main(int argc, char** argv) {
                 t, 1e3 * r.seconds / aqs, base.seconds / r.seconds, 1e3 * r.cpu_seconds / aqs,
                 1e6 * r.seconds / std::max(1L, r.iterations), r.iterations, r.builds,
                 r.factorizations, r.solves, same(r.end, base.end) ? "same bits" : "BITS DIFFER");
+        }
+        {  // The same steps with FIRE alone (no Newton finish), on the reference's threads.
+            const Timed r = aqs_steps(relaxed, counts.front(), aqs, false);
+            std::printf(
+                "    FIRE alone, %d thread%s: %8.2f ms/step  %5.2fx of FIRE + Newton  (CPU %.2f ms, "
+                "%.2fx; %ld FIRE iterations, %.2f us each; sigma_xy %.3e apart relative to FIRE "
+                "+ Newton's)\n",
+                counts.front(), counts.front() == 1 ? "" : "s", 1e3 * r.seconds / aqs,
+                base.seconds / r.seconds, 1e3 * r.cpu_seconds / aqs,
+                base.cpu_seconds / r.cpu_seconds, r.iterations,
+                1e6 * r.seconds / std::max(1L, r.iterations),
+                std::abs(r.sigma_xy - base.sigma_xy) / std::max(1e-300, std::abs(base.sigma_xy)));
         }
     }
     return 0;
