@@ -339,7 +339,7 @@ TEST(Explorer, DashboardStatePanelStaysLiveAfterWorkerCommands) {
     const std::string s = t.screen();
     EXPECT_EQ(s.find("no configuration"), std::string::npos) << s;
     EXPECT_NE(s.find("strain     0.02 "), std::string::npos) << s;  // applied, of the run
-    EXPECT_NE(s.find("frame      shear 20 "), std::string::npos) << s;
+    EXPECT_NE(s.find("step       shear 20 "), std::string::npos) << s;
     // A second run: plotted alone (its applied strain from 0), the first one dimmed behind;
     // F3 goes back to the first.
     t.keys("'shear to=0.01 dgamma=1e-3' Enter");
@@ -370,9 +370,9 @@ TEST(Explorer, DashboardAt80x24KeepsTheStatePanelAndTheStatus) {
     ASSERT_TRUE(t.wait_for("PAUSED]", 3)) << t.screen();
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     const std::string status = t.line_with("PAUSED]");
-    const std::string frame = t.line_with("frame      shear ");
+    const std::string frame = t.line_with("step       shear ");
     ASSERT_FALSE(frame.empty()) << t.screen();
-    EXPECT_EQ(number_after(status, "step "), number_after(frame, "frame      shear "))
+    EXPECT_EQ(number_after(status, "step "), number_after(frame, "step       shear "))
         << status << "\n" << frame;
     EXPECT_NE(status.find("ETA"), std::string::npos) << status;
     EXPECT_NE(t.screen().find("stop       "), std::string::npos) << t.screen();  // the last row

@@ -214,7 +214,7 @@ void Dashboard::draw_state(int r0, int c0, int rows, int cols, const FramePtr& f
         s = {"n          " + std::to_string(o.n),
              "phi        " + fmt("%.6f", o.phi),
              "gamma box  " + fmt("%.6g", o.gamma),
-             "frame      " + f->protocol + " " + std::to_string(f->step),
+             "step       " + f->protocol + " " + std::to_string(f->step),
              "U/N        " + fmt("%.4e", o.energy),
              "P          " + fmt("%.4e", o.pressure),
              "sigma_xy   " + fmt("%.4e", o.sigma_xy),
