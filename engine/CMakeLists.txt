@@ -3,7 +3,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(jam_engine STATIC
   errors.cpp box.cpp configuration.cpp neighbor_list.cpp energy_model.cpp observables.cpp fire.cpp
   hessian.cpp newton.cpp thread_pool.cpp
-  measure.cpp csv_table.cpp)
+  measure.cpp csv_table.cpp keys.cpp)
 file(GLOB JAM_PROTOCOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp)
 target_sources(jam_engine PRIVATE ${JAM_PROTOCOL_SOURCES})
 file(GLOB JAM_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)

@@ -46,11 +46,14 @@ set_target_properties(jam_engine jam_io jam_viz PROPERTIES POSITION_INDEPENDENT_
 set(jam_python_package ${PROJECT_BINARY_DIR}/python/jamscope)
 # NO_EXTRAS: no LTO, so the engine code the module runs is compiled as the console's is.
 pybind11_add_module(jam_python NO_EXTRAS module.cpp configuration_py.cpp protocols_py.cpp
-                    files_py.cpp render_py.cpp analysis_py.cpp run_file_py.cpp)
+                    files_py.cpp render_py.cpp analysis_py.cpp run_file_py.cpp keys.cpp
+                    sweep_py.cpp)
 set_target_properties(jam_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${jam_python_package})
 target_link_libraries(jam_python PRIVATE jam_engine jam_io jam_viz jam_warnings)
-configure_file(jamscope/__init__.py ${jam_python_package}/__init__.py COPYONLY)
+foreach(part __init__ _results)
+  configure_file(jamscope/${part}.py ${jam_python_package}/${part}.py COPYONLY)
+endforeach()
 
 if(JAM_BUILD_TESTS)
   # pytest, from the source tree's tests, against the module in the build tree. The console
@@ -61,7 +64,8 @@ if(JAM_BUILD_TESTS)
   else()
     list(APPEND jam_pytest_env "JAMSCOPE_EXE=")  # the console tests are skipped
   endif()
-  foreach(suite configuration protocols files render console docs defaults analysis)
+  foreach(suite configuration protocols training sweep files render console docs defaults analysis
+                tutorial)
     add_test(NAME python.${suite}
              COMMAND ${JAM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)

@@ -10,6 +10,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "engine/configuration.hpp"
@@ -26,9 +27,26 @@ void bind_files(py::module_& m);
 void bind_render(py::module_& m);
 void bind_analysis(py::module_& m);
 void bind_run_file(py::module_& m);
+void bind_sweep(py::module_& m);
 
 // The Configuration held by a Python `Configuration` object.
 Configuration& configuration_of(py::handle c);
+
+// What the console's `show` reports of a state beside its observables: the protocol and step of
+// the frame that made it, the box strain the run started from (the applied strain is gamma -
+// strain_origin), and the last relaxation's iteration count and stop reason, as the console's
+// session sets them when a command ends (tui/session/session.cpp, Session::commit). Kept on the
+// Python object (its `_state` attribute) by the protocols; a Configuration no protocol has run
+// on is a plain state: protocol "state", step 0, strain_origin its own box strain.
+struct StateInfo {
+    std::string protocol = "state";
+    long step = 0;
+    double strain_origin = 0;
+    long iterations = 0;
+    std::string stop_reason;
+};
+StateInfo state_info(py::handle conf);
+void set_state_info(py::handle conf, const StateInfo& s);
 
 // Runs body() (an engine call that touches no Python object) on a worker thread with the GIL
 // released, while this thread checks Python's signals every 20 ms. A pending KeyboardInterrupt

@@ -160,8 +160,39 @@ Configuration& configuration_of(py::handle c) {
     return c.cast<Configuration&>();
 }
 
+StateInfo state_info(py::handle conf) {
+    StateInfo s;
+    s.strain_origin = configuration_of(conf).box.strain();
+    if (!py::hasattr(conf, "_state")) return s;
+    const py::dict d = conf.attr("_state");
+    s.protocol = d["protocol"].cast<std::string>();
+    s.step = d["step"].cast<long>();
+    s.strain_origin = d["strain_origin"].cast<double>();
+    s.iterations = d["iterations"].cast<long>();
+    s.stop_reason = d["stop_reason"].cast<std::string>();
+    return s;
+}
+
+void set_state_info(py::handle conf, const StateInfo& s) {
+    py::dict d;
+    d["protocol"] = s.protocol, d["step"] = s.step, d["strain_origin"] = s.strain_origin;
+    d["iterations"] = s.iterations, d["stop_reason"] = s.stop_reason;
+    conf.attr("_state") = d;
+}
+
+namespace {
+
+// A copy of the Python object conf: the configuration and what state_info() says of it.
+py::object copy_of(const py::object& conf) {
+    py::object out = py::cast(Configuration(configuration_of(conf)));
+    if (py::hasattr(conf, "_state")) set_state_info(out, state_info(conf));
+    return out;
+}
+
+}  // namespace
+
 void bind_configuration(py::module_& m) {
-    py::class_<Configuration>(m, "Configuration", R"doc(
+    py::class_<Configuration>(m, "Configuration", py::dynamic_attr(), R"doc(
 A packing of N disks in a periodic Lees-Edwards box.
 
 Configuration(positions, diameters, *, lx, ly=None, strain=0.0, species=None, images=None)
@@ -224,9 +255,11 @@ the properties return copies; setting a property checks and replaces the whole a
             "[-L_x/2, L_x/2]")
         .def_property_readonly("phi", &Configuration::packing_fraction, "packing fraction")
         .def("wrapped", &Configuration::wrapped, "a copy with positions wrapped into the cell")
-        .def("copy", [](const Configuration& c) { return Configuration(c); })
-        .def("__copy__", [](const Configuration& c) { return Configuration(c); })
-        .def("__deepcopy__", [](const Configuration& c, py::dict) { return Configuration(c); })
+        .def("copy", &copy_of,
+             "An independent copy (the arrays, the box and what measure() reports of the "
+             "state's protocol, step and strain origin).")
+        .def("__copy__", &copy_of)
+        .def("__deepcopy__", [](const py::object& c, py::dict) { return copy_of(c); })
         .def("__len__", &Configuration::size)
         .def(
             "__eq__", [](const Configuration& a, const Configuration& b) { return a == b; },

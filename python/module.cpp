@@ -9,12 +9,17 @@ PYBIND11_MODULE(_core, m) {
     namespace py = pybind11;
     m.doc() = "jamscope engine, storage and renderer bindings";
     m.attr("version") = JAM_VERSION;
-    py::register_exception<jam::InputError>(m, "InputError", PyExc_ValueError);
-    py::register_exception<jam::ProtocolError>(m, "ProtocolError", PyExc_RuntimeError);
+    py::register_exception<jam::InputError>(m, "InputError", PyExc_ValueError)
+        .attr("__doc__") = "Bad input to the engine or a file (a ValueError): the console's "
+                           "message, naming what was wrong and where.";
+    py::register_exception<jam::ProtocolError>(m, "ProtocolError", PyExc_RuntimeError)
+        .attr("__doc__") = "A protocol failed in a way that makes its result meaningless (a "
+                           "RuntimeError), e.g. non-finite forces in a relaxation.";
     jam::python::bind_configuration(m);
     jam::python::bind_protocols(m);
     jam::python::bind_files(m);
     jam::python::bind_render(m);
     jam::python::bind_analysis(m);
     jam::python::bind_run_file(m);
+    jam::python::bind_sweep(m);
 }

@@ -3,6 +3,7 @@ import json
 import subprocess
 
 import numpy as np
+import pytest
 
 import jamscope
 
@@ -32,3 +33,31 @@ def test_packing_minimize_shear_match_the_console_bit_for_bit(tmp_path, console)
         assert mine[key] == shown[key], key  # JSON carries 17 significant digits
     assert run.records["sigma_xy"][-1] == shown["sigma_xy"]
     assert run.records["strain"][-1] == shown["strain"]
+
+
+def test_measure_reports_the_state_as_the_console_shows_it(console):
+    script = ("packing random n=64 phi=0.86 seed=3; show --json; minimize; show --json; "
+              "shear to=0.003 dgamma=1e-3; show --json; minimize stabilize=shear; show --json; "
+              "shear cyclic amplitude=2e-3 dgamma=1e-3; show --json")
+    out = subprocess.run([console, "-c", script], check=True, capture_output=True, text=True)
+    shown = [json.loads(line) for line in out.stdout.splitlines() if line.startswith("{")]
+    c = jamscope.packing(n=64, phi=0.86, seed=3)
+    mine = [jamscope.measure(c)]
+    jamscope.minimize(c)
+    mine.append(jamscope.measure(c))
+    jamscope.shear(c, to=0.003, dgamma=1e-3)
+    mine.append(jamscope.measure(c))
+    copied = c.copy()
+    jamscope.minimize(c, stabilize="shear")
+    mine.append(jamscope.measure(c))
+    jamscope.shear(c, cyclic=True, amplitude=2e-3, dgamma=1e-3)
+    mine.append(jamscope.measure(c))
+    assert len(shown) == len(mine) == 5
+    for k, (m, s) in enumerate(zip(mine, shown)):
+        for key in ("strain", "strain_origin", "step", "protocol", "iterations", "stop_reason",
+                    "gamma", "sigma_xy", "pressure", "energy", "n_contacts"):
+            assert m[key] == s[key], (k, key, m[key], s[key])
+    assert mine[2]["protocol"] == "shear" and mine[2]["step"] == 3
+    assert mine[2]["strain"] == pytest.approx(0.003, abs=1e-15)
+    assert mine[3]["strain"] == 0  # a relaxation that moves the box strain: a new state
+    assert jamscope.measure(copied)["strain"] == mine[2]["strain"]  # copies keep it

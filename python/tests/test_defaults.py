@@ -1,5 +1,6 @@
-"""The module's keys, defaults and ranges are the console's: read from `help COMMAND` and
-`show params --json` of the console executable, so the two cannot drift apart unnoticed."""
+"""The module's keys, defaults and ranges are the console's. Both are built from one key table
+(engine/keys.hpp); this reads them back from `help COMMAND` and `show params --json` of the
+console executable, so a key the module adds, drops or checks differently shows here."""
 import inspect
 import json
 import re
@@ -10,17 +11,32 @@ import pytest
 import jamscope
 
 # Python function, console command, console keys the function does not take (and why).
+CHECKPOINTS = {"checkpoint": "files are written with save()", "checkpoint_every": "",
+               "continue": ""}
 COMMANDS = [
     (jamscope.packing, "packing random", {}),
     (jamscope.minimize, "minimize", {}),
-    (jamscope.shear, "shear", {"checkpoint": "files are written with save()",
-                               "checkpoint_every": "", "continue": ""}),
+    (jamscope.shear, "shear", CHECKPOINTS),
+    (jamscope.train, "train", CHECKPOINTS),
+    (jamscope.jam, "jam", {}),
+    (jamscope.prepare, "prepare", {}),
+    (jamscope.phi_j, "phij", {}),
     (jamscope.render, "render", {}),
+    (jamscope.sweep, "sweep", {"out": "files are written with save()", "states": "",
+                               "trained": "", "resume": ""}),
+    (jamscope.rigidity, "analyze rigidity", {}),
+    (jamscope.d2min, "analyze d2min", {"from": "the configurations are the arguments",
+                                       "to": ""}),
+    (jamscope.force_stats, "analyze forces", {"plot": "a terminal or PNG plot: matplotlib",
+                                              "log": "", "width": "", "height": ""}),
 ]
+# What the range test passes before the keys: the configurations (a trained state for prepare
+# is not needed, the keys are checked first).
+ARGS = {"analyze d2min": 2, "packing random": 0, "sweep": 0}
 
 
 def console_keys(console, command):
-    """{key: (default text or None, range text or None)} of `help COMMAND`."""
+    """{key: (default text or None, range text or None, required)} of `help COMMAND`."""
     out = subprocess.run([console, "-c", f"help {command}"], check=True, capture_output=True,
                          text=True).stdout
     keys = {}
@@ -28,21 +44,33 @@ def console_keys(console, command):
         parts = [p.strip() for p in spec.split(",")]
         default = next((p[len("default "):] for p in parts if p.startswith("default ")), None)
         rng = re.search(r"(\[[^]]*\]|\([^]]*\]|[<>]=? ?[-\d.e+]+)", spec)
-        keys[name] = (default, rng.group(1) if rng else None)
+        keys[name] = (default, rng.group(1) if rng else None, "required" in parts)
     assert keys, out
     return keys
 
 
-def python_defaults(f):
+NO_DEFAULT = object()
+
+
+def python_keywords(f):
+    """{keyword: default, or NO_DEFAULT} of f's keyword-only arguments."""
     try:
-        return {k: p.default for k, p in inspect.signature(f).parameters.items()
-                if p.default is not inspect.Parameter.empty}
+        return {k: (NO_DEFAULT if p.default is inspect.Parameter.empty else p.default)
+                for k, p in inspect.signature(f).parameters.items()
+                if p.kind == inspect.Parameter.KEYWORD_ONLY}
     except ValueError:  # a compiled function: its signature line in the docstring
         line = f.__doc__.splitlines()[0]
-        return {k: eval(v) for k, v in re.findall(r"(\w+): [\w.\[\]:<> ]+ = ([^,)]+)", line)}
+        keywords = line[line.index("*, ") + 3:line.rindex(")")]
+        out = {}
+        for name, default in re.findall(r"(\w+): [\w.\[\]:<> ]+?(?: = ([^,]+))?(?:, |$)",
+                                        keywords):
+            out[name] = eval(default) if default else NO_DEFAULT
+        return out
 
 
 def same(console_text, value):
+    if isinstance(value, (list, tuple)):  # the console's comma-separated lists
+        return [float(x) for x in console_text.split(",")] == list(value)
     if isinstance(value, bool):
         return console_text == ("on" if value else "off")
     if isinstance(value, (int, float)):
@@ -55,12 +83,15 @@ def test_keys_and_defaults(console, f, command, skipped):
     keys = console_keys(console, command)
     params = json.loads(subprocess.run([console, "-c", "show params --json"], check=True,
                                        capture_output=True, text=True).stdout)
-    mine = python_defaults(f)
-    for key, (default, _) in keys.items():
+    mine = python_keywords(f)
+    assert mine, f.__doc__
+    for key, (default, _, required) in keys.items():
         if key in skipped:
             continue
         assert key in mine, f"{command}: key {key} has no keyword in jamscope.{f.__name__}"
-        if default is None:  # no default in the table: absent, or the session parameter's
+        if required:
+            assert mine[key] is NO_DEFAULT, (command, key, mine[key])
+        elif default is None:  # no default in the table: absent, or the session parameter's
             expected = params.get(key)
             assert mine[key] is None or same(expected, mine[key]), (key, mine[key], expected)
         elif command == "render" and key == "forces":
@@ -84,16 +115,16 @@ def outside(rng):
 def test_ranges(console, relaxed, f, command, skipped):
     short = command.split()[0]
     checked = 0
-    for key, (_, rng) in console_keys(console, command).items():
+    for key, (_, rng, _) in console_keys(console, command).items():
         if rng is None or key in skipped:
             continue
         for bad in outside(rng):
             if abs(bad) >= 1e15:  # seed's 9e18 + 1 is 9e18 in a double: not testable
                 continue
             value = int(bad) if float(bad).is_integer() else bad
-            args = () if f is jamscope.packing else (relaxed.copy(),)
+            args = tuple(relaxed.copy() for _ in range(ARGS.get(command, 1)))
             with pytest.raises(ValueError) as e:
                 f(*args, **{key: value})
             assert f"{short}: key '{key}' must be {rng}, got" in str(e.value), (key, str(e.value))
             checked += 1
-    assert checked >= 3
+    assert checked >= 1

@@ -124,7 +124,8 @@ def test_shear_checks(relaxed, kwargs, message):
 def test_measure_keys_are_the_show_fields(relaxed):
     m = jamscope.measure(relaxed)
     shown = [f["name"] for f in jamscope.observable_fields() if f["show"]]
-    assert list(m) == shown + ["stress", "lx", "ly"]
+    assert list(m) == shown + ["strain", "strain_origin", "step", "protocol", "stress", "lx",
+                               "ly"]
     assert m["n"] == 64 and m["phi"] == relaxed.phi
     s = m["stress"]
     assert s.shape == (2, 2) and s[0, 1] == m["sigma_xy"] == s[1, 0]

@@ -250,9 +250,7 @@ void analyze_forces(CommandContext& ctx, const Command& c) {
 CommandSpec analyze_rigidity_command() {
     return {.name = "analyze rigidity",
             .summary = "rigid clusters (pebble game): largest cluster, percolation, floppy modes",
-            .keys = {num("min_force", "1e-10",
-                         "leave out contacts with force <= this (eps/sigma_S; 0: every overlap)",
-                         0)},
+            .keys = to_value_specs(rigidity_keys()),
             .flags = {json_flag()},
             .details =
                 "The current state or frame. Rattlers removed; counted on the fixed periodic "
@@ -265,11 +263,7 @@ CommandSpec analyze_rigidity_command() {
 CommandSpec analyze_d2min_command() {
     return {.name = "analyze d2min",
             .summary = "D2_min (Falk & Langer) and non-affine displacements between two frames",
-            .keys = {integer("from", "", "reference frame (default: the one before `to`)", 0,
-                             1e12),
-                     integer("to", "", "deformed frame (default: the current frame)", 0, 1e12),
-                     pos("radius", "2.5", "neighbourhood radius (sigma_S)"),
-                     integer("top", "10", "list the disks with the largest D2_min", 0, 1e6)},
+            .keys = to_value_specs(d2min_keys()),
             .flags = {json_flag()},
             .details =
                 "Frames are those `frame N` moves through (a loaded run file, or the last run).",
@@ -278,14 +272,15 @@ CommandSpec analyze_d2min_command() {
 }
 
 CommandSpec analyze_forces_command() {
+    std::vector<ValueSpec> keys = to_value_specs(force_keys());
+    for (ValueSpec k : {word("plot", ValueType::Path, "", "also write the histogram as a PNG"),
+                        enumeration("log", "y", "terminal and PNG plot axes", {"none", "y"}),
+                        integer("width", "60", "terminal: columns", 10, 1000),
+                        integer("height", "12", "terminal: rows", 4, 500)})
+        keys.push_back(std::move(k));
     return {.name = "analyze forces",
             .summary = "contact forces: P(f/<f>), tail, strong/weak network, fabric anisotropy",
-            .keys = {integer("bins", "20", "histogram bins", 1, 10000),
-                     num("max_ratio", "0", "histogram range in f/<f> (0: up to the largest)", 0),
-                     word("plot", ValueType::Path, "", "also write the histogram as a PNG"),
-                     enumeration("log", "y", "terminal and PNG plot axes", {"none", "y"}),
-                     integer("width", "60", "terminal: columns", 10, 1000),
-                     integer("height", "12", "terminal: rows", 4, 500)},
+            .keys = keys,
             .flags = {json_flag(), force_flag()},
             .example = "analyze forces plot=forces.png",
             .run = &analyze_forces};

@@ -1,7 +1,6 @@
 #include "tui/commands/keys.hpp"
 
-#include "engine/fire.hpp"
-#include "tui/outputs/outputs.hpp"
+#include "viz/style_keys.hpp"
 
 namespace jam::tui::keys {
 
@@ -63,23 +62,34 @@ ValueSpec file_arg(std::string doc, std::vector<std::string> keywords) {
 FlagSpec json_flag() { return {"json", "print the result as one JSON object"}; }
 FlagSpec force_flag() { return {"force", "overwrite an existing file"}; }
 
-std::vector<ValueSpec> fire_keys() {
-    return {
-        pos("tolerance", "1e-14", "stop when the mean |f_j| is below this (eps/sigma_S)"),
-        enumeration("algorithm", "",
-                    "FIRE 2.0 (Guenole 2020) with jamscope's step (fire2) or LAMMPS' min_style "
-                    "fire step (lammps), or Bitzek 2006 (default: the `set algorithm` value)",
-                    FireParams::algorithms()),
-        enumeration("stabilize", "none",
-                    "shear: relax the box strain too, removing residual sigma_xy "
-                    "(Dagois-Bohy 2012)",
-                    {"none", "shear"}),
-        pos("pressure", "", "relax the box area at constant pressure P0 (eps/sigma_S^2)"),
-        integer("max_iterations", "20000000", "give up after this many FIRE iterations", 1),
-        enumeration("minimizer", "", "fire+newton or fire (default: the `set minimizer` value)",
-                    {"fire+newton", "fire"}),
-    };
+ValueSpec to_value_spec(const KeySpec& k) {
+    ValueSpec v;
+    v.name = k.name;
+    switch (k.type) {
+        case KeyType::Double: v.type = T::Double; break;
+        case KeyType::Int: v.type = T::Int; break;
+        case KeyType::String: v.type = T::String; break;
+        case KeyType::Path: v.type = T::Path; break;
+        case KeyType::Enum: v.type = T::Enum; break;
+        case KeyType::Bool: v.type = T::Bool; break;
+    }
+    v.default_text = k.default_text;
+    v.doc = k.doc;
+    v.min = k.min;
+    v.max = k.max;
+    v.min_open = k.min_open;
+    v.required = k.required;
+    v.choices = k.choices;
+    return v;
 }
+
+std::vector<ValueSpec> to_value_specs(const std::vector<KeySpec>& table) {
+    std::vector<ValueSpec> out;
+    for (const KeySpec& k : table) out.push_back(to_value_spec(k));
+    return out;
+}
+
+std::vector<ValueSpec> fire_keys() { return to_value_specs(minimize_keys()); }
 
 std::vector<ValueSpec> checkpoint_keys(const char* every_default, const std::string& run) {
     return {
@@ -92,27 +102,6 @@ std::vector<ValueSpec> checkpoint_keys(const char* every_default, const std::str
     };
 }
 
-std::vector<ValueSpec> style_keys() {
-    return {integer("width", "800", "image width in pixels", 16, 4096),
-            integer("height", "800", "image height in pixels", 16, 4096),
-            enumeration("color", "species",
-                        "disk colouring (species: small and large; pressure: p_i; z: contacts; "
-                        "fixed: one colour for every disk; rigid: rigid clusters; d2min, "
-                        "nonaffine: against the previous frame); the picture's key says which",
-                        [] {
-                            std::vector<std::string> words;
-                            for (const Coloring& k : coloring_table()) words.push_back(k.name);
-                            return words;
-                        }()),
-            word("contacts", T::Bool, "off", "draw the contact network"),
-            word("forces", T::Bool, "on",
-                 "draw force chains (width ~ f/<f>); not given: on, except over the rigid, "
-                 "d2min and nonaffine colourings, which they would hide"),
-            word("rattlers", T::Bool, "on", "draw rattlers (grey)"),
-            word("overlay", T::Bool, "on", "HUD and stress-strain panel"),
-            word("images", T::Bool, "on", "periodic images (seamless picture)"),
-            integer("zoom", "-1", "centre on this particle (-1: the whole box)", -1, 1e9),
-            pos("zoom_width", "6", "half-width of the zoomed view (sigma_S)")};
-}
+std::vector<ValueSpec> style_keys() { return to_value_specs(viz::style_keys()); }
 
 }  // namespace jam::tui::keys

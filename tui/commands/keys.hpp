@@ -1,12 +1,16 @@
 // Building blocks of command table entries: keys and arguments by type, and the key sets that
-// several commands share (FIRE settings, training, checkpoints, the shear schedule, picture
-// style). Defaults are the paper's (Kawasaki & Miyazaki) unless a comment says otherwise.
+// several commands share (FIRE settings, checkpoints, picture style). The keys of the engine's
+// protocols and analyses (packing, minimize, shear, train, jam, prepare, phij, analyze) are the
+// engine's tables (engine/keys.hpp), which the Python module reads too; to_value_specs() makes
+// them entry keys. Defaults are the paper's (Kawasaki & Miyazaki) unless a comment says
+// otherwise.
 #pragma once
 
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "engine/keys.hpp"
 #include "tui/language/command_table.hpp"
 
 namespace jam::tui::keys {
@@ -28,10 +32,14 @@ ValueSpec file_arg(std::string doc, std::vector<std::string> keywords = {});
 FlagSpec json_flag();
 FlagSpec force_flag();
 
-std::vector<ValueSpec> fire_keys();
+// The engine's key tables (engine/keys.hpp) as command entry keys.
+ValueSpec to_value_spec(const KeySpec& k);
+std::vector<ValueSpec> to_value_specs(const std::vector<KeySpec>& table);
+
+std::vector<ValueSpec> fire_keys();  // minimize_keys()
 // checkpoint=, checkpoint_every= and continue= of a long protocol (train, shear).
 std::vector<ValueSpec> checkpoint_keys(const char* every_default, const std::string& run);
-// The picture style of render and record.
+// The picture style of render and record (viz/style_keys.hpp).
 std::vector<ValueSpec> style_keys();
 
 }  // namespace jam::tui::keys

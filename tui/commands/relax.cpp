@@ -175,9 +175,7 @@ CommandSpec set_phi_command() {
 CommandSpec prepare_command() {
     return {.name = "prepare",
             .summary = "the state at phi_J0 + dphi (phi_J0 of the last train or jam), relaxed",
-            .keys = {required(num("dphi", "", "phi - phi_J0; negative: below jamming", -0.5, 0.5)),
-                     enumeration("stabilize", "shear", "shear-stabilised relaxation",
-                                 {"shear", "none"})},
+            .keys = to_value_specs(prepare_keys()),
             .flags = {json_flag()},
             .long_running = true,
             .details = "Starts from the configuration that train/jam found at phi_J0, so "

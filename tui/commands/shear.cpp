@@ -19,21 +19,6 @@ using namespace keys;
 
 namespace {
 
-
-std::vector<ValueSpec> schedule_keys() {
-    return {
-        pos("dgamma", "", "constant strain step (default: the paper's log-spaced schedule)"),
-        pos("dgamma_first", "1e-7", "first strain point of the log schedule (paper: 1e-7, 1e-9)"),
-        pos("gamma_switch", "1e-3", "end of the log-spaced part"),
-        pos("dgamma_max", "1e-3", "constant step after gamma_switch"),
-        integer("per_decade", "10", "log-spaced strain points per decade", 1, 1000),
-        pos("amplitude", "", "cyclic shear: strain amplitude (0 -> +A -> -A -> 0)"),
-        integer("cycles", "1", "cyclic shear: number of cycles", 1, 1e6),
-        pos("pressure", "", "constant-pressure AQS at P0 (box area relaxed)"),
-        integer("frame_every", "1", "emit a frame every k steps (observables every step)", 1),
-    };
-}
-
 void run_shear(CommandContext& ctx, const Command& c, const ShearParams& p, bool cyclic);
 void shear_continue(CommandContext& ctx, const Command& c);
 
@@ -195,9 +180,7 @@ CommandSpec shear_command() {
                              "it `strain`.\n`gamma` is the box strain (the Lees-Edwards offset "
                              "over L_y), which shear-stabilised\nrelaxations also move.",
                   .example = "shear to=1 checkpoint=run.ckpt"};
-    s.keys = schedule_keys();
-    s.keys.insert(s.keys.begin(),
-                  pos("to", "", "applied strain of the run (required unless cyclic)"));
+    s.keys = to_value_specs(shear_keys());
     for (ValueSpec& k : checkpoint_keys("100", "shear run")) s.keys.push_back(std::move(k));
     s.flags = {json_flag(), {"cyclic", "same as the MODE word cyclic"}};
     s.run = &run_shear_command;
@@ -209,10 +192,7 @@ CommandSpec shear_command() {
 CommandSpec phij_command() {
     return {.name = "phij",
             .summary = "phi_J(gamma) of the current sheared state at fixed strain (Fig. 5a)",
-            .keys = {pos("dphi", "1e-4", "coarse step in phi"),
-                     pos("dphi_fine", "1e-6", "fine step near the transition"),
-                     pos("u_fine", "1e-8", "energy per particle that starts fine steps"),
-                     pos("u_jam", "1e-16", "jamming threshold on U per particle")},
+            .keys = to_value_specs(phij_keys()),
             .flags = {json_flag()},
             .long_running = true,
             .run = &run_phij,

@@ -269,15 +269,7 @@ void run_set(CommandContext& ctx, const Command& c) {
 CommandSpec packing_command() {
     return {.name = "packing random",
             .summary = "a random binary packing (overlaps allowed; minimise or train next)",
-            .keys = {integer("n", "1156",
-                             "number of disks (the box side must be at least twice the largest "
-                             "diameter: n >= 6 at phi = 0.84)",
-                             6, 1e7),
-                     num("phi", "0.8395", "packing fraction", 0, 4, true),
-                     integer("seed", "1", "random seed (same seed, same packing)", 0, 9.0e18),
-                     num("ratio", "1.4", "diameter ratio sigma_L / sigma_S", 1, 100),
-                     num("large_fraction", "0.5", "fraction of large disks", 0, 1),
-                     pos("aspect", "1", "box aspect ratio L_y / L_x")},
+            .keys = to_value_specs(packing_keys()),
             .example = "packing random n=400 phi=0.84 seed=7",
             .run = &run_packing};
 }

@@ -18,20 +18,6 @@ using namespace keys;
 
 namespace {
 
-
-std::vector<ValueSpec> training_keys() {
-    return {
-        pos("dphi_up", "1e-4", "compression step in phi"),
-        pos("dphi_down", "1e-4", "decompression step while U > u_fine"),
-        pos("dphi_fine", "1e-6", "decompression step once U < u_fine"),
-        pos("u_fine", "1e-8", "energy per particle below which fine steps start (eps)"),
-        pos("u_jam", "1e-16", "phi_J0 is the first phi with U below this (eps)"),
-        enumeration("stabilize", "shear", "shear-stabilised relaxation at every step",
-                    {"shear", "none"}),
-        integer("frame_every", "0", "emit a frame every k steps (0: end points only)", 0),
-    };
-}
-
 void train_or_jam(CommandContext& ctx, const Command& c, bool jam_only) {
     TrainingParams p;
     if (!jam_only && c.has("continue")) {
@@ -114,8 +100,7 @@ CommandSpec train_command() {
                              "phi = 0.8395) and ends at phi_J0,\nthe first phi on the way "
                              "down with U < u_jam.",
                   .example = "train phimax=1.2"};
-    s.keys = training_keys();
-    s.keys.insert(s.keys.begin(), num("phimax", "1.2", "training depth phi_MAX", 0, 4, true));
+    s.keys = to_value_specs(train_keys());
     for (ValueSpec& k : checkpoint_keys("200", "training")) s.keys.push_back(std::move(k));
     s.flags = {json_flag()};
     s.run = &run_train;
@@ -128,8 +113,7 @@ CommandSpec jam_command() {
                   .summary = "find phi_J0 of the current (jammed) state by decompression",
                   .long_running = true,
                   .example = "jam"};
-    s.keys = training_keys();
-    s.keys.erase(s.keys.begin());  // no compression leg: dphi_up does not apply
+    s.keys = to_value_specs(jam_keys());  // no compression leg: no phimax, no dphi_up
     s.flags = {json_flag()};
     s.run = &run_jam;
     s.results = {"phi_j0", "train_steps"};
