@@ -51,8 +51,20 @@ std::string format_of(const std::string& path, const std::string& format, const 
     return f;
 }
 
-Configuration load(const std::string& path, const std::string& format, long frame,
-                   const std::map<int, double>& diameters) {
+// What state_info() reports of a frame read from a run file: what the session that wrote it
+// reported, as the console's `load` restores it (Session::replace_state).
+StateInfo info_of(const Frame& f) {
+    return {f.protocol, f.step, f.strain_origin, f.obs.iterations, f.obs.stop_reason};
+}
+
+// A configuration read from a file, with its frame's state when the file is a run file.
+struct Loaded {
+    Configuration config;
+    std::optional<StateInfo> info;
+};
+
+Loaded read(const std::string& path, const std::string& format, long frame,
+            const std::map<int, double>& diameters) {
     const std::string f =
         format_of(path, format, "load", {"h5", "checkpoint", "lammps", "dump", "xyz"});
     if (!std::filesystem::exists(path)) throw InputError("load: no such file '" + path + "'");
@@ -67,7 +79,7 @@ Configuration load(const std::string& path, const std::string& format, long fram
         } catch (const InputError& run_error) {
             // A checkpoint is HDF5 too: accept it under .h5, as the console does.
             try {
-                return io::read_checkpoint(path).config;
+                return {io::read_checkpoint(path).config, std::nullopt};
             } catch (const InputError&) {
                 throw InputError(std::string("load: ") + run_error.what());
             }
@@ -79,26 +91,40 @@ Configuration load(const std::string& path, const std::string& format, long fram
                              " particle frames; frame=" + std::to_string(frame) +
                              " does not exist");
         const long pos = frame < 0 ? static_cast<long>(rows.size()) - 1 : frame;
-        return run->read_frame(rows[pos]).config;
+        const Frame fr = run->read_frame(rows[pos]);
+        return {fr.config, info_of(fr)};
     }
-    if (f == "checkpoint") return io::read_checkpoint(path).config;
+    if (f == "checkpoint") return {io::read_checkpoint(path).config, std::nullopt};
     if (f == "lammps") {
         io::LammpsReadOptions o;
         o.type_diameters = diameters;
-        return io::read_lammps_data(path, o);
+        return {io::read_lammps_data(path, o), std::nullopt};
     }
-    if (f == "dump") return io::read_lammps_dump(path, frame);
-    return io::read_xyz(path);
+    if (f == "dump") return {io::read_lammps_dump(path, frame), std::nullopt};
+    return {io::read_xyz(path), std::nullopt};
+}
+
+py::object load(const std::string& path, const std::string& format, long frame,
+                const std::map<int, double>& diameters) {
+    Loaded l = read(path, format, frame, diameters);
+    py::object out = py::cast(std::move(l.config));
+    if (l.info) set_state_info(out, *l.info);
+    return out;
 }
 
 void save(py::object conf, const std::string& path, const std::string& format, bool overwrite) {
     const Configuration c = configuration_of(conf);
     const std::string f = format_of(path, format, "save", {"h5", "checkpoint", "lammps", "xyz"});
     c.validate();
+    const StateInfo info = state_info(conf);
     py::gil_scoped_release release;
     if (f == "h5") {
+        // The frame as measure() reports it: the last protocol's step, origin and counts.
         EnergyModel model = make_energy_model(ModelParams{});
-        const FramePtr frame = make_frame(c, model, "state", 0, 0);
+        const std::shared_ptr<Frame> frame = build_frame(c, model, info.protocol, 0, info.step);
+        frame->strain_origin = info.strain_origin;
+        frame->obs.iterations = info.iterations;
+        frame->obs.stop_reason = info.stop_reason;
         io::RunMetadata meta;
         meta.author = "jamscope python";
         io::RunWriterOptions o;
@@ -129,10 +155,13 @@ void bind_files(py::module_& m) {
           "diameters"_a = std::map<int, double>{},
           "Reads a configuration: a run file's particle frame (h5; frame=-1: the last), a "
           "checkpoint, LAMMPS data (diameters={type: diameter} for atomic style) or dump, or "
-          "extended XYZ. The format comes from the extension unless format= is given.");
+          "extended XYZ. The format comes from the extension unless format= is given. A run "
+          "file frame keeps its protocol, step and strain origin (measure() reports them, as "
+          "the console's `show` does after `load`).");
     m.def("save", &save, "c"_a, "path"_a, py::kw_only(), "format"_a = "auto", "overwrite"_a = false,
-          "Writes c as a one-frame run file (h5), a checkpoint (exact, .ckpt), LAMMPS data or "
-          "extended XYZ. An existing file is refused unless overwrite=True.");
+          "Writes c as a one-frame run file (h5: with the protocol, step and strain origin "
+          "measure() reports), a checkpoint (exact, .ckpt), LAMMPS data or extended XYZ. An "
+          "existing file is refused unless overwrite=True.");
 }
 
 }  // namespace jam::python

@@ -66,8 +66,16 @@ k-th of them (0, 1, ...; -1: the last) as a Configuration.)doc")
                                           " particle frames; frame " + std::to_string(k) +
                                           " does not exist");
                 const long row = rows[k < 0 ? n + k : k];
-                py::gil_scoped_release release;
-                return r.read_frame(row).config;
+                std::optional<Frame> f;
+                {
+                    py::gil_scoped_release release;
+                    f.emplace(r.read_frame(row));
+                }
+                // With the state the frame records, as load() keeps it.
+                py::object out = py::cast(f->config);
+                set_state_info(out, {f->protocol, f->step, f->strain_origin, f->obs.iterations,
+                                     f->obs.stop_reason});
+                return out;
             },
             "k"_a = -1)
         .def("__repr__", [](const io::RunReader& r) {

@@ -61,3 +61,32 @@ def test_measure_reports_the_state_as_the_console_shows_it(console):
     assert mine[2]["strain"] == pytest.approx(0.003, abs=1e-15)
     assert mine[3]["strain"] == 0  # a relaxation that moves the box strain: a new state
     assert jamscope.measure(copied)["strain"] == mine[2]["strain"]  # copies keep it
+
+
+def test_a_loaded_run_frame_reports_what_the_console_shows_after_load(tmp_path, console):
+    run = tmp_path / "run.h5"
+    script = (f"packing random n=64 phi=0.86 seed=3; minimize; dump {run}; "
+              f"shear to=0.004 dgamma=1e-3; dump stop; load {run}; show --json; "
+              f"load {run} frame=2; show --json")
+    out = subprocess.run([console, "-c", script], check=True, capture_output=True, text=True)
+    last, second = [json.loads(l) for l in out.stdout.splitlines() if l.startswith("{")]
+    keys = ("strain", "strain_origin", "step", "protocol", "iterations", "stop_reason", "gamma",
+            "sigma_xy")
+    for mine, theirs in ((jamscope.load(str(run)), last),
+                         (jamscope.load(str(run), frame=2), second),
+                         (jamscope.RunFile(str(run)).frame(2), second)):
+        m = jamscope.measure(mine)
+        for key in keys:
+            assert m[key] == theirs[key], (key, m[key], theirs[key])
+    assert last["step"] == 4 and last["protocol"] == "shear"
+
+
+def test_save_and_load_keep_the_state_of_the_last_run(tmp_path, relaxed):
+    c = relaxed.copy()
+    jamscope.shear(c, to=0.003, dgamma=1e-3)
+    path = tmp_path / "sheared.h5"
+    jamscope.save(c, str(path))
+    before, after = jamscope.measure(c), jamscope.measure(jamscope.load(str(path)))
+    for key in ("strain", "strain_origin", "step", "protocol", "iterations", "stop_reason"):
+        assert after[key] == before[key], key
+    assert before["protocol"] == "shear" and before["step"] == 3
