@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pybind11/pybind11.h>
@@ -107,15 +108,19 @@ class KeyTable {
                               ", got '" + v + "'" + note);
     }
 
-    // "  NAME: DOC (RANGE, default X)" lines of the given keys, for docstrings.
-    std::string doc(const std::vector<std::string>& names) const {
+    // "  NAME: DOC (RANGE, default X)" lines of the given keys, for docstrings; `fallbacks`
+    // names the module's default of a key whose table has none (the console's session value).
+    std::string doc(const std::vector<std::string>& names,
+                    const std::vector<std::pair<std::string, std::string>>& fallbacks = {}) const {
         std::string out;
         for (const std::string& name : names) {
             const KeySpec& k = (*this)[name];
             out += "  " + k.name + ": " + k.doc;
             std::string extra = range_text(k);
-            if (!k.default_text.empty())
-                extra += (extra.empty() ? "" : ", ") + std::string("default ") + k.default_text;
+            std::string def = k.default_text;
+            for (const auto& [key, value] : fallbacks)
+                if (key == name && def.empty()) def = value + " here, the session's default";
+            if (!def.empty()) extra += (extra.empty() ? "" : ", ") + std::string("default ") + def;
             if (!extra.empty()) out += " (" + extra + ")";
             out += "\n";
         }

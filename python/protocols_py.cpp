@@ -514,7 +514,8 @@ void bind_protocols(py::module_& m) {
            "has chosen the basin, until the mean |f_j| < tolerance. Returns a MinimizeResult "
            "(the fields of `minimize --json`).\n\n" +
            mk.doc({"tolerance", "algorithm", "stabilize", "pressure", "max_iterations",
-                   "minimizer"}))
+                   "minimizer"},
+                  {{"algorithm", algorithm}, {"minimizer", minimizer}}))
               .c_str());
     m.def("shear", &shear, c, py::kw_only(), sk.arg("to"), sk.arg("dgamma"),
           sk.arg("dgamma_first"), sk.arg("gamma_switch"), sk.arg("dgamma_max"),
