@@ -25,7 +25,7 @@
 #include "bench/bench_clock.hpp"
 #include "engine/newton.hpp"
 #include "engine/protocols/aqs_shear.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/training.hpp"
 

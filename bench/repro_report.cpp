@@ -35,21 +35,6 @@ namespace {
 using bench::num;
 using bench::read_csv;
 
-struct MeanSe {
-    double mean = NAN, se = NAN;
-    int n = 0;
-};
-
-MeanSe mean_se(const std::vector<double>& v) {
-    const MeanError e = mean_error(v);
-    MeanSe m;
-    m.n = e.count();
-    if (m.n == 0) return m;
-    m.mean = e.mean();
-    m.se = e.err();
-    return m;
-}
-
 // The shear-derived quantities, if the sweep sheared its states.
 void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
                   const std::string& dir, double phi_js) {
@@ -77,12 +62,12 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
             for (const auto* r : list)
                 phi.push_back(num(*r, "phi")), sy.push_back(num(*r, "yield_stress")),
                     gs.push_back(num(*r, "gamma_s"));
-            const MeanSe mp = mean_se(phi), ms = mean_se(sy), mg = mean_se(gs);
+            const Estimate mp = estimate(phi), ms = estimate(sy), mg = estimate(gs);
             std::printf("| %.4f | %g | %zu | %.5f | %.3e +- %.1e | %.2e +- %.1e (%d) |\n", pm, d,
-                        list.size(), mp.mean, ms.mean, ms.se, mg.mean, mg.se, mg.n);
+                        list.size(), mp.mean, ms.mean, ms.err, mg.mean, mg.err, mg.count);
             if (mp.mean > phi_js && ms.mean > 1e-8)
                 xs.push_back(mp.mean - phi_js), ys.push_back(ms.mean);
-            if (d > 0 && mg.n > 0 && mg.mean > 0) gx.push_back(d), gy.push_back(mg.mean);
+            if (d > 0 && mg.count > 0 && mg.mean > 0) gx.push_back(d), gy.push_back(mg.mean);
         }
         if (gx.size() >= 2) {
             const PowerFit f = fit_power_law(gx, gy);
@@ -121,18 +106,18 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         "phi_JS ~ 0.8426):\n\n| phi_MAX | gamma | seeds | phi_J(gamma) |\n|---|---|---|---|\n");
     for (const auto& [pm, byg] : pj)
         for (const auto& [g, v] : byg) {
-            const MeanSe m = mean_se(v);
-            std::printf("| %.4f | %g | %d | %.5f +- %.5f |\n", pm, g, m.n, m.mean, m.se);
+            const Estimate m = estimate(v);
+            std::printf("| %.4f | %g | %d | %.5f +- %.5f |\n", pm, g, m.count, m.mean, m.err);
         }
     std::vector<double> per_replica;
     for (const auto& [key, m] : large)
         if (m.count() > 0) per_replica.push_back(m.mean());
     if (per_replica.size() >= 2) {
-        const MeanSe m = mean_se(per_replica);
+        const Estimate m = estimate(per_replica);
         std::printf(
             "\n- phi_JS (each replica's mean phi_J(gamma) over gamma >= %g, then over %d "
             "replicas of every phi_MAX) = %.5f +- %.5f (paper: ~0.8426)\n",
-            kLargeGamma, m.n, m.mean, m.se);
+            kLargeGamma, m.count, m.mean, m.err);
     }
 }
 
@@ -171,11 +156,11 @@ std::string pressure_fits(const std::map<double, Rows>& byd, double lo, double h
             const PowerFit f = fit_power_law(v.first, v.second);
             a.push_back(f.prefactor), e.push_back(f.exponent);
         }
-    const MeanSe ma = mean_se(a), me = mean_se(e), mo = mean_se(logoff);
+    const Estimate ma = estimate(a), me = estimate(e), mo = estimate(logoff);
     char seeds[120] = "-";
     if (per_seed_fits)
-        std::snprintf(seeds, sizeof seeds, "%.4f +- %.4f, a = %.4f (%d)", ma.mean, ma.se, me.mean,
-                      ma.n);
+        std::snprintf(seeds, sizeof seeds, "%.4f +- %.4f, a = %.4f (%d)", ma.mean, ma.err, me.mean,
+                      ma.count);
     char buf[400];
     std::snprintf(buf, sizeof buf,
                   "| %g..%g | %.4f dphi^%.4f | %.4f dphi^%.4f | %s | %.4f (%.2f) |\n", lo, hi,
@@ -214,13 +199,13 @@ void report_pressure(const std::map<double, std::map<double, Rows>>& pts, int n_
                 p.push_back(pr / d), lp.push_back(std::log(pr)), phi.push_back(f);
                 id.push_back(f * f / kABar * cu * u / d / pr);
             }
-            const MeanSe mp = mean_se(p), ml = mean_se(lp), mi = mean_se(id), mf = mean_se(phi);
+            const Estimate mp = estimate(p), ml = estimate(lp), mi = estimate(id), mf = estimate(phi);
             const double paper_p = kPaperA * std::pow(d, kPaperAlpha);
             const double paper_pu = mf.mean * mf.mean / kABar * kPaperGammaU *
                                     (kPaperC / n_particles) * std::pow(d, kPaperGammaU - 1);
             std::printf("| %g | %d | %.4f +- %.4f | %.4f | %.3f | %.3f +- %.3f | %.3f | %.3f |\n",
-                        d, mp.n, mp.mean, mp.se, std::exp(ml.mean) / d, mp.mean * d / paper_p,
-                        mi.mean, mi.se, paper_pu / paper_p, mp.mean * d / paper_pu);
+                        d, mp.count, mp.mean, mp.err, std::exp(ml.mean) / d, mp.mean * d / paper_p,
+                        mi.mean, mi.err, paper_pu / paper_p, mp.mean * d / paper_pu);
         }
         std::printf(
             "\n| fit range | fit of <P> | fit of exp<log P> | per-seed fits: mean A +- s.e., "
@@ -254,12 +239,12 @@ void report_probe(const std::string& file) {
         "|---|---|---|---|---|---|---|\n",
         file.c_str());
     for (const auto& [key, v] : by) {
-        const MeanSe m = mean_se(v);
+        const Estimate m = estimate(v);
         double lo = 1, hi = -1;
         int big = 0;
         for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x), big += x > 1e-5;
         std::printf("| %d | %s | %d | %.2e +- %.1e | %.1e | %.1e | %d |\n", key.first,
-                    key.second.c_str(), m.n, m.mean, m.se, lo, hi, big);
+                    key.second.c_str(), m.count, m.mean, m.err, lo, hi, big);
     }
 }
 

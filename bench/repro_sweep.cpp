@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "bench/csv_rows.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 #include "mpi/sweep_progress.hpp"
 #include "storage/checkpoint.hpp"
 

@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 
 #include "engine/errors.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 #include "mpi/replica_codec.hpp"
 
 #ifdef JAM_HAVE_MPI
@@ -85,13 +85,8 @@ void write_sweep_tables(const std::filesystem::path& outdir, const SweepParams& 
                      table([&](std::ostream& o) { write_aggregate_csv(o, aggregate(results)); }));
     write_atomically(outdir / "training.csv",
                      table([&](std::ostream& o) { write_training_csv(o, results); }));
-    write_atomically(outdir / "timing.csv", table([&](std::ostream& o) {
-                         o << "replica,phi_max,seed_index,seconds,stopped,failure\n";
-                         for (const ReplicaResult& r : results)
-                             o << r.replica << ',' << std::setprecision(12) << r.phi_max << ','
-                               << r.seed_index << ',' << std::setprecision(4) << r.seconds << ','
-                               << r.stopped << ",\"" << r.failure << "\"\n";
-                     }));
+    write_atomically(outdir / "timing.csv",
+                     table([&](std::ostream& o) { write_timing_csv(o, results); }));
     if (p.do_shear)
         write_atomically(outdir / "shear.csv",
                          table([&](std::ostream& o) { write_shear_csv(o, results); }));

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "engine/errors.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 
 namespace jam::par {
 
@@ -89,33 +90,60 @@ std::vector<ShearRecord> get_records(Reader& rd) {
     return recs;
 }
 
+// A record's fields in table order, each as its member's type (the wire layout).
+template <class R>
+void put_fields(Writer& w, const R& rec, const std::vector<RecordField<R>>& table) {
+    for (const RecordField<R>& f : table)
+        if (f.has(RecordField<R>::kWire))
+            visit_record(rec, f, [&](const auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>)
+                    w.put_str(v);
+                else
+                    w.put(v);
+            });
+}
+
+template <class R>
+void get_fields(Reader& rd, R& rec, const std::vector<RecordField<R>>& table) {
+    for (const RecordField<R>& f : table)
+        if (f.has(RecordField<R>::kWire))
+            visit_record(rec, f, [&](auto& v) {
+                using T = std::decay_t<decltype(v)>;
+                if constexpr (std::is_same_v<T, std::string>)
+                    v = rd.get_str();
+                else
+                    v = rd.get<T>();
+            });
+}
+
+template <class R>
+void put_list(Writer& w, const std::vector<R>& list, const std::vector<RecordField<R>>& table) {
+    w.put<std::uint64_t>(list.size());
+    for (const R& rec : list) put_fields(w, rec, table);
+}
+
+template <class R>
+void get_list(Reader& rd, std::vector<R>& list, const std::vector<RecordField<R>>& table) {
+    list.resize(rd.count());
+    for (R& rec : list) get_fields(rd, rec, table);
+}
+
 }  // namespace
 
+// The replica's fields, its training curve, its state points (each with its shear records),
+// phi_J(gamma) and the constant-pressure records: replica_fields(), training_point_fields(),
+// state_point_fields(), phij_record_fields(), shear_record_fields() (ensemble_tables.hpp).
 std::string encode(const ReplicaResult& r) {
     Writer w;
     w.put(kMagic);
-    w.put(r.replica);
-    w.put(r.seed_index);
-    w.put(r.seed);
-    w.put(r.phi_max);
-    w.put(r.phi_j0);
-    w.put(r.seconds);
-    w.put(r.stopped);
-    w.put_str(r.failure);
-    w.put<std::uint64_t>(r.training_curve.size());
-    for (const TrainingPoint& t : r.training_curve) {
-        w.put(t.phi), w.put(t.energy), w.put(t.pressure), w.put(t.sigma_xy), w.put(t.iterations);
-        w.put(t.compressing);
-    }
+    put_fields(w, r, replica_fields());
+    put_list(w, r.training_curve, training_point_fields());
     w.put<std::uint64_t>(r.points.size());
     for (const StatePoint& s : r.points) {
-        w.put(s.dphi), w.put(s.phi), w.put(s.energy), w.put(s.pressure), w.put(s.sigma_xy);
-        w.put(s.z), w.put(s.n_rattlers), w.put(s.g_hessian), w.put(s.bulk_hessian);
-        w.put(s.g_slope), w.put(s.yield_stress), w.put(s.gamma_s);
+        put_fields(w, s, state_point_fields());
         put_records(w, s.shear);
     }
-    w.put<std::uint64_t>(r.phij_gamma.size());
-    for (const auto& [g, p] : r.phij_gamma) w.put(g), w.put(p);
+    put_list(w, r.phij_gamma, phij_record_fields());
     put_records(w, r.np_shear);
     return w.take();
 }
@@ -124,32 +152,14 @@ ReplicaResult decode(const std::string& bytes) {
     Reader rd(bytes);
     if (rd.get<std::uint32_t>() != kMagic) throw InputError("replica record: bad magic");
     ReplicaResult r;
-    r.replica = rd.get<int>();
-    r.seed_index = rd.get<int>();
-    r.seed = rd.get<std::uint64_t>();
-    r.phi_max = rd.get<double>();
-    r.phi_j0 = rd.get<double>();
-    r.seconds = rd.get<double>();
-    r.stopped = rd.get<bool>();
-    r.failure = rd.get_str();
-    r.training_curve.resize(rd.count());
-    for (TrainingPoint& t : r.training_curve) {
-        t.phi = rd.get<double>(), t.energy = rd.get<double>(), t.pressure = rd.get<double>();
-        t.sigma_xy = rd.get<double>(), t.iterations = rd.get<long>(),
-        t.compressing = rd.get<bool>();
-    }
+    get_fields(rd, r, replica_fields());
+    get_list(rd, r.training_curve, training_point_fields());
     r.points.resize(rd.count());
     for (StatePoint& s : r.points) {
-        s.dphi = rd.get<double>(), s.phi = rd.get<double>(), s.energy = rd.get<double>();
-        s.pressure = rd.get<double>(), s.sigma_xy = rd.get<double>(), s.z = rd.get<double>();
-        s.n_rattlers = rd.get<int>(), s.g_hessian = rd.get<double>();
-        s.bulk_hessian = rd.get<double>(), s.g_slope = rd.get<double>();
-        s.yield_stress = rd.get<double>();
-        s.gamma_s = rd.get<double>();
+        get_fields(rd, s, state_point_fields());
         s.shear = get_records(rd);
     }
-    r.phij_gamma.resize(rd.count());
-    for (auto& [g, p] : r.phij_gamma) g = rd.get<double>(), p = rd.get<double>();
+    get_list(rd, r.phij_gamma, phij_record_fields());
     r.np_shear = get_records(rd);
     if (!rd.done()) throw InputError("replica record: trailing bytes");
     return r;

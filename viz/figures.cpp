@@ -62,7 +62,7 @@ Series line(std::string name, Rgba c, SeriesStyle style = SeriesStyle::Line) {
 
 // Vertical +- err segments at each point, unnamed, in colour c. On a log y axis a lower end at
 // or below zero is drawn at y / 20 (the error exceeds the value).
-Series error_bars(const std::vector<double>& x, const std::vector<Stat>& y, Rgba c, bool log_y) {
+Series error_bars(const std::vector<double>& x, const std::vector<Estimate>& y, Rgba c, bool log_y) {
     Series s = line("", c);
     s.line_px = 1.6f;
     for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) {
@@ -76,22 +76,22 @@ Series error_bars(const std::vector<double>& x, const std::vector<Stat>& y, Rgba
 }
 
 // Mean +- err as two thin lines in a lighter shade of c (a band's edges).
-void add_band(Plot& p, const std::vector<double>& x, const std::vector<Stat>& y, Rgba c) {
+void add_band(Plot& p, const std::vector<double>& x, const std::vector<Estimate>& y, Rgba c) {
     bool any = false;
-    for (const Stat& s : y) any = any || s.err > 0;
+    for (const Estimate& s : y) any = any || s.err_or(0) > 0;
     if (!any) return;
     for (double sign : {-1.0, 1.0}) {
         Series s = line("", mix(c, kWhite, 0.55));
         s.line_px = 1.2f;
         s.x = x;
-        for (const Stat& v : y) s.y.push_back(v.mean + sign * v.err);
+        for (const Estimate& v : y) s.y.push_back(v.mean + sign * v.err_or(0));
         p.series.push_back(std::move(s));
     }
 }
 
-std::vector<double> means(const std::vector<Stat>& v) {
+std::vector<double> means(const std::vector<Estimate>& v) {
     std::vector<double> m;
-    for (const Stat& s : v) m.push_back(s.mean);
+    for (const Estimate& s : v) m.push_back(s.mean);
     return m;
 }
 
@@ -188,7 +188,7 @@ int add_state_series(Plot& p, const std::vector<StateStats>& stats, GetY get, Ge
         const Rgba c = color_of(k++);
         Series s = line(series_name(pm, label), c, SeriesStyle::LineAndMarkers);
         std::vector<double> x;
-        std::vector<Stat> y;
+        std::vector<Estimate> y;
         for (const StateStats& st : v) {
             x.push_back(xof(st));
             y.push_back(get(st));
@@ -335,7 +335,7 @@ Plot training_energy_plot(const Table& t) {
 static double add_phi_j0_series(Plot& p, const std::vector<StateStats>& stats, double x0,
                                 const std::string& name, Rgba c) {
     std::vector<double> x;
-    std::vector<Stat> y;
+    std::vector<Estimate> y;
     for (const auto& [pm, v] : by_phi_max(stats)) {
         if (!(pm > x0)) continue;
         x.push_back(pm - x0);
@@ -398,7 +398,7 @@ Plot shear_response_plot(const std::vector<ShearCurve>& curves, ShearQuantity q)
     int k = 0;
     for (const ShearCurve& c : curves) {
         const Rgba col = color_of(k++);
-        const std::vector<Stat>& v = c.at(kColumn[qi]);
+        const std::vector<Estimate>& v = c.at(kColumn[qi]);
         add_band(p, c.gamma, v, col);
         Series s = line(dphi_name(c.dphi), col);
         s.x = c.gamma;
@@ -449,7 +449,7 @@ Plot stress_map_plot(const std::vector<ShearCurve>& curves, bool jammed_fraction
     double g0 = DBL_MAX, g1 = 0, zmax = 0;
     for (const auto& [x, c] : cols) {
         positive_range(c->gamma, g0, g1);
-        for (const Stat& s : c->at(column)) zmax = std::max(zmax, s.mean);
+        for (const Estimate& s : c->at(column)) zmax = std::max(zmax, s.mean);
     }
     if (jammed_fraction) zmax = 1;  // a fraction: the full 0..1 range, whatever the data
     if (!(g1 > g0) || !(zmax > 0)) return p;
@@ -656,11 +656,11 @@ Plot finite_size_g_plot(const std::vector<SizedStats>& sizes) {
                                 (sz.label.empty() ? "" : " (" + sz.label + ")"),
                             c, SeriesStyle::LineAndMarkers);
             std::vector<double> x;
-            std::vector<Stat> y;
+            std::vector<Estimate> y;
             for (const StateStats& st : v) {
                 if (!(st.dphi > 0)) continue;
                 x.push_back(st.dphi * n * n);
-                Stat g = st.g_hessian;
+                Estimate g = st.g_hessian;
                 g.mean *= n;
                 g.err *= n;
                 y.push_back(g);
@@ -702,7 +702,7 @@ Plot friction_collapse_plot(const std::vector<ShearCurve>& curves) {
         const Rgba col = color_of(k++);
         if (!(c.dphi > 0)) continue;
         Series s = line(dphi_name(c.dphi), col);
-        const std::vector<Stat>& mu = c.at("mu");
+        const std::vector<Estimate>& mu = c.at("mu");
         for (std::size_t j = 0; j < c.gamma.size(); ++j) {
             s.x.push_back(c.gamma[j] / c.dphi);
             s.y.push_back(mu[j].mean / std::sqrt(c.dphi));

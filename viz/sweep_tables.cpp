@@ -19,76 +19,12 @@ std::vector<double> distinct_values(const Table& t, const std::string& column) {
     return v;
 }
 
-Stat mean_and_error(const std::vector<double>& samples) {
-    const MeanError m = mean_error(samples);
-    Stat s;
-    s.count = m.count();
-    s.mean = m.mean();
-    if (s.count > 1) s.err = m.err();  // one seed: drawn without an error bar (err 0)
-    return s;
-}
-
 std::vector<StateStats> state_stats_from_replicas(const Table& r) {
-    r.require({"phi_max", "phi_j0", "dphi", "phi", "energy", "pressure", "z", "g_hessian",
-               "yield_stress"});
-    const auto &pm = r.col("phi_max"), &pj = r.col("phi_j0"), &dp = r.col("dphi");
-    const std::vector<double> gs = r.col_or("gamma_s", NAN);
-    std::vector<StateStats> out;
-    for (double phi_max : distinct_values(r, "phi_max"))
-        for (double dphi : distinct_values(r, "dphi")) {
-            std::vector<std::size_t> rows;
-            for (std::size_t k = 0; k < r.rows(); ++k)
-                if (same_value(pm[k], phi_max) && same_value(dp[k], dphi) && pj[k] > 0)
-                    rows.push_back(k);
-            if (rows.empty()) continue;
-            auto stat = [&](const std::vector<double>& c) {
-                std::vector<double> v;
-                for (std::size_t k : rows) v.push_back(c[k]);
-                return mean_and_error(v);
-            };
-            StateStats s;
-            s.phi_max = phi_max;
-            s.dphi = dphi;
-            s.count = int(rows.size());
-            s.phi_j0 = stat(pj);
-            s.phi = stat(r.col("phi"));
-            s.pressure = stat(r.col("pressure"));
-            s.g_hessian = stat(r.col("g_hessian"));
-            s.energy = stat(r.col("energy"));
-            s.z = stat(r.col("z"));
-            s.yield_stress = stat(r.col("yield_stress"));
-            s.gamma_s = stat(gs);
-            out.push_back(s);
-        }
-    return out;
+    return aggregate(read_replica_table(r));
 }
 
 std::vector<StateStats> state_stats_from_aggregate(const Table& a) {
-    a.require({"phi_max", "dphi", "count", "phi_j0", "phi_j0_err", "pressure", "pressure_err",
-               "g_hessian", "g_hessian_err", "energy", "energy_err", "z", "z_err", "yield_stress",
-               "yield_stress_err"});
-    const std::vector<double> gs = a.col_or("gamma_s", NAN), gse = a.col_or("gamma_s_err", 0);
-    std::vector<StateStats> out;
-    for (std::size_t k = 0; k < a.rows(); ++k) {
-        const int n = int(a.col("count")[k]);
-        auto stat = [&](const std::string& c) {
-            return Stat{a.col(c)[k], a.col(c + "_err")[k], n};
-        };
-        StateStats s;
-        s.phi_max = a.col("phi_max")[k];
-        s.dphi = a.col("dphi")[k];
-        s.count = n;
-        s.phi_j0 = stat("phi_j0");
-        s.phi = {s.phi_j0.mean + s.dphi, s.phi_j0.err, n};
-        s.pressure = stat("pressure");
-        s.g_hessian = stat("g_hessian");
-        s.energy = stat("energy");
-        s.z = stat("z");
-        s.yield_stress = stat("yield_stress");
-        s.gamma_s = {gs[k], gse[k], n};
-        out.push_back(s);
-    }
-    return out;
+    return read_aggregate_table(a);
 }
 
 std::vector<StateStats> state_stats(const SweepTables& t) {
@@ -97,7 +33,7 @@ std::vector<StateStats> state_stats(const SweepTables& t) {
     return {};
 }
 
-const std::vector<Stat>& ShearCurve::at(const std::string& column) const {
+const std::vector<Estimate>& ShearCurve::at(const std::string& column) const {
     const auto it = values.find(column);
     if (it == values.end()) throw InputError("shear curve has no averaged column '" + column + "'");
     return it->second;
@@ -128,10 +64,10 @@ ShearCurve average_runs(const Table& t, const std::vector<std::vector<std::size_
     for (std::size_t s = 0; s < steps; ++s) {
         g.clear();
         for (const auto& r : runs) g.push_back(gamma[r[s]] - gamma[r.front()]);
-        c.gamma.push_back(mean_and_error(g).mean);
+        c.gamma.push_back(estimate(g).mean);
     }
     for (const std::string& name : columns) {
-        std::vector<Stat>& out = c.values[name];
+        std::vector<Estimate>& out = c.values[name];
         const bool mu = name == "mu", jammed = name == "jammed";
         const std::vector<double>& v = t.col(mu ? "sigma_xy" : jammed ? "pressure" : name);
         const std::vector<double>* p = mu ? &t.col("pressure") : nullptr;
@@ -141,7 +77,7 @@ ShearCurve average_runs(const Table& t, const std::vector<std::vector<std::size_
                 g.push_back(mu       ? v[r[s]] / (*p)[r[s]]
                             : jammed ? double(is_jammed(v[r[s]]))
                                      : v[r[s]]);
-            out.push_back(mean_and_error(g));
+            out.push_back(estimate(g));
         }
     }
     return c;
@@ -213,7 +149,7 @@ std::vector<PhiJCurve> phi_j_curves(const Table& t) {
             std::vector<double> v;
             for (std::size_t k = 0; k < t.rows(); ++k)
                 if (same_value(pm[k], phi_max) && same_value(g[k], gamma)) v.push_back(pj[k]);
-            const Stat s = mean_and_error(v);
+            const Estimate s = estimate(v);
             if (s.count == 0) continue;
             c.gamma.push_back(gamma);
             c.phi_j.push_back(s);

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "engine/csv_table.hpp"
+#include "engine/mean_error.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 #include "engine/protocols/sweep_fits.hpp"
 
 namespace jam::viz {
@@ -29,21 +31,12 @@ using jam::SweepTables;
 std::vector<double> distinct_values(const Table& t, const std::string& column);
 using jam::same_value;  // engine/protocols/sweep_fits.hpp
 
-// Mean and standard error of the mean over seeds (err = 0 for one sample).
-struct Stat {
-    double mean = NAN, err = 0;
-    int count = 0;
-};
-Stat mean_and_error(const std::vector<double>& samples);  // non-finite samples are skipped
-
-// One state point (phi_MAX, dphi) averaged over seeds.
-struct StateStats {
-    double phi_max = 0, dphi = 0;
-    int count = 0;
-    Stat phi_j0, phi, pressure, g_hessian, energy, z, yield_stress, gamma_s;
-};
-// From replicas.csv / partial.csv with the rule of jam::aggregate (replicas that found no
-// phi_J0 are skipped), so it reproduces aggregate.csv; a missing gamma_s column gives NaN.
+// One state point (phi_MAX, dphi) averaged over seeds: the sweep's Aggregate (its mean and
+// error over seeds of each quantity; err NaN for one seed, drawn without an error bar).
+using StateStats = Aggregate;
+// From replicas.csv / partial.csv, read with the sweep's reader and averaged by jam::aggregate
+// (replicas that found no phi_J0 are skipped), so it reproduces aggregate.csv; a missing
+// gamma_s column gives NaN.
 std::vector<StateStats> state_stats_from_replicas(const Table& replicas);
 // From aggregate.csv (phi = phi_j0 + dphi there; gamma_s when the file has it).
 std::vector<StateStats> state_stats_from_aggregate(const Table& aggregate);
@@ -57,8 +50,8 @@ struct ShearCurve {
     double phi_max = 0, dphi = 0;
     int replicas = 0;
     std::vector<double> gamma;
-    std::map<std::string, std::vector<Stat>> values;  // column -> one Stat per step
-    const std::vector<Stat>& at(const std::string& column) const;
+    std::map<std::string, std::vector<Estimate>> values;  // column -> one per step
+    const std::vector<Estimate>& at(const std::string& column) const;
 };
 // shear.csv, grouped by dphi at one phi_MAX, in increasing dphi. `columns` are averaged
 // (a column named "mu" is sigma_xy / pressure per replica and step, one named "jammed" 1 where
@@ -73,7 +66,7 @@ std::vector<ShearCurve> np_shear_curves(const Table& np_shear);
 struct PhiJCurve {
     double phi_max = 0;
     std::vector<double> gamma;
-    std::vector<Stat> phi_j;
+    std::vector<Estimate> phi_j;
 };
 std::vector<PhiJCurve> phi_j_curves(const Table& phij);
 

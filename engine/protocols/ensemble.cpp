@@ -4,15 +4,16 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <iomanip>
 #include <map>
 #include <mutex>
 #include <numeric>
 #include <thread>
+#include <type_traits>
 
 #include "engine/errors.hpp"
 #include "engine/mean_error.hpp"
 #include "engine/measure.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/stress_strain.hpp"
 #include "engine/rng.hpp"
@@ -59,16 +60,32 @@ std::vector<ReplicaSpec> sweep_replicas(const SweepParams& p) {
 
 namespace {
 
+// The state point's field that is the observable of the same name, copied from o.
+void copy_observable(const Observables& o, const StatePointField& f, StatePoint& sp) {
+    for (const ObservableField& of : observable_fields()) {
+        if (std::string_view(of.name) != f.name) continue;
+        visit_observable(o, of, [&](const auto& from) {
+            visit_record(sp, f, [&](auto& to) {
+                using From = std::decay_t<decltype(from)>;
+                using To = std::decay_t<decltype(to)>;
+                if constexpr (std::is_same_v<From, To>)
+                    to = from;
+                else
+                    JAM_ASSERT(false, "state_point_fields(): a measured field's type is not its "
+                                      "observable's");
+            });
+        });
+        return;
+    }
+    JAM_ASSERT(false, "state_point_fields(): a measured field that is no observable");
+}
+
 StatePoint measure_point(Configuration& c, ProtocolContext& ctx, double dphi, bool lr) {
     StatePoint sp;
     sp.dphi = dphi;
     const Observables o = measure(c, ctx.model);
-    sp.phi = o.phi;
-    sp.energy = o.energy;
-    sp.pressure = o.pressure;
-    sp.sigma_xy = o.sigma_xy;
-    sp.z = o.z;
-    sp.n_rattlers = o.n_rattlers;
+    for (const StatePointField& f : state_point_fields())
+        if (f.has(StatePointField::kFromObservable)) copy_observable(o, f, sp);
     if (lr) {
         const LinearResponse r = linear_response(c, ctx.model);
         sp.g_hessian = r.g;
@@ -309,40 +326,32 @@ std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const Ru
 }
 
 std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results) {
-    std::map<std::pair<double, double>, std::vector<const StatePoint*>> groups;
-    std::map<std::pair<double, double>, std::vector<double>> phij0;
+    // Each point's replica and state, grouped by (phi_max, dphi).
+    using Sample = std::pair<const ReplicaResult*, const StatePoint*>;
+    std::map<std::pair<double, double>, std::vector<Sample>> groups;
     for (const ReplicaResult& r : results) {
         if (r.stopped || !(r.phi_j0 > 0)) continue;
-        for (const StatePoint& s : r.points) {
-            groups[{r.phi_max, s.dphi}].push_back(&s);
-            phij0[{r.phi_max, s.dphi}].push_back(r.phi_j0);
-        }
+        for (const StatePoint& s : r.points) groups[{r.phi_max, s.dphi}].push_back({&r, &s});
     }
     std::vector<Aggregate> out;
-    for (const auto& [key, pts] : groups) {
+    for (const auto& [key, samples] : groups) {
         Aggregate a;
         a.phi_max = key.first;
         a.dphi = key.second;
-        a.count = static_cast<int>(pts.size());
-        MeanError pj, pr, gh, gs, en, z, sy, gx;
-        for (double v : phij0[key]) pj.add(v);
-        for (const StatePoint* s : pts) {
-            pr.add(s->pressure);
-            gh.add(s->g_hessian);
-            gs.add(s->g_slope);
-            en.add(s->energy);
-            z.add(s->z);
-            sy.add(s->yield_stress);
-            gx.add(s->gamma_s);
+        a.count = static_cast<int>(samples.size());
+        for (const AggregateField& f : aggregate_fields()) {
+            MeanError m;
+            for (const Sample& sample : samples)
+                std::visit(
+                    [&](auto member) {
+                        if constexpr (std::is_same_v<decltype(member), double ReplicaResult::*>)
+                            m.add(sample.first->*member);
+                        else
+                            m.add(sample.second->*member);
+                    },
+                    f.sample);
+            a.*f.member = m.estimate();
         }
-        a.phi_j0 = pj.mean(), a.phi_j0_err = pj.err();
-        a.pressure = pr.mean(), a.pressure_err = pr.err();
-        a.g_hessian = gh.mean(), a.g_hessian_err = gh.err();
-        a.g_slope = gs.mean(), a.g_slope_err = gs.err();
-        a.energy = en.mean(), a.energy_err = en.err();
-        a.z = z.mean(), a.z_err = z.err();
-        a.yield_stress = sy.mean(), a.yield_stress_err = sy.err();
-        a.gamma_s = gx.mean(), a.gamma_s_err = gx.err();
         out.push_back(a);
     }
     return out;
@@ -380,80 +389,6 @@ PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& 
         f.prefactor_rel_err = std::sqrt(s2 * (1.0 / n + mx * mx / sxx));
     }
     return f;
-}
-
-void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    // No wall times here (timing.csv has them), so tables from different runs compare exactly.
-    os << "replica,seed_index,seed,phi_max,phi_j0,dphi,phi,energy,pressure,sigma_xy,z,n_rattlers,"
-          "g_hessian,bulk_hessian,g_slope,yield_stress,gamma_s,failure\n";
-    os << std::setprecision(17);
-    for (const ReplicaResult& r : results)
-        for (const StatePoint& s : r.points)
-            os << r.replica << ',' << r.seed_index << ',' << r.seed << ',' << r.phi_max << ','
-               << r.phi_j0 << ',' << s.dphi << ',' << s.phi << ',' << s.energy << ',' << s.pressure
-               << ',' << s.sigma_xy << ',' << s.z << ',' << s.n_rattlers << ',' << s.g_hessian
-               << ',' << s.bulk_hessian << ',' << s.g_slope << ',' << s.yield_stress << ','
-               << s.gamma_s << ",\"" << r.failure << "\"\n";
-}
-
-void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {
-    os << "phi_max,dphi,count,phi_j0,phi_j0_err,pressure,pressure_err,g_hessian,g_hessian_err,"
-          "g_slope,g_slope_err,energy,energy_err,z,z_err,yield_stress,yield_stress_err,gamma_s,"
-          "gamma_s_err\n";
-    os << std::setprecision(12);
-    for (const Aggregate& a : agg)
-        os << a.phi_max << ',' << a.dphi << ',' << a.count << ',' << a.phi_j0 << ',' << a.phi_j0_err
-           << ',' << a.pressure << ',' << a.pressure_err << ',' << a.g_hessian << ','
-           << a.g_hessian_err << ',' << a.g_slope << ',' << a.g_slope_err << ',' << a.energy << ','
-           << a.energy_err << ',' << a.z << ',' << a.z_err << ',' << a.yield_stress << ','
-           << a.yield_stress_err << ',' << a.gamma_s << ',' << a.gamma_s_err << '\n';
-}
-
-void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi_j0,dphi";
-    for (const ShearRecordField& f : shear_record_fields())
-        if (f.in_csv) os << ',' << f.name;
-    os << '\n' << std::setprecision(17);
-    for (const ReplicaResult& r : results)
-        for (const StatePoint& s : r.points)
-            for (const ShearRecord& k : s.shear) {
-                os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << s.dphi;
-                for (const ShearRecordField& f : shear_record_fields())
-                    if (f.in_csv) visit_field(k, f, [&](const auto& v) { os << ',' << v; });
-                os << '\n';
-            }
-}
-
-void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi_j0,gamma,phi_j\n" << std::setprecision(17);
-    for (const ReplicaResult& r : results)
-        for (const auto& [g, pj] : r.phij_gamma)
-            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0 << ',' << g << ',' << pj << '\n';
-}
-
-void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    os << "replica,phi_max,phi,energy,pressure,sigma_xy,iterations,compressing\n"
-       << std::setprecision(17);
-    for (const ReplicaResult& r : results)
-        for (const TrainingPoint& t : r.training_curve)
-            os << r.replica << ',' << r.phi_max << ',' << t.phi << ',' << t.energy << ','
-               << t.pressure << ',' << t.sigma_xy << ',' << t.iterations << ',' << t.compressing
-               << '\n';
-}
-
-void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results) {
-    static const char* const columns[] = {"step",     "gamma",  "phi", "pressure",
-                                          "sigma_xy", "energy", "z",   "iterations"};
-    os << "replica,phi_max,phi_j0";
-    for (const char* c : columns) os << ',' << c;
-    os << '\n' << std::setprecision(17);
-    for (const ReplicaResult& r : results)
-        for (const ShearRecord& k : r.np_shear) {
-            os << r.replica << ',' << r.phi_max << ',' << r.phi_j0;
-            for (const char* c : columns)
-                visit_field(k, shear_record_field(c), [&](const auto& v) { os << ',' << v; });
-            os << '\n';
-        }
 }
 
 }  // namespace jam

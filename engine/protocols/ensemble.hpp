@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/mean_error.hpp"
 #include "engine/model_params.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/phi_j_gamma.hpp"
@@ -69,6 +70,9 @@ struct SweepParams {
     std::vector<std::string> problems() const;
 };
 
+// One state point of a replica (phi_J0 + dphi): its members are declared once more, with their
+// CSV columns, wire types and the observables they come from, in state_point_fields()
+// (ensemble_tables.hpp), which every table, reader, codec and report goes through.
 struct StatePoint {
     double dphi = 0, phi = 0;
     double energy = 0, pressure = 0, sigma_xy = 0, z = 0;
@@ -79,6 +83,13 @@ struct StatePoint {
     std::vector<ShearRecord> shear;
 };
 
+// phi_J at one strain of the phi_J(gamma) leg (phij.csv; phij_record_fields()).
+struct PhiJRecord {
+    double gamma = 0, phi_j = 0;
+    bool operator==(const PhiJRecord&) const = default;
+};
+
+// One replica's results; its scalar members are listed in replica_fields() (ensemble_tables.hpp).
 struct ReplicaResult {
     int replica = 0;  // global index: phi_max index * seeds + (seed index - first_seed)
     int seed_index = 0;
@@ -87,7 +98,7 @@ struct ReplicaResult {
     double phi_j0 = 0;
     std::vector<TrainingPoint> training_curve;
     std::vector<StatePoint> points;
-    std::vector<std::pair<double, double>> phij_gamma;  // (gamma, phi_J(gamma))
+    std::vector<PhiJRecord> phij_gamma;                 // phi_J(gamma) at each strain
     std::vector<ShearRecord> np_shear;                  // constant-pressure AQS records
     double seconds = 0;
     bool stopped = false;
@@ -136,18 +147,12 @@ std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const Ru
                                      const std::function<void(const ReplicaResult&)>& on_done = {},
                                      std::vector<ReplicaSpec> which = {});
 
-// Averages and standard errors over seeds, per (phi_max, dphi).
+// Means and standard errors over seeds, per (phi_max, dphi): the samples of each estimate and
+// its column in aggregate.csv are declared in aggregate_fields() (ensemble_tables.hpp).
 struct Aggregate {
     double phi_max = 0, dphi = 0;
-    int count = 0;
-    double phi_j0 = 0, phi_j0_err = 0;
-    double pressure = 0, pressure_err = 0;
-    double g_hessian = 0, g_hessian_err = 0;
-    double g_slope = 0, g_slope_err = 0;
-    double energy = 0, energy_err = 0;
-    double z = 0, z_err = 0;
-    double yield_stress = 0, yield_stress_err = 0;
-    double gamma_s = 0, gamma_s_err = 0;
+    int count = 0;  // replicas with a state at this point (and a phi_J0)
+    Estimate phi_j0, phi, pressure, g_hessian, g_slope, energy, z, yield_stress, gamma_s;
 };
 std::vector<Aggregate> aggregate(const std::vector<ReplicaResult>& results);
 
@@ -159,13 +164,6 @@ struct PowerFit {
 };
 PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y);
 
-// CSV tables (header line first) to any stream: one row per state point of each replica, and
-// one row per aggregate.
-void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
-void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg);
-void write_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
-void write_phij_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
-void write_training_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
-void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
+// The CSV tables of a sweep, their readers and the wire codec: ensemble_tables.hpp.
 
 }  // namespace jam

@@ -118,9 +118,9 @@ TEST(LinearResponse, SlopeEqualsHessian) {
     EXPECT_GT(lr.bulk, lr.g);
 }
 
-double exponent_of(const std::vector<Aggregate>& agg, double Aggregate::*field) {
+double exponent_of(const std::vector<Aggregate>& agg, Estimate Aggregate::*field) {
     std::vector<double> x, y;
-    for (const Aggregate& a : agg) x.push_back(a.dphi), y.push_back(a.*field);
+    for (const Aggregate& a : agg) x.push_back(a.dphi), y.push_back((a.*field).mean);
     return fit_power_law(x, y).exponent;
 }
 
@@ -526,11 +526,11 @@ TEST(PhiJ, SweepReplicaEqualsTheProtocolsRunOneByOne) {
     };
     shear(s, shp, ctx);
     ASSERT_EQ(by_hand.size(), 2u);
-    EXPECT_EQ(rr.phij_gamma[0].first, 0.0);
-    EXPECT_NEAR(rr.phij_gamma[1].first, 0.01, 1e-12);
-    EXPECT_EQ(rr.phij_gamma[0].second, by_hand[0]);
-    EXPECT_EQ(rr.phij_gamma[1].second, by_hand[1]);
-    EXPECT_GT(rr.phij_gamma[0].second, 0.8);
+    EXPECT_EQ(rr.phij_gamma[0].gamma, 0.0);
+    EXPECT_NEAR(rr.phij_gamma[1].gamma, 0.01, 1e-12);
+    EXPECT_EQ(rr.phij_gamma[0].phi_j, by_hand[0]);
+    EXPECT_EQ(rr.phij_gamma[1].phi_j, by_hand[1]);
+    EXPECT_GT(rr.phij_gamma[0].phi_j, 0.8);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include "engine/csv_table.hpp"
 #include "engine/errors.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 #include "engine/protocols/shear_record.hpp"
 
 namespace jam {

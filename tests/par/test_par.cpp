@@ -73,6 +73,43 @@ TEST(ReplicaCodec, ShearRecordsTravelThroughTheFieldTable) {
             EXPECT_EQ(field_text(*b, f), field_text(k, f)) << f.name;
 }
 
+// The replica's, the training point's and the state point's fields travel in their tables'
+// order (ensemble_tables.hpp), each as its member's type: the layout of "JAM2" (a sweep's saved
+// progress keeps these bytes).
+TEST(ReplicaCodec, ReplicaAndStatePointTravelThroughTheFieldTables) {
+    ReplicaResult r;
+    r.replica = 5, r.seed_index = 3, r.seed = 0x0123456789abcdefull, r.phi_max = 1.2;
+    r.phi_j0 = 0.8461, r.seconds = 12.5, r.stopped = true, r.failure = "training: x";
+    r.training_curve = {{0.85, 1e-9, 1e-4, -1e-6, 77, true}};
+    StatePoint s;
+    s.dphi = 1e-3, s.phi = 0.8471, s.energy = 1e-9 / 3, s.pressure = 2e-4 / 3, s.sigma_xy = 1e-7;
+    s.z = 4.1, s.n_rattlers = 9, s.g_hessian = 0.03, s.bulk_hessian = 0.4, s.g_slope = 0.031;
+    s.yield_stress = 2e-5, s.gamma_s = 0.004;
+    r.points = {s};
+    r.phij_gamma = {{0.01, 0.8427}};
+    std::string expect;
+    auto put = [&](const auto& v) { expect.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    put(std::uint32_t(0x4A414D32));
+    put(r.replica), put(r.seed_index), put(r.seed), put(r.phi_max), put(r.phi_j0);
+    put(r.seconds), put(r.stopped), put(std::uint64_t(r.failure.size())), expect += r.failure;
+    put(std::uint64_t(1));
+    const TrainingPoint& t = r.training_curve[0];
+    put(t.phi), put(t.energy), put(t.pressure), put(t.sigma_xy), put(t.iterations);
+    put(t.compressing);
+    put(std::uint64_t(1));
+    put(s.dphi), put(s.phi), put(s.energy), put(s.pressure), put(s.sigma_xy), put(s.z);
+    put(s.n_rattlers), put(s.g_hessian), put(s.bulk_hessian), put(s.g_slope);
+    put(s.yield_stress), put(s.gamma_s), put(std::uint64_t(0));
+    put(std::uint64_t(1)), put(0.01), put(0.8427);
+    put(std::uint64_t(0));
+    EXPECT_EQ(par::encode(r), expect);
+    const ReplicaResult back = par::decode(expect);
+    EXPECT_EQ(back.seed, r.seed);
+    EXPECT_EQ(back.failure, r.failure);
+    EXPECT_EQ(back.points[0].n_rattlers, 9);
+    EXPECT_EQ(back.phij_gamma, r.phij_gamma);
+}
+
 TEST(MpiSweep, TwoRanksEqualSerial) {
     if (!par::MpiSession::compiled_with_mpi()) GTEST_SKIP() << "built without MPI";
     if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";

@@ -162,7 +162,7 @@ TEST(SweepTables, JammedColumnIsTheFractionOfReplicasAbovePressureFloor) {
     const Table t = Table::parse(in, "shear.csv");
     const auto curves = shear_curves(t, 1.2, {"jammed"});
     ASSERT_EQ(curves.size(), 1u);
-    const std::vector<Stat>& j = curves[0].at("jammed");
+    const std::vector<Estimate>& j = curves[0].at("jammed");
     ASSERT_EQ(j.size(), 3u);
     EXPECT_DOUBLE_EQ(j[0].mean, 0.0);
     EXPECT_DOUBLE_EQ(j[1].mean, 0.5);

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <thread>
 
-#include "engine/protocols/ensemble.hpp"
+#include "engine/protocols/ensemble_tables.hpp"
 #include "mpi/distributed_sweep.hpp"
 #include "mpi/sweep_progress.hpp"
 #include "tui/commands/common.hpp"
@@ -151,7 +151,7 @@ void run_sweep(CommandContext& ctx, const Command& c) {
             job.protocol = "sweep";
             job.stopped = job.ctx.control && job.ctx.control->stop_requested();
             if (!so.root()) return;  // rank 0 reports for everyone
-            if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0;
+            if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0.mean;
             Report t;
             t.add("command", "sweep").add("replicas", static_cast<long>(total));
             t.add("stopped", job.stopped);
@@ -159,19 +159,21 @@ void run_sweep(CommandContext& ctx, const Command& c) {
                    "  phimax     dphi       count  phi_J0              P                   G\n");
             std::vector<Report> points;
             for (const Aggregate& a : agg) {
+                // The point's keys and estimates that have a JSON name (ensemble_tables.hpp).
                 Report q;
-                q.add("phimax", a.phi_max).add("dphi", a.dphi);
-                q.add("count", a.count).add("phi_j0", a.phi_j0).add("phi_j0_err", a.phi_j0_err);
-                q.add("pressure", a.pressure).add("pressure_err", a.pressure_err);
-                q.add("g", a.g_hessian).add("g_err", a.g_hessian_err);
-                q.add("z", a.z).add("z_err", a.z_err);
-                q.add("yield_stress", a.yield_stress).add("yield_stress_err", a.yield_stress_err);
+                for (const AggregateKeyField& f : aggregate_key_fields())
+                    if (f.json) visit_record(a, f, [&](const auto& v) { q.add(f.json, v); });
+                for (const AggregateField& f : aggregate_fields())
+                    if (f.json)
+                        q.add(f.json, (a.*f.member).mean)
+                            .add(std::string(f.json) + "_err", (a.*f.member).err);
                 points.push_back(std::move(q));
                 char buf[200];
                 std::snprintf(buf, sizeof buf,
                               "  %-10.5g %-10.3g %-6d %.6f+-%.1e  %.4e+-%.1e  %.4e+-%.1e\n",
-                              a.phi_max, a.dphi, a.count, a.phi_j0, a.phi_j0_err, a.pressure,
-                              a.pressure_err, a.g_hessian, a.g_hessian_err);
+                              a.phi_max, a.dphi, a.count, a.phi_j0.mean, a.phi_j0.err,
+                              a.pressure.mean, a.pressure.err, a.g_hessian.mean,
+                              a.g_hessian.err);
                 t.text(buf);
             }
             t.add("points", points);
