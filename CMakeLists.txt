@@ -45,9 +45,13 @@ add_subdirectory(engine)
 if(JAM_BUILD_IO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/storage/CMakeLists.txt)
   add_subdirectory(storage)
 endif()
+add_subdirectory(sweep)  # on the engine and, when built, storage
 add_subdirectory(mpi)
 if(JAM_BUILD_VIZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viz/CMakeLists.txt)
   add_subdirectory(viz)
+endif()
+if(TARGET jam_viz AND TARGET jam_io)
+  add_subdirectory(figures)  # the paper's figures: the sweep pipeline drawn by the renderer
 endif()
 if(JAM_BUILD_TUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tui/CMakeLists.txt)
   add_subdirectory(tui)

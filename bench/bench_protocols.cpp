@@ -25,11 +25,12 @@
 #include "bench/bench_clock.hpp"
 #include "engine/newton.hpp"
 #include "engine/protocols/aqs_shear.hpp"
-#include "engine/protocols/ensemble_tables.hpp"
+#include "sweep/records.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/training.hpp"
 
 using namespace jam;
+using namespace jam::sweep;
 using Clock = std::chrono::steady_clock;
 
 static double seconds_since(Clock::time_point t0) {

@@ -18,15 +18,18 @@
 
 #include "engine/errors.hpp"
 #include "storage/table_files.hpp"
-#include "viz/figures.hpp"
+#include "figures/figures.hpp"
 #include "viz/renderer.hpp"
 
 namespace {
 
 // Writes each figure that has a plot as OUT/NAME.png and prints one line per figure; returns
 // how many were written.
-int write_figures(const std::vector<jam::viz::Figure>& figures, const std::string& out) {
+int write_figures(const std::vector<jam::figures::Figure>& figures, const std::string& out) {
     using namespace jam::viz;
+    using jam::figures::Figure;
+    using namespace jam::figures;
+    using namespace jam::sweep;
     std::filesystem::create_directories(out);
     Renderer renderer;
     int written = 0;
@@ -47,6 +50,8 @@ int write_figures(const std::vector<jam::viz::Figure>& figures, const std::strin
 
 int main(int argc, char** argv) {
     using namespace jam::viz;
+    using namespace jam::figures;
+    using namespace jam::sweep;
     std::string dir, out;
     struct Sized {
         int n;

@@ -23,12 +23,15 @@
 #include <vector>
 
 #include "bench/csv_rows.hpp"
-#include "engine/mean_error.hpp"
-#include "engine/protocols/ensemble.hpp"
-#include "engine/protocols/sweep_fits.hpp"
+#include "sweep/mean_error.hpp"
+#include "sweep/ensemble.hpp"
+#include "sweep/fits.hpp"
+#include "sweep/paper.hpp"
+#include "sweep/records.hpp"
 #include "storage/table_files.hpp"
 
 using namespace jam;
+using namespace jam::sweep;
 
 namespace {
 
@@ -37,7 +40,7 @@ using bench::read_csv;
 
 // The shear-derived quantities, if the sweep sheared its states.
 void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
-                  const std::string& dir, double phi_js) {
+                  const std::string& replicas_file, const std::string& dir, double phi_js) {
     // (phi_max, dphi) -> rows; only sheared sweeps have a nonzero yield stress somewhere.
     std::map<double, std::map<double, std::vector<const std::map<std::string, std::string>*>>> pts;
     bool sheared = false;
@@ -47,13 +50,20 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         if (num(r, "yield_stress") != 0) sheared = true;
     }
     if (!sheared) return;
+    // The state points averaged over seeds as the figures average them (sweep/records.hpp).
+    std::vector<Aggregate> stats;
+    try {
+        stats = aggregate(read_replica_table(io::read_csv_table(replicas_file)));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "repro_report: %s\n", e.what());
+        std::exit(2);
+    }
     std::printf(
         "\nSheared states (yield stress: mean sigma_xy over applied gamma > 0.2; gamma_s: "
         "elastic-to-softening crossover):\n\n");
     std::printf(
         "| phi_MAX | dphi | seeds | phi | sigma^Y | gamma_s (seeds with one) |\n"
         "|---|---|---|---|---|---|\n");
-    std::vector<double> xs, ys;  // sigma^Y against phi - phi_JS, all phi_MAX
     std::string gamma_fits;
     for (const auto& [pm, byd] : pts) {
         std::vector<double> gx, gy;
@@ -65,8 +75,6 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
             const Estimate mp = estimate(phi), ms = estimate(sy), mg = estimate(gs);
             std::printf("| %.4f | %g | %zu | %.5f | %.3e +- %.1e | %.2e +- %.1e (%d) |\n", pm, d,
                         list.size(), mp.mean, ms.mean, ms.err, mg.mean, mg.err, mg.count);
-            if (mp.mean > phi_js && ms.mean > 1e-8)
-                xs.push_back(mp.mean - phi_js), ys.push_back(ms.mean);
             if (d > 0 && mg.count > 0 && mg.mean > 0) gx.push_back(d), gy.push_back(mg.mean);
         }
         if (gx.size() >= 2) {
@@ -80,12 +88,14 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         }
     }
     std::printf("\n%s", gamma_fits.c_str());
-    if (xs.size() >= 2) {
-        const PowerFit f = fit_power_law(xs, ys);
+    // sigma^Y against phi - phi_JS over every phi_MAX: the pipeline's fit, as Fig. 7b draws it.
+    const YieldStressFit y = yield_stress_fit({&stats}, phi_js);
+    if (y.x.size() >= 2) {
+        const PowerFit& f = y.fit;
         std::printf(
             "- sigma^Y = %.4g (phi - phi_JS)^(%.2f +- %.2f), phi_JS = %.4f, over %d "
-            "(phi_MAX, dphi) points with phi > phi_JS (paper, Fig. 7b: exponent 1.01)\n",
-            f.prefactor, f.exponent, f.exponent_err, phi_js, f.points);
+            "(phi_MAX, dphi) points with phi > phi_JS (paper, Fig. 7b: exponent %g)\n",
+            f.prefactor, f.exponent, f.exponent_err, phi_js, f.points, paper::kYieldExponent);
     }
     // phi_J(gamma), if measured.
     const std::string file = io::sweep_table_file(dir, "phij");
@@ -102,8 +112,9 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         if (g >= kLargeGamma * (1 - 1e-9)) large[{pm, static_cast<int>(num(r, "replica"))}].add(v);
     }
     std::printf(
-        "\nphi_J(gamma) from the state at phi = 0.843 (paper, Fig. 5a: converges to "
-        "phi_JS ~ 0.8426):\n\n| phi_MAX | gamma | seeds | phi_J(gamma) |\n|---|---|---|---|\n");
+        "\nphi_J(gamma) from the state at phi = %g (paper, Fig. 5a: converges to "
+        "phi_JS ~ %g):\n\n| phi_MAX | gamma | seeds | phi_J(gamma) |\n|---|---|---|---|\n",
+        paper::kPhiJGammaPhi, paper::kPhiJS);
     for (const auto& [pm, byg] : pj)
         for (const auto& [g, v] : byg) {
             const Estimate m = estimate(v);
@@ -116,8 +127,8 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
         const Estimate m = estimate(per_replica);
         std::printf(
             "\n- phi_JS (each replica's mean phi_J(gamma) over gamma >= %g, then over %d "
-            "replicas of every phi_MAX) = %.5f +- %.5f (paper: ~0.8426)\n",
-            kLargeGamma, m.count, m.mean, m.err);
+            "replicas of every phi_MAX) = %.5f +- %.5f (paper: ~%g)\n",
+            kLargeGamma, m.count, m.mean, m.err, paper::kPhiJS);
     }
 }
 
@@ -125,8 +136,8 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
 // P/dphi per dphi against the paper's law, the identity P = (phi^2/a_bar) dU/dphi on the kept
 // replicas, what the paper's own U fit (C = 325.14 read as the total energy, C/N per particle)
 // implies for P, and the P prefactor for several fit ranges and averagings.
-constexpr double kPaperA = 0.2866, kPaperAlpha = 1.0266;    // paper, Fig. 6a
-constexpr double kPaperC = 325.14, kPaperGammaU = 2.04703;  // paper, Fig. 6c (misprinted C)
+constexpr double kPaperA = paper::kPressure.prefactor, kPaperAlpha = paper::kPressure.exponent;
+constexpr double kPaperC = paper::kEnergy.prefactor, kPaperGammaU = paper::kEnergy.exponent;
 constexpr double kABar = 1.16238928;  // (pi/4)(1 + 1.4^2)/2, mean disk area, sigma_S = 1
 
 using Rows = std::vector<const std::map<std::string, std::string>*>;
@@ -209,7 +220,8 @@ void report_pressure(const std::map<double, std::map<double, Rows>>& pts, int n_
         }
         std::printf(
             "\n| fit range | fit of <P> | fit of exp<log P> | per-seed fits: mean A +- s.e., "
-            "mean a (seeds) | A at the paper's a = 1.0266 (/ 0.2866) |\n|---|---|---|---|---|\n");
+            "mean a (seeds) | A at the paper's a = %g (/ %g) |\n|---|---|---|---|---|\n",
+            kPaperAlpha, kPaperA);
         const double ranges[][2] = {{1e-5, 1e-2}, {1e-5, 1e-4}, {1e-5, 1e-3}, {1e-4, 1e-2},
                                     {1e-3, 1e-2}, {1e-3, 1e-1}, {1e-5, 1e-1}};
         for (const auto& rg : ranges) std::printf("%s", pressure_fits(byd, rg[0], rg[1]).c_str());
@@ -221,9 +233,9 @@ void report_pressure(const std::map<double, std::map<double, Rows>>& pts, int n_
             pooled[d].insert(pooled[d].end(), list.begin(), list.end());
     std::printf(
         "\nAll phi_MAX pooled:\n\n"
-        "| fit range | fit of <P> | fit of exp<log P> | per-seed fits | A at a = 1.0266 |\n"
+        "| fit range | fit of <P> | fit of exp<log P> | per-seed fits | A at a = %g |\n"
         "|---|---|---|---|---|\n%s",
-        pressure_fits(pooled, 1e-5, 1e-2, false).c_str());
+        kPaperAlpha, pressure_fits(pooled, 1e-5, 1e-2, false).c_str());
 }
 
 // The table of assets/repro/phi_j0_probe.sh (phi_J at zero strain from several starts
@@ -273,9 +285,10 @@ void report_np(const std::string& dir) {
         "gamma >= 0.2, mean +- s.e. over replicas; with phij.csv, phi_J at its largest strain the "
         "runs reached and "
         "the difference of the two on the same trained packings (paper: phi(gamma, P = 1e-5) ~ "
-        "phi_J(gamma), tending to phi_JS ~ 0.8426):\n\n| phi_MAX | runs | phi at gamma = 0 | "
+        "phi_J(gamma), tending to phi_JS ~ %g):\n\n| phi_MAX | runs | phi at gamma = 0 | "
         "phi, gamma >= 0.2 | phi_J(gamma) of phij.csv | phi - phi_J, paired |\n"
-        "|---|---|---|---|---|---|\n");
+        "|---|---|---|---|---|---|\n",
+        paper::kPhiJS);
     std::set<double> depths;
     for (double pm : np->col("phi_max")) depths.insert(pm);
     auto cell = [](const MeanError& m, const char* fmt) {
@@ -368,12 +381,14 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
     if (!phij) return;
     std::printf(
         "\nFig. 8 collapse: P and sigma_xy at strain gamma against phi - phi_J(gamma) (seed means "
-        "per (gamma, dphi); paper: P0 = 0.3885, exponent 1.05; sigma_0 = 0.0203, exponent 1.01 "
+        "per (gamma, dphi); paper: P0 = %g, exponent %g; sigma_0 = %g, exponent %g "
         "for gamma >= 0.01). Beside the fit over every strain, the near-isotropic states "
         "(gamma <= 0.01) and the shear-jammed ones (gamma >= 0.1) alone: one law holds for both "
         "only if their fits agree:\n\n"
         "| phi_MAX | quantity | strains | points (gammas) | prefactor | exponent |\n"
-        "|---|---|---|---|---|---|\n");
+        "|---|---|---|---|---|---|\n",
+        paper::kJammingDistanceP.prefactor, paper::kJammingDistanceP.exponent,
+        paper::kJammingDistanceSigma.prefactor, paper::kJammingDistanceSigma.exponent);
     struct Window {
         const char* name;
         double lo, hi;
@@ -408,7 +423,7 @@ int main(int argc, char** argv) {
     }
     double fit_min = 0, fit_max = 1;
     double hard_lo = 0.01, hard_hi = 0.1;  // the shear-hardening window
-    double phi_js = 0.8426;  // the paper's value; --phi-js to use another
+    double phi_js = paper::kPhiJS;  // the paper's value; --phi-js to use another
     bool pressure = false;
     std::vector<std::string> probe_files;
     int n_particles = 1156;
@@ -488,7 +503,7 @@ int main(int argc, char** argv) {
     }
     if (pressure) report_pressure(pts, n_particles);
     for (const auto& f : probe_files) report_probe(f);
-    report_shear(rows, dir, phi_js);
+    report_shear(rows, file, dir, phi_js);
     report_shear_fits(dir, hard_lo, hard_hi);
     report_np(dir);
     return 0;

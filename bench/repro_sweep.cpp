@@ -30,11 +30,12 @@
 #include <vector>
 
 #include "bench/csv_rows.hpp"
-#include "engine/protocols/ensemble_tables.hpp"
-#include "mpi/sweep_progress.hpp"
+#include "sweep/records.hpp"
+#include "sweep/progress_store.hpp"
 #include "storage/checkpoint.hpp"
 
 using namespace jam;
+using namespace jam::sweep;
 
 static std::vector<double> parse_list(const char* s) {
     std::vector<double> v;
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
                 io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, c, phi_j0);
             };
         } else if (a == "--resume") {
-            if (!par::sweep_progress_available()) {
+            if (!sweep::sweep_progress_available()) {
                 std::fprintf(stderr, "--resume needs the storage library (built without HDF5)\n");
                 return 2;
             }
@@ -173,11 +174,11 @@ int main(int argc, char** argv) {
             return 0;
         }
     }
-    if (par::sweep_progress_available()) {
+    if (sweep::sweep_progress_available()) {
         try {
             // Before the progress: the trained states' source is part of the signature.
-            if (!trained_dir.empty()) par::attach_trained_states(p, trained_dir, specs);
-            par::attach_sweep_progress(p, out / "progress", resume, specs);
+            if (!trained_dir.empty()) sweep::attach_trained_states(p, trained_dir, specs);
+            sweep::attach_sweep_progress(p, out / "progress", resume, specs);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "repro_sweep: %s\n", e.what());
             return 2;
@@ -191,7 +192,7 @@ int main(int argc, char** argv) {
                     r.phi_max, r.seed_index, g.stage + 1, stages, g.result.seconds);
         std::fflush(stdout);
     };
-    if (!trained_dir.empty() && !par::sweep_progress_available()) {
+    if (!trained_dir.empty() && !sweep::sweep_progress_available()) {
         std::fprintf(stderr, "--trained needs the storage library (built without HDF5)\n");
         return 2;
     }

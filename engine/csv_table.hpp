@@ -1,6 +1,6 @@
 // The one CSV reader: a table with a header line of column names, read by column name. The
-// sweep tables (engine/protocols/ensemble.cpp writes them) are read with it by the figures
-// (viz/sweep_tables.hpp) and the benchmark reports (bench/csv_rows.hpp). It parses a stream;
+// sweep tables (sweep/ensemble.cpp writes them) are read with it by the figures
+// (sweep/curves.hpp) and the benchmark reports (bench/csv_rows.hpp). It parses a stream;
 // opening a file (and gunzipping it) is storage's: io::read_csv_table, storage/table_files.hpp.
 #pragma once
 

@@ -1,11 +1,6 @@
-# jam_par: ensembles on threads and, when OpenMPI is found, across MPI ranks.
-add_library(jam_par STATIC replica_codec.cpp distributed_sweep.cpp sweep_progress.cpp)
-target_link_libraries(jam_par PUBLIC jam_engine PRIVATE jam_warnings)
-# A sweep's saved progress keeps each replica's phi_J0 state as a checkpoint (HDF5).
-if(TARGET jam_io)
-  target_link_libraries(jam_par PUBLIC jam_io)
-  target_compile_definitions(jam_par PRIVATE JAM_PAR_HAVE_IO=1)
-endif()
+# jam_par: a sweep (jam_sweep) across MPI ranks when OpenMPI is found, on threads otherwise.
+add_library(jam_par STATIC mpi_sweep.cpp)
+target_link_libraries(jam_par PUBLIC jam_sweep PRIVATE jam_warnings)
 if(JAM_MPI)
   find_package(MPI COMPONENTS CXX)
   if(MPI_CXX_FOUND)

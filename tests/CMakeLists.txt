@@ -22,7 +22,7 @@ add_test(NAME layering.check_layering
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering.check_layering PROPERTIES LABELS layering TIMEOUT 300)
 
-foreach(layer io viz tui par)
+foreach(layer io sweep viz tui par)
   if(TARGET jam_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -1,5 +1,5 @@
 // ShearRecord: the observables of one AQS shear step. The sweep's shear CSV (ensemble.cpp), the
-// MPI replica codec (mpi/replica_codec.cpp) and the console history (tui/session/history.hpp)
+// MPI replica codec (sweep/replica_codec.cpp) and the console history (tui/session/history.hpp)
 // read and write records through shear_record_fields(): the step, then the observable_fields()
 // (engine/observables.hpp) marked kRecord. A new per-step observable is an entry there.
 #pragma once

@@ -7,38 +7,12 @@
 
 #include "engine/csv_table.hpp"
 #include "engine/errors.hpp"
-#include "engine/protocols/ensemble_tables.hpp"
 #include "engine/protocols/shear_record.hpp"
 
 namespace jam {
 namespace {
 
 // A record with a distinct, awkward value in every field.
-ShearRecord sample_record(int k) {
-    ShearRecord r;
-    r.step = 40 + k;
-    r.gamma = 0.1 / 3 + k;
-    r.dgamma = 1e-7 / 7;
-    r.sigma_xy = -2.0 / 3e5;
-    r.pressure = 1.0 / 9e3;
-    r.energy = 5e-17 / 3;
-    r.phi = 0.8431234567891234;
-    r.z = 4.0123456789;
-    r.n_contacts = 1234 + k;
-    r.n_rattlers = 17;
-    r.contacts_made = 3;
-    r.contacts_broken = 4;
-    r.plastic = k % 2 == 1;
-    r.iterations = 123456789012L;
-    r.stop_reason = "converged";
-    r.newton_solves = 6;
-    return r;
-}
-
-bool same_field(const ShearRecord& a, const ShearRecord& b, const ShearRecordField& f) {
-    return field_text(a, f) == field_text(b, f);  // precision 17: doubles exactly
-}
-
 TEST(ShearRecordTable, NamesAreUniqueAndLookedUp) {
     const auto& t = shear_record_fields();
     for (size_t i = 0; i < t.size(); ++i) {
@@ -99,47 +73,6 @@ TEST(ShearRecordTable, RecordOfFillsEveryObservableFromTheFrame) {
     EXPECT_EQ(r.iterations, 999);
     EXPECT_EQ(r.stop_reason, "force");
     EXPECT_EQ(r.newton_solves, 3);
-}
-
-TEST(ShearRecordTable, ShearCsvKeepsItsColumnsAndRoundTrips) {
-    ReplicaResult rr;
-    rr.replica = 3;
-    rr.phi_max = 1.2;
-    rr.phi_j0 = 0.84;
-    StatePoint sp;
-    sp.dphi = 1e-3;
-    sp.shear = {sample_record(0), sample_record(1)};
-    rr.points = {sp};
-    rr.np_shear = {sample_record(2)};
-    std::stringstream os;
-    write_shear_csv(os, {rr});
-    const std::string text = os.str();
-    // The file format: these columns, in this order (scripts and old sweeps depend on it).
-    EXPECT_EQ(text.substr(0, text.find('\n')),
-              "replica,phi_max,phi_j0,dphi,step,gamma,dgamma,sigma_xy,pressure,energy,phi,z,"
-              "n_contacts,n_rattlers,contacts_made,contacts_broken,plastic,iterations,"
-              "stop_reason");
-    const CsvTable t = CsvTable::parse(os, "shear.csv");
-    ASSERT_EQ(t.rows(), 2u);
-    for (size_t i = 0; i < 2; ++i) {
-        ShearRecord back;
-        for (const ShearRecordField& f : shear_record_fields())
-            if (f.in_csv) set_field_from_text(back, f, t.text(f.name)[i]);
-        for (const ShearRecordField& f : shear_record_fields()) {
-            if (f.in_csv) {
-                EXPECT_TRUE(same_field(back, rr.points[0].shear[i], f)) << f.name;
-            }
-        }
-    }
-    std::stringstream np;
-    write_np_shear_csv(np, {rr});
-    const std::string np_text = np.str();
-    EXPECT_EQ(np_text.substr(0, np_text.find('\n')),
-              "replica,phi_max,phi_j0,step,gamma,phi,pressure,sigma_xy,energy,z,iterations");
-    const CsvTable n = CsvTable::parse(np, "np_shear.csv");
-    ASSERT_EQ(n.rows(), 1u);
-    EXPECT_EQ(n.col("sigma_xy")[0], rr.np_shear[0].sigma_xy);
-    EXPECT_EQ(n.col("iterations")[0], double(rr.np_shear[0].iterations));
 }
 
 TEST(ShearRecordTable, TextOfTheWrongTypeIsRefusedNamingTheField) {

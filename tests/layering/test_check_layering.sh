@@ -56,6 +56,7 @@ first() {
 
 eng=$(first engine cpp); engh=$(first engine hpp); prot=$(first engine/protocols cpp)
 sto=$(first storage cpp); viz=$(first viz cpp); mpi=$(first mpi cpp); tui=$(first tui cpp)
+swp=$(first sweep cpp); fig=$(first figures cpp)
 
 expect fail "$eng" '#include <fstream>' "$eng:"
 expect fail "$prot" '#include <filesystem>' "engine/ includes <filesystem>"
@@ -76,11 +77,25 @@ expect fail "$mpi" '#include "tui/session/session.hpp"' "mpi/ includes tui/sessi
 expect fail "$tui" '#include <GL/osmesa.h>' "belongs to viz/"
 expect pass "$tui" '#include "storage/checkpoint.hpp"'
 expect pass "$mpi" '#include "viz/renderer.hpp"'
+expect pass "$mpi" '#include "sweep/ensemble.hpp"'
+expect pass "$swp" '#include "storage/checkpoint.hpp"'
+expect fail "$swp" '#include "viz/plot.hpp"' "sweep/ includes viz/plot.hpp"
+expect fail "$swp" '#include "mpi/mpi_sweep.hpp"' "sweep/ includes mpi/mpi_sweep.hpp"
+expect fail "$swp" '#include <mpi.h>' "belongs to mpi/"
+expect fail "$sto" '#include "sweep/ensemble.hpp"' "storage/ includes sweep/ensemble.hpp"
+expect fail "$viz" '#include "sweep/curves.hpp"' "viz/ includes sweep/curves.hpp"
+expect fail "$viz" '#include "figures/figures.hpp"' "viz/ includes figures/figures.hpp"
+expect pass "$fig" '#include "viz/renderer.hpp"'
+expect pass "$fig" '#include "sweep/fits.hpp"'
+expect fail "$fig" '#include "tui/session/session.hpp"' "figures/ includes tui/session/session.hpp"
+expect fail "$fig" '#include "mpi/mpi_sweep.hpp"' "figures/ includes mpi/mpi_sweep.hpp"
 expect pass "bench/$(cd "$copy" && ls bench | grep -m1 '\.cpp$')" '#include "tui/session/session.hpp"'
 expect fail engine/CMakeLists.txt 'target_link_libraries(jam_engine PUBLIC jam_io)' "jam_engine links jam_io"
 expect fail CMakeLists.txt 'target_link_libraries(jam_viz PRIVATE
   jam_tui)' "jam_viz links jam_tui"
-expect fail sweep/CMakeLists.txt 'add_library(jam_sweep STATIC x.cpp)' "sweep/: a folder with a CMakeLists.txt"
+expect fail sweep/CMakeLists.txt 'target_link_libraries(jam_sweep PUBLIC jam_viz)' "jam_sweep links jam_viz"
+expect fail viz/CMakeLists.txt 'target_link_libraries(jam_viz PUBLIC jam_figures)' "jam_viz links jam_figures"
+expect fail extras/CMakeLists.txt 'add_library(jam_extras STATIC x.cpp)' "extras/: a folder with a CMakeLists.txt"
 
 [ "$failures" = 0 ] || { echo "$failures case(s) failed"; exit 1; }
 echo "all cases behaved"

@@ -1,7 +1,7 @@
 // A small fixed sweep for the MPI test: `sweep_probe OUTDIR` (under mpirun or alone).
 #include <cstdio>
 
-#include "mpi/distributed_sweep.hpp"
+#include "mpi/mpi_sweep.hpp"
 
 int main(int argc, char** argv) {
     jam::par::MpiSession mpi(&argc, &argv);
@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: sweep_probe OUTDIR\n");
         return 2;
     }
-    jam::SweepParams p;
+    jam::sweep::SweepParams p;
     p.packing.n = 48;
     p.packing.seed = 77;
     p.seeds = 3;

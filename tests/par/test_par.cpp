@@ -8,10 +8,12 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
-#include "mpi/distributed_sweep.hpp"
-#include "mpi/replica_codec.hpp"
+#include "mpi/mpi_sweep.hpp"
+#include "sweep/records.hpp"
+#include "sweep/replica_codec.hpp"
 
 using namespace jam;
+using namespace jam::sweep;
 
 namespace {
 
@@ -32,13 +34,13 @@ TEST(ReplicaCodec, RoundTripsExactly) {
     p.shear.schedule.gamma_max = 0.003;
     const ReplicaResult r = run_replica(p, sweep_replicas(p)[0], nullptr);
     ASSERT_FALSE(r.points.empty());
-    const std::string bytes = par::encode(r);
-    const ReplicaResult back = par::decode(bytes);
-    EXPECT_EQ(par::encode(back), bytes);
+    const std::string bytes = sweep::encode(r);
+    const ReplicaResult back = sweep::decode(bytes);
+    EXPECT_EQ(sweep::encode(back), bytes);
     EXPECT_EQ(back.phi_j0, r.phi_j0);
     EXPECT_EQ(back.points[0].shear.size(), r.points[0].shear.size());
-    EXPECT_THROW(par::decode(bytes.substr(0, bytes.size() / 2)), InputError);
-    EXPECT_THROW(par::decode("garbage"), InputError);
+    EXPECT_THROW(sweep::decode(bytes.substr(0, bytes.size() / 2)), InputError);
+    EXPECT_THROW(sweep::decode("garbage"), InputError);
 }
 
 // The records travel field by field in shear_record_fields() order, each as its member's type:
@@ -62,9 +64,9 @@ TEST(ReplicaCodec, ShearRecordsTravelThroughTheFieldTable) {
     sp.shear = {k};
     r.points = {sp};
     r.np_shear = {k, k};
-    const std::string bytes = par::encode(r);
+    const std::string bytes = sweep::encode(r);
     EXPECT_NE(bytes.find(expect), std::string::npos);
-    const ReplicaResult back = par::decode(bytes);
+    const ReplicaResult back = sweep::decode(bytes);
     ASSERT_EQ(back.points.size(), 1u);
     ASSERT_EQ(back.points[0].shear.size(), 1u);
     ASSERT_EQ(back.np_shear.size(), 2u);
@@ -74,7 +76,7 @@ TEST(ReplicaCodec, ShearRecordsTravelThroughTheFieldTable) {
 }
 
 // The replica's, the training point's and the state point's fields travel in their tables'
-// order (ensemble_tables.hpp), each as its member's type: the layout of "JAM2" (a sweep's saved
+// order (records.hpp), each as its member's type: the layout of "JAM2" (a sweep's saved
 // progress keeps these bytes).
 TEST(ReplicaCodec, ReplicaAndStatePointTravelThroughTheFieldTables) {
     ReplicaResult r;
@@ -102,8 +104,8 @@ TEST(ReplicaCodec, ReplicaAndStatePointTravelThroughTheFieldTables) {
     put(s.yield_stress), put(s.gamma_s), put(std::uint64_t(0));
     put(std::uint64_t(1)), put(0.01), put(0.8427);
     put(std::uint64_t(0));
-    EXPECT_EQ(par::encode(r), expect);
-    const ReplicaResult back = par::decode(expect);
+    EXPECT_EQ(sweep::encode(r), expect);
+    const ReplicaResult back = sweep::decode(expect);
     EXPECT_EQ(back.seed, r.seed);
     EXPECT_EQ(back.failure, r.failure);
     EXPECT_EQ(back.points[0].n_rattlers, 9);

@@ -15,9 +15,9 @@
 #include "engine/energy_model.hpp"
 #include "engine/fire.hpp"
 #include "engine/observables.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 #include "json_reader.hpp"
-#include "mpi/sweep_progress.hpp"
+#include "sweep/progress_store.hpp"
 #include "tui/language/interpreter.hpp"
 #include "tui/session/session.hpp"
 
@@ -249,35 +249,35 @@ TEST(Session, SweepSavesTrainedStatesThatPrepareReproduces) {
 // anything is written.
 TEST(Session, SweepResumesFromItsProgressAndRefusesOtherParameters) {
     const fs::path d = temp_dir("sweep_resume");
-    const std::string sweep = "sweep seeds=2 n=64 phimax=0.86 dphi=1e-3,1e-2 to=0.01 threads=1 out=";
+    const std::string command = "sweep seeds=2 n=64 phimax=0.86 dphi=1e-3,1e-2 to=0.01 threads=1 out=";
     auto text = [](const fs::path& p) {
         std::ifstream f(p);
         return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     };
     Console c;
-    c.run(sweep + d.string());
+    c.run(command + d.string());
     const std::string replicas = text(d / "replicas.csv"), shear = text(d / "shear.csv");
     ASSERT_FALSE(replicas.empty());
     ASSERT_TRUE(fs::exists(d / "progress" / "phimax-0.86_seed-1.result"));
     // Seed 1 as if cut short after its first state point: its progress rewound to stage 1.
     {
-        SweepParams p;
+        sweep::SweepParams p;
         p.packing.n = 64;
         p.seeds = 2;
         p.phi_maxes = {0.86};
         p.dphis = {1e-3, 1e-2};
         p.do_shear = true;
         p.shear.schedule.gamma_max = 0.01;
-        std::optional<ReplicaProgress> at1;
-        p.save_progress = [&](const ReplicaSpec&, const ReplicaProgress& g) {
+        std::optional<sweep::ReplicaProgress> at1;
+        p.save_progress = [&](const sweep::ReplicaSpec&, const sweep::ReplicaProgress& g) {
             if (g.stage == 1) at1 = g;
         };
-        run_replica(p, sweep_replicas(p)[1], nullptr);
+        run_replica(p, sweep::sweep_replicas(p)[1], nullptr);
         ASSERT_TRUE(at1);
-        SweepParams q = p;
+        sweep::SweepParams q = p;
         q.save_progress = {};
-        par::attach_sweep_progress(q, d / "progress", false, sweep_replicas(q));
-        q.save_progress(sweep_replicas(q)[1], *at1);
+        sweep::attach_sweep_progress(q, d / "progress", false, sweep::sweep_replicas(q));
+        q.save_progress(sweep::sweep_replicas(q)[1], *at1);
     }
     fs::remove(d / "replicas.csv");
     const auto seed0 = d / "progress" / "phimax-0.86_seed-0.result";
@@ -290,7 +290,7 @@ TEST(Session, SweepResumesFromItsProgressAndRefusesOtherParameters) {
     };
     ASSERT_EQ(stage_of(seed1), "1");
     const auto seed0_written = fs::last_write_time(seed0);
-    c.run(sweep + d.string() + " resume=on");
+    c.run(command + d.string() + " resume=on");
     EXPECT_EQ(text(d / "replicas.csv"), replicas);
     EXPECT_EQ(text(d / "shear.csv"), shear);
     EXPECT_EQ(fs::last_write_time(seed0), seed0_written);  // finished: read back, not rerun
@@ -306,7 +306,7 @@ TEST(Session, SweepResumesFromItsProgressAndRefusesOtherParameters) {
     }
     c.run("set minimizer fire");
     try {
-        c.run(sweep + d.string() + " resume=on");
+        c.run(command + d.string() + " resume=on");
         ADD_FAILURE() << "a sweep with another minimiser resumed";
     } catch (const ScriptError& e) {
         EXPECT_NE(std::string(e.what()).find("they differ in minimizer (fire+newton there, fire "

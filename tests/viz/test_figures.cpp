@@ -9,14 +9,18 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
-#include "engine/protocols/ensemble.hpp"
-#include "viz/figures.hpp"
-#include "viz/sweep_tables.hpp"
+#include "sweep/ensemble.hpp"
+#include "figures/figures.hpp"
+#include "sweep/curves.hpp"
+#include "sweep/paper.hpp"
 #include "storage/table_files.hpp"
 #include "viz_fixtures.hpp"
 
 namespace jam::viz {
 namespace {
+
+using namespace jam::figures;
+using namespace jam::sweep;
 
 const std::string kData = JAM_FIGURE_DATA_DIR;  // tests/data/figures
 const std::string kSweep = kData + "/sweep";    // a small sweep with every table
@@ -424,7 +428,7 @@ TEST(Figures, YieldStressAcrossTablesKeepsEachTableAndFitsThemTogether) {
             s.dphi = dphi;
             s.count = 3;
             s.phi = {phi_j0 + dphi, 1e-5, 3};
-            const double x = s.phi.mean - kPhiJS;
+            const double x = s.phi.mean - sweep::paper::kPhiJS;
             const double y = x > 0 ? scale * 0.035 * std::pow(x, 1.01) : 1e-7;
             s.yield_stress = {y, 0.05 * y, 3};
             v.push_back(s);

@@ -1,4 +1,4 @@
-// sweep: the engine's ensemble runner (engine/protocols/ensemble.hpp) on the worker thread.
+// sweep: the engine's ensemble runner (sweep/ensemble.hpp) on the worker thread.
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -6,9 +6,9 @@
 #include <sstream>
 #include <thread>
 
-#include "engine/protocols/ensemble_tables.hpp"
-#include "mpi/distributed_sweep.hpp"
-#include "mpi/sweep_progress.hpp"
+#include "sweep/records.hpp"
+#include "mpi/mpi_sweep.hpp"
+#include "sweep/progress_store.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
 #include "tui/outputs/outputs.hpp"
@@ -17,6 +17,7 @@
 namespace jam::tui {
 
 using namespace keys;
+using namespace jam::sweep;
 
 // Table entries use designated initialisers that leave most members at their in-class
 // defaults on purpose; GCC's -Wextra would flag every entry.
@@ -68,10 +69,10 @@ void run_sweep(CommandContext& ctx, const Command& c) {
     // Checked before anything is written, and before the progress: the trained states' source
     // is part of its signature.
     if (c.has("trained") && !c.str("trained").empty()) {
-        if (!par::sweep_progress_available())
+        if (!sweep::sweep_progress_available())
             throw InputError("sweep: trained= needs the storage library (built without HDF5)");
         try {
-            par::attach_trained_states(p, c.str("trained"), sweep_replicas(p));
+            sweep::attach_trained_states(p, c.str("trained"), sweep_replicas(p));
         } catch (const InputError& e) {
             throw InputError(std::string("sweep: ") + e.what());
         }
@@ -97,10 +98,10 @@ void run_sweep(CommandContext& ctx, const Command& c) {
     const bool resume = c.boolean("resume");
     if (resume && out_dir.empty())
         throw InputError("sweep: resume=on continues the sweep in OUT: give out=DIR as well");
-    if (resume && !par::sweep_progress_available())
+    if (resume && !sweep::sweep_progress_available())
         throw InputError("sweep: resume=on needs the storage library (built without HDF5)");
-    if (!out_dir.empty() && par::sweep_progress_available())
-        par::attach_sweep_progress(p, std::filesystem::path(out_dir) / "progress", resume,
+    if (!out_dir.empty() && sweep::sweep_progress_available())
+        sweep::attach_sweep_progress(p, std::filesystem::path(out_dir) / "progress", resume,
                                    sweep_replicas(p));
     int threads = static_cast<int>(c.integer("threads"));
     if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -159,7 +160,7 @@ void run_sweep(CommandContext& ctx, const Command& c) {
                    "  phimax     dphi       count  phi_J0              P                   G\n");
             std::vector<Report> points;
             for (const Aggregate& a : agg) {
-                // The point's keys and estimates that have a JSON name (ensemble_tables.hpp).
+                // The point's keys and estimates that have a JSON name (records.hpp).
                 Report q;
                 for (const AggregateKeyField& f : aggregate_key_fields())
                     if (f.json) visit_record(a, f, [&](const auto& v) { q.add(f.json, v); });

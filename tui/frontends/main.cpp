@@ -1,7 +1,7 @@
 // jamscope: the console over the jamscope libraries. All behaviour lives in jam::tui.
 #include <iostream>
 
-#include "mpi/distributed_sweep.hpp"
+#include "mpi/mpi_sweep.hpp"
 #include "tui/frontends/app.hpp"
 
 int main(int argc, char** argv) {

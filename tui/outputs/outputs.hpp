@@ -13,7 +13,7 @@
 
 #include "engine/frame.hpp"
 #include "engine/protocols/aqs_shear.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 #include "engine/protocols/training.hpp"
 #include "tui/language/parser.hpp"
 #include "tui/session/history.hpp"
@@ -116,7 +116,7 @@ std::function<void(const Configuration&, const TrainingState&)> training_checkpo
     const TrainingParams& p, const std::string& path, CheckpointStamp stamp,
     const long* frame_counter);
 // `sweep states=on`: each replica's phi_J0 state into DIR (storage/checkpoint.hpp).
-std::function<void(const ReplicaSpec&, const Configuration&, double)> trained_state_writer(
+std::function<void(const sweep::ReplicaSpec&, const Configuration&, double)> trained_state_writer(
     const std::string& dir);
 
 class Renderer;  // the console's renderer (lazy GL context), defined in outputs/media.cpp

@@ -85,7 +85,7 @@ std::function<void(const Configuration&, const TrainingState&)> training_checkpo
     const TrainingParams&, const std::string&, CheckpointStamp, const long*) {
     no_storage("train: checkpoint=");
 }
-std::function<void(const ReplicaSpec&, const Configuration&, double)> trained_state_writer(
+std::function<void(const sweep::ReplicaSpec&, const Configuration&, double)> trained_state_writer(
     const std::string&) {
     no_storage("sweep: states=on");
 }
@@ -455,9 +455,9 @@ std::function<void(const Configuration&, const TrainingState&)> training_checkpo
     };
 }
 
-std::function<void(const ReplicaSpec&, const Configuration&, double)> trained_state_writer(
+std::function<void(const sweep::ReplicaSpec&, const Configuration&, double)> trained_state_writer(
     const std::string& dir) {
-    return [dir](const ReplicaSpec& r, const Configuration& conf, double phi_j0) {
+    return [dir](const sweep::ReplicaSpec& r, const Configuration& conf, double phi_j0) {
         io::write_trained_state(dir, r.phi_max, r.seed_index, r.seed, conf, phi_j0);
     };
 }

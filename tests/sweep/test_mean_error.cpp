@@ -1,11 +1,11 @@
-// The one mean / standard-error helper (engine/mean_error.hpp).
+// The one mean / standard-error helper (sweep/mean_error.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/mean_error.hpp"
+#include "sweep/mean_error.hpp"
 
-namespace jam {
+namespace jam::sweep {
 namespace {
 
 TEST(MeanError, IsTheUnbiasedStandardErrorAndSkipsNonFinite) {
@@ -18,4 +18,4 @@ TEST(MeanError, IsTheUnbiasedStandardErrorAndSkipsNonFinite) {
 }
 
 }  // namespace
-}  // namespace jam
+}  // namespace jam::sweep

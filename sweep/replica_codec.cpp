@@ -1,13 +1,13 @@
-#include "mpi/replica_codec.hpp"
+#include "sweep/replica_codec.hpp"
 
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
 
 #include "engine/errors.hpp"
-#include "engine/protocols/ensemble_tables.hpp"
+#include "sweep/records.hpp"
 
-namespace jam::par {
+namespace jam::sweep {
 
 namespace {
 
@@ -132,7 +132,7 @@ void get_list(Reader& rd, std::vector<R>& list, const std::vector<RecordField<R>
 
 // The replica's fields, its training curve, its state points (each with its shear records),
 // phi_J(gamma) and the constant-pressure records: replica_fields(), training_point_fields(),
-// state_point_fields(), phij_record_fields(), shear_record_fields() (ensemble_tables.hpp).
+// state_point_fields(), phij_record_fields(), shear_record_fields() (records.hpp).
 std::string encode(const ReplicaResult& r) {
     Writer w;
     w.put(kMagic);
@@ -165,4 +165,4 @@ ReplicaResult decode(const std::string& bytes) {
     return r;
 }
 
-}  // namespace jam::par
+}  // namespace jam::sweep

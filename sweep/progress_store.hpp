@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 
-namespace jam::par {
+namespace jam::sweep {
 
 // Whether this build can save progress (it has the storage library).
 bool sweep_progress_available();
@@ -38,4 +38,4 @@ void attach_sweep_progress(SweepParams& p, const std::filesystem::path& dir, boo
 void attach_trained_states(SweepParams& p, const std::filesystem::path& dir,
                            const std::vector<ReplicaSpec>& replicas);
 
-}  // namespace jam::par
+}  // namespace jam::sweep

@@ -1,4 +1,4 @@
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -11,14 +11,14 @@
 #include <type_traits>
 
 #include "engine/errors.hpp"
-#include "engine/mean_error.hpp"
+#include "sweep/mean_error.hpp"
 #include "engine/measure.hpp"
-#include "engine/protocols/ensemble_tables.hpp"
+#include "sweep/records.hpp"
 #include "engine/protocols/linear_response.hpp"
 #include "engine/protocols/stress_strain.hpp"
 #include "engine/rng.hpp"
 
-namespace jam {
+namespace jam::sweep {
 
 std::vector<std::string> SweepParams::problems() const {
     std::vector<std::string> out = packing.problems();
@@ -391,4 +391,4 @@ PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& 
     return f;
 }
 
-}  // namespace jam
+}  // namespace jam::sweep

@@ -1,4 +1,4 @@
-#include "viz/figures.hpp"
+#include "figures/figures.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -7,11 +7,15 @@
 #include <map>
 
 #include "engine/errors.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
+#include "sweep/paper.hpp"
 #include "viz/axes.hpp"
 #include "viz/colormap.hpp"
 
-namespace jam::viz {
+namespace jam::figures {
+
+using namespace jam::viz;
+using namespace jam::sweep;
 
 namespace {
 
@@ -46,6 +50,15 @@ std::string sci(double v) {
     }
     return sign + mant + "10" + exp;
 }
+
+// A number as %g prints it: the paper's numbers as text ("0.8426").
+std::string g_text(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+const std::string kPhiJSLabel = "φ_JS = " + g_text(paper::kPhiJS);
 
 std::string phi_max_name(double phi_max) { return "φ_MAX = " + sci(phi_max); }
 std::string dphi_name(double dphi) { return "δφ = " + sci(dphi); }
@@ -125,10 +138,11 @@ void fit_axes_to_named(Plot& p, double decades) {
 
 // A dashed power-law line (black unless `ink` says) over the fitted x range, named by its
 // formula; nothing when fewer than `min_points` points are fitted.
+// `fit`: the fit of (x, y) when the caller has it (the pipeline's), else computed here.
 void add_fit(Plot& p, const std::vector<double>& x, const std::vector<double>& y,
              const std::string& y_name, const std::string& x_name, const std::string& note = "",
-             Rgba ink = kFitInk, int min_points = 2) {
-    const PowerFit f = fit_power_law(x, y);
+             Rgba ink = kFitInk, int min_points = 2, const PowerFit* fit = nullptr) {
+    const PowerFit f = fit ? *fit : fit_power_law(x, y);
     if (f.points < min_points || !(f.prefactor > 0)) return;
     double lo = DBL_MAX, hi = 0;
     for (std::size_t k = 0; k < x.size(); ++k)
@@ -251,7 +265,7 @@ Plot phi_j_gamma_of(const std::vector<Labelled<PhiJCurve>>& curves) {
         s.y = means(c->phi_j);
         p.series.push_back(std::move(s));
     }
-    p.series.push_back(hline(kPhiJS, p.x.min, p.x.max, "φ_JS = 0.8426", kFitInk));
+    p.series.push_back(hline(paper::kPhiJS, p.x.min, p.x.max, kPhiJSLabel, kFitInk));
     return p;
 }
 
@@ -278,7 +292,7 @@ Plot np_phi_gamma_of(const std::vector<Labelled<ShearCurve>>& curves) {
         mains.push_back(std::move(s));
     }
     for (Series& s : mains) p.series.push_back(std::move(s));
-    p.series.push_back(hline(kPhiJS, g0, g1, "φ_JS = 0.8426", kFitInk));
+    p.series.push_back(hline(paper::kPhiJS, g0, g1, kPhiJSLabel, kFitInk));
     return p;
 }
 
@@ -361,10 +375,10 @@ Plot phi_j0_plot(const std::vector<StateStats>& stats) {
 }
 
 Plot phi_j0_depths_plot(const std::vector<LabelledStats>& tables) {
-    constexpr double kStart = 0.8395;  // the paper's training starts at phi = 0.8395
+    constexpr double kStart = paper::kStartPhi;  // the paper's training starts there
     Plot p;
     p.title = "Fig. 1b  jamming density vs training depth";
-    p.x = {"φ_MAX − 0.8395 (training depth above the start density)", true};
+    p.x = {"φ_MAX − " + g_text(kStart) + " (training depth above the start density)", true};
     p.y = {"φ_J0 (mean ± s.e.)"};
     p.legend = LegendPos::BottomRight;
     double x_hi = 0;
@@ -375,9 +389,12 @@ Plot phi_j0_depths_plot(const std::vector<LabelledStats>& tables) {
                                                 color_of(static_cast<int>(k))));
     }
     // Paper, Sec. 3.1: phi_J0 rises up to phi_MAX ~ 1.2, then slightly decreases towards ~0.846.
-    if (x_hi > 1.2 - kStart)
-        p.series.push_back(
-            hline(0.846, 1.2 - kStart, x_hi, "paper: tends to ~0.846 beyond φ_MAX = 1.2", kFitInk));
+    const double from = paper::kPhiJ0LimitFrom - kStart;
+    if (x_hi > from)
+        p.series.push_back(hline(paper::kPhiJ0Limit, from, x_hi,
+                                 "paper: tends to ~" + g_text(paper::kPhiJ0Limit) +
+                                     " beyond φ_MAX = " + g_text(paper::kPhiJ0LimitFrom),
+                                 kFitInk));
     fit_axes_to_named(p, 10);
     return p;
 }
@@ -561,25 +578,30 @@ Plot yield_stress_plot(const std::vector<StateStats>& stats, bool vs_phi_js) {
 
 Plot yield_stress_plot(const std::vector<LabelledStats>& tables, bool vs_phi_js) {
     Plot p;
-    p.title = vs_phi_js ? "Fig. 7b  yield stress vs φ − φ_JS (φ_JS = 0.8426)"
+    p.title = vs_phi_js ? "Fig. 7b  yield stress vs φ − φ_JS (" + kPhiJSLabel + ")"
                         : "Fig. 7a  yield stress vs φ − φ_J0";
     p.x = {vs_phi_js ? "φ − φ_JS" : kDphiJ0, true};
     p.y = {"σ^Y (ε/σ_S²)", true};
     p.legend = LegendPos::TopLeft;
     auto get = [](const StateStats& s) { return s.yield_stress; };
-    std::vector<double> fx, fy;
     int color = 0;
+    std::vector<const std::vector<StateStats>*> all;
     for (const LabelledStats& t : tables) {
+        all.push_back(&t.stats);
         if (vs_phi_js)
             color = add_state_series(
-                p, t.stats, get, [](const StateStats& s) { return s.phi.mean - kPhiJS; }, &fx, &fy,
-                color, t.label);
+                p, t.stats, get, [](const StateStats& s) { return s.phi.mean - paper::kPhiJS; },
+                nullptr, nullptr, color, t.label);
         else
             color = add_state_series(
                 p, t.stats, get, [](const StateStats& s) { return s.dphi; }, nullptr, nullptr,
                 color, t.label);
     }
-    if (vs_phi_js) add_fit(p, fx, fy, "σ^Y", "φ − φ_JS");
+    // The points above phi_JS and the yield-stress floor, fitted as repro_report fits them.
+    if (vs_phi_js) {
+        const YieldStressFit f = yield_stress_fit(all);
+        add_fit(p, f.x, f.y, "σ^Y", "φ − φ_JS", "", kFitInk, 2, &f.fit);
+    }
     fit_axes_to_named(p, 10);
     return p;
 }
@@ -675,10 +697,12 @@ Plot finite_size_g_plot(const std::vector<SizedStats>& sizes) {
     }
     // The paper's law G = 0.2811 dphi^0.487 at the smallest N: G N = 0.2811 N^(1 - 2 b) x^b.
     if (!sizes.empty() && x_hi > 0) {
-        const double n = sizes.front().n, b = 0.487, a = 0.2811 * std::pow(n, 1.0 - 2.0 * b);
-        Series law =
-            line("paper: G = 0.2811 δφ^0.487 (N = " + std::to_string(sizes.front().n) + ")",
-                 Rgba{0, 0, 0, 160});
+        const paper::Law g = paper::kShearModulus;
+        const double n = sizes.front().n, b = g.exponent,
+                     a = g.prefactor * std::pow(n, 1.0 - 2.0 * b);
+        Series law = line("paper: G = " + g_text(g.prefactor) + " δφ^" + g_text(b) + " (N = " +
+                              std::to_string(sizes.front().n) + ")",
+                          Rgba{0, 0, 0, 160});
         for (int q = 0; q <= 40; ++q) {
             const double x = x_lo * std::pow(x_hi / x_lo, q / 40.0);
             law.x.push_back(x);
@@ -874,4 +898,4 @@ std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables
     return out;
 }
 
-}  // namespace jam::viz
+}  // namespace jam::figures

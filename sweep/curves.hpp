@@ -1,4 +1,4 @@
-// The CSV tables an ensemble sweep writes (engine/protocols/ensemble.cpp, write_*_csv), read by
+// The CSV tables an ensemble sweep writes (sweep/ensemble.cpp, write_*_csv), read by
 // column name, and the reductions the paper's figures need: seed averages with standard errors
 // per (phi_MAX, dphi) state point, and seed-averaged shear curves at equal step index (every
 // replica of a sweep runs the same strain schedule).
@@ -14,22 +14,21 @@
 #include <vector>
 
 #include "engine/csv_table.hpp"
-#include "engine/mean_error.hpp"
-#include "engine/protocols/ensemble_tables.hpp"
-#include "engine/protocols/sweep_fits.hpp"
+#include "storage/table_files.hpp"
+#include "sweep/fits.hpp"
+#include "sweep/mean_error.hpp"
+#include "sweep/records.hpp"
 
-namespace jam::viz {
+namespace jam::sweep {
 
 // The CSV tables are parsed by the engine's one CSV parser (engine/csv_table.hpp).
 using Table = CsvTable;
 
-// The tables of one sweep directory (engine/protocols/sweep_fits.hpp); storage reads them
-// from disk (io::load_sweep_tables, storage/table_files.hpp).
-using jam::SweepTables;
+// The tables of one sweep directory, as storage reads them (storage/table_files.hpp).
+using io::SweepTables;
 
 // Sorted distinct values of a column (values within a relative 1e-9 count as equal).
 std::vector<double> distinct_values(const Table& t, const std::string& column);
-using jam::same_value;  // engine/protocols/sweep_fits.hpp
 
 // One state point (phi_MAX, dphi) averaged over seeds: the sweep's Aggregate (its mean and
 // error over seeds of each quantity; err NaN for one seed, drawn without an error bar).
@@ -70,6 +69,4 @@ struct PhiJCurve {
 };
 std::vector<PhiJCurve> phi_j_curves(const Table& phij);
 
-using jam::interpolate;  // engine/protocols/sweep_fits.hpp
-
-}  // namespace jam::viz
+}  // namespace jam::sweep

@@ -1,7 +1,7 @@
 // The records of an ensemble sweep, each declared once as a table of fields: its name (the CSV
 // column, the JSON key unless it says otherwise), its member (whose type is its wire type), its
 // CSV format. The tables drive the sweep's CSV writers and readers here, the replica codec
-// (mpi/replica_codec.cpp: the wire order is the table order) and the console's JSON report
+// (sweep/replica_codec.cpp: the wire order is the table order) and the console's JSON report
 // (tui/commands/sweep.cpp):
 //   replica_fields()        ReplicaResult: replicas.csv's leading and trailing columns, timing.csv
 //   state_point_fields()    StatePoint: a row of replicas.csv per state point
@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "engine/csv_table.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 
-namespace jam {
+namespace jam::sweep {
 
 // One field of a record type R.
 template <class R>
@@ -100,4 +100,4 @@ std::vector<ReplicaResult> read_replica_table(const CsvTable& replicas);
 // estimates the file lacks are NaN. InputError naming the file and the absent required columns.
 std::vector<Aggregate> read_aggregate_table(const CsvTable& aggregate);
 
-}  // namespace jam
+}  // namespace jam::sweep

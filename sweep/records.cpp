@@ -1,4 +1,4 @@
-#include "engine/protocols/ensemble_tables.hpp"
+#include "sweep/records.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 
 #include "engine/errors.hpp"
 
-namespace jam {
+namespace jam::sweep {
 
 namespace {
 
@@ -103,7 +103,7 @@ template <class R>
 const RecordField<R>& field_named(const std::vector<RecordField<R>>& table, std::string_view name) {
     for (const RecordField<R>& f : table)
         if (name == f.name) return f;
-    JAM_ASSERT(false, "ensemble_tables: no field of that name in its table");
+    JAM_ASSERT(false, "sweep records: no field of that name in its table");
     return table.front();
 }
 
@@ -362,4 +362,4 @@ std::vector<Aggregate> read_aggregate_table(const CsvTable& t) {
     return out;
 }
 
-}  // namespace jam
+}  // namespace jam::sweep

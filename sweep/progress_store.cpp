@@ -1,4 +1,4 @@
-#include "mpi/sweep_progress.hpp"
+#include "sweep/progress_store.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -14,12 +14,12 @@
 
 #include "engine/errors.hpp"
 #include "engine/newton.hpp"
-#include "mpi/replica_codec.hpp"
-#if JAM_PAR_HAVE_IO
+#include "sweep/replica_codec.hpp"
+#if JAM_SWEEP_HAVE_IO
 #include "storage/checkpoint.hpp"
 #endif
 
-namespace jam::par {
+namespace jam::sweep {
 
 namespace {
 
@@ -96,7 +96,7 @@ std::mutex& hdf5_mutex() {  // HDF5 may be built without thread safety
 }  // namespace
 
 bool sweep_progress_available() {
-#if JAM_PAR_HAVE_IO
+#if JAM_SWEEP_HAVE_IO
     return true;
 #else
     return false;
@@ -121,7 +121,7 @@ std::string sweep_signature(const SweepParams& p) {
 
 void attach_sweep_progress(SweepParams& p, const std::filesystem::path& dir, bool resume,
                            const std::vector<ReplicaSpec>& replicas) {
-#if JAM_PAR_HAVE_IO
+#if JAM_SWEEP_HAVE_IO
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw InputError("cannot create '" + dir.string() + "': " + ec.message());
@@ -179,7 +179,7 @@ void attach_sweep_progress(SweepParams& p, const std::filesystem::path& dir, boo
 
 void attach_trained_states(SweepParams& p, const std::filesystem::path& dir,
                            const std::vector<ReplicaSpec>& replicas) {
-#if JAM_PAR_HAVE_IO
+#if JAM_SWEEP_HAVE_IO
     std::error_code ec;
     const std::filesystem::path abs = std::filesystem::absolute(dir, ec);
     if (ec || !std::filesystem::is_directory(abs))
@@ -228,4 +228,4 @@ void attach_trained_states(SweepParams& p, const std::filesystem::path& dir,
 #endif
 }
 
-}  // namespace jam::par
+}  // namespace jam::sweep

@@ -1,5 +1,5 @@
 // The reductions of sweep tables that the Fig. 8 figure and the reproduction report share
-// (engine/protocols/sweep_fits.hpp), on tables whose answers are known in closed form.
+// (sweep/fits.hpp), on tables whose answers are known in closed form.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,10 +8,11 @@
 #include <utility>
 
 #include "engine/errors.hpp"
-#include "engine/protocols/sweep_fits.hpp"
+#include "sweep/fits.hpp"
 #include "support/sweep_rows.hpp"
 
 using namespace jam;
+using namespace jam::sweep;
 
 namespace {
 

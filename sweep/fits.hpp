@@ -1,5 +1,5 @@
 // Reductions of a sweep's shear and phi_J(gamma) tables (shear.csv, phij.csv; ensemble.hpp
-// writes them) that the figures (viz/figures.cpp) and the reproduction report
+// writes them) that the figures (figures/figures.cpp) and the reproduction report
 // (bench/repro_report.cpp) share, so a figure and the number quoted beside it come from one
 // computation:
 //   - Fig. 8: P or sigma_xy at strain gamma against phi - phi_J(gamma);
@@ -14,19 +14,13 @@
 #include <vector>
 
 #include "engine/csv_table.hpp"
-#include "engine/mean_error.hpp"
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/mean_error.hpp"
+#include "sweep/ensemble.hpp"
+#include "sweep/paper.hpp"
 #include "engine/protocols/stress_strain.hpp"
 
-namespace jam {
+namespace jam::sweep {
 
-// The tables of one sweep directory (storage reads them: io::load_sweep_tables in
-// storage/table_files.hpp); a table the directory lacks stays empty. While a sweep runs (or
-// after it was cut short) its partial tables stand in for the final ones.
-struct SweepTables {
-    std::string dir;
-    std::optional<CsvTable> replicas, aggregate, training, shear, phij, np_shear;
-};
 
 // Equal within a relative 1e-9 (table values such as phi_MAX and dphi, written and read back).
 bool same_value(double a, double b);
@@ -127,4 +121,16 @@ struct NpDensity {
 NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from = 0.2,
                      const CsvTable* phij = nullptr);
 
-}  // namespace jam
+// Fig. 7b: the yield stress against phi - phi_JS, pooled over every phi_MAX (and every table
+// given, in their order): the state points whose mean phi is above phi_JS and whose mean yield
+// stress is above kYieldFloor (below it the state flows), and the power-law fit of them. The
+// figure draws this fit and repro_report prints it.
+inline constexpr double kYieldFloor = 1e-8;
+struct YieldStressFit {
+    std::vector<double> x, y;  // phi - phi_JS and sigma^Y of the points fitted
+    PowerFit fit;
+};
+YieldStressFit yield_stress_fit(const std::vector<const std::vector<Aggregate>*>& tables,
+                                double phi_js = paper::kPhiJS);
+
+}  // namespace jam::sweep

@@ -1,4 +1,4 @@
-#include "viz/sweep_tables.hpp"
+#include "sweep/curves.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
-#include "engine/mean_error.hpp"
+#include "sweep/mean_error.hpp"
 
-namespace jam::viz {
+namespace jam::sweep {
 
 std::vector<double> distinct_values(const Table& t, const std::string& column) {
     std::vector<double> v;
@@ -159,4 +159,4 @@ std::vector<PhiJCurve> phi_j_curves(const Table& t) {
     return out;
 }
 
-}  // namespace jam::viz
+}  // namespace jam::sweep

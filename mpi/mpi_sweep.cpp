@@ -1,4 +1,4 @@
-#include "mpi/distributed_sweep.hpp"
+#include "mpi/mpi_sweep.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,14 +7,16 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
-#include "engine/protocols/ensemble_tables.hpp"
-#include "mpi/replica_codec.hpp"
+#include "sweep/records.hpp"
+#include "sweep/replica_codec.hpp"
 
 #ifdef JAM_HAVE_MPI
 #include <mpi.h>
 #endif
 
 namespace jam::par {
+
+using namespace jam::sweep;
 
 bool launched_by_mpirun() {
     return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") ||

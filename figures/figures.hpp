@@ -1,5 +1,6 @@
 // The figure types of Kawasaki & Miyazaki, "Shear jamming and shear melting in mechanically
-// trained frictionless particles", built as Plots from a sweep's CSV tables (sweep_tables.hpp).
+// trained frictionless particles", built as Plots (viz/plot.hpp) from a sweep's CSV tables
+// through the sweep pipeline's reductions and fits (sweep/curves.hpp, sweep/fits.hpp).
 // Each builder returns one panel; render it with render_plot(plot, renderer). Error bars are
 // +- one standard error over seeds, drawn as unnamed vertical segments in the series' colour.
 //   SweepTables t = io::load_sweep_tables(dir);  // storage/table_files.hpp
@@ -10,13 +11,20 @@
 #include <string>
 #include <vector>
 
+#include "sweep/curves.hpp"
 #include "viz/plot.hpp"
-#include "viz/sweep_tables.hpp"
 
-namespace jam::viz {
+namespace jam::figures {
 
-// The jamming density of sheared configurations (paper Sec. 3.3, Figs. 5a and 7b).
-constexpr double kPhiJS = 0.8426;
+// The figures draw with the renderer library's plots (viz/plot.hpp) what the sweep pipeline
+// reduces (sweep/curves.hpp, sweep/fits.hpp).
+using io::SweepTables;
+using sweep::JammingBoundary;
+using sweep::PhiJCurve;
+using sweep::ShearCurve;
+using sweep::StateStats;
+using sweep::Table;
+using viz::Plot;
 
 // Fig. 1a: U vs phi along the compression-decompression training, one replica per phi_MAX (the
 // longest curve: a failed training stops early), log U (zero energies are off the log axis).
@@ -117,4 +125,4 @@ std::vector<Figure> build_figures(const SweepTables& tables);
 // table has a yield stress); a figure without data carries the reason in `skipped`.
 std::vector<Figure> build_depth_figures(const std::vector<LabelledStats>& tables);
 
-}  // namespace jam::viz
+}  // namespace jam::figures

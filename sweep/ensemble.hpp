@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "engine/mean_error.hpp"
+#include "sweep/mean_error.hpp"
 #include "engine/model_params.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/phi_j_gamma.hpp"
 #include "engine/protocols/training.hpp"
 
-namespace jam {
+namespace jam::sweep {
 
 struct ReplicaSpec;
 struct ReplicaProgress;
@@ -51,7 +51,7 @@ struct SweepParams {
     // Replicas that start from a phi_J0 state trained earlier (e.g. another sweep's saved
     // states) instead of training: it returns the replica's state and phi_J0 (nullopt: the
     // replica fails, saying so). No training curve is recorded then. `trained_from` names the
-    // source for the resume signature (par::attach_trained_states sets both).
+    // source for the resume signature (attach_trained_states, progress_store.hpp, sets both).
     struct TrainedState {
         Configuration at_phi_j0;
         double phi_j0 = NAN;
@@ -72,7 +72,7 @@ struct SweepParams {
 
 // One state point of a replica (phi_J0 + dphi): its members are declared once more, with their
 // CSV columns, wire types and the observables they come from, in state_point_fields()
-// (ensemble_tables.hpp), which every table, reader, codec and report goes through.
+// (records.hpp), which every table, reader, codec and report goes through.
 struct StatePoint {
     double dphi = 0, phi = 0;
     double energy = 0, pressure = 0, sigma_xy = 0, z = 0;
@@ -89,7 +89,7 @@ struct PhiJRecord {
     bool operator==(const PhiJRecord&) const = default;
 };
 
-// One replica's results; its scalar members are listed in replica_fields() (ensemble_tables.hpp).
+// One replica's results; its scalar members are listed in replica_fields() (records.hpp).
 struct ReplicaResult {
     int replica = 0;  // global index: phi_max index * seeds + (seed index - first_seed)
     int seed_index = 0;
@@ -148,7 +148,7 @@ std::vector<ReplicaResult> run_sweep(const SweepParams& p, int threads, const Ru
                                      std::vector<ReplicaSpec> which = {});
 
 // Means and standard errors over seeds, per (phi_max, dphi): the samples of each estimate and
-// its column in aggregate.csv are declared in aggregate_fields() (ensemble_tables.hpp).
+// its column in aggregate.csv are declared in aggregate_fields() (records.hpp).
 struct Aggregate {
     double phi_max = 0, dphi = 0;
     int count = 0;  // replicas with a state at this point (and a phi_J0)
@@ -164,6 +164,6 @@ struct PowerFit {
 };
 PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y);
 
-// The CSV tables of a sweep, their readers and the wire codec: ensemble_tables.hpp.
+// The CSV tables of a sweep, their readers and the wire codec: records.hpp.
 
-}  // namespace jam
+}  // namespace jam::sweep

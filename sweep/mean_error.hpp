@@ -1,7 +1,7 @@
 // The mean of repeated measurements (seeds, replicas) and the standard error of that mean, the
 // one reduction behind every "mean +- error" jamscope reports: the sweep's aggregate.csv and
-// console report (engine/protocols/ensemble_records.hpp), the figures' error bars
-// (viz/sweep_tables.hpp) and the reproduction report (bench/repro_report.cpp). Non-finite
+// console report (sweep/records.hpp), the figures' error bars
+// (sweep/curves.hpp) and the reproduction report (bench/repro_report.cpp). Non-finite
 // samples (a failed replica's NaN) are skipped.
 //
 //   err = sqrt(s^2 / n), s^2 = n / (n - 1) (<x^2> - <x>^2): the unbiased sample variance;
@@ -14,7 +14,7 @@
 #include <cmath>
 #include <vector>
 
-namespace jam {
+namespace jam::sweep {
 
 // A mean, its standard error and the number of samples behind them. err is NaN when it has no
 // estimate (fewer than two samples); mean is NaN without samples.
@@ -57,4 +57,4 @@ inline Estimate estimate(const std::vector<double>& samples) {
     return mean_error(samples).estimate();
 }
 
-}  // namespace jam
+}  // namespace jam::sweep

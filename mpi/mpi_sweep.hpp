@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 
 namespace jam::par {
 
@@ -35,20 +35,20 @@ class MpiSession {
 };
 
 struct SweepOutput {
-    std::vector<ReplicaResult> results;  // all replicas on rank 0 (in replica order), own elsewhere
+    std::vector<sweep::ReplicaResult> results;  // all replicas on rank 0 (in replica order), own elsewhere
     int rank = 0, ranks = 1;
     bool root() const { return rank == 0; }
 };
 
 // Runs the sweep (see the file comment); an empty outdir writes no files. `on_done` sees each
 // replica this rank finishes.
-SweepOutput run_sweep_distributed(const SweepParams& p, int threads, const RunControl* control,
+SweepOutput run_sweep_distributed(const sweep::SweepParams& p, int threads, const RunControl* control,
                                   const std::filesystem::path& outdir,
-                                  const std::function<void(const ReplicaResult&)>& on_done = {});
+                                  const std::function<void(const sweep::ReplicaResult&)>& on_done = {});
 
 // The merged tables: replicas.csv, aggregate.csv, training.csv, timing.csv, and shear.csv /
 // phij.csv when the sweep did those. Each is written to a temporary name and renamed into place.
-void write_sweep_tables(const std::filesystem::path& outdir, const SweepParams& p,
-                        const std::vector<ReplicaResult>& results);
+void write_sweep_tables(const std::filesystem::path& outdir, const sweep::SweepParams& p,
+                        const std::vector<sweep::ReplicaResult>& results);
 
 }  // namespace jam::par

@@ -1,13 +1,13 @@
-#include "engine/protocols/sweep_fits.hpp"
+#include "sweep/fits.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
 
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 
-namespace jam {
+namespace jam::sweep {
 
 namespace {
 
@@ -272,4 +272,17 @@ NpDensity np_density(const CsvTable& np_shear, double phi_max, double late_from,
     return d;
 }
 
-}  // namespace jam
+YieldStressFit yield_stress_fit(const std::vector<const std::vector<Aggregate>*>& tables,
+                                double phi_js) {
+    YieldStressFit out;
+    for (const std::vector<Aggregate>* t : tables)
+        for (const Aggregate& a : *t)
+            if (a.phi.mean > phi_js && a.yield_stress.mean > kYieldFloor) {
+                out.x.push_back(a.phi.mean - phi_js);
+                out.y.push_back(a.yield_stress.mean);
+            }
+    out.fit = fit_power_law(out.x, out.y);
+    return out;
+}
+
+}  // namespace jam::sweep

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
 
-namespace jam::par {
+namespace jam::sweep {
 
 std::string encode(const ReplicaResult& r);
 // Throws InputError on a malformed buffer.
 ReplicaResult decode(const std::string& bytes);
 
-}  // namespace jam::par
+}  // namespace jam::sweep
