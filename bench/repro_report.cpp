@@ -45,7 +45,8 @@ void report_shear(const std::vector<std::map<std::string, std::string>>& rows,
     std::map<double, std::map<double, std::vector<const std::map<std::string, std::string>*>>> pts;
     bool sheared = false;
     for (const auto& r : rows) {
-        if (!(num(r, "phi_j0") > 0)) continue;
+        // A failed replica's row without a state point (no dphi) has nothing to report here.
+        if (!(num(r, "phi_j0") > 0) || !std::isfinite(num(r, "dphi"))) continue;
         pts[num(r, "phi_max")][num(r, "dphi")].push_back(&r);
         if (num(r, "yield_stress") != 0) sheared = true;
     }
@@ -459,7 +460,8 @@ int main(int argc, char** argv) {
     std::map<double, std::map<double, std::vector<const std::map<std::string, std::string>*>>> pts;
     for (const auto& r : rows) {
         const double pm = num(r, "phi_max"), p0 = num(r, "phi_j0");
-        if (!(p0 > 0)) continue;
+        // Rows without a state point: replicas that failed before their first (no dphi).
+        if (!(p0 > 0) || !std::isfinite(num(r, "dphi"))) continue;
         pj[pm][static_cast<int>(num(r, "seed_index"))] = p0;
         pts[pm][num(r, "dphi")].push_back(&r);
     }

@@ -216,7 +216,7 @@ void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& resul
     header_of(os, state_point_fields(), SF::kCsv, first);
     header_of(os, replica_fields(), RF::kCsvLast, first);
     os << '\n' << std::setprecision(17);
-    for (const ReplicaResult& r : results)
+    for (const ReplicaResult& r : results) {
         for (const StatePoint& s : r.points) {
             first = true;
             row_of(os, r, replica_fields(), RF::kCsv, first);
@@ -224,6 +224,17 @@ void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& resul
             row_of(os, r, replica_fields(), RF::kCsvLast, first);
             os << '\n';
         }
+        // A replica that failed before its first state point still has its row: its fields and
+        // its failure, the state point's cells empty (read back as a replica without points).
+        if (r.points.empty() && !r.failure.empty()) {
+            first = true;
+            row_of(os, r, replica_fields(), RF::kCsv, first);
+            for (const StatePointField& f : state_point_fields())
+                if (f.has(SF::kCsv)) os << ',';
+            row_of(os, r, replica_fields(), RF::kCsvLast, first);
+            os << '\n';
+        }
+    }
 }
 
 void write_aggregate_csv(std::ostream& os, const std::vector<Aggregate>& agg) {
@@ -333,7 +344,8 @@ std::vector<ReplicaResult> read_replica_table(const CsvTable& t) {
                           same_bits(out.back().phi_max, r.phi_max) &&
                           same_bits(out.back().phi_j0, r.phi_j0);
         if (!same) out.push_back(std::move(r));
-        out.back().points.push_back(std::move(s));
+        // A failed replica's row without a state point (no dphi) adds none.
+        if (std::isfinite(s.dphi)) out.back().points.push_back(std::move(s));
     }
     return out;
 }

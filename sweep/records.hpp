@@ -80,7 +80,8 @@ struct AggregateField {
 };
 const std::vector<AggregateField>& aggregate_fields();
 
-// CSV tables (header line first) to any stream: one row per state point of each replica, and
+// CSV tables (header line first) to any stream: one row per state point of each replica (and
+// one with empty state-point cells for a replica that failed before its first state point),
 // one row per aggregate; the shear records of every state point; phi_J(gamma); the training
 // curves; the constant-pressure records; the wall time of each replica.
 void write_replica_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
@@ -92,7 +93,8 @@ void write_np_shear_csv(std::ostream& os, const std::vector<ReplicaResult>& resu
 void write_timing_csv(std::ostream& os, const std::vector<ReplicaResult>& results);
 
 // replicas.csv (or partial.csv) read back: the rows of each replica (consecutive rows with the
-// same replica index and phi_MAX) as one result with its state points. Columns the table lacks
+// same replica index and phi_MAX) as one result with its state points (a replica that failed
+// before its first state point has a row without dphi and comes back without points). Columns the table lacks
 // keep their defaults, except the kRequired ones: InputError naming the file and every absent
 // column. No shear records, training curve or phi_J(gamma) (those are other tables).
 std::vector<ReplicaResult> read_replica_table(const CsvTable& replicas);

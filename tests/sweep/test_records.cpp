@@ -92,6 +92,34 @@ TEST(EnsembleTables, ReplicaCsvKeepsItsColumnsAndReadsBackToTheSameBytes) {
     EXPECT_EQ(again.str(), text);
 }
 
+TEST(EnsembleTables, AFailedReplicaKeepsItsRowWithItsFailure) {
+    std::vector<ReplicaResult> rs = sample_results();
+    ReplicaResult failed;
+    failed.replica = 9, failed.seed_index = 7, failed.seed = 12345, failed.phi_max = 0.8397;
+    failed.phi_j0 = NAN;
+    failed.failure = "training: not jammed at phi_max";
+    rs.insert(rs.begin() + 1, failed);
+    std::ostringstream os;
+    write_replica_csv(os, rs);
+    const std::string text = os.str();
+    EXPECT_NE(text.find("\n9,7,12345,0.8397,nan,,,,,,,,,,,,,\"training: not jammed at phi_max\"\n"),
+              std::string::npos)
+        << text;
+    const std::vector<ReplicaResult> back = read_replica_table(parse(text, "replicas.csv"));
+    ASSERT_EQ(back.size(), 3u);
+    EXPECT_EQ(back[1].replica, 9);
+    EXPECT_TRUE(back[1].points.empty());
+    EXPECT_EQ(back[1].failure, failed.failure);
+    std::ostringstream again;
+    write_replica_csv(again, back);
+    EXPECT_EQ(again.str(), text);
+    // It averages into nothing: the aggregate is that of the other replicas.
+    std::ostringstream a, b;
+    write_aggregate_csv(a, aggregate(back));
+    write_aggregate_csv(b, aggregate(sample_results()));
+    EXPECT_EQ(a.str(), b.str());
+}
+
 TEST(EnsembleTables, AggregateCsvKeepsItsColumnsAndReadsBack) {
     const auto agg = aggregate(sample_results());
     ASSERT_EQ(agg.size(), 3u);  // (0.8415, 1e-3), (1.2, 1e-3), (1.2, 1e-2)

@@ -214,6 +214,31 @@ TEST(Session, SavedPhiJ0StateIsReusedByPrepareInANewSession) {
     EXPECT_THROW(c.run("prepare dphi=1e-3"), ScriptError);
 }
 
+// Replicas that do not jam at phi_MAX = 0.8397 (N = 256 mostly jams higher) fail: the console
+// says so before its table, replicas.csv keeps a row with each failure, and the one replica
+// that jammed is reported without an error estimate instead of "+-nan".
+TEST(Session, SweepReportsFailedReplicasBeforeItsTableAndKeepsTheirRows) {
+    const fs::path d = temp_dir("sweep_failures");
+    Console c;
+    const std::string out =
+        c.run("sweep seeds=3 n=256 phimax=0.8397 dphi=1e-3 threads=2 out=" + d.string());
+    const std::size_t failure = out.find("sweep: replica 0: training: not jammed at phi_max");
+    const std::size_t table = out.find("  phimax     dphi");
+    ASSERT_NE(failure, std::string::npos) << out;
+    ASSERT_NE(table, std::string::npos) << out;
+    EXPECT_LT(failure, table) << out;
+    EXPECT_EQ(out.find("nan"), std::string::npos) << out;
+    EXPECT_NE(out.find("(n=1)"), std::string::npos) << out;
+    std::ifstream f(d / "replicas.csv");
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(f, line);) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 4u);  // the header and one row per replica, in replica order
+    EXPECT_EQ(rows[1].rfind("0,0,", 0), 0u) << rows[1];
+    EXPECT_NE(rows[1].find(",\"training: not jammed at phi_max"), std::string::npos) << rows[1];
+    EXPECT_NE(rows[3].find(",\"training: not jammed at phi_max"), std::string::npos) << rows[3];
+    EXPECT_NE(rows[2].find(",\"\""), std::string::npos) << rows[2];  // the one that jammed
+}
+
 TEST(Session, SweepSavesTrainedStatesThatPrepareReproduces) {
     const fs::path d = temp_dir("sweep_states");
     Console c;

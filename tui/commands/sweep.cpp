@@ -1,4 +1,5 @@
 // sweep: the engine's ensemble runner (sweep/ensemble.hpp) on the worker thread.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -169,20 +170,29 @@ void run_sweep(CommandContext& ctx, const Command& c) {
                         q.add(f.json, (a.*f.member).mean)
                             .add(std::string(f.json) + "_err", (a.*f.member).err);
                 points.push_back(std::move(q));
-                char buf[200];
-                std::snprintf(buf, sizeof buf,
-                              "  %-10.5g %-10.3g %-6d %.6f+-%.1e  %.4e+-%.1e  %.4e+-%.1e\n",
-                              a.phi_max, a.dphi, a.count, a.phi_j0.mean, a.phi_j0.err,
-                              a.pressure.mean, a.pressure.err, a.g_hessian.mean,
-                              a.g_hessian.err);
+                // mean+-error; with one replica there is no error: "(n=1)" says so.
+                auto cell = [](const Estimate& e, const char* mean_format) {
+                    char m[64], out[96];
+                    std::snprintf(m, sizeof m, mean_format, e.mean);
+                    if (e.count > 1 && std::isfinite(e.err))
+                        std::snprintf(out, sizeof out, "%s+-%.1e", m, e.err);
+                    else
+                        std::snprintf(out, sizeof out, "%s (n=%d)", m, e.count);
+                    return std::string(out);
+                };
+                char buf[240];
+                std::snprintf(buf, sizeof buf, "  %-10.5g %-10.3g %-6d %-17s  %-19s  %s\n",
+                              a.phi_max, a.dphi, a.count, cell(a.phi_j0, "%.6f").c_str(),
+                              cell(a.pressure, "%.4e").c_str(), cell(a.g_hessian, "%.4e").c_str());
                 t.text(buf);
             }
             t.add("points", points);
             if (!out_dir.empty()) t.note("out", out_dir).text("  tables in {out}/\n");
-            put_report(job.report, t, c.flag("json"));
+            // The replicas that failed first: the table below is over the others.
             for (const auto& r : results)
                 if (!r.failure.empty())
                     job.report << "sweep: replica " << r.replica << ": " << r.failure << "\n";
+            put_report(job.report, t, c.flag("json"));
         },
         /*needs_config=*/false);
 }
