@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sweep/mean_error.hpp"
+#include "sweep/paper.hpp"
 #include "engine/model_params.hpp"
 #include "engine/protocols/aqs_shear.hpp"
 #include "engine/protocols/phi_j_gamma.hpp"
@@ -39,7 +40,7 @@ struct SweepParams {
     ShearParams shear;
     bool keep_shear_records = true;
     std::vector<double> phij_gammas;  // phi_J(gamma): shear the phi = phij_phi state to each
-    double phij_phi = 0.843;          // gamma, then decompress (paper Fig. 5a)
+    double phij_phi = paper::kPhiJGammaPhi;  // gamma, then decompress (paper Fig. 5a)
     PhiJParams phij;
     // Constant-pressure AQS (paper Fig. 5b): the trained state relaxed at pressure np_pressure,
     // then sheared at that pressure with the `shear` schedule, recording phi(gamma, P).
