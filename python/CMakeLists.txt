@@ -7,7 +7,7 @@ set(JAM_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
     "the Python interpreter the module is built for (Debian's, which has python3-numpy)")
 
 set(jam_python_missing "")
-if(NOT TARGET jam_io OR NOT TARGET jam_viz)
+if(NOT TARGET jam_io OR NOT TARGET jam_sweep OR NOT TARGET jam_viz)
   string(APPEND jam_python_missing " the storage and viz libraries (JAM_BUILD_IO, JAM_BUILD_VIZ);")
 endif()
 if(JAM_SANITIZE)
@@ -41,7 +41,7 @@ if(NOT jam_python_missing STREQUAL "")
 endif()
 
 # The module is a shared object: the static libraries it takes in are compiled as PIC.
-set_target_properties(jam_engine jam_io jam_viz PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(jam_engine jam_io jam_sweep jam_viz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(jam_python_package ${PROJECT_BINARY_DIR}/python/jamscope)
 # NO_EXTRAS: no LTO, so the engine code the module runs is compiled as the console's is.
@@ -50,7 +50,7 @@ pybind11_add_module(jam_python NO_EXTRAS module.cpp configuration_py.cpp protoco
                     sweep_py.cpp)
 set_target_properties(jam_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${jam_python_package})
-target_link_libraries(jam_python PRIVATE jam_engine jam_io jam_viz jam_warnings)
+target_link_libraries(jam_python PRIVATE jam_engine jam_io jam_sweep jam_viz jam_warnings)
 foreach(part __init__ _results)
   configure_file(jamscope/${part}.py ${jam_python_package}/${part}.py COPYONLY)
 endforeach()

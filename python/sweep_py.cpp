@@ -1,4 +1,4 @@
-// sweep: the engine's ensemble runner (engine/protocols/ensemble.hpp: seeds x phi_MAX x dphi,
+// sweep: the sweep pipeline's ensemble runner (sweep/ensemble.hpp: seeds x phi_MAX x dphi,
 // each replica trained, prepared at phi_J0 + dphi, its moduli and optionally its shear) on a
 // pool of threads, as the console's `sweep` runs it (tui/commands/sweep.cpp), with the results
 // as numpy records: one row per state point of each replica, one per aggregate, one per
@@ -8,13 +8,16 @@
 
 #include <pybind11/stl.h>
 
-#include "engine/protocols/ensemble.hpp"
+#include "sweep/ensemble.hpp"
+#include "sweep/records.hpp"
 #include "python/bindings.hpp"
 #include "python/keys.hpp"
 
 namespace jam::python {
 
 namespace {
+
+using namespace jam::sweep;
 
 // The console's sweep keys the module takes. The console's table (tui/commands/sweep.cpp) is
 // not in engine/keys.hpp yet, so these are its entries restated; python/tests/test_defaults.py
@@ -42,7 +45,10 @@ const KeyTable& sweep_table() {
                 inf),
             key("dgamma", T::Double, "", "sweep shear: constant step (default: paper schedule)", 0,
                 inf, true),
-            key("threads", T::Int, "0", "worker threads (0: all cores)", 0, 1024),
+            key("threads", T::Int, "0",
+                "cores to use (0: all): replicas run side by side, one per core; cores beyond "
+                "the replica count go to each replica's force pass",
+                0, 1024),
             key("phij", T::String, "", "phi_J(gamma) at these strains (a list; Fig. 5a)", -inf,
                 inf),
             key("phij_phi", T::Double, "0.843", "the state phi_J(gamma) starts from", 0, inf, true),
@@ -77,11 +83,11 @@ py::object sweep(long long seeds, long long seed, long long first_seed, long lon
     if (phimax.empty()) throw py::value_error("sweep: phimax= needs at least one value");
     if (dphi.empty()) throw py::value_error("sweep: dphi= needs at least one value");
     // As the console builds it (run_sweep in tui/commands/sweep.cpp), with the session's
-    // default settings: FireParams, NewtonParams, ModelParams on one thread per replica.
+    // default settings: FireParams, NewtonParams, ModelParams; the cores to replicas first, the
+    // cores beyond the replica count to each replica's force pass.
     SweepParams p;
     p.packing.n = static_cast<int>(n);
     p.packing.seed = static_cast<std::uint64_t>(seed);
-    p.model.threads = 1;
     p.phi_maxes = std::move(phimax);
     p.dphis = std::move(dphi);
     p.seeds = static_cast<int>(seeds);
@@ -99,8 +105,10 @@ py::object sweep(long long seeds, long long seed, long long first_seed, long lon
         p.do_shear = false;  // np= replaces the constant-volume shear of each state
     }
     throw_if_problems(p.problems(), "sweep");
-    int workers = static_cast<int>(threads);
-    if (workers == 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int cores = static_cast<int>(threads);
+    if (cores == 0) cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int workers = std::max(1, std::min(cores, static_cast<int>(sweep_replicas(p).size())));
+    p.model.threads = std::max(1, cores / workers);
     RunControl control;
     const std::vector<ReplicaResult> results =
         run_interruptible(control, [&] { return run_sweep(p, workers, &control); });
@@ -143,17 +151,15 @@ py::object sweep(long long seeds, long long seed, long long first_seed, long lon
     };
     agg_column("phi_max", &Aggregate::phi_max), agg_column("dphi", &Aggregate::dphi);
     agg_column("count", &Aggregate::count);
-    agg_column("phi_j0", &Aggregate::phi_j0), agg_column("phi_j0_err", &Aggregate::phi_j0_err);
-    agg_column("pressure", &Aggregate::pressure);
-    agg_column("pressure_err", &Aggregate::pressure_err);
-    agg_column("g_hessian", &Aggregate::g_hessian);
-    agg_column("g_hessian_err", &Aggregate::g_hessian_err);
-    agg_column("g_slope", &Aggregate::g_slope), agg_column("g_slope_err", &Aggregate::g_slope_err);
-    agg_column("energy", &Aggregate::energy), agg_column("energy_err", &Aggregate::energy_err);
-    agg_column("z", &Aggregate::z), agg_column("z_err", &Aggregate::z_err);
-    agg_column("yield_stress", &Aggregate::yield_stress);
-    agg_column("yield_stress_err", &Aggregate::yield_stress_err);
-    agg_column("gamma_s", &Aggregate::gamma_s), agg_column("gamma_s_err", &Aggregate::gamma_s_err);
+    // The estimates as aggregate.csv has them (its field table): NAME and NAME_err.
+    for (const AggregateField& f : aggregate_fields()) {
+        if (!f.in_csv) continue;
+        std::vector<double> mean, err;
+        for (const Aggregate& x : agg)
+            mean.push_back((x.*f.member).mean), err.push_back((x.*f.member).err);
+        a[f.name] = column(mean);
+        a[(std::string(f.name) + "_err").c_str()] = column(err);
+    }
 
     // One row per replica.
     std::vector<int> r_replica, r_seed_index;
@@ -178,7 +184,8 @@ py::object sweep(long long seeds, long long seed, long long first_seed, long lon
 
     py::dict d;
     d["points"] = points, d["aggregate"] = a, d["replicas"] = reps;
-    d["threads"] = workers;
+    d["workers"] = workers;
+    d["threads_per_replica"] = p.model.threads;
     d["stopped"] = control.stop_requested();
     return py::module_::import("jamscope._results").attr("SweepResult")(**d);
 }

@@ -93,5 +93,6 @@ class SweepResult:
     points: Dict[str, _np.ndarray]
     aggregate: Dict[str, _np.ndarray]
     replicas: Dict[str, _np.ndarray]
-    threads: int                  # worker threads used
+    workers: int                  # replicas run side by side
+    threads_per_replica: int      # threads of each replica's force pass (cores beyond the replicas)
     stopped: bool

@@ -21,7 +21,7 @@ def small():
 
 def test_records_are_numpy_rows(small):
     assert isinstance(small, jamscope.SweepResult) and not small.stopped
-    assert small.threads == 2
+    assert small.workers == 2 and small.threads_per_replica == 1  # 4 replicas on 2 cores
     p = small.points
     assert len(p["replica"]) == 4  # 2 seeds x 1 phimax x 2 dphi
     assert sorted(set(p["dphi"])) == [1e-3, 1e-2]

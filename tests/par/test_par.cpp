@@ -8,10 +8,12 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
-#include "mpi/distributed_sweep.hpp"
-#include "mpi/replica_codec.hpp"
+#include "mpi/mpi_sweep.hpp"
+#include "sweep/records.hpp"
+#include "sweep/replica_codec.hpp"
 
 using namespace jam;
+using namespace jam::sweep;
 
 namespace {
 
@@ -32,13 +34,13 @@ TEST(ReplicaCodec, RoundTripsExactly) {
     p.shear.schedule.gamma_max = 0.003;
     const ReplicaResult r = run_replica(p, sweep_replicas(p)[0], nullptr);
     ASSERT_FALSE(r.points.empty());
-    const std::string bytes = par::encode(r);
-    const ReplicaResult back = par::decode(bytes);
-    EXPECT_EQ(par::encode(back), bytes);
+    const std::string bytes = sweep::encode(r);
+    const ReplicaResult back = sweep::decode(bytes);
+    EXPECT_EQ(sweep::encode(back), bytes);
     EXPECT_EQ(back.phi_j0, r.phi_j0);
     EXPECT_EQ(back.points[0].shear.size(), r.points[0].shear.size());
-    EXPECT_THROW(par::decode(bytes.substr(0, bytes.size() / 2)), InputError);
-    EXPECT_THROW(par::decode("garbage"), InputError);
+    EXPECT_THROW(sweep::decode(bytes.substr(0, bytes.size() / 2)), InputError);
+    EXPECT_THROW(sweep::decode("garbage"), InputError);
 }
 
 // The records travel field by field in shear_record_fields() order, each as its member's type:
@@ -62,15 +64,52 @@ TEST(ReplicaCodec, ShearRecordsTravelThroughTheFieldTable) {
     sp.shear = {k};
     r.points = {sp};
     r.np_shear = {k, k};
-    const std::string bytes = par::encode(r);
+    const std::string bytes = sweep::encode(r);
     EXPECT_NE(bytes.find(expect), std::string::npos);
-    const ReplicaResult back = par::decode(bytes);
+    const ReplicaResult back = sweep::decode(bytes);
     ASSERT_EQ(back.points.size(), 1u);
     ASSERT_EQ(back.points[0].shear.size(), 1u);
     ASSERT_EQ(back.np_shear.size(), 2u);
     for (const ShearRecord* b : {&back.points[0].shear[0], &back.np_shear[1]})
         for (const ShearRecordField& f : shear_record_fields())
             EXPECT_EQ(field_text(*b, f), field_text(k, f)) << f.name;
+}
+
+// The replica's, the training point's and the state point's fields travel in their tables'
+// order (records.hpp), each as its member's type: the layout of "JAM2" (a sweep's saved
+// progress keeps these bytes).
+TEST(ReplicaCodec, ReplicaAndStatePointTravelThroughTheFieldTables) {
+    ReplicaResult r;
+    r.replica = 5, r.seed_index = 3, r.seed = 0x0123456789abcdefull, r.phi_max = 1.2;
+    r.phi_j0 = 0.8461, r.seconds = 12.5, r.stopped = true, r.failure = "training: x";
+    r.training_curve = {{0.85, 1e-9, 1e-4, -1e-6, 77, true}};
+    StatePoint s;
+    s.dphi = 1e-3, s.phi = 0.8471, s.energy = 1e-9 / 3, s.pressure = 2e-4 / 3, s.sigma_xy = 1e-7;
+    s.z = 4.1, s.n_rattlers = 9, s.g_hessian = 0.03, s.bulk_hessian = 0.4, s.g_slope = 0.031;
+    s.yield_stress = 2e-5, s.gamma_s = 0.004;
+    r.points = {s};
+    r.phij_gamma = {{0.01, 0.8427}};
+    std::string expect;
+    auto put = [&](const auto& v) { expect.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    put(std::uint32_t(0x4A414D32));
+    put(r.replica), put(r.seed_index), put(r.seed), put(r.phi_max), put(r.phi_j0);
+    put(r.seconds), put(r.stopped), put(std::uint64_t(r.failure.size())), expect += r.failure;
+    put(std::uint64_t(1));
+    const TrainingPoint& t = r.training_curve[0];
+    put(t.phi), put(t.energy), put(t.pressure), put(t.sigma_xy), put(t.iterations);
+    put(t.compressing);
+    put(std::uint64_t(1));
+    put(s.dphi), put(s.phi), put(s.energy), put(s.pressure), put(s.sigma_xy), put(s.z);
+    put(s.n_rattlers), put(s.g_hessian), put(s.bulk_hessian), put(s.g_slope);
+    put(s.yield_stress), put(s.gamma_s), put(std::uint64_t(0));
+    put(std::uint64_t(1)), put(0.01), put(0.8427);
+    put(std::uint64_t(0));
+    EXPECT_EQ(sweep::encode(r), expect);
+    const ReplicaResult back = sweep::decode(expect);
+    EXPECT_EQ(back.seed, r.seed);
+    EXPECT_EQ(back.failure, r.failure);
+    EXPECT_EQ(back.points[0].n_rattlers, 9);
+    EXPECT_EQ(back.phij_gamma, r.phij_gamma);
 }
 
 TEST(MpiSweep, TwoRanksEqualSerial) {

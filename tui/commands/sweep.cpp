@@ -1,4 +1,5 @@
-// sweep: the engine's ensemble runner (engine/protocols/ensemble.hpp) on the worker thread.
+// sweep: the engine's ensemble runner (sweep/ensemble.hpp) on the worker thread.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -6,9 +7,9 @@
 #include <sstream>
 #include <thread>
 
-#include "engine/protocols/ensemble.hpp"
-#include "mpi/distributed_sweep.hpp"
-#include "mpi/sweep_progress.hpp"
+#include "sweep/records.hpp"
+#include "mpi/mpi_sweep.hpp"
+#include "sweep/progress_store.hpp"
 #include "tui/commands/common.hpp"
 #include "tui/commands/keys.hpp"
 #include "tui/outputs/outputs.hpp"
@@ -17,6 +18,7 @@
 namespace jam::tui {
 
 using namespace keys;
+using namespace jam::sweep;
 
 // Table entries use designated initialisers that leave most members at their in-class
 // defaults on purpose; GCC's -Wextra would flag every entry.
@@ -67,10 +69,10 @@ void run_sweep(CommandContext& ctx, const Command& c) {
     // Checked before anything is written, and before the progress: the trained states' source
     // is part of its signature.
     if (c.has("trained") && !c.str("trained").empty()) {
-        if (!par::sweep_progress_available())
+        if (!sweep::sweep_progress_available())
             throw InputError("sweep: trained= needs the storage library (built without HDF5)");
         try {
-            par::attach_trained_states(p, c.str("trained"), sweep_replicas(p));
+            sweep::attach_trained_states(p, c.str("trained"), sweep_replicas(p));
         } catch (const InputError& e) {
             throw InputError(std::string("sweep: ") + e.what());
         }
@@ -96,10 +98,10 @@ void run_sweep(CommandContext& ctx, const Command& c) {
     const bool resume = c.boolean("resume");
     if (resume && out_dir.empty())
         throw InputError("sweep: resume=on continues the sweep in OUT: give out=DIR as well");
-    if (resume && !par::sweep_progress_available())
+    if (resume && !sweep::sweep_progress_available())
         throw InputError("sweep: resume=on needs the storage library (built without HDF5)");
-    if (!out_dir.empty() && par::sweep_progress_available())
-        par::attach_sweep_progress(p, std::filesystem::path(out_dir) / "progress", resume,
+    if (!out_dir.empty() && sweep::sweep_progress_available())
+        sweep::attach_sweep_progress(p, std::filesystem::path(out_dir) / "progress", resume,
                                    sweep_replicas(p));
     int threads = static_cast<int>(c.integer("threads"));
     if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -158,7 +160,7 @@ void run_sweep(CommandContext& ctx, const Command& c) {
             job.protocol = "sweep";
             job.stopped = job.ctx.control && job.ctx.control->stop_requested();
             if (!so.root()) return;  // rank 0 reports for everyone
-            if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0;
+            if (!agg.empty()) job.results["phi_j0"] = agg.front().phi_j0.mean;
             Report t;
             t.add("command", "sweep").add("replicas", static_cast<long>(total));
             t.add("workers", workers).add("threads_per_replica", sp.model.threads);
@@ -171,31 +173,29 @@ void run_sweep(CommandContext& ctx, const Command& c) {
                    "  phimax     dphi       count  phi_J0              P                   G\n");
             std::vector<Report> points;
             for (const Aggregate& a : agg) {
+                // The point's keys and estimates that have a JSON name (records.hpp).
                 Report q;
-                q.add("phimax", a.phi_max).add("dphi", a.dphi);
-                q.add("count", a.count).add("phi_j0", a.phi_j0).add("phi_j0_err", a.phi_j0_err);
-                q.add("pressure", a.pressure).add("pressure_err", a.pressure_err);
-                q.add("g", a.g_hessian).add("g_err", a.g_hessian_err);
-                q.add("z", a.z).add("z_err", a.z_err);
-                q.add("yield_stress", a.yield_stress).add("yield_stress_err", a.yield_stress_err);
+                for (const AggregateKeyField& f : aggregate_key_fields())
+                    if (f.json) visit_record(a, f, [&](const auto& v) { q.add(f.json, v); });
+                for (const AggregateField& f : aggregate_fields())
+                    if (f.json)
+                        q.add(f.json, (a.*f.member).mean)
+                            .add(std::string(f.json) + "_err", (a.*f.member).err);
                 points.push_back(std::move(q));
-                // One replica has no spread to give an error from: the value alone.
-                auto value = [&](const char* format, double v, double err) {
-                    char b[64];
-                    std::snprintf(b, sizeof b, format, v);
-                    std::string out = b;
-                    if (a.count > 1) {
-                        std::snprintf(b, sizeof b, "+-%.1e", err);
-                        out += b;
-                    }
-                    return out;
+                // mean+-error; with one replica there is no error: "(n=1)" says so.
+                auto cell = [](const Estimate& e, const char* mean_format) {
+                    char m[64], out[96];
+                    std::snprintf(m, sizeof m, mean_format, e.mean);
+                    if (e.count > 1 && std::isfinite(e.err))
+                        std::snprintf(out, sizeof out, "%s+-%.1e", m, e.err);
+                    else
+                        std::snprintf(out, sizeof out, "%s (n=%d)", m, e.count);
+                    return std::string(out);
                 };
-                char buf[200];
+                char buf[240];
                 std::snprintf(buf, sizeof buf, "  %-10.5g %-10.3g %-6d %-19s %-19s %s\n",
-                              a.phi_max, a.dphi, a.count,
-                              value("%.6f", a.phi_j0, a.phi_j0_err).c_str(),
-                              value("%.4e", a.pressure, a.pressure_err).c_str(),
-                              value("%.4e", a.g_hessian, a.g_hessian_err).c_str());
+                              a.phi_max, a.dphi, a.count, cell(a.phi_j0, "%.6f").c_str(),
+                              cell(a.pressure, "%.4e").c_str(), cell(a.g_hessian, "%.4e").c_str());
                 t.text(buf);
             }
             t.add("points", points);

@@ -1,4 +1,4 @@
-// The CSV tables an ensemble sweep writes (engine/protocols/ensemble.cpp, write_*_csv), read by
+// The CSV tables an ensemble sweep writes (sweep/ensemble.cpp, write_*_csv), read by
 // column name, and the reductions the paper's figures need: seed averages with standard errors
 // per (phi_MAX, dphi) state point, and seed-averaged shear curves at equal step index (every
 // replica of a sweep runs the same strain schedule).
@@ -14,36 +14,28 @@
 #include <vector>
 
 #include "engine/csv_table.hpp"
-#include "engine/protocols/sweep_fits.hpp"
+#include "storage/table_files.hpp"
+#include "sweep/fits.hpp"
+#include "sweep/mean_error.hpp"
+#include "sweep/records.hpp"
 
-namespace jam::viz {
+namespace jam::sweep {
 
 // The CSV tables are parsed by the engine's one CSV parser (engine/csv_table.hpp).
 using Table = CsvTable;
 
-// The tables of one sweep directory (engine/protocols/sweep_fits.hpp); storage reads them
-// from disk (io::load_sweep_tables, storage/table_files.hpp).
-using jam::SweepTables;
+// The tables of one sweep directory, as storage reads them (storage/table_files.hpp).
+using io::SweepTables;
 
 // Sorted distinct values of a column (values within a relative 1e-9 count as equal).
 std::vector<double> distinct_values(const Table& t, const std::string& column);
-using jam::same_value;  // engine/protocols/sweep_fits.hpp
 
-// Mean and standard error of the mean over seeds (err = 0 for one sample).
-struct Stat {
-    double mean = NAN, err = 0;
-    int count = 0;
-};
-Stat mean_and_error(const std::vector<double>& samples);  // non-finite samples are skipped
-
-// One state point (phi_MAX, dphi) averaged over seeds.
-struct StateStats {
-    double phi_max = 0, dphi = 0;
-    int count = 0;
-    Stat phi_j0, phi, pressure, g_hessian, energy, z, yield_stress, gamma_s;
-};
-// From replicas.csv / partial.csv with the rule of jam::aggregate (replicas that found no
-// phi_J0 are skipped), so it reproduces aggregate.csv; a missing gamma_s column gives NaN.
+// One state point (phi_MAX, dphi) averaged over seeds: the sweep's Aggregate (its mean and
+// error over seeds of each quantity; err NaN for one seed, drawn without an error bar).
+using StateStats = Aggregate;
+// From replicas.csv / partial.csv, read with the sweep's reader and averaged by jam::aggregate
+// (replicas that found no phi_J0 are skipped), so it reproduces aggregate.csv; a missing
+// gamma_s column gives NaN.
 std::vector<StateStats> state_stats_from_replicas(const Table& replicas);
 // From aggregate.csv (phi = phi_j0 + dphi there; gamma_s when the file has it).
 std::vector<StateStats> state_stats_from_aggregate(const Table& aggregate);
@@ -57,8 +49,8 @@ struct ShearCurve {
     double phi_max = 0, dphi = 0;
     int replicas = 0;
     std::vector<double> gamma;
-    std::map<std::string, std::vector<Stat>> values;  // column -> one Stat per step
-    const std::vector<Stat>& at(const std::string& column) const;
+    std::map<std::string, std::vector<Estimate>> values;  // column -> one per step
+    const std::vector<Estimate>& at(const std::string& column) const;
 };
 // shear.csv, grouped by dphi at one phi_MAX, in increasing dphi. `columns` are averaged
 // (a column named "mu" is sigma_xy / pressure per replica and step, one named "jammed" 1 where
@@ -73,10 +65,8 @@ std::vector<ShearCurve> np_shear_curves(const Table& np_shear);
 struct PhiJCurve {
     double phi_max = 0;
     std::vector<double> gamma;
-    std::vector<Stat> phi_j;
+    std::vector<Estimate> phi_j;
 };
 std::vector<PhiJCurve> phi_j_curves(const Table& phij);
 
-using jam::interpolate;  // engine/protocols/sweep_fits.hpp
-
-}  // namespace jam::viz
+}  // namespace jam::sweep
