@@ -415,7 +415,7 @@ void report_shear_fits(const std::string& dir, double g_lo, double g_hi) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(stderr,
                      "usage: repro_report DIR [--fit-min DPHI] [--fit-max DPHI] [--phi-js X] "
@@ -509,4 +509,16 @@ int main(int argc, char** argv) {
     report_shear_fits(dir, hard_lo, hard_hi);
     report_np(dir);
     return 0;
+}
+
+// A table that cannot be read (a missing column, a malformed number) ends the report with the
+// reader's message, which names the file and what is wrong.
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "repro_report: %s\n", e.what());
+        return 1;
+    }
 }

@@ -22,6 +22,15 @@ add_test(NAME layering.check_layering
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering.check_layering PROPERTIES LABELS layering TIMEOUT 300)
 
+# repro_report on a table that lacks a column: exit 1 and the reader's message (file, column),
+# not an abort.
+if(TARGET repro_report)
+  add_test(NAME bench.repro_report_names_a_broken_table
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/repro_report_broken_table.sh
+                   $<TARGET_FILE:repro_report> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(bench.repro_report_names_a_broken_table PROPERTIES LABELS bench TIMEOUT 60)
+endif()
+
 foreach(layer io sweep viz tui par)
   if(TARGET jam_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
