@@ -4,13 +4,15 @@
 
 namespace jam {
 
-namespace {
+namespace key {
 
+namespace {
 using T = KeyType;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
 
-KeySpec num(std::string name, std::string def, std::string doc, double lo = -kInf, double hi = kInf,
-            bool lo_open = false) {
+KeySpec num(std::string name, std::string def, std::string doc, double lo, double hi,
+            bool lo_open) {
     KeySpec v;
     v.name = std::move(name);
     v.type = T::Double;
@@ -26,15 +28,14 @@ KeySpec pos(std::string name, std::string def, std::string doc) {  // > 0
     return num(std::move(name), std::move(def), std::move(doc), 0, kInf, true);
 }
 
-KeySpec integer(std::string name, std::string def, std::string doc, double lo = -kInf,
-                double hi = kInf) {
+KeySpec integer(std::string name, std::string def, std::string doc, double lo, double hi) {
     KeySpec v = num(std::move(name), std::move(def), std::move(doc), lo, hi);
     v.type = T::Int;
     return v;
 }
 
-KeySpec word(std::string name, T type, std::string def, std::string doc,
-             std::vector<std::string> choices = {}) {
+KeySpec word(std::string name, KeyType type, std::string def, std::string doc,
+             std::vector<std::string> choices) {
     KeySpec v;
     v.name = std::move(name);
     v.type = type;
@@ -53,6 +54,13 @@ KeySpec required(KeySpec v) {
     v.required = true;
     return v;
 }
+
+}  // namespace key
+
+namespace {
+
+using T = KeyType;
+using key::enumeration, key::integer, key::num, key::pos, key::required, key::word;
 
 // The decompression keys of train and jam; train adds dphi_up in front.
 std::vector<KeySpec> decompression_keys() {

@@ -27,6 +27,24 @@ struct KeySpec {
     std::vector<std::string> choices;  // Enum: the accepted words
 };
 
+// Building entries: a number in [lo, hi] (lo_open: > lo), a positive number, an integer, a
+// word of `type` (Enum: one of `choices`), and a required key. The console's builders of its
+// command entries (tui/commands/keys.hpp) are these.
+namespace key {
+KeySpec num(std::string name, std::string def, std::string doc,
+            double lo = -std::numeric_limits<double>::infinity(),
+            double hi = std::numeric_limits<double>::infinity(), bool lo_open = false);
+KeySpec pos(std::string name, std::string def, std::string doc);
+KeySpec integer(std::string name, std::string def, std::string doc,
+                double lo = -std::numeric_limits<double>::infinity(),
+                double hi = std::numeric_limits<double>::infinity());
+KeySpec word(std::string name, KeyType type, std::string def, std::string doc,
+             std::vector<std::string> choices = {});
+KeySpec enumeration(std::string name, std::string def, std::string doc,
+                    std::vector<std::string> choices);
+KeySpec required(KeySpec v);
+}  // namespace key
+
 // The entry named `name` of `table`, nullptr if there is none.
 const KeySpec* find_key(const std::vector<KeySpec>& table, const std::string& name);
 

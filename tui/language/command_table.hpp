@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/keys.hpp"
+
 namespace jam::tui {
 
 class CommandContext;
@@ -26,24 +28,20 @@ using BuiltinExecutor = void (Interpreter::*)(const Command&, const SourceLocati
 // `problems`. Run before executing and by `check` / `--check`, which executes nothing.
 using CommandCheck = void (*)(const Command&, std::vector<std::string>& problems);
 
-enum class ValueType { Double, Int, String, Path, Enum, Bool };
+// The engine's key types (engine/keys.hpp): a command's keys are the engine's entries where
+// the engine has them.
+using ValueType = KeyType;
 const char* to_string(ValueType t);
 
-// A key (key=value option) or a positional argument of a command.
-struct ValueSpec {
-    std::string name;
-    ValueType type = ValueType::String;
-    std::string default_text;  // empty: no default (the value is absent unless given)
-    std::string doc;           // one line; units where they apply
-    double min = -std::numeric_limits<double>::infinity();
-    double max = std::numeric_limits<double>::infinity();
-    bool min_open = false;     // true: value must be > min (not >=)
-    bool required = false;
-    // Enum: the accepted words. Positional arguments of other types: literal words accepted in
-    // place of a value (frame next|prev, record stop); matched exactly for paths, by prefix
-    // otherwise.
-    std::vector<std::string> choices;
-    bool rest = false;         // positional only: takes every remaining word (echo, sweep lists)
+// A key (key=value option) or a positional argument of a command: the engine's KeySpec (name,
+// type, default, doc, range, required, choices), where for positional arguments of types other
+// than Enum the choices are literal words accepted in place of a value (frame next|prev,
+// record stop; matched exactly for paths, by prefix otherwise).
+struct ValueSpec : KeySpec {
+    bool rest = false;  // positional only: takes every remaining word (echo, sweep lists)
+
+    ValueSpec() = default;
+    ValueSpec(KeySpec k) : KeySpec(std::move(k)) {}  // NOLINT: an engine entry is a key
 
     // Human-readable range, e.g. "> 0", "[0, 1]" ("" if unbounded).
     std::string range_text() const;
