@@ -130,17 +130,9 @@ py::dict d2min(py::object from_conf, py::object to_conf, double radius, long lon
     }
     // The console's `analyze d2min --json` numbers (tui/commands/analyze.cpp), then the arrays.
     const int n = static_cast<int>(r.d2min.size());
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    const int ntop = std::min<int>(n, static_cast<int>(top));
-    std::partial_sort(order.begin(), order.begin() + ntop, order.end(),
-                      [&](int x, int y) { return r.d2min[x] > r.d2min[y]; });
-    double umean = 0, umax = 0;
-    for (int i = 0; i < n; ++i) {
-        const double u = r.nonaffine.col(i).norm();
-        umean += u / std::max(1, n);
-        umax = std::max(umax, u);
-    }
+    const std::vector<int> order = largest_d2min(r, static_cast<int>(top));
+    const int ntop = static_cast<int>(order.size());
+    const double umean = r.nonaffine_mean, umax = r.nonaffine_max;
     py::dict d;
     d["gamma_from"] = fa->obs.gamma, d["gamma_to"] = fb->obs.gamma;
     d["radius"] = radius, d["n"] = n, d["d2min_mean"] = r.mean, d["d2min_max"] = r.max;

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "engine/errors.hpp"
 #include "engine/neighbor_list.hpp"
@@ -98,6 +99,11 @@ D2minResult d2min(const Frame& from, const Frame& to, const D2minParams& p) {
         }
     }
     r.mean = defined > 0 ? sum / defined : 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double u = r.nonaffine.col(i).norm();
+        r.nonaffine_mean += u / std::max(1, n);
+        r.nonaffine_max = std::max(r.nonaffine_max, u);
+    }
 
     // Contacts made and broken, as (i, j) pairs with i < j.
     auto pairs = [](const ContactList& cl) {
@@ -111,6 +117,17 @@ D2minResult d2min(const Frame& from, const Frame& to, const D2minParams& p) {
     std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(r.made));
     std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(r.broken));
     return r;
+}
+
+std::vector<int> largest_d2min(const D2minResult& r, int k) {
+    const int n = static_cast<int>(r.d2min.size());
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    const int top = std::clamp(k, 0, n);
+    std::partial_sort(order.begin(), order.begin() + top, order.end(),
+                      [&](int x, int y) { return r.d2min[x] > r.d2min[y]; });
+    order.resize(top);
+    return order;
 }
 
 }  // namespace jam

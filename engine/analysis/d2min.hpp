@@ -35,6 +35,7 @@ struct D2minResult {
     Mat2 affine = Mat2::Identity();  // F
     double mean = 0, max = 0;        // over particles where defined
     int argmax = -1;
+    double nonaffine_mean = 0, nonaffine_max = 0;  // |nonaffine| over all particles
     // Contacts (i < j) present in `to` and not in `from`, and the other way round.
     std::vector<std::pair<int, int>> made, broken;
 };
@@ -44,5 +45,8 @@ Mat2 affine_map(const Box& a, const Box& b);
 
 // Throws InputError if the frames hold different particle counts.
 D2minResult d2min(const Frame& from, const Frame& to, const D2minParams& p = {});
+
+// The indices of the (at most) k particles with the largest D2_min, largest first.
+std::vector<int> largest_d2min(const D2minResult& r, int k);
 
 }  // namespace jam

@@ -106,6 +106,26 @@ TEST(D2min, ContactsMadeAndBroken) {
     EXPECT_EQ(r.broken, (std::vector<std::pair<int, int>>{{1, 2}}));
 }
 
+TEST(D2min, LargestAndNonaffineSummary) {
+    D2minResult r;
+    r.d2min = {0.5, 3.0, 0.0, 2.0};
+    r.nonaffine = Positions::Zero(2, 4);
+    r.nonaffine.col(1) << 3.0, 4.0;  // |u| = 5
+    r.nonaffine.col(3) << 0.0, 1.0;
+    EXPECT_EQ(largest_d2min(r, 2), (std::vector<int>{1, 3}));
+    EXPECT_EQ(largest_d2min(r, 10), (std::vector<int>{1, 3, 0, 2}));  // at most N
+    EXPECT_TRUE(largest_d2min(r, 0).empty());
+    // d2min() fills the |nonaffine| mean and maximum over all particles: one disk moved by
+    // (0.03, 0.04) in a box that did not deform.
+    const Frame a = frame_of(test::random_config(10, 0.5, 1));
+    Frame b = a;
+    b.config.positions(0, 4) += 0.03;
+    b.config.positions(1, 4) += 0.04;
+    const D2minResult m = d2min(a, b, {.radius = 2.0});
+    EXPECT_NEAR(m.nonaffine_max, 0.05, 1e-12);
+    EXPECT_NEAR(m.nonaffine_mean, 0.05 / 10, 1e-12);
+}
+
 TEST(D2min, BadInputIsRejected) {
     const Frame a = frame_of(test::random_config(10, 0.5, 1));
     const Frame b = frame_of(test::random_config(12, 0.5, 1));

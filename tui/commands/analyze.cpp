@@ -178,17 +178,9 @@ void analyze_d2min(CommandContext& ctx, const Command& c) {
     p.radius = c.number("radius");
     const D2minResult r = d2min(*a, *b, p);
     const int n = static_cast<int>(r.d2min.size());
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    const int top = std::min<int>(n, static_cast<int>(c.integer("top")));
-    std::partial_sort(order.begin(), order.begin() + top, order.end(),
-                      [&](int x, int y) { return r.d2min[x] > r.d2min[y]; });
-    double umean = 0, umax = 0;
-    for (int i = 0; i < n; ++i) {
-        const double u = r.nonaffine.col(i).norm();
-        umean += u / std::max(1, n);
-        umax = std::max(umax, u);
-    }
+    const std::vector<int> order = largest_d2min(r, static_cast<int>(c.integer("top")));
+    const int top = static_cast<int>(order.size());
+    const double umean = r.nonaffine_mean, umax = r.nonaffine_max;
     Report t;
     t.add("from", from).add("to", to);
     t.add("gamma_from", a->obs.gamma).add("gamma_to", b->obs.gamma);
