@@ -86,12 +86,16 @@ Report fabric_report(const Fabric& fb, const std::string& label) {
     return r;
 }
 
-void forces_report(const CommandContext& ctx, const Command& c, const Frame& f,
-                   std::ostream& os) {
+// The force statistics of the frame with the command's bins= and max_ratio=.
+ForceStats command_force_stats(const Command& c, const Frame& f) {
     ForceStatsParams p;
     p.bins = static_cast<int>(c.integer("bins"));
     p.max_ratio = c.number("max_ratio");
-    const ForceStats s = force_stats(f, p);
+    return force_stats(f, p);
+}
+
+void forces_report(const CommandContext& ctx, const Command& c, const Frame& f,
+                   const ForceStats& s, std::ostream& os) {
     std::vector<Report> tail;
     for (size_t k = 0; k < s.tail_thresholds.size(); ++k) {
         Report q;
@@ -213,12 +217,9 @@ void analyze_forces(CommandContext& ctx, const Command& c) {
     std::ostringstream os;
     const bool png = c.given("plot");
     if (png) check_writable(ctx, c.str("plot"), c.flag("force"), c.name);
-    forces_report(ctx, c, *f, os);
+    const ForceStats s = command_force_stats(c, *f);
+    forces_report(ctx, c, *f, s, os);
     if (png) {
-        ForceStatsParams p;
-        p.bins = static_cast<int>(c.integer("bins"));
-        p.max_ratio = c.number("max_ratio");
-        const ForceStats s = force_stats(*f, p);
         if (s.n_contacts == 0) throw InputError(c.name + ": no contacts to plot");
         Report words;
         add_frame_number(words, ctx);

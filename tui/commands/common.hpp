@@ -31,10 +31,9 @@ inline std::optional<long> current_frame_number(const CommandContext& ctx) {
     return run.position;
 }
 inline void add_frame_number(Report& r, const CommandContext& ctx) {
-    if (const auto k = current_frame_number(ctx)) r.add("frame", *k);
-    r.note("frame_words",
-           current_frame_number(ctx) ? "frame " + std::to_string(*current_frame_number(ctx))
-                                     : std::string("the current state"));
+    const std::optional<long> k = current_frame_number(ctx);
+    if (k) r.add("frame", *k);
+    r.note("frame_words", k ? "frame " + std::to_string(*k) : std::string("the current state"));
 }
 
 // A job's report: the text, or the JSON object on a line of its own.
